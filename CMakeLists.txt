@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.20)
+project(nurnie VERSION 0.1.0 LANGUAGES C CXX)
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+pkg_check_modules(CHECK IMPORTED_TARGET check)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_CXX_STANDARD 11)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(NN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+add_compile_options(-Wall -Wextra -Werror)
+add_compile_definitions(_XOPEN_SOURCE=700)
+if(NN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# engine/core: one module per concept, no Lua.
+file(GLOB NN_CORE_SOURCES CONFIGURE_DEPENDS engine/core/*.c engine/core/*.cpp)
+add_library(nn_core STATIC ${NN_CORE_SOURCES})
+target_include_directories(nn_core PUBLIC engine/core)
+target_link_libraries(nn_core PUBLIC PkgConfig::CJSON m)
+
+# engine/lua: the bindings and the sandboxed host.
+file(GLOB NN_LUA_SOURCES CONFIGURE_DEPENDS engine/lua/*.c)
+add_library(nn_lua STATIC ${NN_LUA_SOURCES})
+target_include_directories(nn_lua PUBLIC engine/lua)
+target_link_libraries(nn_lua PUBLIC nn_core PkgConfig::LUA)
+target_compile_definitions(nn_lua PRIVATE NN_VERSION="${PROJECT_VERSION}")
+
+# engine/cli: the nurnie program.
+file(GLOB NN_CLI_SOURCES CONFIGURE_DEPENDS engine/cli/*.c)
+add_executable(nurnie ${NN_CLI_SOURCES})
+target_link_libraries(nurnie PRIVATE nn_lua)
+target_compile_definitions(nurnie PRIVATE
+  NN_VERSION="${PROJECT_VERSION}"
+  NN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  NN_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/nurnie")
+
+install(TARGETS nurnie RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY scripts rules kitbash DESTINATION ${CMAKE_INSTALL_DATADIR}/nurnie)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,57 @@
+# A thin wrapper around CMake. `make demo` and `make test` set up a fresh
+# Debian machine themselves: they install what is missing, then build.
+
+BUILD     ?= build
+SAN_BUILD ?= build-san
+PREFIX    ?= /usr/local
+JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
+DEPS      := cmake make gcc g++ pkg-config liblua5.4-dev libcjson-dev libtinyobjloader-dev check
+DEMO_FRAME ?= trench
+
+.PHONY: all deps build san demo test test-fast install clean
+
+all: build
+
+# Installs the Debian packages that are missing, and nothing else.
+deps:
+	@missing=""; for p in $(DEPS); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing:$$missing"; \
+	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+
+$(BUILD)/Makefile: CMakeLists.txt
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_INSTALL_PREFIX=$(PREFIX)
+
+build: $(BUILD)/Makefile
+	cmake --build $(BUILD) -j $(JOBS)
+
+$(SAN_BUILD)/Makefile: CMakeLists.txt
+	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DNN_SANITIZE=ON
+
+san: $(SAN_BUILD)/Makefile
+	cmake --build $(SAN_BUILD) -j $(JOBS)
+
+demo: deps
+	$(MAKE) build
+	@mkdir -p out
+	./$(BUILD)/nurnie run plates examples/frames/$(DEMO_FRAME).json -o out/$(DEMO_FRAME).obj --seed 7
+
+# The whole suite, in the plain build and under ASan + UBSan.
+test: deps
+	$(MAKE) build san
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j $(JOBS)
+
+# The plain build's suite only, for a quick look while working.
+test-fast: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
+
+clean:
+	rm -rf $(BUILD) $(SAN_BUILD) out

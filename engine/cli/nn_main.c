@@ -1,0 +1,366 @@
+/* nurnie: the command line. Parses arguments, finds the style and the engine's
+ * scripts, loads the frame, runs one job per node or mirror pair, and streams
+ * the chunks to the writer. Exit codes: 0 done, 2 bad input, 1 internal. */
+#include <errno.h>
+#include <limits.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "nn_frame.h"
+#include "nn_job.h"
+#include "nn_obj.h"
+#include "nn_paths.h"
+
+#ifndef NN_VERSION
+#define NN_VERSION "0"
+#endif
+
+enum { EXIT_BAD_INPUT = 2, EXIT_INTERNAL = 1 };
+
+#define MAX_SETS 256
+
+static const char USAGE[] =
+    "usage: nurnie run STYLE FRAME.json [options]   grow detail on a frame, write an OBJ\n"
+    "       nurnie test SCRIPT.lua ...             run Lua test scripts in the sandbox\n"
+    "       nurnie --help | --version\n"
+    "\n"
+    "STYLE is a style file (path/to/style.lua) or the name of a built-in style\n"
+    "(plates). FRAME.json is a frame file (see docs/frames.md).\n"
+    "\n"
+    "options of run:\n"
+    "  -o, --output OUT.obj   where to write (default: the frame's name with .obj,\n"
+    "                         in the current folder); OUT.mtl is written beside it\n"
+    "  --seed N               random seed, a non-negative integer (default 1)\n"
+    "  --set KEY=VALUE        override a style parameter (repeatable); lists as 1,2\n"
+    "  --precision N          decimals of the coordinates written, 0 to 9 (default 4)\n"
+    "  --max-steps N          Lua instructions a job may run (default 500000000)\n"
+    "  --max-memory MB        memory a job's Lua state may use (default 512)\n"
+    "  --max-faces N          faces one node's mesh may reach (default 20000000)\n"
+    "  -q, --quiet            print nothing but errors\n"
+    "  -h, --help             this text\n"
+    "\n"
+    "exit status: 0 success, 2 bad input (frame, style, arguments), 1 internal failure\n";
+
+typedef struct options {
+    const char *style, *frame, *output;
+    const char *sets[MAX_SETS];
+    int nsets, precision, quiet;
+    unsigned long long seed, max_steps, max_memory_mb, max_faces;
+} options;
+
+static int usage_error(const char *fmt, const char *arg)
+{
+    fprintf(stderr, "nurnie: ");
+    fprintf(stderr, fmt, arg);
+    fprintf(stderr, " (see nurnie --help)\n");
+    return EXIT_BAD_INPUT;
+}
+
+static int parse_count(const char *flag, const char *text, unsigned long long lo, unsigned long long hi,
+                       unsigned long long *out)
+{
+    char *end;
+    errno = 0;
+    unsigned long long x = strtoull(text, &end, 10);
+    if (!*text || *end || *text == '-' || errno || x < lo || x > hi) {
+        fprintf(stderr, "nurnie: %s: '%s' is not an integer from %llu to %llu (see nurnie --help)\n", flag, text,
+                lo, hi);
+        return -1;
+    }
+    *out = x;
+    return 0;
+}
+
+/* The value of a flag that takes one, from "--flag VALUE" or "--flag=VALUE". */
+static const char *flag_value(int argc, char **argv, int *i, const char *arg, const char *name)
+{
+    size_t n = strlen(name);
+    if (strncmp(arg, name, n) != 0) return NULL;
+    if (arg[n] == '=') return arg + n + 1;
+    if (arg[n] != '\0') return NULL;
+    if (*i + 1 >= argc) return "";
+    return argv[++*i];
+}
+
+static int parse_numeric_flag(int argc, char **argv, int *i, options *o, int *matched)
+{
+    static const struct {
+        const char *name;
+        unsigned long long lo, hi;
+        size_t offset;
+    } flags[] = {
+        {"--seed", 0, ~0ULL, offsetof(options, seed)},
+        {"--max-steps", 1, ~0ULL, offsetof(options, max_steps)},
+        {"--max-memory", 1, 1u << 20, offsetof(options, max_memory_mb)},
+        {"--max-faces", 1, 1ULL << 31, offsetof(options, max_faces)},
+    };
+    for (size_t k = 0; k < sizeof flags / sizeof flags[0]; k++) {
+        const char *v = flag_value(argc, argv, i, argv[*i], flags[k].name);
+        if (!v) continue;
+        *matched = 1;
+        return parse_count(flags[k].name, v, flags[k].lo, flags[k].hi,
+                           (unsigned long long *)((char *)o + flags[k].offset));
+    }
+    return 0;
+}
+
+static int parse_flag(int argc, char **argv, int *i, options *o)
+{
+    const char *arg = argv[*i], *v;
+    int matched = 0;
+    if (!strcmp(arg, "-q") || !strcmp(arg, "--quiet")) o->quiet = 1;
+    else if ((v = flag_value(argc, argv, i, arg, "-o")) || (v = flag_value(argc, argv, i, arg, "--output"))) {
+        if (!*v) return usage_error("%s needs a file name", arg);
+        o->output = v;
+    } else if ((v = flag_value(argc, argv, i, arg, "--set"))) {
+        if (!strchr(v, '=') || *v == '=') return usage_error("--set needs KEY=VALUE, got '%s'", v);
+        if (o->nsets == MAX_SETS) return usage_error("%s: too many --set options", arg);
+        o->sets[o->nsets++] = v;
+    } else if ((v = flag_value(argc, argv, i, arg, "--precision"))) {
+        unsigned long long p;
+        if (parse_count("--precision", v, 0, 9, &p)) return EXIT_BAD_INPUT;
+        o->precision = (int)p;
+    } else if (parse_numeric_flag(argc, argv, i, o, &matched) != 0) return EXIT_BAD_INPUT;
+    else if (!matched) return usage_error("unknown option '%s'", arg);
+    return 0;
+}
+
+static int parse_run(int argc, char **argv, options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->seed = 1;
+    o->precision = 4;
+    int npos = 0;
+    for (int i = 2; i < argc; i++) {
+        const char *arg = argv[i];
+        if (!strcmp(arg, "-h") || !strcmp(arg, "--help")) {
+            fputs(USAGE, stdout);
+            exit(0);
+        }
+        if (arg[0] == '-' && arg[1] != '\0') {
+            int rc = parse_flag(argc, argv, &i, o);
+            if (rc) return rc;
+        } else if (npos == 0) o->style = arg, npos++;
+        else if (npos == 1) o->frame = arg, npos++;
+        else return usage_error("unexpected argument '%s'", arg);
+    }
+    if (npos < 2) return usage_error("%s", "run needs a STYLE and a FRAME.json");
+    return 0;
+}
+
+static int is_readable_file(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+/* A style is a path, or the name of a built-in one. */
+static int resolve_style(const char *data_dir, const char *arg, char *out, size_t n)
+{
+    if (strchr(arg, '/') || strstr(arg, ".lua")) {
+        if (!is_readable_file(arg)) {
+            fprintf(stderr, "nurnie: %s: no such style file\n", arg);
+            return EXIT_BAD_INPUT;
+        }
+        snprintf(out, n, "%s", arg);
+        return 0;
+    }
+    if (nn_builtin_style(data_dir, arg, out, n)) return 0;
+    fprintf(stderr, "nurnie: %s: no such style (give a path to a .lua file, or a built-in name such as 'plates')\n",
+            arg);
+    return EXIT_BAD_INPUT;
+}
+
+static int ends_with(const char *s, const char *suffix)
+{
+    size_t a = strlen(s), b = strlen(suffix);
+    return a >= b && strcmp(s + a - b, suffix) == 0;
+}
+
+/* Without -o: the frame's base name with .obj, in the current folder. */
+static void default_output(const char *frame, char *out, size_t n)
+{
+    const char *base = strrchr(frame, '/');
+    base = base ? base + 1 : frame;
+    size_t len = strlen(base);
+    if (ends_with(base, ".json")) len -= 5;
+    snprintf(out, n, "%.*s.obj", (int)len, base);
+}
+
+static int same_file(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+static int check_output(const options *o, const char *output, const char *style)
+{
+    if (!ends_with(output, ".obj")) {
+        fprintf(stderr, "nurnie: %s: the output must be an .obj file\n", output);
+        return EXIT_BAD_INPUT;
+    }
+    if (same_file(output, o->frame) || same_file(output, style)) {
+        fprintf(stderr, "nurnie: %s: refusing to overwrite an input file\n", output);
+        return EXIT_BAD_INPUT;
+    }
+    return 0;
+}
+
+/* A Lua error with a position ("file:12: ...") or a limit gets its traceback. */
+static void report(const nn_error *err, const char *trace)
+{
+    fprintf(stderr, "nurnie: %s\n", err->msg);
+    const char *colon = strchr(err->msg, ':');
+    int positioned = colon && colon[1] >= '0' && colon[1] <= '9';
+    if (trace && *trace && (positioned || strstr(err->msg, "(raise it with"))) fprintf(stderr, "%s\n", trace);
+}
+
+typedef struct totals {
+    size_t objects, vertices, faces;
+} totals;
+
+static int write_result(nn_obj_writer *w, nn_job_result *r, totals *t, nn_error *err)
+{
+    for (int k = 0; k < 2; k++) {
+        const nn_mesh *m = r->mesh[k];
+        if (!m) continue;
+        if (nn_obj_write_mesh(w, m, err) != 0) return -1;
+        t->objects += m->nfaces > 0;
+        t->vertices += m->nverts;
+        t->faces += m->nfaces;
+    }
+    return 0;
+}
+
+static int run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_obj_writer *w, totals *t)
+{
+    for (int i = 0; i < f->nnodes; i++) {
+        if (!f->nodes[i].primary) continue;
+        nn_job_result r;
+        nn_error err;
+        char *trace = NULL;
+        int rc = nn_job_run(cfg, f, i, &r, &err, &trace);
+        if (rc == 0 && write_result(w, &r, t, &err) != 0) rc = EXIT_INTERNAL;
+        nn_job_result_free(&r);
+        if (rc != 0) report(&err, trace);
+        free(trace);
+        if (rc != 0) return rc;
+    }
+    return 0;
+}
+
+static void fill_config(nn_run_config *cfg, const options *o, const char *style, const char *scripts,
+                        const char *const *packs)
+{
+    memset(cfg, 0, sizeof *cfg);
+    cfg->style_path = style;
+    cfg->scripts_dir = scripts;
+    cfg->pack_dirs = packs;
+    cfg->npacks = 1;
+    cfg->seed = o->seed;
+    cfg->sets = o->sets;
+    cfg->nsets = o->nsets;
+    cfg->max_steps = o->max_steps;
+    cfg->max_memory = (size_t)o->max_memory_mb << 20;
+    cfg->max_faces = (long)o->max_faces;
+}
+
+static int generate(const options *o, const nn_run_config *cfg, const char *output)
+{
+    nn_error err;
+    nn_frame *f = nn_frame_load(o->frame, &err);
+    if (!f) {
+        fprintf(stderr, "nurnie: %s\n", err.msg);
+        return EXIT_BAD_INPUT;
+    }
+    nn_obj_writer *w = nn_obj_open(output, o->precision, &err);
+    if (!w) {
+        fprintf(stderr, "nurnie: %s\n", err.msg);
+        nn_frame_free(f);
+        return EXIT_BAD_INPUT;
+    }
+    totals t = {0, 0, 0};
+    int rc = run_jobs(cfg, f, w, &t);
+    if (rc != 0) nn_obj_abort(w);
+    else if (nn_obj_commit(w, &err) != 0) {
+        fprintf(stderr, "nurnie: %s\n", err.msg);
+        rc = EXIT_INTERNAL;
+    } else if (!o->quiet)
+        fprintf(stderr, "nurnie: wrote %s: %zu objects, %zu vertices, %zu faces\n", output, t.objects, t.vertices,
+                t.faces);
+    nn_frame_free(f);
+    return rc;
+}
+
+static int find_data(char *data, size_t n)
+{
+    if (nn_find_data_dir(data, n) == 0) return 0;
+    fprintf(stderr, "nurnie: cannot find the engine's scripts (set NURNIE_HOME to the folder holding scripts/)\n");
+    return EXIT_INTERNAL;
+}
+
+static int cmd_run(int argc, char **argv)
+{
+    options o;
+    char data[PATH_MAX], style[PATH_MAX], output[PATH_MAX], scripts[PATH_MAX + 16], rules[PATH_MAX + 16];
+    int rc = parse_run(argc, argv, &o);
+    if (rc || (rc = find_data(data, sizeof data)) || (rc = resolve_style(data, o.style, style, sizeof style)))
+        return rc;
+    if (o.output) snprintf(output, sizeof output, "%s", o.output);
+    else default_output(o.frame, output, sizeof output);
+    if ((rc = check_output(&o, output, style))) return rc;
+    snprintf(scripts, sizeof scripts, "%s/scripts", data);
+    snprintf(rules, sizeof rules, "%s/rules", data);
+    const char *packs[] = {rules};
+    nn_run_config cfg;
+    fill_config(&cfg, &o, style, scripts, packs);
+    return generate(&o, &cfg, output);
+}
+
+static int cmd_test(int argc, char **argv)
+{
+    char data[PATH_MAX], scripts[PATH_MAX + 16];
+    int rc = find_data(data, sizeof data);
+    if (rc) return rc;
+    if (argc < 3) return usage_error("%s", "test needs one or more SCRIPT.lua");
+    snprintf(scripts, sizeof scripts, "%s/scripts", data);
+    nn_run_config cfg;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.scripts_dir = scripts;
+    for (int i = 2; i < argc; i++) {
+        nn_error err;
+        char *trace = NULL;
+        int status = nn_run_lua_test(&cfg, argv[i], &err, &trace);
+        if (status) {
+            fprintf(stderr, "nurnie: %s\n%s\n", err.msg, trace ? trace : "");
+            rc = status;
+        } else printf("%s: ok\n", argv[i]);
+        free(trace);
+    }
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        fputs(USAGE, stderr);
+        return EXIT_BAD_INPUT;
+    }
+    const char *cmd = argv[1];
+    if (!strcmp(cmd, "-h") || !strcmp(cmd, "--help") || !strcmp(cmd, "help")) {
+        fputs(USAGE, stdout);
+        return 0;
+    }
+    if (!strcmp(cmd, "--version") || !strcmp(cmd, "version")) {
+        char data[PATH_MAX];
+        printf("nurnie %s\n", NN_VERSION);
+        if (nn_find_data_dir(data, sizeof data) == 0) printf("scripts, rules and parts: %s\n", data);
+        return 0;
+    }
+    if (!strcmp(cmd, "run")) return cmd_run(argc, argv);
+    if (!strcmp(cmd, "test")) return cmd_test(argc, argv);
+    return usage_error("unknown command '%s'", cmd);
+}

@@ -1,0 +1,1221 @@
+#include "nn_frame.h"
+
+#include <cjson/cJSON.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#define FILE_LIMIT (16L * 1024 * 1024)
+#define MAX_NODES 100000
+#define MAX_DEPTH 5
+#define NAME_MAX_LEN 63
+#define COORD_LIMIT 1e6
+#define PERP_TOL 1e-6
+#define PARALLEL_TOL 1e-9
+#define REL_TOL 1e-6
+#define SHOW_MAX 40
+#define SHOW_BUF (4 * SHOW_MAX + 8)
+#define SNIPPET 12 /* bytes of text shown after a syntax error */
+#define PI 3.14159265358979323846
+/* A frame whose nodes make more seams than this per node has nodes piled on top
+ * of each other; refusing it keeps memory bounded. */
+#define SEAMS_PER_NODE 64
+
+#define NAME_RULE "use 1 to 63 of the characters A-Z a-z 0-9 _ . -"
+
+typedef struct ctx {
+    const char *path;
+    nn_error *err;
+    char where[128]; /* "node 3 'wing': " while a node is read */
+} ctx;
+
+/* ---- messages ---- */
+
+static int fail(ctx *c, const char *fmt, ...) NN_PRINTF(2, 3);
+static int fail(ctx *c, const char *fmt, ...)
+{
+    char what[NN_ERROR_MAX];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    return nn_error_set(c->err, "%s: %s%s", c->path, c->where, what);
+}
+
+static int fail_oom(ctx *c) { return nn_error_set(c->err, "%s: out of memory", c->path); }
+
+static void line_col(const char *text, size_t pos, int *line, int *col)
+{
+    size_t start = 0;
+    *line = 1;
+    for (size_t i = 0; i < pos; i++)
+        if (text[i] == '\n') {
+            ++*line;
+            start = i + 1;
+        }
+    *col = (int)(pos - start) + 1;
+}
+
+static int fail_at(ctx *c, const char *text, size_t pos, const char *fmt, ...) NN_PRINTF(4, 5);
+static int fail_at(ctx *c, const char *text, size_t pos, const char *fmt, ...)
+{
+    char what[NN_ERROR_MAX];
+    int line, col;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    line_col(text, pos, &line, &col);
+    return nn_error_set(c->err, "%s:%d:%d: %s", c->path, line, col, what);
+}
+
+/* User text inside a message, between `quote` characters: it must stay one line
+ * of ASCII and short, whatever bytes the file holds. `out` holds SHOW_BUF bytes. */
+static const char *show_bytes(char *out, const char *s, size_t len, char quote)
+{
+    char *o = out;
+    size_t i;
+    for (i = 0; i < len && i < SHOW_MAX; i++) {
+        unsigned char ch = (unsigned char)s[i];
+        if (ch == '\n' || ch == '\t' || ch == (unsigned char)quote || ch == '\\') {
+            *o++ = '\\';
+            *o++ = ch == '\n' ? 'n' : ch == '\t' ? 't' : (char)ch;
+        } else if (ch < 32 || ch > 126) {
+            o += sprintf(o, "\\x%02x", ch);
+        } else {
+            *o++ = (char)ch;
+        }
+    }
+    if (i < len) {
+        memcpy(o, "...", 3);
+        o += 3;
+    }
+    *o = '\0';
+    return out;
+}
+
+/* For '%s' in a message; show_q for "%s". */
+static const char *show(char *out, const char *s) { return show_bytes(out, s, strlen(s), '\''); }
+static const char *show_q(char *out, const char *s) { return show_bytes(out, s, strlen(s), '"'); }
+
+static const char *kind(const cJSON *j)
+{
+    if (cJSON_IsString(j)) return j->valuestring[0] ? "a string" : "an empty string";
+    if (cJSON_IsNumber(j)) return "a number";
+    if (cJSON_IsBool(j)) return "a boolean";
+    if (cJSON_IsNull(j)) return "null";
+    if (cJSON_IsArray(j)) return "a list";
+    if (cJSON_IsObject(j)) return "an object";
+    return "an unknown value";
+}
+
+/* ---- small helpers ---- */
+
+static char *dup_str(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *d = malloc(n);
+    if (d) memcpy(d, s, n);
+    return d;
+}
+
+static int json_space(char ch) { return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r'; }
+
+static int name_char(char ch)
+{
+    return (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') ||
+           ch == '_' || ch == '.' || ch == '-';
+}
+
+static int valid_name(const char *s)
+{
+    size_t i;
+    for (i = 0; s[i]; i++)
+        if (i >= NAME_MAX_LEN || !name_char(s[i])) return 0;
+    return i > 0;
+}
+
+static const cJSON *get(const cJSON *obj, const char *key)
+{
+    return cJSON_GetObjectItemCaseSensitive(obj, key);
+}
+
+static int count_items(const cJSON *list)
+{
+    int n = 0;
+    for (const cJSON *it = list->child; it; it = it->next) n++;
+    return n;
+}
+
+/* ---- keys: duplicates and unknown names ---- */
+
+typedef struct keyref {
+    const char *key;
+    int pos;
+} keyref;
+
+static int keyref_cmp(const void *pa, const void *pb)
+{
+    const keyref *a = pa, *b = pb;
+    int d = strcmp(a->key, b->key);
+    return d ? d : (a->pos > b->pos) - (a->pos < b->pos);
+}
+
+/* Sorts the keys and returns the index, in the sorted array, of the repeat that
+ * comes first in the file (keys[r - 1] is what it repeats), or -1. Sorting keeps
+ * a params object with many keys O(n log n). */
+static int first_repeat(keyref *keys, int n)
+{
+    int best = -1;
+    qsort(keys, (size_t)n, sizeof *keys, keyref_cmp);
+    for (int i = 1; i < n; i++)
+        if (!strcmp(keys[i].key, keys[i - 1].key) && (best < 0 || keys[i].pos < keys[best].pos)) best = i;
+    return best;
+}
+
+static int check_repeats(ctx *c, const cJSON *obj, const char *field)
+{
+    int n = count_items(obj), i = 0;
+    if (n < 2) return 0;
+    keyref *keys = malloc((size_t)n * sizeof *keys);
+    if (!keys) return fail_oom(c);
+    for (const cJSON *it = obj->child; it; it = it->next, i++)
+        keys[i] = (keyref){it->string ? it->string : "", i};
+    int r = first_repeat(keys, n);
+    char b[SHOW_BUF];
+    if (r >= 0) fail(c, "%sduplicate key '%s'", field, show(b, keys[r].key));
+    free(keys);
+    return r >= 0 ? -1 : 0;
+}
+
+/* Optimal string alignment distance, so that a swapped pair of letters counts
+ * as one edit. Long strings are never near a key. */
+static int edit_distance(const char *a, const char *b)
+{
+    enum { MAXL = 32 };
+    size_t n = strlen(a), m = strlen(b);
+    int d[MAXL + 1][MAXL + 1];
+    if (n > MAXL || m > MAXL) return MAXL;
+    for (size_t i = 0; i <= n; i++) d[i][0] = (int)i;
+    for (size_t j = 0; j <= m; j++) d[0][j] = (int)j;
+    for (size_t i = 1; i <= n; i++)
+        for (size_t j = 1; j <= m; j++) {
+            int cost = a[i - 1] != b[j - 1];
+            int best = d[i - 1][j - 1] + cost;
+            if (d[i - 1][j] + 1 < best) best = d[i - 1][j] + 1;
+            if (d[i][j - 1] + 1 < best) best = d[i][j - 1] + 1;
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < best)
+                best = d[i - 2][j - 2] + 1;
+            d[i][j] = best;
+        }
+    return d[n][m];
+}
+
+typedef struct keyset {
+    const char *const *keys;
+    const char *list; /* for the message */
+} keyset;
+
+static const char *const frame_key_names[] = {"nurnie_frame", "name", "symmetry", "nodes", NULL};
+static const char *const node_key_names[] = {"name", "origin", "u", "v", "size", "params", "tags", NULL};
+static const keyset frame_keys = {frame_key_names, "a frame's keys are nurnie_frame, name, symmetry, nodes"};
+static const keyset node_keys = {node_key_names, "a node's keys are name, origin, u, v, size, params, tags"};
+
+/* Within 2 edits, and not a replacement of the whole word ('w' is not a typo of 'u'). */
+static const char *closest_key(const char *key, const keyset *ks)
+{
+    const char *best = NULL;
+    int best_d = 3;
+    size_t klen = strlen(key);
+    for (const char *const *k = ks->keys; *k; k++) {
+        int d = edit_distance(key, *k);
+        size_t longer = klen > strlen(*k) ? klen : strlen(*k);
+        if (d < best_d && (size_t)d < longer) {
+            best_d = d;
+            best = *k;
+        }
+    }
+    return best;
+}
+
+static int known_key(const char *key, const keyset *ks)
+{
+    for (const char *const *k = ks->keys; *k; k++)
+        if (!strcmp(key, *k)) return 1;
+    return 0;
+}
+
+static int check_unknown(ctx *c, const cJSON *obj, const keyset *ks)
+{
+    for (const cJSON *it = obj->child; it; it = it->next) {
+        const char *key = it->string ? it->string : "";
+        if (known_key(key, ks)) continue;
+        char b[SHOW_BUF];
+        const char *near = closest_key(key, ks);
+        if (near) return fail(c, "unknown key '%s' (did you mean '%s'?)", show(b, key), near);
+        return fail(c, "unknown key '%s' (%s)", show(b, key), ks->list);
+    }
+    return 0;
+}
+
+/* ---- text and JSON ---- */
+
+static int blank(const char *s, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!json_space(s[i])) return 0;
+    return 1;
+}
+
+/* cJSON would accept deep nesting (up to 1000) and recurse; a frame never needs
+ * more than frame > nodes > node > params > list, and the scan can say where. */
+static int check_depth(ctx *c, const char *text, size_t len)
+{
+    int depth = 0, in_string = 0;
+    for (size_t i = 0; i < len; i++) {
+        char ch = text[i];
+        if (in_string) {
+            if (ch == '\\') i++;
+            else if (ch == '"') in_string = 0;
+        } else if (ch == '"') {
+            in_string = 1;
+        } else if (ch == '{' || ch == '[') {
+            if (++depth > MAX_DEPTH)
+                return fail_at(c, text, i, "nested too deeply: a frame file has at most %d levels "
+                               "(frame, nodes, node, params, list)", MAX_DEPTH);
+        } else if ((ch == '}' || ch == ']') && depth > 0) {
+            depth--;
+        }
+    }
+    return 0;
+}
+
+static int syntax_error(ctx *c, const char *text, size_t len, size_t pos)
+{
+    char b[SHOW_BUF];
+    if (pos > len) pos = len;
+    size_t n = len - pos < SNIPPET ? len - pos : SNIPPET;
+    return fail_at(c, text, pos, "JSON syntax error near '%s'", show_bytes(b, text + pos, n, '\''));
+}
+
+/* cJSON reports a string it could not read (an unterminated one, or a key
+ * without quotes) one byte past where it starts. */
+static size_t error_pos(const char *text, size_t pos)
+{
+    if (pos == 0 || json_space(text[pos - 1])) return pos;
+    size_t q = pos - 1, k = q;
+    while (k > 0 && json_space(text[k - 1])) k--;
+    int key_place = k > 0 && (text[k - 1] == '{' || text[k - 1] == ',');
+    return key_place || text[q] == '"' ? q : pos;
+}
+
+/* `text` is NUL-terminated at len (a guard should cJSON ever read past the end). */
+static cJSON *parse_json(ctx *c, const char *text, size_t len)
+{
+    const char *end = NULL;
+    cJSON *root = cJSON_ParseWithLengthOpts(text, len, &end, 0);
+    size_t pos = end ? (size_t)(end - text) : 0;
+    if (root) {
+        while (pos < len && json_space(text[pos])) pos++;
+        if (pos == len) return root;
+        cJSON_Delete(root);
+    } else {
+        pos = error_pos(text, pos < len ? pos : len);
+    }
+    syntax_error(c, text, len, pos);
+    return NULL;
+}
+
+/* ---- top level ---- */
+
+static int check_version(ctx *c, const cJSON *root)
+{
+    const cJSON *v = get(root, "nurnie_frame");
+    if (!v)
+        return fail(c, "missing key 'nurnie_frame' (a frame file is a JSON object with \"nurnie_frame\": %d)",
+                    NN_FRAME_VERSION);
+    if (!cJSON_IsNumber(v))
+        return fail(c, "nurnie_frame: must be the version number %d, got %s", NN_FRAME_VERSION, kind(v));
+    if (v->valuedouble != NN_FRAME_VERSION)
+        return fail(c, "nurnie_frame: version %g is not supported (this nurnie reads version %d)",
+                    v->valuedouble, NN_FRAME_VERSION);
+    return 0;
+}
+
+static int check_name(ctx *c, const cJSON *j)
+{
+    char b[SHOW_BUF];
+    if (!cJSON_IsString(j)) return fail(c, "name: must be a string, got %s (%s)", kind(j), NAME_RULE);
+    const char *s = j->valuestring;
+    size_t len = strlen(s);
+    if (valid_name(s)) return 0;
+    if (len == 0) return fail(c, "name: must not be empty (%s)", NAME_RULE);
+    if (len > NAME_MAX_LEN) return fail(c, "name: \"%s\" is %zu bytes long (%s)", show_q(b, s), len, NAME_RULE);
+    return fail(c, "name: \"%s\" has a character that is not allowed (%s)", show_q(b, s), NAME_RULE);
+}
+
+/* The file's base name without its extension, made into a valid name. */
+static char *default_name(const char *path)
+{
+    const char *base = strrchr(path, '/') ? strrchr(path, '/') + 1 : path;
+    const char *dot = strrchr(base, '.');
+    size_t len = dot && dot != base ? (size_t)(dot - base) : strlen(base);
+    if (len > NAME_MAX_LEN) len = NAME_MAX_LEN;
+    if (len == 0) return dup_str("frame");
+    char *s = malloc(len + 1);
+    if (!s) return NULL;
+    for (size_t i = 0; i < len; i++) s[i] = name_char(base[i]) ? base[i] : '_';
+    s[len] = '\0';
+    return s;
+}
+
+static int read_frame_name(ctx *c, nn_frame *f, const cJSON *root)
+{
+    const cJSON *j = get(root, "name");
+    if (j && check_name(c, j)) return -1;
+    f->name = j ? dup_str(j->valuestring) : default_name(c->path);
+    return f->name ? 0 : fail_oom(c);
+}
+
+static int read_symmetry(ctx *c, nn_frame *f, const cJSON *root)
+{
+    static const char *const axes[] = {"x", "y", "z"};
+    const cJSON *j = get(root, "symmetry");
+    f->symmetry = NN_SYM_NONE;
+    if (!j) return 0;
+    if (cJSON_IsString(j)) {
+        for (int a = 0; a < 3; a++)
+            if (!strcmp(j->valuestring, axes[a])) {
+                f->symmetry = a;
+                return 0;
+            }
+        if (!strcmp(j->valuestring, "none")) return 0;
+    }
+    char b[SHOW_BUF], got[SHOW_BUF + 2];
+    if (cJSON_IsString(j)) snprintf(got, sizeof got, "\"%s\"", show_q(b, j->valuestring));
+    else snprintf(got, sizeof got, "%s", kind(j));
+    return fail(c, "symmetry: must be one of \"x\", \"y\", \"z\", \"none\", got %s", got);
+}
+
+/* ---- nodes ---- */
+
+static void free_node(nn_node *n)
+{
+    free(n->name);
+    for (int i = 0; i < n->ntags; i++) free(n->tags[i]);
+    free(n->tags);
+    cJSON_Delete(n->params);
+}
+
+static void node_defaults(nn_node *n, int index)
+{
+    static const double identity[6] = {1, 0, 0, 0, 1, 0};
+    memset(n, 0, sizeof *n);
+    n->src_index = index;
+    n->partner = -1;
+    n->primary = 1;
+    memcpy(n->mirror_map, identity, sizeof identity);
+}
+
+static void set_where(ctx *c, int index, const cJSON *j)
+{
+    const cJSON *name = cJSON_IsObject(j) ? get(j, "name") : NULL;
+    if (cJSON_IsString(name) && valid_name(name->valuestring))
+        snprintf(c->where, sizeof c->where, "node %d '%s': ", index, name->valuestring);
+    else
+        snprintf(c->where, sizeof c->where, "node %d: ", index);
+}
+
+/* A list of n finite numbers; limit > 0 also bounds their magnitude. */
+static int read_numbers(ctx *c, const cJSON *node, const char *key, int n, double limit, double *out)
+{
+    const cJSON *j = get(node, key);
+    if (!j) return fail(c, "missing key '%s'", key);
+    if (!cJSON_IsArray(j)) return fail(c, "%s: must be a list of %d numbers, got %s", key, n, kind(j));
+    int count = count_items(j), i = 0;
+    if (count != n)
+        return fail(c, "%s: must be a list of %d numbers, got a list of %d", key, n, count);
+    for (const cJSON *it = j->child; it; it = it->next, i++) {
+        double x = it->valuedouble;
+        if (!cJSON_IsNumber(it))
+            return fail(c, "%s: must be a list of %d numbers, but item %d is %s", key, n, i, kind(it));
+        if (!isfinite(x)) return fail(c, "%s: item %d must be a finite number, got %g", key, i, x);
+        if (limit > 0 && fabs(x) > limit)
+            return fail(c, "%s: item %d is %g, larger than %g in magnitude", key, i, x, limit);
+        out[i] = x;
+    }
+    return 0;
+}
+
+static int read_direction(ctx *c, const cJSON *node, const char *key, nn_vec3 *out)
+{
+    double x[3];
+    if (read_numbers(c, node, key, 3, 0, x)) return -1;
+    /* Scaling by the largest component first keeps 1e-200 or 1e300 from
+     * underflowing or overflowing the length. */
+    double m = fmax(fabs(x[0]), fmax(fabs(x[1]), fabs(x[2])));
+    if (m == 0) return fail(c, "%s: must not be zero-length, got [%g, %g, %g]", key, x[0], x[1], x[2]);
+    *out = nn_v3_norm(nn_v3(x[0] / m, x[1] / m, x[2] / m));
+    return 0;
+}
+
+static int read_geometry(ctx *c, const cJSON *j, nn_node *out)
+{
+    double o[3];
+    if (read_numbers(c, j, "origin", 3, COORD_LIMIT, o) || read_direction(c, j, "u", &out->u) ||
+        read_direction(c, j, "v", &out->v))
+        return -1;
+    double d = nn_v3_dot(out->u, out->v);
+    if (fabs(d) > PERP_TOL)
+        return fail(c, "v: must be perpendicular to u (after normalising, u.v = %.3g; at most %g is allowed)",
+                    d, PERP_TOL);
+    if (read_numbers(c, j, "size", 2, COORD_LIMIT, out->size)) return -1;
+    if (!(out->size[0] > 0 && out->size[1] > 0))
+        return fail(c, "size: must be two positive numbers, got [%g, %g]", out->size[0], out->size[1]);
+    out->origin = nn_v3(o[0], o[1], o[2]);
+    out->n = nn_v3_norm(nn_v3_cross(out->u, out->v));
+    return 0;
+}
+
+static int check_param(ctx *c, const cJSON *p)
+{
+    char b[SHOW_BUF];
+    const char *key = show(b, p->string ? p->string : "");
+    if (cJSON_IsNumber(p) && !isfinite(p->valuedouble))
+        return fail(c, "params: '%s' must be a finite number, got %g", key, p->valuedouble);
+    if (cJSON_IsNumber(p) || cJSON_IsBool(p) || cJSON_IsString(p)) return 0;
+    if (!cJSON_IsArray(p))
+        return fail(c, "params: '%s' must be a number, boolean, string or list of numbers and strings, got %s",
+                    key, kind(p));
+    int i = 0;
+    for (const cJSON *e = p->child; e; e = e->next, i++) {
+        if (cJSON_IsString(e)) continue;
+        if (!cJSON_IsNumber(e))
+            return fail(c, "params: '%s': item %d must be a number or a string, got %s", key, i, kind(e));
+        if (!isfinite(e->valuedouble))
+            return fail(c, "params: '%s': item %d must be a finite number, got %g", key, i, e->valuedouble);
+    }
+    return 0;
+}
+
+/* The params object moves out of the parsed tree: the node owns it from here. */
+static int read_params(ctx *c, cJSON *j, nn_node *out)
+{
+    const cJSON *p = get(j, "params");
+    if (!p) return 0;
+    if (!cJSON_IsObject(p)) return fail(c, "params: must be an object, got %s", kind(p));
+    if (check_repeats(c, p, "params: ")) return -1;
+    for (const cJSON *it = p->child; it; it = it->next)
+        if (check_param(c, it)) return -1;
+    out->params = cJSON_DetachItemFromObjectCaseSensitive(j, "params");
+    return 0;
+}
+
+static int read_tags(ctx *c, const cJSON *j, nn_node *out)
+{
+    const cJSON *t = get(j, "tags");
+    if (!t) return 0;
+    if (!cJSON_IsArray(t)) return fail(c, "tags: must be a list of strings, got %s", kind(t));
+    int n = count_items(t), i = 0;
+    for (const cJSON *it = t->child; it; it = it->next, i++)
+        if (!cJSON_IsString(it) || !it->valuestring[0])
+            return fail(c, "tags: item %d must be a non-empty string, got %s", i, kind(it));
+    if (n == 0) return 0;
+    if (!(out->tags = calloc((size_t)n, sizeof *out->tags))) return fail_oom(c);
+    for (const cJSON *it = t->child; it; it = it->next, out->ntags++)
+        if (!(out->tags[out->ntags] = dup_str(it->valuestring))) return fail_oom(c);
+    return 0;
+}
+
+static int read_node(ctx *c, cJSON *j, int index, nn_node *out)
+{
+    node_defaults(out, index);
+    set_where(c, index, j);
+    if (!cJSON_IsObject(j)) return fail(c, "must be an object, got %s", kind(j));
+    if (check_repeats(c, j, "") || check_unknown(c, j, &node_keys)) return -1;
+    const cJSON *name = get(j, "name");
+    if (!name) return fail(c, "missing key 'name'");
+    if (check_name(c, name)) return -1;
+    if (!(out->name = dup_str(name->valuestring))) return fail_oom(c);
+    if (read_geometry(c, j, out) || read_params(c, j, out) || read_tags(c, j, out)) return -1;
+    return 0;
+}
+
+static int check_unique_names(ctx *c, const nn_node *nodes, int n)
+{
+    keyref *keys = malloc((size_t)n * sizeof *keys);
+    if (!keys) return fail_oom(c);
+    for (int i = 0; i < n; i++) keys[i] = (keyref){nodes[i].name, i};
+    int r = first_repeat(keys, n);
+    const nn_node *dup = r >= 0 ? &nodes[keys[r].pos] : NULL, *first = r >= 0 ? &nodes[keys[r - 1].pos] : NULL;
+    free(keys);
+    if (!dup) return 0;
+    return nn_error_set(c->err, "%s: node %d '%s': name: duplicate of node %d '%s'", c->path, dup->src_index,
+                        dup->name, first->src_index, first->name);
+}
+
+static int read_nodes(ctx *c, nn_frame *f, cJSON *root)
+{
+    cJSON *list = cJSON_GetObjectItemCaseSensitive(root, "nodes");
+    if (!list) return fail(c, "missing key 'nodes'");
+    if (!cJSON_IsArray(list)) return fail(c, "nodes: must be a non-empty list of nodes, got %s", kind(list));
+    int n = count_items(list), i = 0;
+    if (n == 0) return fail(c, "nodes: must be a non-empty list of nodes, got an empty list");
+    if (n > MAX_NODES) return fail(c, "nodes: %d nodes is more than the limit of %d", n, MAX_NODES);
+    if (!(f->nodes = calloc((size_t)n, sizeof *f->nodes))) return fail_oom(c);
+    for (cJSON *it = list->child; it; it = it->next, i++) {
+        f->nnodes = i + 1;
+        if (read_node(c, it, i, &f->nodes[i])) return -1;
+    }
+    c->where[0] = '\0';
+    return check_unique_names(c, f->nodes, f->nnodes);
+}
+
+static nn_frame *frame_from_json(ctx *c, cJSON *root)
+{
+    if (!cJSON_IsObject(root)) {
+        fail(c, "the top level must be an object (a frame file is a JSON object with \"nurnie_frame\": %d), got %s",
+             NN_FRAME_VERSION, kind(root));
+        return NULL;
+    }
+    if (check_repeats(c, root, "") || check_version(c, root) || check_unknown(c, root, &frame_keys)) return NULL;
+    nn_frame *f = calloc(1, sizeof *f);
+    if (!f || !(f->path = dup_str(c->path))) {
+        free(f);
+        fail_oom(c);
+        return NULL;
+    }
+    if (read_frame_name(c, f, root) || read_symmetry(c, f, root) || read_nodes(c, f, root)) {
+        nn_frame_free(f);
+        return NULL;
+    }
+    return f;
+}
+
+/* ---- geometry ---- */
+
+static void corners(const nn_node *n, nn_vec3 c[4])
+{
+    nn_vec3 su = nn_v3_scale(n->u, n->size[0]), sv = nn_v3_scale(n->v, n->size[1]);
+    c[0] = n->origin;
+    c[1] = nn_v3_add(n->origin, su);
+    c[2] = nn_v3_add(n->origin, sv);
+    c[3] = nn_v3_add(c[1], sv);
+}
+
+static nn_vec3 centre(const nn_node *n)
+{
+    return nn_v3_add(n->origin, nn_v3_add(nn_v3_scale(n->u, 0.5 * n->size[0]), nn_v3_scale(n->v, 0.5 * n->size[1])));
+}
+
+static void axis_range(const nn_node *n, int axis, double *lo, double *hi)
+{
+    nn_vec3 c[4];
+    corners(n, c);
+    *lo = *hi = nn_v3_get(c[0], axis);
+    for (int i = 1; i < 4; i++) {
+        *lo = fmin(*lo, nn_v3_get(c[i], axis));
+        *hi = fmax(*hi, nn_v3_get(c[i], axis));
+    }
+}
+
+static double tolerance(const nn_frame *f)
+{
+    double m = 0;
+    for (int i = 0; i < f->nnodes; i++) {
+        nn_vec3 c[4];
+        corners(&f->nodes[i], c);
+        for (int k = 0; k < 4; k++) m = fmax(m, fmax(fabs(c[k].x), fmax(fabs(c[k].y), fabs(c[k].z))));
+    }
+    return REL_TOL * (1 + m);
+}
+
+/* ---- bisection ---- */
+
+typedef struct cut {
+    int edge;  /* 0: across u, 1: across v, -1: not cut */
+    double at; /* distance along that edge */
+} cut;
+
+static cut find_cut(const nn_node *n, int axis, double tol)
+{
+    cut k = {-1, 0};
+    double lo, hi;
+    axis_range(n, axis, &lo, &hi);
+    if (!(lo < -tol && hi > tol)) return k;
+    nn_vec3 dirs[2] = {n->u, n->v};
+    for (int e = 0; e < 2; e++) {
+        double d = nn_v3_get(dirs[e], axis);
+        if (fabs(d) <= 1 - PARALLEL_TOL) continue;
+        nn_vec3 mid = nn_v3_add(n->origin, nn_v3_scale(dirs[1 - e], 0.5 * n->size[1 - e]));
+        double at = -nn_v3_get(mid, axis) / d;
+        if (at > 0 && at < n->size[e]) k = (cut){e, at};
+        break;
+    }
+    return k;
+}
+
+static int copy_extras(const nn_node *src, nn_node *out)
+{
+    if (src->params && !(out->params = cJSON_Duplicate(src->params, 1))) return -1;
+    if (!src->ntags) return 0;
+    if (!(out->tags = calloc((size_t)src->ntags, sizeof *out->tags))) return -1;
+    for (; out->ntags < src->ntags; out->ntags++)
+        if (!(out->tags[out->ntags] = dup_str(src->tags[out->ntags]))) return -1;
+    return 0;
+}
+
+/* The part of `src` beyond the cut (`upper`) or before it, with the same u, v, n. */
+static int make_half(const nn_node *src, cut k, int upper, int axis, nn_node *out)
+{
+    nn_vec3 dir = k.edge ? src->v : src->u;
+    *out = *src;
+    out->name = NULL;
+    out->tags = NULL;
+    out->ntags = 0;
+    out->params = NULL;
+    out->half = (nn_v3_get(dir, axis) > 0) == upper ? 1 : -1;
+    if (upper) {
+        out->origin = nn_v3_add(src->origin, nn_v3_scale(dir, k.at));
+        out->size[k.edge] = src->size[k.edge] - k.at;
+    } else {
+        out->size[k.edge] = k.at;
+    }
+    size_t len = strlen(src->name) + 3;
+    if (!(out->name = malloc(len))) return -1;
+    snprintf(out->name, len, "%s%c%c", src->name, out->half > 0 ? '+' : '-', "xyz"[axis]);
+    return copy_extras(src, out);
+}
+
+static int check_half_names(ctx *c, const nn_frame *f, int axis, double tol)
+{
+    for (int i = 0; i < f->nnodes; i++) {
+        const nn_node *n = &f->nodes[i];
+        size_t len = strlen(n->name) + 2;
+        if (len > NAME_MAX_LEN && find_cut(n, axis, tol).edge >= 0)
+            return nn_error_set(c->err, "%s: node %d '%s': name: too long for its halves ('%s+%c' would be "
+                                "%zu bytes; the limit is %d)", c->path, n->src_index, n->name, n->name,
+                                "xyz"[axis], len, NAME_MAX_LEN);
+    }
+    return 0;
+}
+
+/* Writes the halves (the positive one first) of a node, or the node itself. */
+static int split_into(const nn_node *n, int axis, double tol, nn_node *out, int *m)
+{
+    cut k = find_cut(n, axis, tol);
+    if (k.edge < 0) {
+        out[(*m)++] = *n;
+        return 0;
+    }
+    int upper_first = nn_v3_get(k.edge ? n->v : n->u, axis) > 0;
+    for (int h = 0; h < 2; h++) {
+        if (make_half(n, k, h ? !upper_first : upper_first, axis, &out[*m])) return -1;
+        ++*m;
+    }
+    return 0;
+}
+
+static int bisect(ctx *c, nn_frame *f, double tol)
+{
+    int axis = f->symmetry, extra = 0, m = 0;
+    for (int i = 0; i < f->nnodes; i++) extra += find_cut(&f->nodes[i], axis, tol).edge >= 0;
+    if (!extra) return 0;
+    if (check_half_names(c, f, axis, tol)) return -1;
+    nn_node *out = calloc((size_t)(f->nnodes + extra), sizeof *out);
+    if (!out) return fail_oom(c);
+    for (int i = 0; i < f->nnodes; i++) {
+        if (split_into(&f->nodes[i], axis, tol, out, &m)) {
+            /* Unsplit nodes in `out` still belong to f; only the halves are new. */
+            for (int j = 0; j <= m; j++)
+                if (out[j].half) free_node(&out[j]);
+            free(out);
+            return fail_oom(c);
+        }
+    }
+    for (int i = 0; i < f->nnodes; i++)
+        if (find_cut(&f->nodes[i], axis, tol).edge >= 0) free_node(&f->nodes[i]);
+    free(f->nodes);
+    f->nodes = out;
+    f->nnodes = m;
+    return 0;
+}
+
+/* ---- mirror pairing ---- */
+
+typedef struct keyed {
+    double key;
+    int index;
+} keyed;
+
+static int keyed_cmp(const void *pa, const void *pb)
+{
+    const keyed *a = pa, *b = pb;
+    if (a->key != b->key) return a->key < b->key ? -1 : 1;
+    return (a->index > b->index) - (a->index < b->index);
+}
+
+/* A direction no axis-aligned lattice of centres is perpendicular to, so that
+ * sorting centres along it separates them. */
+static double sort_key(nn_vec3 p) { return 0.4472135955 * p.x + 0.5477225575 * p.y + 0.7071067812 * p.z; }
+
+static int lower_bound(const keyed *k, int n, double key)
+{
+    int lo = 0, hi = n;
+    while (lo < hi) {
+        int mid = lo + (hi - lo) / 2;
+        if (k[mid].key < key) lo = mid + 1;
+        else hi = mid;
+    }
+    return lo;
+}
+
+/* Not a node in the plane, nor one crossing it (halves end at the plane). */
+static int pairable(const nn_node *n, int axis, double tol)
+{
+    double lo, hi;
+    axis_range(n, axis, &lo, &hi);
+    if (lo >= -tol && hi <= tol) return 0;
+    return !(lo < -tol && hi > tol);
+}
+
+static int near(nn_vec3 a, nn_vec3 b, double tol)
+{
+    return fabs(a.x - b.x) <= tol && fabs(a.y - b.y) <= tol && fabs(a.z - b.z) <= tol;
+}
+
+static int is_mirror(const nn_node *a, const nn_node *b, int axis, double tol)
+{
+    nn_vec3 ca[4], cb[4];
+    unsigned used = 0;
+    if (nn_v3_dot(nn_v3_reflect(a->n, axis), b->n) <= 0) return 0;
+    corners(a, ca);
+    corners(b, cb);
+    for (int i = 0; i < 4; i++) {
+        nn_vec3 r = nn_v3_reflect(ca[i], axis);
+        int k = 0;
+        while (k < 4 && ((used >> k & 1u) || !near(r, cb[k], tol))) k++;
+        if (k == 4) return 0;
+        used |= 1u << k;
+    }
+    return 1;
+}
+
+static int find_mirror(const nn_frame *f, const keyed *k, int nk, int a, double tol)
+{
+    const nn_node *na = &f->nodes[a];
+    double target = sort_key(nn_v3_reflect(centre(na), f->symmetry));
+    int best = -1;
+    for (int i = lower_bound(k, nk, target - 2 * tol); i < nk && k[i].key <= target + 2 * tol; i++) {
+        int b = k[i].index;
+        if (b == a || f->nodes[b].partner >= 0 || (best >= 0 && b > best)) continue;
+        if (is_mirror(na, &f->nodes[b], f->symmetry, tol)) best = b;
+    }
+    return best;
+}
+
+static double snap_unit(double x) { return x > 0.5 ? 1 : x < -0.5 ? -1 : 0; }
+
+/* a-local -> b-local for a mirror pair: a signed permutation (the dot products
+ * of the reflected axes, snapped) plus the offset that keeps the rectangle. */
+static void mirror_map(const nn_node *a, const nn_node *b, int axis, double m[6])
+{
+    nn_vec3 ru = nn_v3_reflect(a->u, axis), rv = nn_v3_reflect(a->v, axis);
+    m[0] = snap_unit(nn_v3_dot(ru, b->u));
+    m[1] = snap_unit(nn_v3_dot(rv, b->u));
+    m[3] = snap_unit(nn_v3_dot(ru, b->v));
+    m[4] = snap_unit(nn_v3_dot(rv, b->v));
+    m[2] = m[0] < 0 || m[1] < 0 ? b->size[0] : 0;
+    m[5] = m[3] < 0 || m[4] < 0 ? b->size[1] : 0;
+}
+
+/* Exact: the linear part is a signed permutation, its inverse its transpose. */
+static void invert_map(const double m[6], double r[6])
+{
+    r[0] = m[0];
+    r[1] = m[3];
+    r[3] = m[1];
+    r[4] = m[4];
+    r[2] = 0.0 - (m[0] * m[2] + m[3] * m[5]);
+    r[5] = 0.0 - (m[1] * m[2] + m[4] * m[5]);
+}
+
+static void link_pair(nn_frame *f, int a, int b)
+{
+    int lo = a < b ? a : b, hi = a < b ? b : a;
+    nn_node *p = &f->nodes[lo], *q = &f->nodes[hi];
+    p->partner = hi;
+    q->partner = lo;
+    p->primary = 1;
+    q->primary = 0;
+    mirror_map(p, q, f->symmetry, p->mirror_map);
+    invert_map(p->mirror_map, q->mirror_map);
+}
+
+static int pair_nodes(ctx *c, nn_frame *f, double tol)
+{
+    int nk = 0;
+    keyed *k = malloc((size_t)f->nnodes * sizeof *k);
+    if (!k) return fail_oom(c);
+    for (int i = 0; i < f->nnodes; i++)
+        if (pairable(&f->nodes[i], f->symmetry, tol)) k[nk++] = (keyed){sort_key(centre(&f->nodes[i])), i};
+    if (nk) qsort(k, (size_t)nk, sizeof *k, keyed_cmp);
+    for (int a = 0; a < f->nnodes; a++) {
+        if (f->nodes[a].partner >= 0 || !pairable(&f->nodes[a], f->symmetry, tol)) continue;
+        int b = find_mirror(f, k, nk, a, tol);
+        if (b >= 0) link_pair(f, a, b);
+    }
+    free(k);
+    return 0;
+}
+
+/* ---- seams ---- */
+
+typedef struct side {
+    nn_vec3 p0, dir, in; /* start, unit direction, into the node */
+    double len;
+} side;
+
+/* Sides: 0 is t = 0, 1 is s = size[0], 2 is t = size[1], 3 is s = 0; each runs
+ * in the direction of increasing s or t. */
+static side node_side(const nn_node *n, int k)
+{
+    side e;
+    e.dir = k % 2 ? n->v : n->u;
+    e.len = n->size[k % 2];
+    e.p0 = k == 1 ? nn_v3_add(n->origin, nn_v3_scale(n->u, n->size[0]))
+         : k == 2 ? nn_v3_add(n->origin, nn_v3_scale(n->v, n->size[1]))
+                  : n->origin;
+    e.in = k == 0 ? n->v : k == 1 ? nn_v3_scale(n->u, -1) : k == 2 ? nn_v3_scale(n->v, -1) : n->u;
+    return e;
+}
+
+static void side_local(const nn_node *n, int k, double x, double st[2])
+{
+    double len = n->size[k % 2];
+    x = fmin(fmax(x, 0), len);
+    st[0] = k == 1 ? n->size[0] : k == 3 ? 0 : x;
+    st[1] = k == 2 ? n->size[1] : k == 0 ? 0 : x;
+}
+
+static double line_dist(nn_vec3 p, const side *e)
+{
+    nn_vec3 d = nn_v3_sub(p, e->p0);
+    return nn_v3_len(nn_v3_sub(d, nn_v3_scale(e->dir, nn_v3_dot(d, e->dir))));
+}
+
+/* The other side lies on the line of the longer one: a short side's own
+ * direction is too uncertain to extend far. */
+static int collinear(const side *a, const side *b, double tol)
+{
+    const side *ref = a->len >= b->len ? a : b, *other = ref == a ? b : a;
+    nn_vec3 end = nn_v3_add(other->p0, nn_v3_scale(other->dir, other->len));
+    return line_dist(other->p0, ref) <= tol && line_dist(end, ref) <= tol;
+}
+
+static double dihedral(nn_vec3 a_in, nn_vec3 b_in, nn_vec3 a_n)
+{
+    double theta = atan2(nn_v3_len(nn_v3_cross(a_in, b_in)), nn_v3_dot(a_in, b_in)) * 180 / PI;
+    return nn_v3_dot(b_in, a_n) > 0 ? theta : 360 - theta;
+}
+
+static int side_seam(const nn_frame *f, int ia, int ka, const side *ea, int ib, int kb, const side *eb, double tol,
+                     nn_seam *s)
+{
+    const nn_node *a = &f->nodes[ia], *b = &f->nodes[ib];
+    if (!collinear(ea, eb, tol)) return 0;
+    double b0 = nn_v3_dot(nn_v3_sub(eb->p0, ea->p0), ea->dir);
+    double b1 = b0 + nn_v3_dot(eb->dir, ea->dir) * eb->len;
+    double lo = fmax(0, fmin(b0, b1)), hi = fmin(ea->len, fmax(b0, b1));
+    if (hi - lo <= tol) return 0;
+    s->a = ia;
+    s->b = ib;
+    s->p0 = nn_v3_add(ea->p0, nn_v3_scale(ea->dir, lo));
+    s->p1 = nn_v3_add(ea->p0, nn_v3_scale(ea->dir, hi));
+    side_local(a, ka, lo, s->a_seg);
+    side_local(a, ka, hi, s->a_seg + 2);
+    side_local(b, kb, nn_v3_dot(nn_v3_sub(s->p0, eb->p0), eb->dir), s->b_seg);
+    side_local(b, kb, nn_v3_dot(nn_v3_sub(s->p1, eb->p0), eb->dir), s->b_seg + 2);
+    s->angle = dihedral(ea->in, eb->in, a->n);
+    return 1;
+}
+
+typedef struct box {
+    double lo[3], hi[3];
+} box;
+
+static box node_box(const nn_node *n, double tol)
+{
+    box b;
+    for (int axis = 0; axis < 3; axis++) {
+        axis_range(n, axis, &b.lo[axis], &b.hi[axis]);
+        b.lo[axis] -= tol;
+        b.hi[axis] += tol;
+    }
+    return b;
+}
+
+static int boxes_meet(const box *a, const box *b)
+{
+    for (int axis = 0; axis < 3; axis++)
+        if (a->lo[axis] > b->hi[axis] || b->lo[axis] > a->hi[axis]) return 0;
+    return 1;
+}
+
+/* The axis along which the boxes spread most, for the sweep. */
+static int sweep_axis(const box *bx, int n)
+{
+    int best = 0;
+    double best_spread = -1;
+    for (int axis = 0; axis < 3; axis++) {
+        double lo = INFINITY, hi = -INFINITY;
+        for (int i = 0; i < n; i++) {
+            lo = fmin(lo, bx[i].lo[axis] + bx[i].hi[axis]);
+            hi = fmax(hi, bx[i].lo[axis] + bx[i].hi[axis]);
+        }
+        if (hi - lo > best_spread) {
+            best_spread = hi - lo;
+            best = axis;
+        }
+    }
+    return best;
+}
+
+typedef struct seams {
+    nn_seam *v;
+    int n, cap, limit;
+} seams;
+
+static int push_seams(const nn_frame *f, int a, int b, double tol, seams *out)
+{
+    side sa[4], sb[4];
+    if (a > b) {
+        int t = a;
+        a = b;
+        b = t;
+    }
+    for (int k = 0; k < 4; k++) {
+        sa[k] = node_side(&f->nodes[a], k);
+        sb[k] = node_side(&f->nodes[b], k);
+    }
+    for (int ka = 0; ka < 4; ka++)
+        for (int kb = 0; kb < 4; kb++) {
+            if (out->n == out->cap) {
+                if (out->n >= out->limit) return -2;
+                int cap = out->cap ? 2 * out->cap : 64;
+                nn_seam *v = realloc(out->v, (size_t)cap * sizeof *v);
+                if (!v) return -1;
+                out->v = v;
+                out->cap = cap;
+            }
+            out->n += side_seam(f, a, ka, &sa[ka], b, kb, &sb[kb], tol, &out->v[out->n]);
+        }
+    return 0;
+}
+
+static int seam_cmp(const void *pa, const void *pb)
+{
+    const nn_seam *a = pa, *b = pb;
+    if (a->a != b->a) return a->a < b->a ? -1 : 1;
+    if (a->b != b->b) return a->b < b->b ? -1 : 1;
+    for (int i = 0; i < 4; i++)
+        if (a->a_seg[i] != b->a_seg[i]) return a->a_seg[i] < b->a_seg[i] ? -1 : 1;
+    return 0;
+}
+
+/* Sweep and prune: sorted by the low end along one axis, a node meets only the
+ * nodes that start before it ends. */
+static int sweep(const nn_frame *f, const box *bx, const keyed *order, int axis, double tol, seams *out)
+{
+    int n = f->nnodes, r = 0;
+    for (int i = 0; !r && i < n; i++) {
+        int a = order[i].index;
+        for (int j = i + 1; !r && j < n && order[j].key <= bx[a].hi[axis]; j++)
+            if (boxes_meet(&bx[a], &bx[order[j].index])) r = push_seams(f, a, order[j].index, tol, out);
+    }
+    return r;
+}
+
+static int find_seams(ctx *c, nn_frame *f, double tol)
+{
+    int n = f->nnodes, r = -1;
+    box *bx = malloc((size_t)n * sizeof *bx);
+    keyed *order = malloc((size_t)n * sizeof *order);
+    seams out = {NULL, 0, 0, SEAMS_PER_NODE * n + 1024};
+    if (bx && order) {
+        for (int i = 0; i < n; i++) bx[i] = node_box(&f->nodes[i], tol);
+        int axis = sweep_axis(bx, n);
+        for (int i = 0; i < n; i++) order[i] = (keyed){bx[i].lo[axis], i};
+        qsort(order, (size_t)n, sizeof *order, keyed_cmp);
+        r = sweep(f, bx, order, axis, tol, &out);
+    }
+    free(bx);
+    free(order);
+    if (r) {
+        free(out.v);
+        return r == -2 ? fail(c, "more than %d seams: are many nodes lying on top of each other?", out.limit)
+                       : fail_oom(c);
+    }
+    if (out.n) qsort(out.v, (size_t)out.n, sizeof *out.v, seam_cmp);
+    f->seams = out.v;
+    f->nseams = out.n;
+    return 0;
+}
+
+static int finish(ctx *c, nn_frame *f)
+{
+    double tol = tolerance(f);
+    if (f->symmetry != NN_SYM_NONE &&
+        (bisect(c, f, tol) || check_unique_names(c, f->nodes, f->nnodes) || pair_nodes(c, f, tol)))
+        return -1;
+    return find_seams(c, f, tol);
+}
+
+/* ---- public ---- */
+
+nn_frame *nn_frame_parse(const char *text, size_t len, const char *path, nn_error *err)
+{
+    ctx c = {path ? path : "<memory>", err, ""};
+    if (!text) len = 0;
+    if (len >= 3 && !memcmp(text, "\xEF\xBB\xBF", 3)) {
+        text += 3;
+        len -= 3;
+    }
+    if (blank(text, len)) {
+        fail(&c, "the file is empty (a frame file is a JSON object with \"nurnie_frame\": %d)", NN_FRAME_VERSION);
+        return NULL;
+    }
+    if (check_depth(&c, text, len)) return NULL;
+    char *copy = malloc(len + 1);
+    if (!copy) {
+        fail_oom(&c);
+        return NULL;
+    }
+    memcpy(copy, text, len);
+    copy[len] = '\0';
+    cJSON *root = parse_json(&c, copy, len);
+    free(copy);
+    if (!root) return NULL;
+    nn_frame *f = frame_from_json(&c, root);
+    cJSON_Delete(root);
+    if (f && finish(&c, f)) {
+        nn_frame_free(f);
+        return NULL;
+    }
+    return f;
+}
+
+/* strerror is not thread-safe, and strerror_r differs between GNU and POSIX. */
+static const char *errno_text(int e)
+{
+    switch (e) {
+    case ENOENT: return "no such file or directory";
+    case EACCES: return "permission denied";
+    case EISDIR: return "is a directory";
+    case ENOTDIR: return "a part of the path is not a directory";
+    case ENAMETOOLONG: return "file name too long";
+    case ELOOP: return "too many symbolic links";
+    case EMFILE: case ENFILE: return "too many open files";
+    case ENOMEM: return "out of memory";
+    case EIO: return "input/output error";
+    default: return "system error";
+    }
+}
+
+static int too_big(const char *path, long long size, nn_error *err)
+{
+    if (size < 0)
+        return nn_error_set(err, "%s: the file is larger than the limit of %ld bytes (16 MiB)", path, FILE_LIMIT);
+    return nn_error_set(err, "%s: the file is %lld bytes (%.1f MiB), larger than the limit of %ld bytes (16 MiB)",
+                        path, size, size / 1048576.0, FILE_LIMIT);
+}
+
+/* Reads at most FILE_LIMIT bytes plus one to tell "too big", NUL-terminated. */
+static int read_all(FILE *fp, const char *path, size_t hint, char **out, size_t *len, nn_error *err)
+{
+    size_t cap = hint + 2 > 4096 ? hint + 2 : 4096, n = 0;
+    char *buf = malloc(cap);
+    for (;;) {
+        if (!buf) return nn_error_set(err, "%s: out of memory", path);
+        n += fread(buf + n, 1, cap - 1 - n, fp);
+        if (n > (size_t)FILE_LIMIT) break;
+        if (n < cap - 1) break;
+        char *grown = realloc(buf, cap * 2);
+        if (!grown) free(buf);
+        buf = grown;
+        cap *= 2;
+    }
+    if (ferror(fp) || n > (size_t)FILE_LIMIT) {
+        int e = errno;
+        free(buf);
+        return n > (size_t)FILE_LIMIT ? too_big(path, -1, err)
+                                      : nn_error_set(err, "%s: cannot read: %s", path, errno_text(e));
+    }
+    buf[n] = '\0';
+    *out = buf;
+    *len = n;
+    return 0;
+}
+
+static int read_file(const char *path, char **out, size_t *len, nn_error *err)
+{
+    struct stat st;
+    size_t hint = 0;
+    FILE *fp = fopen(path, "rb");
+    if (!fp) return nn_error_set(err, "%s: cannot open: %s", path, errno_text(errno));
+    if (fstat(fileno(fp), &st) == 0) {
+        int r = 0;
+        if (S_ISDIR(st.st_mode)) r = nn_error_set(err, "%s: is a directory, not a frame file", path);
+        else if (S_ISREG(st.st_mode) && st.st_size > FILE_LIMIT) r = too_big(path, (long long)st.st_size, err);
+        if (r) {
+            fclose(fp);
+            return r;
+        }
+        if (S_ISREG(st.st_mode)) hint = (size_t)st.st_size;
+    }
+    int r = read_all(fp, path, hint, out, len, err);
+    fclose(fp);
+    return r;
+}
+
+nn_frame *nn_frame_load(const char *path, nn_error *err)
+{
+    char *text = NULL;
+    size_t len = 0;
+    if (!path) {
+        nn_error_set(err, "nn_frame_load: no path given");
+        return NULL;
+    }
+    if (read_file(path, &text, &len, err)) return NULL;
+    nn_frame *f = nn_frame_parse(text, len, path, err);
+    free(text);
+    return f;
+}
+
+void nn_frame_free(nn_frame *f)
+{
+    if (!f) return;
+    for (int i = 0; i < f->nnodes; i++) free_node(&f->nodes[i]);
+    free(f->nodes);
+    free(f->seams);
+    free(f->path);
+    free(f->name);
+    free(f);
+}
+
+int nn_frame_find(const nn_frame *f, const char *name)
+{
+    if (!f || !name) return -1;
+    for (int i = 0; i < f->nnodes; i++)
+        if (!strcmp(f->nodes[i].name, name)) return i;
+    return -1;
+}
+
+nn_vec3 nn_node_point(const nn_node *n, double s, double t, double h)
+{
+    return nn_v3_add(n->origin, nn_v3_add(nn_v3_scale(n->u, s), nn_v3_add(nn_v3_scale(n->v, t), nn_v3_scale(n->n, h))));
+}

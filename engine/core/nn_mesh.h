@@ -1,0 +1,106 @@
+/* nn_mesh: a mesh chunk (one per node of a job) and the paper's primitives.
+ *
+ * Owns: vertex and face storage, the node-local -> world transform applied as
+ * vertices are added, winding that stays outward under a mirroring transform,
+ * material names interned per chunk, and the primitives (plate, cuboid, wedge,
+ * cylinder, cone, pyramid) built on a node-local footprint rectangle.
+ *
+ * Node-local coordinates: s along the node's u, t along v, h along n = u x v
+ * (the detail side). Faces are triangles or quads wound counter-clockwise seen
+ * from outside. Primitives are open at the bottom: they stand on the hull. */
+#ifndef NN_MESH_H
+#define NN_MESH_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "nn_error.h"
+#include "nn_frame.h"
+#include "nn_rect.h"
+#include "nn_vec.h"
+
+/* Local -> world: p = o + s u + t v + h n. `flip` is set when the basis is
+ * left-handed (a mirror image), so faces are re-wound to stay outward. */
+typedef struct nn_xform {
+    nn_vec3 o, u, v, n;
+    int flip;
+} nn_xform;
+
+/* The node's own transform; with `mirror_axis` >= 0 its mirror image across that
+ * plane (for emitting a partner's geometry in the primary's coordinates). */
+nn_xform nn_xform_node(const nn_node *node, int mirror_axis);
+
+enum nn_side { NN_SIDE_U0 = 0, NN_SIDE_U1 = 1, NN_SIDE_V0 = 2, NN_SIDE_V1 = 3 };
+
+typedef struct nn_face {
+    uint32_t first;    /* into nn_mesh.index */
+    uint16_t count;    /* 3 or 4 */
+    uint16_t material; /* into nn_mesh.materials */
+} nn_face;
+
+typedef struct nn_mesh {
+    char *name;        /* the OBJ object name */
+    nn_xform xf;
+    float *pos;        /* xyz per vertex, world space */
+    size_t nverts, cap_verts;
+    uint32_t *index;
+    size_t nindex, cap_index;
+    nn_face *faces;
+    size_t nfaces, cap_faces;
+    char **materials;
+    int nmaterials;
+} nn_mesh;
+
+/* NULL when out of memory. The transform starts as the identity. */
+nn_mesh *nn_mesh_new(const char *name);
+void nn_mesh_free(nn_mesh *m);
+void nn_mesh_set_xform(nn_mesh *m, nn_xform xf);
+
+/* The id of a material name in this chunk, interning it; -1 when out of memory
+ * or when the name is empty, too long (> 63 bytes) or has characters other
+ * than [A-Za-z0-9_.-]. */
+int nn_mesh_material(nn_mesh *m, const char *name);
+
+/* A vertex at a node-local point; returns its index or -1 (non-finite, or out
+ * of memory). */
+long nn_mesh_vertex(nn_mesh *m, double s, double t, double h);
+
+/* A face of 3 or 4 existing vertex indices, wound counter-clockwise seen from
+ * the outside in local coordinates; re-wound when the transform mirrors.
+ * 0 or -1 (bad count, index out of range, out of memory). */
+int nn_mesh_face(nn_mesh *m, int material, int count, const long *idx);
+
+/* The primitives. Each returns 0, or -1 with err set (a footprint that is empty
+ * or non-finite, a negative height, out of memory); on -1 nothing was added. */
+
+/* A hull plate over footprint r: a flat top at height `depth` inset by `inset`
+ * from every side, bevelled down to the footprint's edge at height 0, so that a
+ * groove (a panel line) shows between neighbouring plates. */
+int nn_mesh_plate(nn_mesh *m, nn_rect r, double inset, double depth, int material, nn_error *err);
+
+/* A box over r from height `base` to base + height. */
+int nn_mesh_cuboid(nn_mesh *m, nn_rect r, double base, double height, int material, nn_error *err);
+
+/* A wedge over r: `height` above `base` along the side `high`, dropping to `base`
+ * at the opposite side (a triangular prism lying on its rectangular face). */
+int nn_mesh_wedge(nn_mesh *m, nn_rect r, double base, double height, enum nn_side high,
+                  int material, nn_error *err);
+
+/* The elliptic cylinder inscribed in r, `segments` >= 3 around, capped on top. */
+int nn_mesh_cylinder(nn_mesh *m, nn_rect r, double base, double height, int segments,
+                     int material, nn_error *err);
+
+/* The elliptic cone inscribed in r, apex above the centre. */
+int nn_mesh_cone(nn_mesh *m, nn_rect r, double base, double height, int segments,
+                 int material, nn_error *err);
+
+/* The four-sided pyramid on r, apex above the centre. */
+int nn_mesh_pyramid(nn_mesh *m, nn_rect r, double base, double height, int material,
+                    nn_error *err);
+
+/* Colour of a material in the MTL: a fixed palette for the engine's kinds
+ * (plate, cuboid, wedge, cylinder, cone, pyramid, kitbash, pattern, pipe,
+ * connector), a stable tint derived from the name otherwise. */
+void nn_material_color(const char *name, float rgb[3]);
+
+#endif

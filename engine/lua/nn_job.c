@@ -1,0 +1,180 @@
+#include "nn_job.h"
+
+#include <libgen.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <lauxlib.h>
+
+#include "nn_lua.h"
+#include "nn_sandbox.h"
+
+typedef struct job_args {
+    const nn_run_config *cfg;
+    const nn_frame *f;
+    int idx;
+} job_args;
+
+/* The style's folder, so that a style can require its own helpers. */
+static void dir_of(const char *path, char *out, size_t n)
+{
+    char tmp[PATH_MAX];
+    snprintf(tmp, sizeof tmp, "%s", path);
+    snprintf(out, n, "%s", dirname(tmp));
+}
+
+static lua_State *new_state(const nn_run_config *cfg, const char *script, nn_error *err)
+{
+    char script_dir[PATH_MAX];
+    dir_of(script, script_dir, sizeof script_dir);
+    const char *dirs[64];
+    int n = 0;
+    dirs[n++] = cfg->scripts_dir;
+    dirs[n++] = script_dir;
+    for (int i = 0; i < cfg->npacks && n < 64; i++) dirs[n++] = cfg->pack_dirs[i];
+    nn_sandbox_config sc = {dirs, n, cfg->max_steps, cfg->max_memory};
+    return nn_sandbox_new(&sc, err);
+}
+
+/* A Mesh userdata exists before the chunk it owns, so that a failing
+ * allocation leaves nothing that only this C frame could free. */
+static void push_new_mesh(lua_State *L, const nn_node *node, nn_xform xf)
+{
+    nn_push_mesh(L, NULL);
+    nn_mesh *m = nn_mesh_new(node->name);
+    if (!m) luaL_error(L, "out of memory");
+    nn_mesh_set_xform(m, xf);
+    nn_push_mesh(L, m);
+    lua_replace(L, -2);
+}
+
+static void push_sets(lua_State *L, const nn_run_config *cfg)
+{
+    lua_createtable(L, cfg->nsets, 0);
+    for (int i = 0; i < cfg->nsets; i++) {
+        lua_pushstring(L, cfg->sets[i]);
+        lua_rawseti(L, -2, i + 1);
+    }
+}
+
+static void set_string(lua_State *L, const char *key, const char *value)
+{
+    lua_pushstring(L, value);
+    lua_setfield(L, -2, key);
+}
+
+static void set_limits(lua_State *L, const nn_run_config *cfg)
+{
+    lua_pushinteger(L, cfg->max_faces > 0 ? cfg->max_faces : NN_DEFAULT_MAX_FACES);
+    lua_setfield(L, LUA_REGISTRYINDEX, NN_FACE_BUDGET_KEY);
+}
+
+/* The job table handed to scripts/nurnie/job.lua; leaves the node's mesh and
+ * the partner's (or nil) below it. */
+static void push_job(lua_State *L, const job_args *a)
+{
+    const nn_node *node = &a->f->nodes[a->idx];
+    int partner = node->partner;
+    push_new_mesh(L, node, nn_xform_node(node, -1));
+    if (partner >= 0) push_new_mesh(L, &a->f->nodes[partner], nn_xform_node(node, a->f->symmetry));
+    else lua_pushnil(L);
+    lua_createtable(L, 0, 12);
+    set_string(L, "style", a->cfg->style_path);
+    set_string(L, "frame", a->f->path);
+    lua_pushinteger(L, (lua_Integer)a->cfg->seed);
+    lua_setfield(L, -2, "seed");
+    nn_push_node(L, a->f, a->idx);
+    lua_setfield(L, -2, "node");
+    if (partner >= 0) {
+        nn_push_node(L, a->f, partner);
+        lua_setfield(L, -2, "partner");
+    }
+    lua_pushvalue(L, -3);
+    lua_setfield(L, -2, "mesh");
+    lua_pushvalue(L, -2);
+    lua_setfield(L, -2, "partner_mesh");
+    nn_push_rng(L, a->cfg->seed, node->name, "style");
+    nn_bind_math_random(L, -1);
+    lua_setfield(L, -2, "rng");
+    push_sets(L, a->cfg);
+    lua_setfield(L, -2, "sets");
+    if (nn_sandbox_loadfile(L, a->cfg->style_path) != LUA_OK) lua_error(L);
+    lua_setfield(L, -2, "style_chunk");
+}
+
+/* Everything that can raise runs in here, under the protected call. */
+static int job_main(lua_State *L)
+{
+    const job_args *a = lua_touserdata(L, 1);
+    lua_settop(L, 0);
+    set_limits(L, a->cfg);
+    nn_open_nurnie(L);
+    lua_pop(L, 1);
+    lua_getglobal(L, "require");
+    lua_pushliteral(L, "nurnie.job");
+    lua_call(L, 1, 1);
+    lua_getfield(L, -1, "run");
+    lua_remove(L, -2);
+    if (!lua_isfunction(L, -1)) return luaL_error(L, "scripts/nurnie/job.lua has no 'run' function");
+    push_job(L, a);             /* run, mesh, partner_mesh, job */
+    lua_rotate(L, 1, -1);       /* mesh, partner_mesh, job, run */
+    lua_insert(L, 3);           /* mesh, partner_mesh, run, job */
+    lua_call(L, 1, 0);
+    return 2;
+}
+
+static int run_protected(lua_State *L, lua_CFunction fn, void *arg, int nres, nn_error *err, char **trace)
+{
+    lua_pushcfunction(L, fn);
+    lua_pushlightuserdata(L, arg);
+    return nn_sandbox_pcall(L, 1, nres, err, trace);
+}
+
+int nn_job_run(const nn_run_config *cfg, const nn_frame *f, int idx, nn_job_result *out,
+               nn_error *err, char **trace)
+{
+    memset(out, 0, sizeof *out);
+    if (trace) *trace = NULL;
+    lua_State *L = new_state(cfg, cfg->style_path, err);
+    if (!L) return 1;
+    job_args a = {cfg, f, idx};
+    int status = run_protected(L, job_main, &a, 2, err, trace);
+    if (status == LUA_OK) {
+        out->mesh[0] = nn_take_mesh(L, -2);
+        out->mesh[1] = nn_take_mesh(L, -1);
+    }
+    nn_sandbox_close(L);
+    if (status == LUA_ERRMEM && !strstr(err->msg, "--max-memory")) return 1;
+    return status == LUA_OK ? 0 : 2;
+}
+
+void nn_job_result_free(nn_job_result *r)
+{
+    nn_mesh_free(r->mesh[0]);
+    nn_mesh_free(r->mesh[1]);
+    r->mesh[0] = r->mesh[1] = NULL;
+}
+
+static int test_main(lua_State *L)
+{
+    const char *path = lua_touserdata(L, 1);
+    lua_settop(L, 0);
+    nn_open_nurnie(L);
+    nn_push_rng(L, 1, "test", "test");
+    nn_bind_math_random(L, -1);
+    if (nn_sandbox_loadfile(L, path) != LUA_OK) return lua_error(L);
+    lua_call(L, 0, 0);
+    return 0;
+}
+
+int nn_run_lua_test(const nn_run_config *cfg, const char *path, nn_error *err, char **trace)
+{
+    if (trace) *trace = NULL;
+    lua_State *L = new_state(cfg, path, err);
+    if (!L) return 1;
+    int status = run_protected(L, test_main, (void *)path, 0, err, trace);
+    nn_sandbox_close(L);
+    return status == LUA_OK ? 0 : 2;
+}

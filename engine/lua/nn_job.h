@@ -1,0 +1,44 @@
+/* nn_job: one job — a node, or a mirror pair — run through a style in its own
+ * sandboxed Lua state, giving one mesh chunk per node. */
+#ifndef NN_JOB_H
+#define NN_JOB_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "nn_error.h"
+#include "nn_frame.h"
+#include "nn_mesh.h"
+
+typedef struct nn_run_config {
+    const char *style_path;
+    const char *scripts_dir;        /* the engine's scripts/ */
+    const char *const *pack_dirs;   /* rule pack folders, searched after the style's own */
+    int npacks;
+    uint64_t seed;
+    const char *const *sets;        /* "key=value" overrides from --set */
+    int nsets;
+    uint64_t max_steps;             /* 0: the default */
+    size_t max_memory;              /* bytes; 0: the default */
+    long max_faces;                 /* per node; 0: the default */
+} nn_run_config;
+
+#define NN_DEFAULT_MAX_FACES 20000000L
+
+typedef struct nn_job_result {
+    nn_mesh *mesh[2];               /* the node's, and its partner's or NULL */
+} nn_job_result;
+
+/* Runs the style on primary node `idx` of f. Returns 0; 2 when the style or
+ * the frame is at fault (err holds one line, *trace a malloc'd traceback or
+ * NULL); 1 on an internal failure. */
+int nn_job_run(const nn_run_config *cfg, const nn_frame *f, int idx, nn_job_result *out,
+               nn_error *err, char **trace);
+
+void nn_job_result_free(nn_job_result *r);
+
+/* Runs a Lua test file in the sandbox (scripts/ and the file's folder on the
+ * require path). 0 when it ran to the end, 2 otherwise. */
+int nn_run_lua_test(const nn_run_config *cfg, const char *path, nn_error *err, char **trace);
+
+#endif

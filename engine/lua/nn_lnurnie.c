@@ -1,0 +1,36 @@
+/* The `nurnie` module: every binding's metatable, and the module table that
+ * `require "nurnie"` returns. */
+#include <lauxlib.h>
+
+#include "nn_lua.h"
+#include "nn_sandbox.h"
+
+#ifndef NN_VERSION
+#define NN_VERSION "0"
+#endif
+
+/* nurnie.rng(seed [, node [, phase]]) -> the Rng stream for that key */
+static int nurnie_rng(lua_State *L)
+{
+    lua_Integer seed = luaL_checkinteger(L, 1);
+    nn_push_rng(L, (uint64_t)seed, luaL_optstring(L, 2, NULL), luaL_optstring(L, 3, NULL));
+    return 1;
+}
+
+static const luaL_Reg nurnie_functions[] = {
+    {"rng", nurnie_rng},
+    {NULL, NULL},
+};
+
+int nn_open_nurnie(lua_State *L)
+{
+    nn_open_rng(L);
+    nn_open_mesh(L);
+    nn_open_node(L);
+    luaL_newlib(L, nurnie_functions);
+    lua_pushliteral(L, NN_VERSION);
+    lua_setfield(L, -2, "version");
+    lua_pushvalue(L, -1);
+    nn_sandbox_preload(L, "nurnie");
+    return 1;
+}

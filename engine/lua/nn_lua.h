@@ -1,0 +1,48 @@
+/* nn_lua: the bindings of the core modules, as metatables and the `nurnie`
+ * module table. Each binding file owns one userdata type. */
+#ifndef NN_LUA_H
+#define NN_LUA_H
+
+#include <lua.h>
+
+#include "nn_frame.h"
+#include "nn_mesh.h"
+#include "nn_rect.h"
+#include "nn_rng.h"
+
+#define NN_RNG_MT "nurnie.Rng"
+#define NN_MESH_MT "nurnie.Mesh"
+#define NN_NODE_MT "nurnie.Node"
+
+/* Registry key of the largest face count a mesh may reach (an integer). */
+#define NN_FACE_BUDGET_KEY "nurnie.face_budget"
+
+/* Registers every metatable and pushes the `nurnie` module table. */
+int nn_open_nurnie(lua_State *L);
+
+void nn_open_rng(lua_State *L);
+void nn_open_mesh(lua_State *L);
+void nn_open_node(lua_State *L);
+
+/* A new Rng userdata for the stream (seed, node, phase). */
+nn_rng *nn_push_rng(lua_State *L, uint64_t seed, const char *node, const char *phase);
+/* Replaces math.random / math.randomseed with draws from the Rng at `idx`. */
+void nn_bind_math_random(lua_State *L, int idx);
+
+/* A Mesh userdata owning m (freed by __gc / __close). */
+void nn_push_mesh(lua_State *L, nn_mesh *m);
+/* Takes the mesh back from a Mesh userdata so it outlives the state; NULL if
+ * it was freed. */
+nn_mesh *nn_take_mesh(lua_State *L, int idx);
+
+/* A Node userdata for node `idx` of f; f must outlive the state. */
+void nn_push_node(lua_State *L, const nn_frame *f, int idx);
+
+/* Reads {u0, v0, u1, v1} at stack index arg, raising an argument error. */
+nn_rect nn_check_rect(lua_State *L, int arg);
+
+/* Pushes a cJSON value as a Lua value (objects as tables, integral numbers as
+ * integers). */
+void nn_push_json(lua_State *L, const struct cJSON *j);
+
+#endif

@@ -1,0 +1,101 @@
+-- nurnie.job: what runs for every job (a node, or a mirror pair).
+--
+-- The engine hands over the node, its meshes and the raw overrides; this file
+-- checks the style, merges its parameters (the style's defaults, then the
+-- frame's params for the node, then --set), builds the context every phase
+-- sees, and runs the style's phases in order.
+
+local nurnie = require "nurnie"
+local params = require "nurnie.params"
+
+local job = {}
+
+local STYLE_KEYS = { "description", "name", "node", "packs", "params", "phases", "version" }
+
+local function fail(where, fmt, ...)
+  error(where .. ": " .. string.format(fmt, ...), 0)
+end
+
+local function check_keys(style, path)
+  local keys = {}
+  for k in pairs(style) do keys[#keys + 1] = tostring(k) end
+  table.sort(keys)
+  for _, k in ipairs(keys) do
+    local known = false
+    for _, s in ipairs(STYLE_KEYS) do known = known or s == k end
+    if not known then
+      local hint = params.closest(k, STYLE_KEYS)
+      fail(path, "unknown key '%s' in the style table%s", k, hint and (" (did you mean '" .. hint .. "'?)") or "")
+    end
+  end
+end
+
+local function check_phases(style, path)
+  local phases = style.phases
+  if type(phases) ~= "table" or #phases == 0 then
+    fail(path, "phases: must be a non-empty list of functions, got %s", params.describe(phases))
+  end
+  for i, phase in ipairs(phases) do
+    if type(phase) ~= "function" then
+      fail(path, "phases[%d]: must be a function, got %s", i, params.describe(phase))
+    end
+  end
+end
+
+--- Checks what a style file returned and fills in what it may leave out.
+function job.check_style(style, path)
+  if type(style) ~= "table" then
+    fail(path, "a style must return a table (name, params, phases), got %s", params.describe(style))
+  end
+  check_keys(style, path)
+  for _, key in ipairs { "name", "description", "version" } do
+    if style[key] ~= nil and type(style[key]) ~= "string" then
+      fail(path, "%s: must be a string, got %s", key, params.describe(style[key]))
+    end
+  end
+  if style.node ~= nil and type(style.node) ~= "function" then
+    fail(path, "node: must be a function(ctx), got %s", params.describe(style.node))
+  end
+  check_phases(style, path)
+  params.check_defaults(style.params or {}, path)
+  return style
+end
+
+local Context = {}
+Context.__index = Context
+
+--- A random stream of its own for a phase: what one phase draws never shifts another's.
+function Context:stream(phase)
+  return nurnie.rng(self.seed, self.node.name, phase)
+end
+
+local function new_context(j, style, merged)
+  return setmetatable({
+    style = style,
+    params = merged,
+    node = j.node,
+    partner = j.partner,
+    mesh = j.mesh,
+    partner_mesh = j.partner and j.partner_mesh or nil,
+    rng = j.rng,
+    seed = j.seed,
+  }, Context)
+end
+
+local function merge_params(j, style)
+  local node = j.node
+  local where = string.format("%s: node %d '%s'", j.frame, node.index - 1, node.name)
+  local merged = params.merge(style.params or {}, node:params(), where)
+  return params.apply_sets(merged, style.params or {}, j.sets, style.name)
+end
+
+--- Runs one job: the style's node hook, then each phase in order.
+function job.run(j)
+  local style = job.check_style(j.style_chunk(), j.style)
+  style.name = style.name or j.style:match("([^/]+)%.lua$") or j.style
+  local ctx = new_context(j, style, merge_params(j, style))
+  if style.node then style.node(ctx) end
+  for _, phase in ipairs(style.phases) do phase(ctx) end
+end
+
+return job

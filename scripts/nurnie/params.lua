@@ -1,0 +1,156 @@
+-- nurnie.params: a style's parameters — their kinds, the merge of defaults,
+-- frame params and --set overrides, and messages that name the closest valid
+-- parameter when a name is mistyped.
+
+local params = {}
+
+--- "a number", "a string", "a list", ... for messages.
+function params.describe(v)
+  local t = type(v)
+  if t == "nil" then return "nothing" end
+  if t == "table" then return "a table" end
+  if t == "userdata" then return "an object" end
+  return (t:match("^[aeiou]") and "an " or "a ") .. t
+end
+
+-- Levenshtein distance; names are short, so the quadratic table is fine.
+local function distance(a, b)
+  local prev = {}
+  for j = 0, #b do prev[j] = j end
+  for i = 1, #a do
+    local cur = { [0] = i }
+    for j = 1, #b do
+      local cost = a:byte(i) == b:byte(j) and 0 or 1
+      cur[j] = math.min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost)
+    end
+    prev = cur
+  end
+  return prev[#b]
+end
+
+--- The candidate closest to name, if it is close enough to be a typo.
+function params.closest(name, candidates)
+  local best, best_d
+  for _, c in ipairs(candidates) do
+    local d = distance(name, c)
+    if d <= math.max(2, #name // 3) and (not best_d or d < best_d or (d == best_d and c < best)) then
+      best, best_d = c, d
+    end
+  end
+  return best
+end
+
+local function sorted_keys(t)
+  local keys = {}
+  for k in pairs(t) do keys[#keys + 1] = k end
+  table.sort(keys, function(a, b) return tostring(a) < tostring(b) end)
+  return keys
+end
+
+-- The kind of a parameter value: "number", "boolean", "string" or "list"
+-- (a list of numbers, such as a range {lo, hi}); nil for anything else.
+local function kind(v)
+  local t = type(v)
+  if t == "number" or t == "boolean" or t == "string" then return t end
+  if t ~= "table" or #v == 0 then return nil end
+  for k, x in pairs(v) do
+    if math.type(k) ~= "integer" or type(x) ~= "number" then return nil end
+  end
+  return "list"
+end
+
+local function copy(v)
+  if type(v) ~= "table" then return v end
+  local c = {}
+  for i, x in ipairs(v) do c[i] = x end
+  return c
+end
+
+--- Checks a style's own defaults: names, and values of a known kind.
+function params.check_defaults(defaults, where)
+  if type(defaults) ~= "table" then
+    error(string.format("%s: params: must be a table of defaults, got %s", where, params.describe(defaults)), 0)
+  end
+  for _, k in ipairs(sorted_keys(defaults)) do
+    if type(k) ~= "string" or not k:match("^[%a_][%w_]*$") then
+      error(string.format("%s: params: '%s' is not a parameter name (letters, digits, _)", where, tostring(k)), 0)
+    end
+    if not kind(defaults[k]) then
+      error(string.format("%s: params.%s: a default must be a number, boolean, string or list of numbers, got %s",
+        where, k, params.describe(defaults[k])), 0)
+    end
+  end
+end
+
+local function unknown(where, name, defaults)
+  local hint = params.closest(name, sorted_keys(defaults))
+  return string.format("%s: unknown parameter '%s'%s", where, name,
+    hint and (" (did you mean '" .. hint .. "'?)") or "")
+end
+
+local function check_value(where, name, default, value)
+  local want, got = kind(default), kind(value)
+  if want ~= got then
+    error(string.format("%s: params.%s: must be %s, got %s", where, name,
+      want == "list" and "a list of numbers" or params.describe(default), params.describe(value)), 0)
+  end
+  if want == "list" and #value ~= #default then
+    error(string.format("%s: params.%s: must be a list of %d numbers, got %d", where, name, #default, #value), 0)
+  end
+  if want == "number" and (value ~= value or math.abs(value) == math.huge) then
+    error(string.format("%s: params.%s: must be a finite number", where, name), 0)
+  end
+end
+
+--- defaults overlaid with overrides (a table from the frame); every override
+--- must name a known parameter and have the default's kind.
+function params.merge(defaults, overrides, where)
+  local merged = {}
+  for k, v in pairs(defaults) do merged[k] = copy(v) end
+  for _, k in ipairs(sorted_keys(overrides)) do
+    if defaults[k] == nil then error(unknown(where, tostring(k), defaults), 0) end
+    check_value(where, k, defaults[k], overrides[k])
+    merged[k] = copy(overrides[k])
+  end
+  return merged
+end
+
+local BOOLEANS = { ["true"] = true, yes = true, on = true, ["1"] = true,
+                   ["false"] = false, no = false, off = false, ["0"] = false }
+
+-- The text of --set key=value read as the kind the default has.
+local function parse_value(text, default)
+  local want = kind(default)
+  if want == "number" then return tonumber(text) end
+  if want == "boolean" then return BOOLEANS[text:lower()] end
+  if want == "string" then return text end
+  local list = {}
+  for item in (text .. ","):gmatch("([^,]*),") do
+    local x = tonumber(item)
+    if not x then return nil end
+    list[#list + 1] = x
+  end
+  return list
+end
+
+--- Applies --set overrides ("key=value" strings, in order) to merged.
+function params.apply_sets(merged, defaults, sets, style_name)
+  for _, s in ipairs(sets) do
+    local where = "--set " .. s
+    local key, text = s:match("^([^=]+)=(.*)$")
+    if not key then error(where .. ": expected key=value", 0) end
+    if defaults[key] == nil then
+      error(unknown(where, key, defaults) .. " of style '" .. style_name .. "'", 0)
+    end
+    local value = parse_value(text, defaults[key])
+    if value == nil then
+      error(string.format("%s: '%s' is not %s", where, text,
+        kind(defaults[key]) == "list" and "a comma-separated list of numbers" or params.describe(defaults[key])), 0)
+    end
+    check_value(where, key, defaults[key], value)
+    merged[key] = value
+  end
+  return merged
+end
+
+return params

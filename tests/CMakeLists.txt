@@ -1,0 +1,38 @@
+# Check suites, one per core module: tests/core/check_<module>.c
+if(CHECK_FOUND)
+  file(GLOB NN_CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/check_*.c)
+  foreach(src ${NN_CHECK_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE nn_core PkgConfig::CHECK)
+    target_compile_definitions(${name} PRIVATE NN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    add_test(NAME core/${name} COMMAND ${name})
+    # Check forks per test by default; keep it, so one crash does not hide the rest.
+    set_tests_properties(core/${name} PROPERTIES LABELS core TIMEOUT 120)
+  endforeach()
+else()
+  message(WARNING "check not found: the C suites are not built (run `make deps`)")
+endif()
+
+# CLI tests: tests/cli/<name>.sh, run against the built program.
+file(GLOB NN_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)
+foreach(script ${NN_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli/${name} COMMAND sh ${script})
+  set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT 300
+    ENVIRONMENT "NURNIE=$<TARGET_FILE:nurnie>;OBJCHECK=$<TARGET_FILE:nn_objcheck>;NN_SRC=${CMAKE_SOURCE_DIR};NN_TESTS=${CMAKE_CURRENT_SOURCE_DIR}")
+endforeach()
+
+# Lua tests: tests/lua/test_*.lua, run in the engine's sandbox by `nurnie test`.
+file(GLOB NN_LUA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_*.lua)
+foreach(script ${NN_LUA_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME lua/${name} COMMAND nurnie test ${script})
+  set_tests_properties(lua/${name} PROPERTIES LABELS lua TIMEOUT 300)
+endforeach()
+
+# nn_objcheck: reads an OBJ back through tinyobjloader (what other tools use) and
+# checks counts and that every face of every connected piece faces outward.
+pkg_check_modules(TINYOBJ REQUIRED IMPORTED_TARGET tinyobjloader)
+add_executable(nn_objcheck ${CMAKE_CURRENT_SOURCE_DIR}/tools/objcheck.cpp)
+target_link_libraries(nn_objcheck PRIVATE PkgConfig::TINYOBJ)

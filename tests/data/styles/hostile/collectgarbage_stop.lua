@@ -1,0 +1,3 @@
+-- expect: invalid option 'stop'
+collectgarbage('stop')
+return {}

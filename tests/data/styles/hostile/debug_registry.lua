@@ -1,0 +1,3 @@
+-- expect: (global 'debug')
+local r = debug.getregistry()
+return {}

@@ -1,0 +1,3 @@
+-- expect: global 'dofile'
+dofile('/etc/passwd')
+return {}

@@ -1,0 +1,3 @@
+-- expect: step limit
+-- args: --max-steps 20000000
+while true do end

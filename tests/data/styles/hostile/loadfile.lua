@@ -1,0 +1,3 @@
+-- expect: global 'loadfile'
+loadfile('/etc/passwd')
+return {}

@@ -1,0 +1,2 @@
+-- expect: a style must return a table
+return 42

@@ -1,0 +1,3 @@
+-- expect: attempt to call a nil value (field 'execute')
+os.execute("touch /tmp/nurnie-pwned")
+return {}

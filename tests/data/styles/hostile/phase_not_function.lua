@@ -1,0 +1,2 @@
+-- expect: phases[2]: must be a function, got a string
+return { params = {}, phases = { function() end, 'cells' } }

@@ -1,0 +1,3 @@
+-- expect: math.randomseed is disabled
+math.randomseed(42)
+return {}

@@ -1,0 +1,3 @@
+-- expect: is not allowed
+require '../../../etc/passwd'
+return {}

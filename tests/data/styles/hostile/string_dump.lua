@@ -1,0 +1,3 @@
+-- expect: (field 'dump')
+local s = string.dump(function() end)
+return {}

@@ -1,0 +1,4 @@
+-- expect: syntax_error.lua:3:
+return {
+  phases = { function(ctx) end end },
+}
