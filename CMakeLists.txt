@@ -50,3 +50,8 @@ install(DIRECTORY scripts rules kitbash DESTINATION ${CMAKE_INSTALL_DATADIR}/nur
 
 enable_testing()
 add_subdirectory(tests)
+
+# bench/: `make bench` (prints figures, asserts nothing).
+add_executable(nn_bench bench/nn_bench.c)
+target_link_libraries(nn_bench PRIVATE nn_lua)
+target_compile_definitions(nn_bench PRIVATE NN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

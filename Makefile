@@ -8,7 +8,7 @@ JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 DEPS      := cmake make gcc g++ pkg-config liblua5.4-dev libcjson-dev libtinyobjloader-dev check
 DEMO_FRAME ?= trench
 
-.PHONY: all deps build san demo test test-fast install clean
+.PHONY: all deps build san demo test test-fast bench install clean
 
 all: build
 
@@ -38,7 +38,7 @@ san: $(SAN_BUILD)/Makefile
 demo: deps
 	$(MAKE) build
 	@mkdir -p out
-	./$(BUILD)/nurnie run plates examples/frames/$(DEMO_FRAME).json -o out/$(DEMO_FRAME).obj --seed 7
+	./$(BUILD)/nurnie run imperial examples/frames/$(DEMO_FRAME).json -o out/$(DEMO_FRAME).obj --seed 7 --layout out/$(DEMO_FRAME).svg
 
 # The whole suite, in the plain build and under ASan + UBSan.
 test: deps
@@ -49,6 +49,10 @@ test: deps
 # The plain build's suite only, for a quick look while working.
 test-fast: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# Figures, not tests: each beside a baseline measured in the same run.
+bench: build
+	./$(BUILD)/nn_bench
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

@@ -20,7 +20,7 @@ foreach(script ${NN_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli/${name} COMMAND sh ${script})
   set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT 300
-    ENVIRONMENT "NURNIE=$<TARGET_FILE:nurnie>;OBJCHECK=$<TARGET_FILE:nn_objcheck>;NN_SRC=${CMAKE_SOURCE_DIR};NN_TESTS=${CMAKE_CURRENT_SOURCE_DIR}")
+    ENVIRONMENT "NURNIE=$<TARGET_FILE:nurnie>;OBJCHECK=$<TARGET_FILE:nn_objcheck>;LAYOUTCHECK=$<TARGET_FILE:nn_layoutcheck>;NN_SRC=${CMAKE_SOURCE_DIR};NN_TESTS=${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach()
 
 # Lua tests: tests/lua/test_*.lua, run in the engine's sandbox by `nurnie test`.
@@ -36,3 +36,8 @@ endforeach()
 pkg_check_modules(TINYOBJ REQUIRED IMPORTED_TARGET tinyobjloader)
 add_executable(nn_objcheck ${CMAKE_CURRENT_SOURCE_DIR}/tools/objcheck.cpp)
 target_link_libraries(nn_objcheck PRIVATE PkgConfig::TINYOBJ)
+
+# nn_layoutcheck: checks a --dump-layout file against its frame (tiling, sizes,
+# n-ominoes, symmetry, blocked panels along concave seams).
+add_executable(nn_layoutcheck ${CMAKE_CURRENT_SOURCE_DIR}/tools/layoutcheck.c)
+target_link_libraries(nn_layoutcheck PRIVATE nn_core)

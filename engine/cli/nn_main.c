@@ -11,6 +11,7 @@
 
 #include "nn_frame.h"
 #include "nn_job.h"
+#include "nn_layout.h"
 #include "nn_obj.h"
 #include "nn_paths.h"
 
@@ -36,6 +37,8 @@ static const char USAGE[] =
     "  --seed N               random seed, a non-negative integer (default 1)\n"
     "  --set KEY=VALUE        override a style parameter (repeatable); lists as 1,2\n"
     "  --precision N          decimals of the coordinates written, 0 to 9 (default 4)\n"
+    "  --layout OUT.svg       also draw every node's cells and sub-panels\n"
+    "  --dump-layout OUT.json also write the layout as data (node-local coordinates)\n"
     "  --max-steps N          Lua instructions a job may run (default 500000000)\n"
     "  --max-memory MB        memory a job's Lua state may use (default 512)\n"
     "  --max-faces N          faces one node's mesh may reach (default 20000000)\n"
@@ -45,7 +48,7 @@ static const char USAGE[] =
     "exit status: 0 success, 2 bad input (frame, style, arguments), 1 internal failure\n";
 
 typedef struct options {
-    const char *style, *frame, *output;
+    const char *style, *frame, *output, *layout_svg, *layout_json;
     const char *sets[MAX_SETS];
     int nsets, precision, quiet;
     unsigned long long seed, max_steps, max_memory_mb, max_faces;
@@ -115,6 +118,12 @@ static int parse_flag(int argc, char **argv, int *i, options *o)
     else if ((v = flag_value(argc, argv, i, arg, "-o")) || (v = flag_value(argc, argv, i, arg, "--output"))) {
         if (!*v) return usage_error("%s needs a file name", arg);
         o->output = v;
+    } else if ((v = flag_value(argc, argv, i, arg, "--layout"))) {
+        if (!*v) return usage_error("%s needs a file name", arg);
+        o->layout_svg = v;
+    } else if ((v = flag_value(argc, argv, i, arg, "--dump-layout"))) {
+        if (!*v) return usage_error("%s needs a file name", arg);
+        o->layout_json = v;
     } else if ((v = flag_value(argc, argv, i, arg, "--set"))) {
         if (!strchr(v, '=') || *v == '=') return usage_error("--set needs KEY=VALUE, got '%s'", v);
         if (o->nsets == MAX_SETS) return usage_error("%s: too many --set options", arg);
@@ -196,17 +205,26 @@ static int same_file(const char *a, const char *b)
     return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
-static int check_output(const options *o, const char *output, const char *style)
+static int check_one_output(const options *o, const char *path, const char *ext, const char *style)
 {
-    if (!ends_with(output, ".obj")) {
-        fprintf(stderr, "nurnie: %s: the output must be an .obj file\n", output);
+    if (!path) return 0;
+    if (!ends_with(path, ext)) {
+        fprintf(stderr, "nurnie: %s: this output must be a %s file\n", path, ext);
         return EXIT_BAD_INPUT;
     }
-    if (same_file(output, o->frame) || same_file(output, style)) {
-        fprintf(stderr, "nurnie: %s: refusing to overwrite an input file\n", output);
+    if (same_file(path, o->frame) || same_file(path, style)) {
+        fprintf(stderr, "nurnie: %s: refusing to overwrite an input file\n", path);
         return EXIT_BAD_INPUT;
     }
     return 0;
+}
+
+static int check_output(const options *o, const char *output, const char *style)
+{
+    int rc = check_one_output(o, output, ".obj", style);
+    if (!rc) rc = check_one_output(o, o->layout_svg, ".svg", style);
+    if (!rc) rc = check_one_output(o, o->layout_json, ".json", style);
+    return rc;
 }
 
 /* A Lua error with a position ("file:12: ...") or a limit gets its traceback. */
@@ -235,7 +253,22 @@ static int write_result(nn_obj_writer *w, nn_job_result *r, totals *t, nn_error 
     return 0;
 }
 
-static int run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_obj_writer *w, totals *t)
+/* Keeps a job's layouts, in each node's own coordinates, when they are wanted. */
+static int keep_layouts(const nn_frame *f, int node, nn_job_result *r, nn_layout **layouts, nn_error *err)
+{
+    if (!layouts) return 0;
+    layouts[node] = r->layout[0];
+    r->layout[0] = NULL;
+    int partner = f->nodes[node].partner;
+    if (partner >= 0 && r->layout[1]) {
+        layouts[partner] = nn_layout_mirror(r->layout[1], f, partner);
+        if (!layouts[partner]) return nn_error_set(err, "out of memory");
+    }
+    return 0;
+}
+
+static int run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_obj_writer *w, nn_layout **layouts,
+                    totals *t)
 {
     for (int i = 0; i < f->nnodes; i++) {
         if (!f->nodes[i].primary) continue;
@@ -243,7 +276,8 @@ static int run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_obj_writer *
         nn_error err;
         char *trace = NULL;
         int rc = nn_job_run(cfg, f, i, &r, &err, &trace);
-        if (rc == 0 && write_result(w, &r, t, &err) != 0) rc = EXIT_INTERNAL;
+        if (rc == 0 && (write_result(w, &r, t, &err) != 0 || keep_layouts(f, i, &r, layouts, &err) != 0))
+            rc = EXIT_INTERNAL;
         nn_job_result_free(&r);
         if (rc != 0) report(&err, trace);
         free(trace);
@@ -268,6 +302,28 @@ static void fill_config(nn_run_config *cfg, const options *o, const char *style,
     cfg->max_faces = (long)o->max_faces;
 }
 
+/* The layouts of the nodes that have one, in frame order. */
+static int write_layouts(const options *o, const nn_frame *f, nn_layout **layouts, nn_error *err)
+{
+    nn_layout **list = malloc(sizeof *list * (size_t)f->nnodes);
+    if (!list) return nn_error_set(err, "out of memory");
+    int n = 0;
+    for (int i = 0; i < f->nnodes; i++)
+        if (layouts[i]) list[n++] = layouts[i];
+    int rc = 0;
+    if (o->layout_json) rc = nn_layout_write_json(o->layout_json, f, list, n, err);
+    if (!rc && o->layout_svg) rc = nn_layout_write_svg(o->layout_svg, f, list, n, err);
+    free(list);
+    return rc;
+}
+
+static void free_layouts(nn_layout **layouts, int n)
+{
+    if (!layouts) return;
+    for (int i = 0; i < n; i++) nn_layout_free(layouts[i]);
+    free(layouts);
+}
+
 static int generate(const options *o, const nn_run_config *cfg, const char *output)
 {
     nn_error err;
@@ -283,7 +339,19 @@ static int generate(const options *o, const nn_run_config *cfg, const char *outp
         return EXIT_BAD_INPUT;
     }
     totals t = {0, 0, 0};
-    int rc = run_jobs(cfg, f, w, &t);
+    nn_layout **layouts = NULL;
+    if ((o->layout_svg || o->layout_json) && !(layouts = calloc((size_t)f->nnodes, sizeof *layouts))) {
+        fprintf(stderr, "nurnie: out of memory\n");
+        nn_obj_abort(w);
+        nn_frame_free(f);
+        return EXIT_INTERNAL;
+    }
+    int rc = run_jobs(cfg, f, w, layouts, &t);
+    if (rc == 0 && layouts && write_layouts(o, f, layouts, &err) != 0) {
+        fprintf(stderr, "nurnie: %s\n", err.msg);
+        rc = EXIT_INTERNAL;
+    }
+    free_layouts(layouts, f->nnodes);
     if (rc != 0) nn_obj_abort(w);
     else if (nn_obj_commit(w, &err) != 0) {
         fprintf(stderr, "nurnie: %s\n", err.msg);

@@ -1,55 +1,32 @@
 #include "nn_obj.h"
 
-#include <errno.h>
-#include <fcntl.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
+#include "nn_file.h"
 #include "nn_fmt.h"
-
-/* Big enough that a ship of millions of vertices costs a few hundred write(2)
- * calls, small enough to keep one per thread. */
-#define NN_OBJ_BUF ((size_t)1 << 20)
-#define NN_TEMP_TRIES 100
 
 struct nn_obj_writer {
     char *path, *mtl_path; /* the outputs */
-    char *tmp_obj, *tmp_mtl; /* temporaries not yet renamed into place, or NULL */
     const char *mtl_base;  /* the MTL's file name, inside mtl_path */
-    int fd;                /* the file being written, or -1 */
+    nn_file *obj, *mtl;    /* being written or waiting to be installed, or NULL */
     int prec;
-    int werr;              /* errno of the first failed write, 0 while all is well */
-    char *buf;
-    size_t len;
     uint64_t nverts;       /* vertices written: the offset of the next chunk's indices */
     char **mats;           /* materials in first-seen order, for the MTL */
     int nmats, cap_mats;
 };
 
-/* ---- errors -------------------------------------------------------------- */
-
-static int io_error(nn_error *err, const char *path, int e)
-{
-    char msg[256];
-    if (strerror_r(e, msg, sizeof msg) != 0) snprintf(msg, sizeof msg, "error %d", e);
-    return nn_error_set(err, "%s: %s", path, msg);
-}
-
 /* ---- names --------------------------------------------------------------- */
 
-static char *str_cat3(const char *a, const char *b, const char *c)
+static char *str_dup(const char *s)
 {
-    size_t na = strlen(a), nb = strlen(b), nc = strlen(c);
-    char *s = malloc(na + nb + nc + 1);
-    if (!s) return NULL;
-    memcpy(s, a, na);
-    memcpy(s + na, b, nb);
-    memcpy(s + na + nb, c, nc + 1);
-    return s;
+    size_t n = strlen(s) + 1;
+    char *d = malloc(n);
+    if (d) memcpy(d, s, n);
+    return d;
 }
 
 static const char *base_name(const char *path)
@@ -70,92 +47,6 @@ static char *mtl_path_for(const char *path)
     return s;
 }
 
-/* SplitMix64's finaliser: spreads a weak seed over all 64 bits. */
-static uint64_t mix64(uint64_t z)
-{
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
-    return z ^ (z >> 31);
-}
-
-/* "<dir>/.<base>.XXXXXX" beside `target`, the X drawn from a seed that differs
- * per process, call, writer and attempt (no shared state between threads). */
-static char *temp_name(const char *target, const void *who, int attempt)
-{
-    static const char alnum[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
-    struct timespec ts;
-    clock_gettime(CLOCK_REALTIME, &ts);
-    uint64_t z = mix64((uint64_t)getpid() ^ ((uint64_t)ts.tv_nsec << 20) ^ (uint64_t)ts.tv_sec ^
-                       (uint64_t)(uintptr_t)who ^ ((uint64_t)attempt << 48));
-    char x[8] = ".XXXXXX";
-    for (int i = 1; i < 7; i++, z /= 62) x[i] = alnum[z % 62];
-    const char *base = base_name(target);
-    size_t dir = (size_t)(base - target);
-    char *s = malloc(dir + strlen(base) + sizeof x + 1);
-    if (!s) return NULL;
-    memcpy(s, target, dir);
-    s[dir] = '.';
-    strcpy(s + dir + 1, base);
-    strcat(s, x);
-    return s;
-}
-
-/* Creates a fresh temporary beside `target`. open(2) with O_EXCL rather than
- * mkstemp, so the file gets the usual 0666 & ~umask mode instead of 0600: it
- * becomes the user's output once renamed. */
-static int create_temp(const char *target, const void *who, char **name, nn_error *err)
-{
-    for (int attempt = 0; attempt < NN_TEMP_TRIES; attempt++) {
-        char *s = temp_name(target, who, attempt);
-        if (!s) return nn_error_set(err, "%s: out of memory", target);
-        int fd = open(s, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd >= 0) {
-            *name = s;
-            return fd;
-        }
-        int e = errno;
-        free(s);
-        if (e != EEXIST) return io_error(err, target, e);
-    }
-    return io_error(err, target, EEXIST);
-}
-
-/* ---- buffered output ----------------------------------------------------- */
-
-static int write_all(int fd, const char *p, size_t n)
-{
-    while (n > 0) {
-        ssize_t k = write(fd, p, n);
-        if (k < 0 && errno == EINTR) continue;
-        if (k < 0) return errno;
-        if (k == 0) return EIO;
-        p += k;
-        n -= (size_t)k;
-    }
-    return 0;
-}
-
-/* The first failure sticks in werr; later output is dropped until someone
- * reports it, so callers check once per chunk rather than once per line. */
-static void flush(nn_obj_writer *w)
-{
-    if (!w->werr && w->len) w->werr = write_all(w->fd, w->buf, w->len);
-    w->len = 0;
-}
-
-static void put(nn_obj_writer *w, const char *s, size_t n)
-{
-    if (w->len + n > NN_OBJ_BUF) flush(w);
-    if (n > NN_OBJ_BUF) {
-        if (!w->werr) w->werr = write_all(w->fd, s, n);
-        return;
-    }
-    memcpy(w->buf + w->len, s, n);
-    w->len += n;
-}
-
-static void put_str(nn_obj_writer *w, const char *s) { put(w, s, strlen(s)); }
-
 static int fmt_u64(char *p, uint64_t v)
 {
     char tmp[24];
@@ -166,30 +57,16 @@ static int fmt_u64(char *p, uint64_t v)
     return n;
 }
 
-/* Closes the file being written, reporting a failed write or close. */
-static int finish_file(nn_obj_writer *w, const char *path, nn_error *err)
-{
-    flush(w);
-    int e = w->werr;
-    if (close(w->fd) != 0 && !e) e = errno;
-    w->fd = -1;
-    return e ? io_error(err, path, e) : 0;
-}
-
 /* ---- the writer ---------------------------------------------------------- */
 
 static void writer_free(nn_obj_writer *w)
 {
-    if (w->fd >= 0) close(w->fd);
-    if (w->tmp_obj) unlink(w->tmp_obj);
-    if (w->tmp_mtl) unlink(w->tmp_mtl);
+    nn_file_abort(w->obj); /* removes whatever temporaries were not renamed */
+    nn_file_abort(w->mtl);
     for (int i = 0; i < w->nmats; i++) free(w->mats[i]);
     free(w->mats);
-    free(w->tmp_obj);
-    free(w->tmp_mtl);
     free(w->path);
     free(w->mtl_path);
-    free(w->buf);
     free(w);
 }
 
@@ -207,24 +84,21 @@ nn_obj_writer *nn_obj_open(const char *path, int precision, nn_error *err)
     if (check_open_args(path, precision, err)) return NULL;
     nn_obj_writer *w = calloc(1, sizeof *w);
     if (!w) return nn_error_set(err, "%s: out of memory", path), NULL;
-    w->fd = -1;
     w->prec = precision;
-    w->path = str_cat3(path, "", "");
+    w->path = str_dup(path);
     w->mtl_path = mtl_path_for(path);
-    w->buf = malloc(NN_OBJ_BUF);
-    if (!w->path || !w->mtl_path || !w->buf) {
+    if (!w->path || !w->mtl_path) {
         writer_free(w);
         return nn_error_set(err, "%s: out of memory", path), NULL;
     }
     w->mtl_base = base_name(w->mtl_path);
-    w->fd = create_temp(w->path, w, &w->tmp_obj, err);
-    if (w->fd < 0) {
+    if (!(w->obj = nn_file_open(w->path, err))) {
         writer_free(w);
         return NULL;
     }
-    put_str(w, "# nurnie\nmtllib ");
-    put_str(w, w->mtl_base);
-    put_str(w, "\n");
+    nn_file_puts(w->obj, "# nurnie\nmtllib ");
+    nn_file_puts(w->obj, w->mtl_base);
+    nn_file_putc(w->obj, '\n');
     return w;
 }
 
@@ -240,7 +114,7 @@ static int note_material(nn_obj_writer *w, const char *name)
         w->mats = p;
         w->cap_mats = cap;
     }
-    w->mats[w->nmats] = str_cat3(name, "", "");
+    w->mats[w->nmats] = str_dup(name);
     if (!w->mats[w->nmats]) return -1;
     w->nmats++;
     return 0;
@@ -248,16 +122,16 @@ static int note_material(nn_obj_writer *w, const char *name)
 
 /* `o <name>`: whitespace would end the name early in most readers, and '#'
  * starts a comment in some. */
-static void put_object(nn_obj_writer *w, const char *name)
+static void put_object(nn_file *out, const char *name)
 {
-    put_str(w, "o ");
+    nn_file_puts(out, "o ");
     if (!*name) name = "mesh";
     for (const char *p = name; *p; p++) {
         char c = *p;
         if ((unsigned char)c <= ' ' || c == 0x7f || c == '#') c = '_';
-        put(w, &c, 1);
+        nn_file_putc(out, c);
     }
-    put(w, "\n", 1);
+    nn_file_putc(out, '\n');
 }
 
 static void put_vertices(nn_obj_writer *w, const nn_mesh *m)
@@ -272,7 +146,7 @@ static void put_vertices(nn_obj_writer *w, const nn_mesh *m)
             n += nn_fmt_fixed(line + n, p[k], w->prec);
         }
         line[n++] = '\n';
-        put(w, line, (size_t)n);
+        nn_file_put(w->obj, line, (size_t)n);
     }
 }
 
@@ -285,9 +159,9 @@ static int put_faces(nn_obj_writer *w, const nn_mesh *m, nn_error *err)
         if (f->material != cur) {
             cur = f->material;
             if (note_material(w, m->materials[cur])) return nn_error_set(err, "%s: out of memory", w->path);
-            put_str(w, "usemtl ");
-            put_str(w, m->materials[cur]);
-            put(w, "\n", 1);
+            nn_file_puts(w->obj, "usemtl ");
+            nn_file_puts(w->obj, m->materials[cur]);
+            nn_file_putc(w->obj, '\n');
         }
         int n = 0;
         line[n++] = 'f';
@@ -296,23 +170,23 @@ static int put_faces(nn_obj_writer *w, const nn_mesh *m, nn_error *err)
             n += fmt_u64(line + n, w->nverts + m->index[f->first + k] + 1);
         }
         line[n++] = '\n';
-        put(w, line, (size_t)n);
+        nn_file_put(w->obj, line, (size_t)n);
     }
     return 0;
 }
 
 int nn_obj_write_mesh(nn_obj_writer *w, const nn_mesh *m, nn_error *err)
 {
-    if (w->werr) return io_error(err, w->path, w->werr);
+    if (nn_file_check(w->obj, err)) return -1;
     if (m->nfaces == 0) return 0;
-    put_object(w, m->name);
+    put_object(w->obj, m->name);
     put_vertices(w, m);
     if (put_faces(w, m, err)) return -1;
     w->nverts += m->nverts;
-    return w->werr ? io_error(err, w->path, w->werr) : 0;
+    return nn_file_check(w->obj, err);
 }
 
-static void put_rgb(nn_obj_writer *w, const char *key, const float rgb[3])
+static void put_rgb(nn_file *out, const char *key, const float rgb[3])
 {
     char line[128];
     int n = (int)strlen(key);
@@ -322,47 +196,26 @@ static void put_rgb(nn_obj_writer *w, const char *key, const float rgb[3])
         n += nn_fmt_fixed(line + n, rgb[k], 4);
     }
     line[n++] = '\n';
-    put(w, line, (size_t)n);
+    nn_file_put(out, line, (size_t)n);
 }
 
 static int write_mtl(nn_obj_writer *w, nn_error *err)
 {
-    w->fd = create_temp(w->mtl_path, w, &w->tmp_mtl, err);
-    if (w->fd < 0) return -1;
-    put_str(w, "# nurnie\n");
+    nn_file *out = w->mtl = nn_file_open(w->mtl_path, err);
+    if (!out) return -1;
+    nn_file_puts(out, "# nurnie\n");
     for (int i = 0; i < w->nmats; i++) {
         float rgb[3];
         nn_material_color(w->mats[i], rgb);
-        put_str(w, "\nnewmtl ");
-        put_str(w, w->mats[i]);
-        put(w, "\n", 1);
-        put_rgb(w, "Kd", rgb);
+        nn_file_puts(out, "\nnewmtl ");
+        nn_file_puts(out, w->mats[i]);
+        nn_file_putc(out, '\n');
+        put_rgb(out, "Kd", rgb);
         float ambient[3] = {rgb[0] * 0.2f, rgb[1] * 0.2f, rgb[2] * 0.2f}; /* a full Ka washes viewers out */
-        put_rgb(w, "Ka", ambient);
-        put_str(w, "Ks 0 0 0\nd 1\nillum 1\n");
+        put_rgb(out, "Ka", ambient);
+        nn_file_puts(out, "Ks 0 0 0\nd 1\nillum 1\n");
     }
-    return finish_file(w, w->mtl_path, err);
-}
-
-/* A hard link to the existing MTL, so that it can be put back if the OBJ
- * cannot follow it into place. NULL when there is none to keep; `none` tells
- * whether there was no MTL at all (rather than a link that could not be made,
- * say on a file system without hard links). */
-static char *backup_mtl(nn_obj_writer *w, int *none)
-{
-    *none = 0;
-    for (int attempt = 0; attempt < NN_TEMP_TRIES; attempt++) {
-        char *s = temp_name(w->mtl_path, w, attempt + NN_TEMP_TRIES);
-        if (!s) return NULL;
-        if (link(w->mtl_path, s) == 0) return s;
-        int e = errno;
-        free(s);
-        if (e != EEXIST) {
-            *none = e == ENOENT;
-            return NULL;
-        }
-    }
-    return NULL;
+    return nn_file_close(out, err);
 }
 
 /* Undoes the MTL's rename when the OBJ could not follow. Best effort (we are
@@ -374,25 +227,14 @@ static void restore_mtl(nn_obj_writer *w, const char *bak, int none)
     else if (none) unlink(w->mtl_path);
 }
 
-/* MTL first, so that whoever sees the new OBJ also finds its materials. */
+/* MTL first, so that whoever sees the new OBJ also finds its materials; a
+ * hard link keeps the old MTL, to put back if the OBJ cannot follow. */
 static int install(nn_obj_writer *w, nn_error *err)
 {
     int none;
-    char *bak = backup_mtl(w, &none);
-    int rc = 0;
-    if (rename(w->tmp_mtl, w->mtl_path) != 0) {
-        rc = io_error(err, w->mtl_path, errno);
-    } else {
-        free(w->tmp_mtl);
-        w->tmp_mtl = NULL;
-        if (rename(w->tmp_obj, w->path) != 0) {
-            rc = io_error(err, w->path, errno);
-            restore_mtl(w, bak, none);
-        } else {
-            free(w->tmp_obj);
-            w->tmp_obj = NULL;
-        }
-    }
+    char *bak = nn_file_backup(w->mtl_path, &none);
+    int rc = nn_file_install(w->mtl, err);
+    if (rc == 0 && (rc = nn_file_install(w->obj, err)) != 0) restore_mtl(w, bak, none);
     if (bak) {
         unlink(bak); /* already gone if it was renamed back */
         free(bak);
@@ -403,7 +245,7 @@ static int install(nn_obj_writer *w, nn_error *err)
 int nn_obj_commit(nn_obj_writer *w, nn_error *err)
 {
     if (!w) return nn_error_set(err, "OBJ output: no writer to commit");
-    int rc = finish_file(w, w->path, err);
+    int rc = nn_file_close(w->obj, err);
     if (rc == 0) rc = write_mtl(w, err);
     if (rc == 0) rc = install(w, err);
     writer_free(w); /* unlinks whatever temporaries were not renamed */

@@ -50,6 +50,15 @@ static void push_new_mesh(lua_State *L, const nn_node *node, nn_xform xf)
     lua_replace(L, -2);
 }
 
+static void push_new_layout(lua_State *L, int node)
+{
+    nn_push_layout(L, NULL);
+    nn_layout *l = nn_layout_new(node);
+    if (!l) luaL_error(L, "out of memory");
+    nn_push_layout(L, l);
+    lua_replace(L, -2);
+}
+
 static void push_sets(lua_State *L, const nn_run_config *cfg)
 {
     lua_createtable(L, cfg->nsets, 0);
@@ -71,16 +80,35 @@ static void set_limits(lua_State *L, const nn_run_config *cfg)
     lua_setfield(L, LUA_REGISTRYINDEX, NN_FACE_BUDGET_KEY);
 }
 
-/* The job table handed to scripts/nurnie/job.lua; leaves the node's mesh and
- * the partner's (or nil) below it. */
-static void push_job(lua_State *L, const job_args *a)
+/* What a job hands back: the node's mesh and layout, and its partner's (or
+ * nil), the partner's in the node's own coordinates. */
+#define JOB_RESULTS 4
+
+static void push_results(lua_State *L, const job_args *a)
 {
     const nn_node *node = &a->f->nodes[a->idx];
     int partner = node->partner;
     push_new_mesh(L, node, nn_xform_node(node, -1));
     if (partner >= 0) push_new_mesh(L, &a->f->nodes[partner], nn_xform_node(node, a->f->symmetry));
     else lua_pushnil(L);
-    lua_createtable(L, 0, 12);
+    push_new_layout(L, a->idx);
+    if (partner >= 0) push_new_layout(L, a->idx);
+    else lua_pushnil(L);
+}
+
+static void set_result(lua_State *L, int result, const char *key)
+{
+    lua_pushvalue(L, result);
+    lua_setfield(L, -2, key);
+}
+
+/* The job table handed to scripts/nurnie/job.lua, above the results. */
+static void push_job(lua_State *L, const job_args *a)
+{
+    const nn_node *node = &a->f->nodes[a->idx];
+    int partner = node->partner;
+    int results = lua_gettop(L) - JOB_RESULTS + 1;
+    lua_createtable(L, 0, 16);
     set_string(L, "style", a->cfg->style_path);
     set_string(L, "frame", a->f->path);
     lua_pushinteger(L, (lua_Integer)a->cfg->seed);
@@ -91,10 +119,10 @@ static void push_job(lua_State *L, const job_args *a)
         nn_push_node(L, a->f, partner);
         lua_setfield(L, -2, "partner");
     }
-    lua_pushvalue(L, -3);
-    lua_setfield(L, -2, "mesh");
-    lua_pushvalue(L, -2);
-    lua_setfield(L, -2, "partner_mesh");
+    set_result(L, results, "mesh");
+    set_result(L, results + 1, "partner_mesh");
+    set_result(L, results + 2, "layout");
+    set_result(L, results + 3, "partner_layout");
     nn_push_rng(L, a->cfg->seed, node->name, "style");
     nn_bind_math_random(L, -1);
     lua_setfield(L, -2, "rng");
@@ -118,11 +146,12 @@ static int job_main(lua_State *L)
     lua_getfield(L, -1, "run");
     lua_remove(L, -2);
     if (!lua_isfunction(L, -1)) return luaL_error(L, "scripts/nurnie/job.lua has no 'run' function");
-    push_job(L, a);             /* run, mesh, partner_mesh, job */
-    lua_rotate(L, 1, -1);       /* mesh, partner_mesh, job, run */
-    lua_insert(L, 3);           /* mesh, partner_mesh, run, job */
+    push_results(L, a);         /* run, results... */
+    push_job(L, a);             /* run, results..., job */
+    lua_rotate(L, 1, -1);       /* results..., job, run */
+    lua_insert(L, -2);          /* results..., run, job */
     lua_call(L, 1, 0);
-    return 2;
+    return JOB_RESULTS;
 }
 
 static int run_protected(lua_State *L, lua_CFunction fn, void *arg, int nres, nn_error *err, char **trace)
@@ -140,10 +169,12 @@ int nn_job_run(const nn_run_config *cfg, const nn_frame *f, int idx, nn_job_resu
     lua_State *L = new_state(cfg, cfg->style_path, err);
     if (!L) return 1;
     job_args a = {cfg, f, idx};
-    int status = run_protected(L, job_main, &a, 2, err, trace);
+    int status = run_protected(L, job_main, &a, JOB_RESULTS, err, trace);
     if (status == LUA_OK) {
-        out->mesh[0] = nn_take_mesh(L, -2);
-        out->mesh[1] = nn_take_mesh(L, -1);
+        out->mesh[0] = nn_take_mesh(L, -4);
+        out->mesh[1] = nn_take_mesh(L, -3);
+        out->layout[0] = nn_take_layout(L, -2);
+        out->layout[1] = nn_take_layout(L, -1);
     }
     nn_sandbox_close(L);
     if (status == LUA_ERRMEM && !strstr(err->msg, "--max-memory")) return 1;
@@ -152,9 +183,12 @@ int nn_job_run(const nn_run_config *cfg, const nn_frame *f, int idx, nn_job_resu
 
 void nn_job_result_free(nn_job_result *r)
 {
-    nn_mesh_free(r->mesh[0]);
-    nn_mesh_free(r->mesh[1]);
-    r->mesh[0] = r->mesh[1] = NULL;
+    for (int k = 0; k < 2; k++) {
+        nn_mesh_free(r->mesh[k]);
+        nn_layout_free(r->layout[k]);
+        r->mesh[k] = NULL;
+        r->layout[k] = NULL;
+    }
 }
 
 static int test_main(lua_State *L)

@@ -8,6 +8,7 @@
 
 #include "nn_error.h"
 #include "nn_frame.h"
+#include "nn_layout.h"
 #include "nn_mesh.h"
 
 typedef struct nn_run_config {
@@ -27,6 +28,7 @@ typedef struct nn_run_config {
 
 typedef struct nn_job_result {
     nn_mesh *mesh[2];               /* the node's, and its partner's or NULL */
+    nn_layout *layout[2];           /* the same; the partner's in the node's coordinates */
 } nn_job_result;
 
 /* Runs the style on primary node `idx` of f. Returns 0; 2 when the style or

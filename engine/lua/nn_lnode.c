@@ -95,19 +95,39 @@ static int node_point(lua_State *L)
     return 3;
 }
 
+/* node:mirror_point(s, t) -> s', t': where the mirror image of a local point
+ * lies in the partner's local coordinates (the point itself when unpaired). */
+static int node_mirror_point(lua_State *L)
+{
+    const nn_node *n = check_node(L, 1, NULL);
+    double s = luaL_checknumber(L, 2), t = luaL_checknumber(L, 3);
+    const double *m = n->mirror_map;
+    if (n->partner < 0) {
+        lua_pushnumber(L, s);
+        lua_pushnumber(L, t);
+    } else {
+        lua_pushnumber(L, m[0] * s + m[1] * t + m[2]);
+        lua_pushnumber(L, m[3] * s + m[4] * t + m[5]);
+    }
+    return 2;
+}
+
 static void push_seam(lua_State *L, const nn_frame *f, const nn_seam *s, int self)
 {
     int mine_a = s->a == self;
-    lua_createtable(L, 0, 3);
-    lua_pushstring(L, f->nodes[mine_a ? s->b : s->a].name);
+    int other = mine_a ? s->b : s->a;
+    lua_createtable(L, 0, 4);
+    lua_pushstring(L, f->nodes[other].name);
     lua_setfield(L, -2, "other");
+    lua_pushinteger(L, other + 1);
+    lua_setfield(L, -2, "other_order");
     lua_pushnumber(L, s->angle);
     lua_setfield(L, -2, "angle");
     push_numbers(L, mine_a ? s->a_seg : s->b_seg, 4);
     lua_setfield(L, -2, "segment");
 }
 
-/* node:seams() -> { {other=name, angle=degrees, segment={s0, t0, s1, t1}}, ... }
+/* node:seams() -> { {other=name, other_order=, angle=degrees, segment={s0, t0, s1, t1}}, ... }
  * in this node's local coordinates. */
 static int node_seams(lua_State *L)
 {
@@ -136,6 +156,7 @@ static int push_field(lua_State *L, const nn_frame *f, const nn_node *n, const c
 {
     if (!strcmp(key, "name")) lua_pushstring(L, n->name);
     else if (!strcmp(key, "index")) lua_pushinteger(L, n->src_index + 1);
+    else if (!strcmp(key, "order")) lua_pushinteger(L, (lua_Integer)(n - f->nodes) + 1);
     else if (!strcmp(key, "width")) lua_pushnumber(L, n->size[0]);
     else if (!strcmp(key, "height")) lua_pushnumber(L, n->size[1]);
     else if (!strcmp(key, "size")) push_numbers(L, n->size, 2);
@@ -191,7 +212,7 @@ static int node_eq(lua_State *L)
 
 static const luaL_Reg node_methods[] = {
     {"has_tag", node_has_tag}, {"point", node_point}, {"seams", node_seams},
-    {"params", node_params},   {NULL, NULL},
+    {"params", node_params},   {"mirror_point", node_mirror_point}, {NULL, NULL},
 };
 
 static const luaL_Reg node_meta[] = {

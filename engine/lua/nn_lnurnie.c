@@ -2,6 +2,7 @@
  * `require "nurnie"` returns. */
 #include <lauxlib.h>
 
+#include "nn_lgrid.h"
 #include "nn_lua.h"
 #include "nn_sandbox.h"
 
@@ -27,7 +28,11 @@ int nn_open_nurnie(lua_State *L)
     nn_open_rng(L);
     nn_open_mesh(L);
     nn_open_node(L);
+    nn_open_grid(L);
+    nn_open_layout(L);
     luaL_newlib(L, nurnie_functions);
+    nn_lgrid_register(L, -1);
+    nn_lsplit_register(L, -1);
     lua_pushliteral(L, NN_VERSION);
     lua_setfield(L, -2, "version");
     lua_pushvalue(L, -1);

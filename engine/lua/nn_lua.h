@@ -6,6 +6,7 @@
 #include <lua.h>
 
 #include "nn_frame.h"
+#include "nn_layout.h"
 #include "nn_mesh.h"
 #include "nn_rect.h"
 #include "nn_rng.h"
@@ -13,6 +14,7 @@
 #define NN_RNG_MT "nurnie.Rng"
 #define NN_MESH_MT "nurnie.Mesh"
 #define NN_NODE_MT "nurnie.Node"
+#define NN_LAYOUT_MT "nurnie.Layout"
 
 /* Registry key of the largest face count a mesh may reach (an integer). */
 #define NN_FACE_BUDGET_KEY "nurnie.face_budget"
@@ -23,6 +25,7 @@ int nn_open_nurnie(lua_State *L);
 void nn_open_rng(lua_State *L);
 void nn_open_mesh(lua_State *L);
 void nn_open_node(lua_State *L);
+void nn_open_layout(lua_State *L);
 
 /* A new Rng userdata for the stream (seed, node, phase). */
 nn_rng *nn_push_rng(lua_State *L, uint64_t seed, const char *node, const char *phase);
@@ -34,6 +37,10 @@ void nn_push_mesh(lua_State *L, nn_mesh *m);
 /* Takes the mesh back from a Mesh userdata so it outlives the state; NULL if
  * it was freed. */
 nn_mesh *nn_take_mesh(lua_State *L, int idx);
+
+/* A Layout userdata owning l; nn_take_layout takes it back (NULL if freed). */
+void nn_push_layout(lua_State *L, nn_layout *l);
+nn_layout *nn_take_layout(lua_State *L, int idx);
 
 /* A Node userdata for node `idx` of f; f must outlive the state. */
 void nn_push_node(lua_State *L, const nn_frame *f, int idx);

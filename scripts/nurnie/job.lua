@@ -77,6 +77,8 @@ local function new_context(j, style, merged)
     partner = j.partner,
     mesh = j.mesh,
     partner_mesh = j.partner and j.partner_mesh or nil,
+    layout = j.layout,
+    partner_layout = j.partner and j.partner_layout or nil,
     rng = j.rng,
     seed = j.seed,
   }, Context)

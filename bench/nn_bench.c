@@ -1,0 +1,124 @@
+/* nn_bench: what `make bench` prints. Generates frames in memory, runs the
+ * engine's jobs on them in this process with no output, and prints figures
+ * beside a baseline measured in the same run. Asserts nothing. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "nn_frame.h"
+#include "nn_job.h"
+#include "nn_split.h"
+
+#ifndef NN_SOURCE_DIR
+#define NN_SOURCE_DIR "."
+#endif
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* A frame of `count` square nodes of side `side` facing +y, in pairs mirrored
+ * across x = 0 (one node alone when count is 1), as JSON text. */
+static char *grid_frame(int count, double side)
+{
+    size_t cap = (size_t)count * 160 + 128, n = 0;
+    char *buf = malloc(cap);
+    if (!buf) return NULL;
+    n += (size_t)snprintf(buf + n, cap - n, "{\"nurnie_frame\": 1, \"symmetry\": \"%s\", \"nodes\": [",
+                          count > 1 ? "x" : "none");
+    for (int i = 0; i < count; i++) {
+        double x = i % 2 ? -0.5 - side : 0.5, z = (double)(i / 2) * (side + 1);
+        n += (size_t)snprintf(buf + n, cap - n,
+                              "%s{\"name\": \"n%d\", \"origin\": [%g, 0, %g], \"u\": [0, 0, 1], \"v\": [1, 0, 0], "
+                              "\"size\": [%g, %g]}",
+                              i ? ", " : "", i, x, z, side, side);
+    }
+    snprintf(buf + n, cap - n, "]}");
+    return buf;
+}
+
+typedef struct figures {
+    double seconds;
+    size_t panels, nodes;
+} figures;
+
+static int run_frame(const nn_run_config *cfg, const nn_frame *f, figures *out)
+{
+    double t0 = now();
+    memset(out, 0, sizeof *out);
+    for (int i = 0; i < f->nnodes; i++) {
+        if (!f->nodes[i].primary) continue;
+        nn_job_result r;
+        nn_error err;
+        char *trace = NULL;
+        if (nn_job_run(cfg, f, i, &r, &err, &trace) != 0) {
+            fprintf(stderr, "nn_bench: %s\n%s\n", err.msg, trace ? trace : "");
+            free(trace);
+            return -1;
+        }
+        for (int k = 0; k < 2; k++) out->panels += r.layout[k] ? r.layout[k]->npanels : 0;
+        nn_job_result_free(&r);
+    }
+    out->seconds = now() - t0;
+    out->nodes = (size_t)f->nnodes;
+    return 0;
+}
+
+/* The baseline: allocating and filling as many rectangles, nothing else. */
+static double baseline(size_t count)
+{
+    double t0 = now();
+    nn_panels p = {0};
+    for (size_t i = 0; i < count; i++) {
+        if (p.n == p.cap) {
+            p.cap = p.cap ? p.cap * 2 : 16;
+            p.r = realloc(p.r, p.cap * sizeof *p.r);
+            if (!p.r) return -1;
+        }
+        p.r[p.n++] = (nn_rect){(double)i, 0, (double)i + 1, 1};
+    }
+    volatile double sink = p.r[count / 2].u0;
+    (void)sink;
+    nn_panels_free(&p);
+    return now() - t0;
+}
+
+static void layout_row(const nn_run_config *cfg, const char *label, int count, double side)
+{
+    char *text = grid_frame(count, side);
+    nn_error err;
+    nn_frame *f = text ? nn_frame_parse(text, strlen(text), label, &err) : NULL;
+    free(text);
+    if (!f) {
+        fprintf(stderr, "nn_bench: %s: %s\n", label, text ? err.msg : "out of memory");
+        return;
+    }
+    figures fig;
+    if (run_frame(cfg, f, &fig) == 0) {
+        double base = baseline(fig.panels);
+        printf("%-24s %6zu %10zu %9.3f %12.0f %12.0f %8.0fx\n", label, fig.nodes, fig.panels, fig.seconds,
+               fig.panels / fig.seconds, fig.panels / base, fig.seconds / base);
+    }
+    nn_frame_free(f);
+}
+
+int main(int argc, char **argv)
+{
+    int quick = argc > 1 && !strcmp(argv[1], "--quick");
+    char style[4096], scripts[4096], rules[4096];
+    snprintf(style, sizeof style, "%s/bench/layout.lua", NN_SOURCE_DIR);
+    snprintf(scripts, sizeof scripts, "%s/scripts", NN_SOURCE_DIR);
+    snprintf(rules, sizeof rules, "%s/rules", NN_SOURCE_DIR);
+    const char *packs[] = {rules};
+    nn_run_config cfg = {.style_path = style, .scripts_dir = scripts, .pack_dirs = packs, .npacks = 1, .seed = 1};
+    printf("layout (grid, pattern cells, sub-panels, seams), 1 thread; baseline: allocating as many rectangles\n");
+    printf("%-24s %6s %10s %9s %12s %12s %9s\n", "frame", "nodes", "sub-panels", "seconds", "panels/s",
+           "baseline/s", "ratio");
+    layout_row(&cfg, "one large node", 1, quick ? 400 : 1600);
+    layout_row(&cfg, "many nodes (pairs)", quick ? 40 : 400, 96);
+    return 0;
+}

@@ -1,0 +1,245 @@
+#include "nn_file.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "nn_fmt.h"
+
+/* Big enough that an output of many megabytes costs a few hundred write(2)
+ * calls, small enough to keep one per thread. */
+#define NN_FILE_BUF ((size_t)1 << 20)
+#define NN_TEMP_TRIES 100
+
+struct nn_file {
+    char *path;  /* the target */
+    char *tmp;   /* the temporary, until renamed into place; then NULL */
+    int fd;      /* open on tmp, or -1 once closed */
+    int werr;    /* errno of the first failed write, 0 while all is well */
+    char *buf;
+    size_t len;
+};
+
+/* ---- errors -------------------------------------------------------------- */
+
+int nn_file_error(nn_error *err, const char *path, int e)
+{
+    char msg[256];
+    if (strerror_r(e, msg, sizeof msg) != 0) snprintf(msg, sizeof msg, "error %d", e);
+    return nn_error_set(err, "%s: %s", path, msg);
+}
+
+/* ---- temporary names ----------------------------------------------------- */
+
+static const char *base_name(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    return slash ? slash + 1 : path;
+}
+
+static char *dup_str(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *d = malloc(n);
+    if (d) memcpy(d, s, n);
+    return d;
+}
+
+/* SplitMix64's finaliser: spreads a weak seed over all 64 bits. */
+static uint64_t mix64(uint64_t z)
+{
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+    return z ^ (z >> 31);
+}
+
+/* "<dir>/.<base>.XXXXXX" beside `target`, the X drawn from a seed that differs
+ * per process, call, caller and attempt (no shared state between threads). */
+static char *temp_name(const char *target, const void *who, int attempt)
+{
+    static const char alnum[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+    struct timespec ts;
+    clock_gettime(CLOCK_REALTIME, &ts);
+    uint64_t z = mix64((uint64_t)getpid() ^ ((uint64_t)ts.tv_nsec << 20) ^ (uint64_t)ts.tv_sec ^
+                       (uint64_t)(uintptr_t)who ^ ((uint64_t)attempt << 48));
+    char x[8] = ".XXXXXX";
+    for (int i = 1; i < 7; i++, z /= 62) x[i] = alnum[z % 62];
+    const char *base = base_name(target);
+    size_t dir = (size_t)(base - target);
+    char *s = malloc(dir + strlen(base) + sizeof x + 1);
+    if (!s) return NULL;
+    memcpy(s, target, dir);
+    s[dir] = '.';
+    strcpy(s + dir + 1, base);
+    strcat(s, x);
+    return s;
+}
+
+/* open(2) with O_EXCL rather than mkstemp, so the file gets the usual
+ * 0666 & ~umask mode instead of 0600: it becomes the user's output once
+ * renamed. */
+static int create_temp(nn_file *f, nn_error *err)
+{
+    for (int attempt = 0; attempt < NN_TEMP_TRIES; attempt++) {
+        char *s = temp_name(f->path, f, attempt);
+        if (!s) return nn_error_set(err, "%s: out of memory", f->path);
+        int fd = open(s, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd >= 0) {
+            f->tmp = s;
+            f->fd = fd;
+            return 0;
+        }
+        int e = errno;
+        free(s);
+        if (e != EEXIST) return nn_file_error(err, f->path, e);
+    }
+    return nn_file_error(err, f->path, EEXIST);
+}
+
+char *nn_file_backup(const char *path, int *none)
+{
+    *none = 0;
+    for (int attempt = 0; attempt < NN_TEMP_TRIES; attempt++) {
+        /* Offset the attempts so they never retrace a writer's own temporaries. */
+        char *s = temp_name(path, path, attempt + NN_TEMP_TRIES);
+        if (!s) return NULL;
+        if (link(path, s) == 0) return s;
+        int e = errno;
+        free(s);
+        if (e != EEXIST) {
+            *none = e == ENOENT;
+            return NULL;
+        }
+    }
+    return NULL;
+}
+
+/* ---- opening and closing ------------------------------------------------- */
+
+nn_file *nn_file_open(const char *path, nn_error *err)
+{
+    if (!path || !*path) return nn_error_set(err, "output: the path is empty"), NULL;
+    if (!*base_name(path)) return nn_error_set(err, "%s: not a file name (ends with '/')", path), NULL;
+    nn_file *f = calloc(1, sizeof *f);
+    if (!f) return nn_error_set(err, "%s: out of memory", path), NULL;
+    f->fd = -1;
+    f->path = dup_str(path);
+    f->buf = malloc(NN_FILE_BUF);
+    if (!f->path || !f->buf) {
+        nn_file_abort(f);
+        return nn_error_set(err, "%s: out of memory", path), NULL;
+    }
+    if (create_temp(f, err)) {
+        nn_file_abort(f);
+        return NULL;
+    }
+    return f;
+}
+
+const char *nn_file_path(const nn_file *f) { return f->path; }
+
+void nn_file_abort(nn_file *f)
+{
+    if (!f) return;
+    if (f->fd >= 0) close(f->fd);
+    if (f->tmp) unlink(f->tmp);
+    free(f->tmp);
+    free(f->path);
+    free(f->buf);
+    free(f);
+}
+
+/* ---- buffered output ----------------------------------------------------- */
+
+static int write_all(int fd, const char *p, size_t n)
+{
+    while (n > 0) {
+        ssize_t k = write(fd, p, n);
+        if (k < 0 && errno == EINTR) continue;
+        if (k < 0) return errno;
+        if (k == 0) return EIO;
+        p += k;
+        n -= (size_t)k;
+    }
+    return 0;
+}
+
+/* The first failure sticks in werr; later output is dropped. */
+static void flush(nn_file *f)
+{
+    if (!f->werr && f->len) f->werr = write_all(f->fd, f->buf, f->len);
+    f->len = 0;
+}
+
+void nn_file_put(nn_file *f, const char *s, size_t n)
+{
+    if (f->werr) return;
+    if (f->fd < 0) { /* closed: misuse must not reach a recycled descriptor */
+        f->werr = EBADF;
+        return;
+    }
+    if (f->len + n > NN_FILE_BUF) flush(f);
+    if (n > NN_FILE_BUF) {
+        if (!f->werr) f->werr = write_all(f->fd, s, n);
+        return;
+    }
+    memcpy(f->buf + f->len, s, n);
+    f->len += n;
+}
+
+void nn_file_puts(nn_file *f, const char *s) { nn_file_put(f, s, strlen(s)); }
+
+/* The common case without the call: most output is single characters and
+ * short numbers. */
+void nn_file_putc(nn_file *f, char c)
+{
+    if (f->fd >= 0 && f->len < NN_FILE_BUF) f->buf[f->len++] = c;
+    else nn_file_put(f, &c, 1);
+}
+
+void nn_file_fixed(nn_file *f, double x, int prec)
+{
+    char num[32];
+    nn_file_put(f, num, (size_t)nn_fmt_fixed(num, x, prec));
+}
+
+int nn_file_check(const nn_file *f, nn_error *err)
+{
+    return f->werr ? nn_file_error(err, f->path, f->werr) : 0;
+}
+
+int nn_file_close(nn_file *f, nn_error *err)
+{
+    if (f->fd < 0) return nn_file_check(f, err);
+    flush(f);
+    int e = f->werr;
+    if (close(f->fd) != 0 && !e) e = errno; /* NFS reports some write errors only here */
+    f->fd = -1;
+    free(f->buf); /* a writer may keep closed files until it installs them all */
+    f->buf = NULL;
+    if (e && !f->werr) f->werr = e;
+    return e ? nn_file_error(err, f->path, e) : 0;
+}
+
+int nn_file_install(nn_file *f, nn_error *err)
+{
+    if (!f->tmp || f->fd >= 0) return nn_error_set(err, "%s: not ready to install", f->path);
+    if (rename(f->tmp, f->path) != 0) return nn_file_error(err, f->path, errno);
+    free(f->tmp);
+    f->tmp = NULL;
+    return 0;
+}
+
+int nn_file_commit(nn_file *f, nn_error *err)
+{
+    if (!f) return nn_error_set(err, "output: no file to commit");
+    int rc = nn_file_close(f, err);
+    if (rc == 0) rc = nn_file_install(f, err);
+    nn_file_abort(f); /* removes the temporary unless it was renamed */
+    return rc;
+}

@@ -1,0 +1,60 @@
+/* nn_file: atomic output, shared by every writer (OBJ/MTL, layout JSON, SVG).
+ *
+ * Owns: a temporary file beside the target (O_CREAT|O_EXCL, a random hidden
+ * name, so it is on the same file system and rename(2) is atomic), buffered
+ * write(2) that keeps the first error and drops the rest, and the rename into
+ * place. A failed or abandoned output leaves nothing behind and never touches
+ * an existing file. Errors read "<path>: <strerror>", naming the target.
+ *
+ * One nn_file per thread; there is no shared state between them. */
+#ifndef NN_FILE_H
+#define NN_FILE_H
+
+#include <stddef.h>
+
+#include "nn_error.h"
+
+typedef struct nn_file nn_file;
+
+/* Creates the temporary beside `path` (mode 0666 & ~umask, like any output).
+ * NULL with err set on failure (an empty path, one ending with '/', a missing
+ * directory, ...). */
+nn_file *nn_file_open(const char *path, nn_error *err);
+
+/* Buffered output. After a failed write(2) everything is dropped until the
+ * error is reported, so callers check once per chunk, not once per line. */
+void nn_file_put(nn_file *f, const char *s, size_t n);
+void nn_file_puts(nn_file *f, const char *s);
+void nn_file_putc(nn_file *f, char c);
+/* x with up to `prec` decimals (nn_fmt_fixed). */
+void nn_file_fixed(nn_file *f, double x, int prec);
+
+/* 0 while every write so far succeeded, else -1 with err set. */
+int nn_file_check(const nn_file *f, nn_error *err);
+
+/* Flushes and closes the temporary, which stays (for writers that install
+ * several files together). 0, or -1 with err set; nn_file_abort still needed. */
+int nn_file_close(nn_file *f, nn_error *err);
+
+/* Renames the closed temporary onto the target. 0, or -1 with err set. */
+int nn_file_install(nn_file *f, nn_error *err);
+
+/* Close + install + free: the usual end. Frees f whatever happens; on failure
+ * the temporary is removed. */
+int nn_file_commit(nn_file *f, nn_error *err);
+
+/* Closes, removes the temporary unless installed, and frees. NULL is allowed. */
+void nn_file_abort(nn_file *f);
+
+const char *nn_file_path(const nn_file *f);
+
+/* A hard link to the existing file `path` under a fresh hidden name beside it,
+ * so that a writer replacing several files can put it back. NULL when there is
+ * none: *none tells whether `path` did not exist (rather than a link that could
+ * not be made, say on a file system without hard links). Free the name. */
+char *nn_file_backup(const char *path, int *none);
+
+/* Sets err to "<path>: <strerror(e)>"; returns -1. */
+int nn_file_error(nn_error *err, const char *path, int e);
+
+#endif

@@ -1,0 +1,130 @@
+/* nn_grid: a node's regular grid of cells and its pattern cells (paper §3.1). */
+#include "nn_grid.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+/* Neighbour offsets by direction: 0 = +u, 1 = +v, 2 = -u, 3 = -v. */
+static const int dir_di[4] = {1, 0, -1, 0};
+static const int dir_dj[4] = {0, 1, 0, -1};
+
+static int check_size(double x, const char *name, nn_error *err)
+{
+    if (!isfinite(x) || x <= 0) return nn_error_set(err, "%s must be a positive finite number, got %g", name, x);
+    return 0;
+}
+
+/* Cells along one side: as square as the node allows, at least one. Kept as a
+ * double so that an absurd ratio is still counted (and refused), not overflowed. */
+static double cells_along(double extent, double cell)
+{
+    double n = round(extent / cell);
+    return n < 1 ? 1 : n;
+}
+
+nn_grid *nn_grid_new(double width, double height, double cell, nn_error *err)
+{
+    if (check_size(width, "width", err) || check_size(height, "height", err) || check_size(cell, "cell", err))
+        return NULL;
+    double nu = cells_along(width, cell), nv = cells_along(height, cell);
+    if (!(nu * nv <= (double)NN_GRID_MAX_CELLS)) {
+        nn_error_set(err, "cell %g makes %.15g cells on a %g x %g node, more than the limit of %ld (raise cell)",
+                     cell, nu * nv, width, height, NN_GRID_MAX_CELLS);
+        return NULL;
+    }
+    nn_grid *g = malloc(sizeof *g);
+    if (!g) {
+        nn_error_set(err, "out of memory");
+        return NULL;
+    }
+    g->nu = (int)nu;
+    g->nv = (int)nv;
+    g->du = width / g->nu;
+    g->dv = height / g->nv;
+    g->width = width;
+    g->height = height;
+    g->pattern = calloc((size_t)g->nu * (size_t)g->nv, 1);
+    if (!g->pattern) {
+        free(g);
+        nn_error_set(err, "out of memory");
+        return NULL;
+    }
+    return g;
+}
+
+void nn_grid_free(nn_grid *g)
+{
+    if (!g) return;
+    free(g->pattern);
+    free(g);
+}
+
+static int inside(const nn_grid *g, long long i, long long j)
+{
+    return i >= 0 && j >= 0 && i < g->nu && j < g->nv;
+}
+
+/* The far edges use the node's size itself, so the grid ends exactly on the
+ * node's border (nu * du can miss it by a rounding step). */
+static double edge_u(const nn_grid *g, int i) { return i >= g->nu ? g->width : i * g->du; }
+static double edge_v(const nn_grid *g, int j) { return j >= g->nv ? g->height : j * g->dv; }
+
+nn_rect nn_grid_cell(const nn_grid *g, int i, int j)
+{
+    nn_rect r = {edge_u(g, i), edge_v(g, j), edge_u(g, i + 1), edge_v(g, j + 1)};
+    return r;
+}
+
+int nn_grid_is_edge(const nn_grid *g, int i, int j)
+{
+    return inside(g, i, j) && (i == 0 || j == 0 || i == g->nu - 1 || j == g->nv - 1);
+}
+
+/* Outside the grid counts as "not a pattern cell", which is what masks and the
+ * stamping rule want at the border. */
+static int pattern_at(const nn_grid *g, long long i, long long j)
+{
+    return inside(g, i, j) && g->pattern[(size_t)j * (size_t)g->nu + (size_t)i];
+}
+
+int nn_grid_is_pattern(const nn_grid *g, int i, int j)
+{
+    return pattern_at(g, i, j);
+}
+
+static int touches_pattern(const nn_grid *g, long long i, long long j)
+{
+    for (int d = 0; d < 4; d++)
+        if (pattern_at(g, i + dir_di[d], j + dir_dj[d])) return 1;
+    return 0;
+}
+
+int nn_grid_can_stamp(const nn_grid *g, const int *offsets, int n, int i, int j)
+{
+    if (!g || !offsets || n <= 0) return 0;
+    for (int c = 0; c < n; c++) {
+        /* long long: an int offset added to an int anchor cannot overflow */
+        long long ci = (long long)i + offsets[2 * c], cj = (long long)j + offsets[2 * c + 1];
+        if (!inside(g, ci, cj) || pattern_at(g, ci, cj) || touches_pattern(g, ci, cj)) return 0;
+    }
+    return 1;
+}
+
+int nn_grid_stamp(nn_grid *g, const int *offsets, int n, int i, int j)
+{
+    /* Checked in full first, so a shape that does not fit marks nothing. */
+    if (!nn_grid_can_stamp(g, offsets, n, i, j)) return -1;
+    for (int c = 0; c < n; c++) {
+        size_t ci = (size_t)((long long)i + offsets[2 * c]), cj = (size_t)((long long)j + offsets[2 * c + 1]);
+        g->pattern[cj * (size_t)g->nu + ci] = 1;
+    }
+    return 0;
+}
+
+int nn_grid_mask(const nn_grid *g, int i, int j)
+{
+    int mask = 0;
+    for (int d = 0; d < 4; d++)
+        if (pattern_at(g, (long long)i + dir_di[d], (long long)j + dir_dj[d])) mask |= 1 << d;
+    return mask;
+}

@@ -1,0 +1,60 @@
+/* nn_grid: a node's regular grid of cells (paper §3.1), pattern-cell stamping
+ * and the neighbour classes of pattern cells (paper §3.2).
+ *
+ * Cells are as square as the node allows and fit it exactly: nu = max(1,
+ * round(width / cell)) columns along u, nv likewise along v. Cell (i, j), 0-based,
+ * covers [i du, (i+1) du] x [j dv, (j+1) dv]. Edge cells touch the node's border.
+ *
+ * Directions, for masks and rotations: 0 = +u, 1 = +v, 2 = -u, 3 = -v; bit d of
+ * a mask is set when the neighbour in direction d is a pattern cell. */
+#ifndef NN_GRID_H
+#define NN_GRID_H
+
+#include "nn_error.h"
+#include "nn_rect.h"
+
+#define NN_GRID_MAX_CELLS 50000000L
+
+enum nn_tile {
+    NN_TILE_NONE = 0,     /* no pattern neighbour */
+    NN_TILE_ONE = 1,      /* canonical: neighbour at +u */
+    NN_TILE_OPPOSITE = 2, /* canonical: +u and -u */
+    NN_TILE_ADJACENT = 3, /* canonical: +u and +v */
+    NN_TILE_THREE = 4,    /* canonical: +u, +v, -u (open at -v) */
+    NN_TILE_FOUR = 5,
+};
+
+typedef struct nn_grid {
+    int nu, nv;
+    double du, dv;
+    unsigned char *pattern; /* nu * nv, index j * nu + i: 1 for a pattern cell */
+    double width, height;   /* the node's size: the last cells end exactly here, not at nu * du */
+} nn_grid;
+
+/* NULL with err set for a non-positive or non-finite size or cell, or more than
+ * NN_GRID_MAX_CELLS cells (the message says how many and names `cell`). */
+nn_grid *nn_grid_new(double width, double height, double cell, nn_error *err);
+void nn_grid_free(nn_grid *g);
+
+nn_rect nn_grid_cell(const nn_grid *g, int i, int j);
+int nn_grid_is_edge(const nn_grid *g, int i, int j);
+int nn_grid_is_pattern(const nn_grid *g, int i, int j);
+
+/* A shape is n cells given as 2n offsets (di, dj) from an anchor. It fits at
+ * (i, j) when every cell is inside the grid and free, and no cell of it touches
+ * (4-neighbour) a pattern cell already there, so stamps stay distinct. */
+int nn_grid_can_stamp(const nn_grid *g, const int *offsets, int n, int i, int j);
+/* Marks the shape's cells as pattern cells; 0, or -1 when it does not fit. */
+int nn_grid_stamp(nn_grid *g, const int *offsets, int n, int i, int j);
+
+/* The neighbour mask of cell (i, j): bit d set when the neighbour in direction d
+ * is a pattern cell. */
+int nn_grid_mask(const nn_grid *g, int i, int j);
+
+/* The class of a mask and the rotation r (0..3, the smallest) such that turning
+ * the class's canonical arrangement by r quarter turns counter-clockwise
+ * (direction d -> (d + r) mod 4) gives the mask. */
+enum nn_tile nn_tile_classify(int mask, int *rotation);
+const char *nn_tile_name(enum nn_tile t); /* "none", "one", "opposite", "adjacent", "three", "four" */
+
+#endif

@@ -1,0 +1,89 @@
+/* nurnie.Layout: where a job records its cells and sub-panels for the layout
+ * drawing and dump. The userdata owns its nn_layout until the job runner takes
+ * it back (nn_take_layout). */
+#include <lauxlib.h>
+
+#include "nn_lua.h"
+
+typedef struct llayout {
+    nn_layout *l;
+} llayout;
+
+static nn_layout *check_layout(lua_State *L, int i)
+{
+    llayout *p = luaL_checkudata(L, i, NN_LAYOUT_MT);
+    if (!p->l) luaL_error(L, "attempt to use a freed layout");
+    return p->l;
+}
+
+void nn_push_layout(lua_State *L, nn_layout *l)
+{
+    llayout *p = lua_newuserdatauv(L, sizeof *p, 0);
+    p->l = l;
+    luaL_setmetatable(L, NN_LAYOUT_MT);
+}
+
+nn_layout *nn_take_layout(lua_State *L, int idx)
+{
+    llayout *p = luaL_testudata(L, idx, NN_LAYOUT_MT);
+    if (!p) return NULL;
+    nn_layout *l = p->l;
+    p->l = NULL;
+    return l;
+}
+
+/* layout:cell(rect, pattern, edge [, mask]) */
+static int layout_cell(lua_State *L)
+{
+    nn_layout *l = check_layout(L, 1);
+    nn_rect r = nn_check_rect(L, 2);
+    int pattern = lua_toboolean(L, 3), edge = lua_toboolean(L, 4);
+    lua_Integer mask = luaL_optinteger(L, 5, 0);
+    luaL_argcheck(L, mask >= 0 && mask <= 15, 5, "a mask is 0 to 15");
+    if (nn_layout_add_cell(l, r, pattern, edge, (int)mask) != 0) return luaL_error(L, "not enough memory");
+    return 0;
+}
+
+/* layout:panel(rect, blocked): a sub-panel of the cell recorded last */
+static int layout_panel(lua_State *L)
+{
+    nn_layout *l = check_layout(L, 1);
+    nn_rect r = nn_check_rect(L, 2);
+    if (l->ncells == 0) return luaL_error(L, "layout:panel before any layout:cell");
+    if (nn_layout_add_panel(l, r, lua_toboolean(L, 3)) != 0) return luaL_error(L, "not enough memory");
+    return 0;
+}
+
+/* layout:counts() -> cells, panels */
+static int layout_counts(lua_State *L)
+{
+    nn_layout *l = check_layout(L, 1);
+    lua_pushinteger(L, (lua_Integer)l->ncells);
+    lua_pushinteger(L, (lua_Integer)l->npanels);
+    return 2;
+}
+
+static int layout_gc(lua_State *L)
+{
+    llayout *p = luaL_checkudata(L, 1, NN_LAYOUT_MT);
+    nn_layout_free(p->l);
+    p->l = NULL;
+    return 0;
+}
+
+static const luaL_Reg layout_methods[] = {
+    {"cell", layout_cell}, {"panel", layout_panel}, {"counts", layout_counts}, {NULL, NULL},
+};
+
+static const luaL_Reg layout_meta[] = {
+    {"__gc", layout_gc}, {"__close", layout_gc}, {NULL, NULL},
+};
+
+void nn_open_layout(lua_State *L)
+{
+    luaL_newmetatable(L, NN_LAYOUT_MT);
+    luaL_setfuncs(L, layout_meta, 0);
+    luaL_newlib(L, layout_methods);
+    lua_setfield(L, -2, "__index");
+    lua_pop(L, 1);
+}

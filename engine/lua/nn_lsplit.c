@@ -1,0 +1,154 @@
+/* nurnie.split and nurnie.split_pair: the paper's sub-panel split, seen from
+ * Lua. Parameters come in a table under their public names; panels come back
+ * as lists of {u0, v0, u1, v1}.
+ *
+ * The core fills C arrays that Lua must copy; the arrays live in a box
+ * userdata marked to-be-closed, so an allocation failure while building the
+ * Lua lists (which raises) still frees them. */
+#include <limits.h>
+
+#include <lauxlib.h>
+
+#include "nn_lgrid.h"
+#include "nn_lua.h"
+#include "nn_split.h"
+
+#define PANELS_BOX_MT "nurnie.PanelsBox"
+
+typedef struct panels_box {
+    nn_panels a, b;
+} panels_box;
+
+static int box_close(lua_State *L)
+{
+    panels_box *x = luaL_checkudata(L, 1, PANELS_BOX_MT);
+    nn_panels_free(&x->a); /* idempotent: __close and then __gc both come here */
+    nn_panels_free(&x->b);
+    return 0;
+}
+
+static panels_box *push_box(lua_State *L)
+{
+    panels_box *x = lua_newuserdatauv(L, sizeof *x, 0);
+    nn_panels empty = {0};
+    x->a = x->b = empty;
+    luaL_setmetatable(L, PANELS_BOX_MT);
+    lua_toclose(L, -1);
+    return x;
+}
+
+/* Field `key` of the params table at arg, as a number; a missing field is an
+ * argument error unless `def` is given. The table may have an __index (merged
+ * parameters), so this is lua_getfield, not a raw get. */
+static lua_Number param_number(lua_State *L, int arg, const char *key, const lua_Number *def)
+{
+    if (lua_getfield(L, arg, key) == LUA_TNIL && def) {
+        lua_pop(L, 1);
+        return *def;
+    }
+    if (lua_isnil(L, -1)) luaL_argerror(L, arg, lua_pushfstring(L, "missing field '%s'", key));
+    int ok;
+    lua_Number x = lua_tonumberx(L, -1, &ok);
+    if (!ok) luaL_argerror(L, arg, lua_pushfstring(L, "field '%s' must be a number", key));
+    lua_pop(L, 1);
+    return x;
+}
+
+static int param_splits(lua_State *L, int arg)
+{
+    if (lua_getfield(L, arg, "splits") == LUA_TNIL) luaL_argerror(L, arg, "missing field 'splits'");
+    int ok;
+    lua_Integer n = lua_tointegerx(L, -1, &ok);
+    if (!ok) luaL_argerror(L, arg, "field 'splits' must be an integer");
+    lua_pop(L, 1);
+    /* Outside int, the core's range check cannot see the value; say it here. */
+    if (n < INT_MIN || n > INT_MAX) luaL_error(L, "splits must be in [0, 10000], got %I", n);
+    return (int)n;
+}
+
+static nn_split_params check_params(lua_State *L, int arg, int pair)
+{
+    static const lua_Number zero = 0;
+    luaL_checktype(L, arg, LUA_TTABLE);
+    nn_split_params p;
+    p.scale = param_number(L, arg, "split_scale", NULL);
+    p.aspect = param_number(L, arg, "split_aspect", NULL);
+    p.k = param_number(L, arg, "split_k", NULL);
+    p.splits = param_splits(L, arg);
+    p.min_panel = param_number(L, arg, "min_panel", NULL);
+    p.symmetric = pair ? param_number(L, arg, "symmetric_split", NULL) : 0;
+    p.symmetric_bias = pair ? param_number(L, arg, "symmetric_bias", &zero) : 0;
+    nn_error err;
+    if (nn_split_check(&p, &err)) luaL_error(L, "%s", err.msg);
+    return p;
+}
+
+static void push_rect(lua_State *L, nn_rect r)
+{
+    lua_createtable(L, 4, 0);
+    lua_pushnumber(L, r.u0);
+    lua_rawseti(L, -2, 1);
+    lua_pushnumber(L, r.v0);
+    lua_rawseti(L, -2, 2);
+    lua_pushnumber(L, r.u1);
+    lua_rawseti(L, -2, 3);
+    lua_pushnumber(L, r.v1);
+    lua_rawseti(L, -2, 4);
+}
+
+static void push_panels(lua_State *L, const nn_panels *ps)
+{
+    lua_createtable(L, ps->n <= INT_MAX ? (int)ps->n : 0, 0);
+    for (size_t i = 0; i < ps->n; i++) {
+        push_rect(L, ps->r[i]);
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+}
+
+/* nurnie.split(rect, params, rng) -> { rect, ... }
+ * params: split_scale, split_aspect, split_k, splits, min_panel */
+static int nurnie_split(lua_State *L)
+{
+    nn_rect cell = nn_check_rect(L, 1);
+    nn_split_params p = check_params(L, 2, 0);
+    nn_rng *rng = luaL_checkudata(L, 3, NN_RNG_MT);
+    panels_box *box = push_box(L);
+    nn_error err;
+    if (nn_split_cell(cell, &p, rng, &box->a, &err)) return luaL_error(L, "%s", err.msg);
+    push_panels(L, &box->a);
+    nn_panels_free(&box->a);
+    return 1;
+}
+
+/* nurnie.split_pair(rect, params, rng) -> list_a, list_b: a cell and its mirror
+ * partner's, both in the primary's coordinates. params as nurnie.split, plus
+ * symmetric_split and (optional, default 0) symmetric_bias. */
+static int nurnie_split_pair(lua_State *L)
+{
+    nn_rect cell = nn_check_rect(L, 1);
+    nn_split_params p = check_params(L, 2, 1);
+    nn_rng *rng = luaL_checkudata(L, 3, NN_RNG_MT);
+    panels_box *box = push_box(L);
+    nn_error err;
+    if (nn_split_pair(cell, &p, rng, &box->a, &box->b, &err)) return luaL_error(L, "%s", err.msg);
+    push_panels(L, &box->a);
+    push_panels(L, &box->b);
+    nn_panels_free(&box->a);
+    nn_panels_free(&box->b);
+    return 2;
+}
+
+void nn_lsplit_register(lua_State *L, int module_index)
+{
+    module_index = lua_absindex(L, module_index);
+    luaL_newmetatable(L, PANELS_BOX_MT);
+    lua_pushcfunction(L, box_close);
+    lua_setfield(L, -2, "__close");
+    lua_pushcfunction(L, box_close);
+    lua_setfield(L, -2, "__gc");
+    lua_pop(L, 1);
+    lua_pushcfunction(L, nurnie_split);
+    lua_setfield(L, module_index, "split");
+    lua_pushcfunction(L, nurnie_split_pair);
+    lua_setfield(L, module_index, "split_pair");
+}

@@ -1,0 +1,149 @@
+-- nurnie.layout: the layout half of the paper (§3, §3.1), one phase per step.
+--
+-- A job lays out a node, or a mirror pair in the node's own coordinates: the
+-- grid of cells, the pattern cells, the sub-panels of every other cell, and the
+-- panels blocked along concave seams. Each side of the job (the node, and its
+-- partner if any) gets its own sub-panels; cells and pattern cells are shared,
+-- so they are symmetric by construction.
+
+local nurnie = require "nurnie"
+local nomino = require "nurnie.nomino"
+
+local layout = {}
+
+local EPS = 1e-6
+
+local function new_side(node, mesh, record)
+  return { node = node, mesh = mesh, record = record, panels = {} }
+end
+
+--- Phase: the node's grid of cells, as square as the node allows.
+function layout.grid(ctx)
+  local grid = nurnie.grid(ctx.node.width, ctx.node.height, ctx.params.cell)
+  local nu, nv = grid:size()
+  local cells = {}
+  for j = 1, nv do
+    for i = 1, nu do
+      cells[#cells + 1] = { i = i, j = j, rect = grid:cell(i, j), edge = grid:is_edge(i, j), pattern = false }
+    end
+  end
+  ctx.grid, ctx.cells = grid, cells
+  ctx.sides = { new_side(ctx.node, ctx.mesh, ctx.layout) }
+  if ctx.partner then ctx.sides[2] = new_side(ctx.partner, ctx.partner_mesh, ctx.partner_layout) end
+end
+
+local function stamp_nominoes(ctx, shape, rng)
+  local p, grid = ctx.params, ctx.grid
+  local nu, nv = grid:size()
+  local wanted = math.floor(p.pattern_density * nu * nv / #shape + 0.5)
+  local placed, tries = 0, 20 * wanted
+  while placed < wanted and tries > 0 do
+    if grid:stamp(shape, rng:int(1, nu), rng:int(1, nv)) then placed = placed + 1 end
+    tries = tries - 1
+  end
+  return placed
+end
+
+--- Phase: one random n-omino, stamped at random free places until the share
+--- pattern_density of the cells is reserved; each pattern cell learns its
+--- neighbour class for the tile models.
+function layout.pattern(ctx)
+  local p = ctx.params
+  if p.pattern_density <= 0 then return end
+  local rng = ctx:stream("pattern")
+  ctx.nomino = nomino.random(p.nomino, rng)
+  ctx.pattern_count = stamp_nominoes(ctx, ctx.nomino, rng)
+  for _, cell in ipairs(ctx.cells) do
+    if ctx.grid:is_pattern(cell.i, cell.j) then
+      cell.pattern = true
+      cell.mask = ctx.grid:mask(cell.i, cell.j)
+      cell.class, cell.rotation = ctx.grid:class(cell.i, cell.j)
+    end
+  end
+end
+
+local function add_panels(side, cell, rects)
+  for _, r in ipairs(rects) do side.panels[#side.panels + 1] = { rect = r, cell = cell, blocked = false } end
+end
+
+--- Phase: every other cell split into sub-panels; a pair's cells together, each
+--- split mirrored on the partner with probability symmetric_split.
+function layout.subpanels(ctx)
+  local p, rng, sides = ctx.params, ctx:stream("split"), ctx.sides
+  for _, cell in ipairs(ctx.cells) do
+    if not cell.pattern then
+      if sides[2] then
+        local a, b = nurnie.split_pair(cell.rect, p, rng)
+        add_panels(sides[1], cell, a)
+        add_panels(sides[2], cell, b)
+      else
+        add_panels(sides[1], cell, nurnie.split(cell.rect, p, rng))
+      end
+    end
+  end
+end
+
+-- A segment in the job's coordinates: a partner's seams are mirrored back.
+local function job_segment(side, seg, mirrored)
+  if not mirrored then return seg end
+  local s0, t0 = side.node:mirror_point(seg[1], seg[2])
+  local s1, t1 = side.node:mirror_point(seg[3], seg[4])
+  return { s0, t0, s1, t1 }
+end
+
+-- The concave seams on which this side gives way: the node later in the frame
+-- yields, so that only one side of a valley receives geometry.
+local function yielding_seams(side, mirrored)
+  local list = {}
+  for _, seam in ipairs(side.node:seams()) do
+    if seam.angle < 180 - EPS and side.node.order > seam.other_order then
+      list[#list + 1] = job_segment(side, seam.segment, mirrored)
+    end
+  end
+  return list
+end
+
+local function overlap(a0, a1, b0, b1)
+  return math.min(math.max(a0, a1), math.max(b0, b1)) - math.max(math.min(a0, a1), math.min(b0, b1))
+end
+
+--- True when one of the rectangle's edges lies along the segment.
+function layout.touches(r, seg)
+  if math.abs(seg[1] - seg[3]) < EPS then
+    return (math.abs(r[1] - seg[1]) < EPS or math.abs(r[3] - seg[1]) < EPS) and overlap(r[2], r[4], seg[2], seg[4]) > EPS
+  end
+  if math.abs(seg[2] - seg[4]) < EPS then
+    return (math.abs(r[2] - seg[2]) < EPS or math.abs(r[4] - seg[2]) < EPS) and overlap(r[1], r[3], seg[1], seg[3]) > EPS
+  end
+  return false
+end
+
+--- Phase: sub-panels along a concave seam are blocked on the side that yields.
+function layout.seams(ctx)
+  for k, side in ipairs(ctx.sides) do
+    local seams = yielding_seams(side, k == 2)
+    if #seams > 0 then
+      for _, panel in ipairs(side.panels) do
+        for _, seg in ipairs(seams) do
+          if panel.cell.edge and layout.touches(panel.rect, seg) then panel.blocked = true end
+        end
+      end
+    end
+  end
+end
+
+--- Phase: the layout handed to the engine, for --layout and --dump-layout.
+function layout.record(ctx)
+  for _, side in ipairs(ctx.sides) do
+    local next_panel, panels = 1, side.panels
+    for _, cell in ipairs(ctx.cells) do
+      side.record:cell(cell.rect, cell.pattern, cell.edge, cell.mask or 0)
+      while panels[next_panel] and panels[next_panel].cell == cell do
+        side.record:panel(panels[next_panel].rect, panels[next_panel].blocked)
+        next_panel = next_panel + 1
+      end
+    end
+  end
+end
+
+return layout
