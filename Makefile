@@ -8,7 +8,7 @@ JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 DEPS      := cmake make gcc g++ pkg-config liblua5.4-dev libcjson-dev libtinyobjloader-dev check
 DEMO_FRAME ?= trench
 
-.PHONY: all deps build san demo test test-fast bench install clean
+.PHONY: all deps build san demo test test-fast bench kitbash install clean
 
 all: build
 
@@ -49,6 +49,10 @@ test: deps
 # The plain build's suite only, for a quick look while working.
 test-fast: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# Re-bakes the kitbash library from its part scripts (kitbash/src/*.lua).
+kitbash: build
+	./$(BUILD)/nurnie bake kitbash/src kitbash
 
 # Figures, not tests: each beside a baseline measured in the same run.
 bench: build

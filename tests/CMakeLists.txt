@@ -33,7 +33,6 @@ endforeach()
 
 # nn_objcheck: reads an OBJ back through tinyobjloader (what other tools use) and
 # checks counts and that every face of every connected piece faces outward.
-pkg_check_modules(TINYOBJ REQUIRED IMPORTED_TARGET tinyobjloader)
 add_executable(nn_objcheck ${CMAKE_CURRENT_SOURCE_DIR}/tools/objcheck.cpp)
 target_link_libraries(nn_objcheck PRIVATE PkgConfig::TINYOBJ)
 

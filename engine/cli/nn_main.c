@@ -9,11 +9,13 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "nn_bake.h"
 #include "nn_frame.h"
 #include "nn_job.h"
 #include "nn_layout.h"
 #include "nn_obj.h"
 #include "nn_paths.h"
+#include "nn_stats.h"
 
 #ifndef NN_VERSION
 #define NN_VERSION "0"
@@ -22,10 +24,13 @@
 enum { EXIT_BAD_INPUT = 2, EXIT_INTERNAL = 1 };
 
 #define MAX_SETS 256
+#define MAX_KITBASH 16
 
 static const char USAGE[] =
     "usage: nurnie run STYLE FRAME.json [options]   grow detail on a frame, write an OBJ\n"
     "       nurnie test SCRIPT.lua ...             run Lua test scripts in the sandbox\n"
+    "       nurnie bake SRC_DIR OUT_DIR            bake kitbash part scripts into OBJ parts\n"
+    "                                              and OUT_DIR/manifest.json (make kitbash)\n"
     "       nurnie --help | --version\n"
     "\n"
     "STYLE is a style file (path/to/style.lua) or the name of a built-in style\n"
@@ -39,6 +44,10 @@ static const char USAGE[] =
     "  --precision N          decimals of the coordinates written, 0 to 9 (default 4)\n"
     "  --layout OUT.svg       also draw every node's cells and sub-panels\n"
     "  --dump-layout OUT.json also write the layout as data (node-local coordinates)\n"
+    "  --kitbash DIR          also use the OBJ parts in DIR (repeatable; a DIR with a\n"
+    "                         manifest.json lists its parts, else every *.obj is one)\n"
+    "  --stats                print what was made: triangles, sub-panels, shapes by kind\n"
+    "  --stats-json OUT.json  write the same, and per node, as JSON\n"
     "  --max-steps N          Lua instructions a job may run (default 500000000)\n"
     "  --max-memory MB        memory a job's Lua state may use (default 512)\n"
     "  --max-faces N          faces one node's mesh may reach (default 20000000)\n"
@@ -48,9 +57,10 @@ static const char USAGE[] =
     "exit status: 0 success, 2 bad input (frame, style, arguments), 1 internal failure\n";
 
 typedef struct options {
-    const char *style, *frame, *output, *layout_svg, *layout_json;
+    const char *style, *frame, *output, *layout_svg, *layout_json, *stats_json;
     const char *sets[MAX_SETS];
-    int nsets, precision, quiet;
+    const char *kitbash[MAX_KITBASH];
+    int nsets, nkitbash, precision, quiet, stats;
     unsigned long long seed, max_steps, max_memory_mb, max_faces;
 } options;
 
@@ -115,6 +125,15 @@ static int parse_flag(int argc, char **argv, int *i, options *o)
     const char *arg = argv[*i], *v;
     int matched = 0;
     if (!strcmp(arg, "-q") || !strcmp(arg, "--quiet")) o->quiet = 1;
+    else if (!strcmp(arg, "--stats")) o->stats = 1;
+    else if ((v = flag_value(argc, argv, i, arg, "--kitbash"))) {
+        if (!*v) return usage_error("%s needs a folder", arg);
+        if (o->nkitbash == MAX_KITBASH) return usage_error("%s: too many --kitbash folders", arg);
+        o->kitbash[o->nkitbash++] = v;
+    } else if ((v = flag_value(argc, argv, i, arg, "--stats-json"))) {
+        if (!*v) return usage_error("%s needs a file name", arg);
+        o->stats_json = v;
+    }
     else if ((v = flag_value(argc, argv, i, arg, "-o")) || (v = flag_value(argc, argv, i, arg, "--output"))) {
         if (!*v) return usage_error("%s needs a file name", arg);
         o->output = v;
@@ -164,6 +183,12 @@ static int is_readable_file(const char *path)
 {
     struct stat st;
     return stat(path, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+static int is_dir(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
 }
 
 /* A style is a path, or the name of a built-in one. */
@@ -224,6 +249,7 @@ static int check_output(const options *o, const char *output, const char *style)
     int rc = check_one_output(o, output, ".obj", style);
     if (!rc) rc = check_one_output(o, o->layout_svg, ".svg", style);
     if (!rc) rc = check_one_output(o, o->layout_json, ".json", style);
+    if (!rc) rc = check_one_output(o, o->stats_json, ".json", style);
     return rc;
 }
 
@@ -236,19 +262,15 @@ static void report(const nn_error *err, const char *trace)
     if (trace && *trace && (positioned || strstr(err->msg, "(raise it with"))) fprintf(stderr, "%s\n", trace);
 }
 
-typedef struct totals {
-    size_t objects, vertices, faces;
-} totals;
-
-static int write_result(nn_obj_writer *w, nn_job_result *r, totals *t, nn_error *err)
+static int write_result(const nn_frame *f, int node, nn_obj_writer *w, nn_job_result *r, nn_stats *st,
+                        nn_error *err)
 {
+    int nodes[2] = {node, f->nodes[node].partner};
     for (int k = 0; k < 2; k++) {
         const nn_mesh *m = r->mesh[k];
         if (!m) continue;
         if (nn_obj_write_mesh(w, m, err) != 0) return -1;
-        t->objects += m->nfaces > 0;
-        t->vertices += m->nverts;
-        t->faces += m->nfaces;
+        if (nn_stats_add(st, nodes[k], m, r->layout[k]) != 0) return nn_error_set(err, "out of memory");
     }
     return 0;
 }
@@ -268,7 +290,7 @@ static int keep_layouts(const nn_frame *f, int node, nn_job_result *r, nn_layout
 }
 
 static int run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_obj_writer *w, nn_layout **layouts,
-                    totals *t)
+                    nn_stats *st)
 {
     for (int i = 0; i < f->nnodes; i++) {
         if (!f->nodes[i].primary) continue;
@@ -276,7 +298,7 @@ static int run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_obj_writer *
         nn_error err;
         char *trace = NULL;
         int rc = nn_job_run(cfg, f, i, &r, &err, &trace);
-        if (rc == 0 && (write_result(w, &r, t, &err) != 0 || keep_layouts(f, i, &r, layouts, &err) != 0))
+        if (rc == 0 && (write_result(f, i, w, &r, st, &err) != 0 || keep_layouts(f, i, &r, layouts, &err) != 0))
             rc = EXIT_INTERNAL;
         nn_job_result_free(&r);
         if (rc != 0) report(&err, trace);
@@ -324,6 +346,49 @@ static void free_layouts(nn_layout **layouts, int n)
     free(layouts);
 }
 
+/* The side outputs (layout drawing and dump, statistics), once every job is done. */
+static int write_extras(const options *o, const nn_frame *f, nn_layout **layouts, const nn_stats *st,
+                        nn_error *err)
+{
+    if (layouts && write_layouts(o, f, layouts, err) != 0) return -1;
+    if (o->stats_json && nn_stats_write_json(st, f, o->stats_json, err) != 0) return -1;
+    return 0;
+}
+
+static void report_done(const options *o, const char *output, const nn_stats *st)
+{
+    if (o->quiet) return;
+    fprintf(stderr, "nurnie: wrote %s: %zu objects, %zu vertices, %zu faces\n", output, st->objects, st->vertices,
+            st->faces);
+    if (o->stats) nn_stats_print(st, stderr);
+}
+
+/* Runs every job into the open writer, then commits it, or aborts on failure. */
+static int generate_into(const options *o, const nn_run_config *cfg, const nn_frame *f, nn_obj_writer *w,
+                         const char *output)
+{
+    nn_error err;
+    nn_stats st;
+    nn_layout **layouts = NULL;
+    int want_layouts = o->layout_svg || o->layout_json;
+    if (nn_stats_init(&st, f->nnodes) != 0 ||
+        (want_layouts && !(layouts = calloc((size_t)f->nnodes, sizeof *layouts)))) {
+        nn_stats_free(&st);
+        nn_obj_abort(w);
+        fprintf(stderr, "nurnie: out of memory\n");
+        return EXIT_INTERNAL;
+    }
+    int rc = run_jobs(cfg, f, w, layouts, &st);
+    if (rc == 0 && write_extras(o, f, layouts, &st, &err) != 0) rc = EXIT_INTERNAL;
+    else if (rc == 0 && nn_obj_commit(w, &err) != 0) rc = EXIT_INTERNAL, w = NULL;
+    else if (rc == 0) report_done(o, output, &st), w = NULL;
+    if (rc == EXIT_INTERNAL && err.msg[0]) fprintf(stderr, "nurnie: %s\n", err.msg);
+    if (w) nn_obj_abort(w);
+    free_layouts(layouts, f->nnodes);
+    nn_stats_free(&st);
+    return rc;
+}
+
 static int generate(const options *o, const nn_run_config *cfg, const char *output)
 {
     nn_error err;
@@ -333,32 +398,8 @@ static int generate(const options *o, const nn_run_config *cfg, const char *outp
         return EXIT_BAD_INPUT;
     }
     nn_obj_writer *w = nn_obj_open(output, o->precision, &err);
-    if (!w) {
-        fprintf(stderr, "nurnie: %s\n", err.msg);
-        nn_frame_free(f);
-        return EXIT_BAD_INPUT;
-    }
-    totals t = {0, 0, 0};
-    nn_layout **layouts = NULL;
-    if ((o->layout_svg || o->layout_json) && !(layouts = calloc((size_t)f->nnodes, sizeof *layouts))) {
-        fprintf(stderr, "nurnie: out of memory\n");
-        nn_obj_abort(w);
-        nn_frame_free(f);
-        return EXIT_INTERNAL;
-    }
-    int rc = run_jobs(cfg, f, w, layouts, &t);
-    if (rc == 0 && layouts && write_layouts(o, f, layouts, &err) != 0) {
-        fprintf(stderr, "nurnie: %s\n", err.msg);
-        rc = EXIT_INTERNAL;
-    }
-    free_layouts(layouts, f->nnodes);
-    if (rc != 0) nn_obj_abort(w);
-    else if (nn_obj_commit(w, &err) != 0) {
-        fprintf(stderr, "nurnie: %s\n", err.msg);
-        rc = EXIT_INTERNAL;
-    } else if (!o->quiet)
-        fprintf(stderr, "nurnie: wrote %s: %zu objects, %zu vertices, %zu faces\n", output, t.objects, t.vertices,
-                t.faces);
+    int rc = w ? generate_into(o, cfg, f, w, output) : EXIT_BAD_INPUT;
+    if (!w) fprintf(stderr, "nurnie: %s\n", err.msg);
     nn_frame_free(f);
     return rc;
 }
@@ -368,6 +409,30 @@ static int find_data(char *data, size_t n)
     if (nn_find_data_dir(data, n) == 0) return 0;
     fprintf(stderr, "nurnie: cannot find the engine's scripts (set NURNIE_HOME to the folder holding scripts/)\n");
     return EXIT_INTERNAL;
+}
+
+/* The run's kitbash library: the built-in parts, then each --kitbash folder. */
+static nn_kitbash *load_kitbash(const char *data, const char *const *extra, int nextra, int *rc)
+{
+    char builtin[PATH_MAX + 16];
+    const char *dirs[MAX_KITBASH + 1];
+    snprintf(builtin, sizeof builtin, "%s/kitbash", data);
+    dirs[0] = builtin;
+    for (int i = 0; i < nextra; i++) {
+        if (!is_dir(extra[i])) {
+            fprintf(stderr, "nurnie: --kitbash %s: no such folder\n", extra[i]);
+            *rc = EXIT_BAD_INPUT;
+            return NULL;
+        }
+        dirs[i + 1] = extra[i];
+    }
+    nn_error err;
+    nn_kitbash *kb = nn_kitbash_load(dirs, nextra + 1, &err);
+    if (!kb) {
+        fprintf(stderr, "nurnie: %s\n", err.msg);
+        *rc = EXIT_BAD_INPUT;
+    }
+    return kb;
 }
 
 static int cmd_run(int argc, char **argv)
@@ -383,9 +448,14 @@ static int cmd_run(int argc, char **argv)
     snprintf(scripts, sizeof scripts, "%s/scripts", data);
     snprintf(rules, sizeof rules, "%s/rules", data);
     const char *packs[] = {rules};
+    nn_kitbash *kb = load_kitbash(data, o.kitbash, o.nkitbash, &rc);
+    if (!kb) return rc;
     nn_run_config cfg;
     fill_config(&cfg, &o, style, scripts, packs);
-    return generate(&o, &cfg, output);
+    cfg.kitbash = kb;
+    rc = generate(&o, &cfg, output);
+    nn_kitbash_free(kb);
+    return rc;
 }
 
 static int cmd_test(int argc, char **argv)
@@ -395,9 +465,12 @@ static int cmd_test(int argc, char **argv)
     if (rc) return rc;
     if (argc < 3) return usage_error("%s", "test needs one or more SCRIPT.lua");
     snprintf(scripts, sizeof scripts, "%s/scripts", data);
+    nn_kitbash *kb = load_kitbash(data, NULL, 0, &rc);
+    if (!kb) return rc;
     nn_run_config cfg;
     memset(&cfg, 0, sizeof cfg);
     cfg.scripts_dir = scripts;
+    cfg.kitbash = kb;
     for (int i = 2; i < argc; i++) {
         nn_error err;
         char *trace = NULL;
@@ -408,6 +481,25 @@ static int cmd_test(int argc, char **argv)
         } else printf("%s: ok\n", argv[i]);
         free(trace);
     }
+    nn_kitbash_free(kb);
+    return rc;
+}
+
+static int cmd_bake(int argc, char **argv)
+{
+    char data[PATH_MAX], scripts[PATH_MAX + 16];
+    int rc = find_data(data, sizeof data);
+    if (rc) return rc;
+    if (argc != 4) return usage_error("%s", "bake needs SRC_DIR and OUT_DIR");
+    snprintf(scripts, sizeof scripts, "%s/scripts", data);
+    nn_run_config cfg;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.scripts_dir = scripts;
+    nn_error err;
+    char *trace = NULL;
+    rc = nn_bake_parts(&cfg, argv[2], argv[3], &err, &trace);
+    if (rc) report(&err, trace);
+    free(trace);
     return rc;
 }
 
@@ -430,5 +522,6 @@ int main(int argc, char **argv)
     }
     if (!strcmp(cmd, "run")) return cmd_run(argc, argv);
     if (!strcmp(cmd, "test")) return cmd_test(argc, argv);
+    if (!strcmp(cmd, "bake")) return cmd_bake(argc, argv);
     return usage_error("unknown command '%s'", cmd);
 }

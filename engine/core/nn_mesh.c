@@ -114,6 +114,7 @@ void nn_mesh_free(nn_mesh *m)
     if (!m) return;
     for (int i = 0; i < m->nmaterials; i++) free(m->materials[i]);
     free(m->materials);
+    free(m->shapes);
     free(m->faces);
     free(m->index);
     free(m->pos);
@@ -122,6 +123,11 @@ void nn_mesh_free(nn_mesh *m)
 }
 
 void nn_mesh_set_xform(nn_mesh *m, nn_xform xf) { m->xf = xf; }
+
+void nn_mesh_count_shape(nn_mesh *m, int material)
+{
+    if (material >= 0 && material < m->nmaterials) m->shapes[material]++;
+}
 
 /* ---- materials ----------------------------------------------------------- */
 
@@ -146,6 +152,10 @@ int nn_mesh_material(nn_mesh *m, const char *name)
     char **p = realloc(m->materials, (size_t)(m->nmaterials + 1) * sizeof *p);
     if (!p) return -1;
     m->materials = p;
+    size_t *shapes = realloc(m->shapes, (size_t)(m->nmaterials + 1) * sizeof *shapes);
+    if (!shapes) return -1;
+    m->shapes = shapes;
+    shapes[m->nmaterials] = 0;
     p[m->nmaterials] = dup_str(name);
     if (!p[m->nmaterials]) return -1;
     return m->nmaterials++;
@@ -167,11 +177,11 @@ typedef struct palette_entry {
 /* Light, softly tinted, so the kinds read apart in a viewer without looking
  * like a toy; plates stay the neutral grey of a hull. */
 static const palette_entry nn_palette[] = {
-    {"plate", {0.78f, 0.78f, 0.78f}},     {"cuboid", {0.82f, 0.76f, 0.68f}},
-    {"wedge", {0.68f, 0.76f, 0.86f}},     {"cylinder", {0.70f, 0.84f, 0.70f}},
-    {"cone", {0.86f, 0.70f, 0.70f}},      {"pyramid", {0.84f, 0.82f, 0.62f}},
-    {"kitbash", {0.76f, 0.70f, 0.86f}},   {"pattern", {0.64f, 0.82f, 0.84f}},
-    {"pipe", {0.66f, 0.68f, 0.72f}},      {"connector", {0.88f, 0.76f, 0.60f}},
+    {"plate", {0.770f, 0.770f, 0.770f}},     {"cuboid", {0.790f, 0.760f, 0.720f}},
+    {"wedge", {0.720f, 0.760f, 0.810f}},     {"cylinder", {0.730f, 0.800f, 0.730f}},
+    {"cone", {0.810f, 0.730f, 0.730f}},      {"pyramid", {0.800f, 0.790f, 0.690f}},
+    {"kitbash", {0.760f, 0.730f, 0.810f}},   {"pattern", {0.700f, 0.790f, 0.800f}},
+    {"pipe", {0.710f, 0.720f, 0.740f}},      {"connector", {0.820f, 0.760f, 0.680f}},
 };
 
 void nn_material_color(const char *name, float rgb[3])

@@ -48,6 +48,7 @@ typedef struct nn_mesh {
     nn_face *faces;
     size_t nfaces, cap_faces;
     char **materials;
+    size_t *shapes;    /* per material: how many shapes were made of it */
     int nmaterials;
 } nn_mesh;
 
@@ -60,6 +61,10 @@ void nn_mesh_set_xform(nn_mesh *m, nn_xform xf);
  * or when the name is empty, too long (> 63 bytes) or has characters other
  * than [A-Za-z0-9_.-]. */
 int nn_mesh_material(nn_mesh *m, const char *name);
+
+/* Counts one more shape (a primitive, a part) made of `material`, for the
+ * statistics of a run. */
+void nn_mesh_count_shape(nn_mesh *m, int material);
 
 /* A vertex at a node-local point; returns its index or -1 (non-finite, or out
  * of memory). */

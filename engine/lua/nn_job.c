@@ -8,6 +8,7 @@
 
 #include <lauxlib.h>
 
+#include "nn_lpart.h"
 #include "nn_lua.h"
 #include "nn_sandbox.h"
 
@@ -139,6 +140,7 @@ static int job_main(lua_State *L)
     lua_settop(L, 0);
     set_limits(L, a->cfg);
     nn_open_nurnie(L);
+    nn_lpart_bind(L, -1, a->cfg->kitbash);
     lua_pop(L, 1);
     lua_getglobal(L, "require");
     lua_pushliteral(L, "nurnie.job");
@@ -191,11 +193,19 @@ void nn_job_result_free(nn_job_result *r)
     }
 }
 
+typedef struct test_args {
+    const nn_run_config *cfg;
+    const char *path;
+} test_args;
+
 static int test_main(lua_State *L)
 {
-    const char *path = lua_touserdata(L, 1);
+    const test_args *a = lua_touserdata(L, 1);
+    const char *path = a->path;
     lua_settop(L, 0);
+    set_limits(L, a->cfg);
     nn_open_nurnie(L);
+    nn_lpart_bind(L, -1, a->cfg->kitbash);
     nn_push_rng(L, 1, "test", "test");
     nn_bind_math_random(L, -1);
     if (nn_sandbox_loadfile(L, path) != LUA_OK) return lua_error(L);
@@ -208,7 +218,8 @@ int nn_run_lua_test(const nn_run_config *cfg, const char *path, nn_error *err, c
     if (trace) *trace = NULL;
     lua_State *L = new_state(cfg, path, err);
     if (!L) return 1;
-    int status = run_protected(L, test_main, (void *)path, 0, err, trace);
+    test_args a = {cfg, path};
+    int status = run_protected(L, test_main, &a, 0, err, trace);
     nn_sandbox_close(L);
     return status == LUA_OK ? 0 : 2;
 }

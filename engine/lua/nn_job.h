@@ -10,6 +10,7 @@
 #include "nn_frame.h"
 #include "nn_layout.h"
 #include "nn_mesh.h"
+#include "nn_part.h"
 
 typedef struct nn_run_config {
     const char *style_path;
@@ -22,6 +23,7 @@ typedef struct nn_run_config {
     uint64_t max_steps;             /* 0: the default */
     size_t max_memory;              /* bytes; 0: the default */
     long max_faces;                 /* per node; 0: the default */
+    const nn_kitbash *kitbash;      /* the run's parts (read-only, shared); NULL: none */
 } nn_run_config;
 
 #define NN_DEFAULT_MAX_FACES 20000000L

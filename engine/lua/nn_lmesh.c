@@ -106,9 +106,14 @@ static void check_face_budget(lua_State *L, const nn_mesh *m)
         luaL_error(L, "face limit of %d per node exceeded (raise it with --max-faces)", (int)budget);
 }
 
-static int primitive_result(lua_State *L, const nn_mesh *m, int status, const nn_error *err)
+/* For the bindings in other files that add to a mesh (mesh:part in nn_lpart.c). */
+nn_mesh *nn_check_mesh(lua_State *L, int idx) { return check_mesh(L, idx); }
+void nn_check_face_budget(lua_State *L, const nn_mesh *m) { check_face_budget(L, m); }
+
+static int primitive_result(lua_State *L, nn_mesh *m, int material, int status, const nn_error *err)
 {
     if (status != 0) return luaL_error(L, "%s", err->msg);
+    nn_mesh_count_shape(m, material);
     check_face_budget(L, m);
     return 0;
 }
@@ -124,7 +129,7 @@ static int mesh_plate(lua_State *L)
     double inset = opt_number(L, o, "inset", 0), depth = opt_number(L, o, "depth", 0);
     int mat = opt_material(L, m, o, "plate");
     nn_error err;
-    return primitive_result(L, m, nn_mesh_plate(m, r, inset, depth, mat, &err), &err);
+    return primitive_result(L, m, mat, nn_mesh_plate(m, r, inset, depth, mat, &err), &err);
 }
 
 typedef int (*solid_fn)(nn_mesh *, nn_rect, double, double, int, nn_error *);
@@ -138,7 +143,7 @@ static int solid(lua_State *L, solid_fn fn, const char *kind)
     double base = opt_number(L, o, "base", 0);
     int mat = opt_material(L, m, o, kind);
     nn_error err;
-    return primitive_result(L, m, fn(m, r, base, h, mat, &err), &err);
+    return primitive_result(L, m, mat, fn(m, r, base, h, mat, &err), &err);
 }
 
 /* mesh:cuboid(rect, height [, {base=, material=}]) */
@@ -159,7 +164,7 @@ static int round_solid(lua_State *L, round_fn fn, const char *kind)
     luaL_argcheck(L, seg >= 3 && seg <= 256 && seg == floor(seg), 4, "segments must be an integer from 3 to 256");
     int mat = opt_material(L, m, o, kind);
     nn_error err;
-    return primitive_result(L, m, fn(m, r, base, h, (int)seg, mat, &err), &err);
+    return primitive_result(L, m, mat, fn(m, r, base, h, (int)seg, mat, &err), &err);
 }
 
 /* mesh:cylinder(rect, height [, {base=, segments=, material=}]) */
@@ -180,7 +185,7 @@ static int mesh_wedge(lua_State *L)
     double base = opt_number(L, o, "base", 0);
     int mat = opt_material(L, m, o, "wedge");
     nn_error err;
-    return primitive_result(L, m, nn_mesh_wedge(m, r, base, h, (enum nn_side)side, mat, &err), &err);
+    return primitive_result(L, m, mat, nn_mesh_wedge(m, r, base, h, (enum nn_side)side, mat, &err), &err);
 }
 
 /* ---- raw geometry ------------------------------------------------------ */

@@ -21,7 +21,7 @@ static const nn_node *check_node(lua_State *L, int i, const nn_frame **f)
 
 void nn_push_node(lua_State *L, const nn_frame *f, int idx)
 {
-    lnode *p = lua_newuserdatauv(L, sizeof *p, 0);
+    lnode *p = lua_newuserdatauv(L, sizeof *p, 1); /* the uservalue keeps a script's frame alive */
     p->f = f;
     p->idx = idx;
     luaL_setmetatable(L, NN_NODE_MT);

@@ -33,6 +33,7 @@ int nn_open_nurnie(lua_State *L)
     luaL_newlib(L, nurnie_functions);
     nn_lgrid_register(L, -1);
     nn_lsplit_register(L, -1);
+    nn_lframe_register(L, -1);
     lua_pushliteral(L, NN_VERSION);
     lua_setfield(L, -2, "version");
     lua_pushvalue(L, -1);

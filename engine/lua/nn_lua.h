@@ -15,6 +15,7 @@
 #define NN_MESH_MT "nurnie.Mesh"
 #define NN_NODE_MT "nurnie.Node"
 #define NN_LAYOUT_MT "nurnie.Layout"
+#define NN_FRAME_MT "nurnie.Frame"
 
 /* Registry key of the largest face count a mesh may reach (an integer). */
 #define NN_FACE_BUDGET_KEY "nurnie.face_budget"
@@ -26,6 +27,8 @@ void nn_open_rng(lua_State *L);
 void nn_open_mesh(lua_State *L);
 void nn_open_node(lua_State *L);
 void nn_open_layout(lua_State *L);
+/* Sets nurnie.frame, nurnie.mesh and nurnie.layout on the module table at module_index. */
+void nn_lframe_register(lua_State *L, int module_index);
 
 /* A new Rng userdata for the stream (seed, node, phase). */
 nn_rng *nn_push_rng(lua_State *L, uint64_t seed, const char *node, const char *phase);
@@ -37,6 +40,10 @@ void nn_push_mesh(lua_State *L, nn_mesh *m);
 /* Takes the mesh back from a Mesh userdata so it outlives the state; NULL if
  * it was freed. */
 nn_mesh *nn_take_mesh(lua_State *L, int idx);
+/* The mesh of the Mesh userdata at idx, raising on a freed one; and the check
+ * that raises once a mesh passes the face budget (after adding to it). */
+nn_mesh *nn_check_mesh(lua_State *L, int idx);
+void nn_check_face_budget(lua_State *L, const nn_mesh *m);
 
 /* A Layout userdata owning l; nn_take_layout takes it back (NULL if freed). */
 void nn_push_layout(lua_State *L, nn_layout *l);

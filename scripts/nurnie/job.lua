@@ -91,13 +91,14 @@ local function merge_params(j, style)
   return params.apply_sets(merged, style.params or {}, j.sets, style.name)
 end
 
---- Runs one job: the style's node hook, then each phase in order.
+--- Runs one job: the style's node hook, then each phase in order; returns the context.
 function job.run(j)
   local style = job.check_style(j.style_chunk(), j.style)
   style.name = style.name or j.style:match("([^/]+)%.lua$") or j.style
   local ctx = new_context(j, style, merge_params(j, style))
   if style.node then style.node(ctx) end
   for _, phase in ipairs(style.phases) do phase(ctx) end
+  return ctx
 end
 
 return job

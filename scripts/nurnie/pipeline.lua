@@ -3,7 +3,9 @@
 -- `pipeline.phases`, replacing any phase with a function of its own.
 
 local layout = require "nurnie.layout"
+local nurnies = require "nurnie.nurnies"
 local surface = require "nurnie.surface"
+local tiles = require "nurnie.tiles"
 
 local pipeline = {}
 
@@ -13,11 +15,19 @@ pipeline.phases = {
   subpanels = layout.subpanels,  -- §3.1: T-junction splits into sub-panels
   seams = layout.seams,          -- §3.3: one side of a concave seam only
   record = layout.record,        -- the layout, for --layout and --dump-layout
+  cuboids = nurnies.cuboids,     -- §3.3: cuboids on a share of the sub-panels
+  wedges = nurnies.wedges,       -- §3.3: complementary geometry beside cuboids
+  fill = nurnies.fill,           -- §3.3: primitives and kitbash parts everywhere else
   plates = surface.plates,       -- the hull plates
+  tiles = tiles.pattern,         -- §3.2: the six pattern-cell models
+  emit = nurnies.emit,           -- the geometry of what was placed
 }
 
 local P = pipeline.phases
-pipeline.default = { P.grid, P.pattern, P.subpanels, P.seams, P.record, P.plates }
+pipeline.default = {
+  P.grid, P.pattern, P.subpanels, P.seams, P.record,
+  P.cuboids, P.wedges, P.fill, P.plates, P.tiles, P.emit,
+}
 
 --- The paper's parameter values (§3.1) and the hull's.
 pipeline.params = {
@@ -33,6 +43,14 @@ pipeline.params = {
   symmetric_bias = 0,      -- > 0: larger panels more likely mirrored than small ones
   plate_inset = 0.06,      -- half the width of a panel line
   plate_depth = 0.12,      -- plate thickness
+  cuboid_fraction = 0.3,   -- share of the sub-panels given a cuboid ("30%")
+  cuboid_height = { 0.2, 1.6 }, -- cuboid heights
+  wedge_chance = 0.5,      -- chance of a wedge beside a fully shared cuboid edge ("50%")
+  kitbash_chance = 0.5,    -- share of the filled sub-panels given a kitbash part
+  kitbash_tag = "",        -- only parts with this tag ("" for any)
+  fill_height = { 0.15, 0.5 }, -- primitive heights, in units of their footprint's shorter side
+  fill_max_height = 2.5,   -- no filled nurnie taller than this
+  tile_height = 2.4,       -- height of the pattern-cell models
 }
 
 --- pipeline.params with some values replaced, for a style's own table.

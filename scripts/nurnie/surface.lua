@@ -3,15 +3,17 @@
 
 local surface = {}
 
---- Phase: a plate per sub-panel and per pattern cell, on every side of the job.
+--- Phase: a plate per sub-panel (but where a cuboid stands in its place) and
+--- per pattern cell, on every side of the job.
 function surface.plates(ctx)
   local p = ctx.params
   local plate = { inset = p.plate_inset, depth = p.plate_depth }
-  local pattern = { inset = p.plate_inset, depth = p.plate_depth, material = "pattern" }
   for _, side in ipairs(ctx.sides) do
-    for _, panel in ipairs(side.panels) do side.mesh:plate(panel.rect, plate) end
+    for _, panel in ipairs(side.panels) do
+      if not (panel.nurnie and panel.nurnie.kind == "cuboid") then side.mesh:plate(panel.rect, plate) end
+    end
     for _, cell in ipairs(ctx.cells) do
-      if cell.pattern then side.mesh:plate(cell.rect, pattern) end
+      if cell.pattern then side.mesh:plate(cell.rect, plate) end
     end
   end
 end

@@ -1,0 +1,108 @@
+#include "nn_stats.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "nn_file.h"
+
+int nn_stats_init(nn_stats *s, int nnodes)
+{
+    memset(s, 0, sizeof *s);
+    s->nodes = calloc((size_t)nnodes + 1, sizeof *s->nodes);
+    s->nnodes = nnodes;
+    return s->nodes ? 0 : -1;
+}
+
+void nn_stats_free(nn_stats *s)
+{
+    for (int i = 0; i < s->nkinds; i++) free(s->kinds[i].name);
+    free(s->kinds);
+    free(s->nodes);
+    memset(s, 0, sizeof *s);
+}
+
+/* Kinds stay sorted by name, so the JSON is the same whatever the job order. */
+static int add_kind(nn_stats *s, const char *name, size_t count)
+{
+    int i = 0;
+    while (i < s->nkinds && strcmp(s->kinds[i].name, name) < 0) i++;
+    if (i < s->nkinds && strcmp(s->kinds[i].name, name) == 0) {
+        s->kinds[i].count += count;
+        return 0;
+    }
+    nn_stats_kind *k = realloc(s->kinds, sizeof *k * (size_t)(s->nkinds + 1));
+    if (!k) return -1;
+    s->kinds = k;
+    char *copy = strdup(name);
+    if (!copy) return -1;
+    memmove(k + i + 1, k + i, sizeof *k * (size_t)(s->nkinds - i));
+    k[i].name = copy;
+    k[i].count = count;
+    s->nkinds++;
+    return 0;
+}
+
+static size_t triangles_of(const nn_mesh *m)
+{
+    size_t t = 0;
+    for (size_t i = 0; i < m->nfaces; i++) t += m->faces[i].count - 2u;
+    return t;
+}
+
+int nn_stats_add(nn_stats *s, int node, const nn_mesh *m, const nn_layout *l)
+{
+    nn_stats_node *n = &s->nodes[node];
+    if (l) {
+        n->panels += l->npanels;
+        s->panels += l->npanels;
+    }
+    if (!m) return 0;
+    size_t tri = triangles_of(m);
+    n->triangles += tri;
+    n->vertices += m->nverts;
+    s->triangles += tri;
+    s->vertices += m->nverts;
+    s->faces += m->nfaces;
+    s->objects += m->nfaces > 0;
+    for (int i = 0; i < m->nmaterials; i++)
+        if (m->shapes[i] && add_kind(s, m->materials[i], m->shapes[i]) != 0) return -1;
+    return 0;
+}
+
+void nn_stats_print(const nn_stats *s, FILE *out)
+{
+    fprintf(out, "nurnie: %zu vertices, %zu triangles (%zu faces), %zu sub-panels\n", s->vertices, s->triangles,
+            s->faces, s->panels);
+    fprintf(out, "nurnie: shapes:");
+    for (int i = 0; i < s->nkinds; i++) fprintf(out, " %s %zu%s", s->kinds[i].name, s->kinds[i].count,
+                                                i + 1 < s->nkinds ? "," : "\n");
+    if (!s->nkinds) fprintf(out, " none\n");
+}
+
+static void put_count(nn_file *f, const char *key, size_t n, const char *after)
+{
+    char buf[128];
+    snprintf(buf, sizeof buf, "\"%s\": %zu%s", key, n, after);
+    nn_file_puts(f, buf);
+}
+
+int nn_stats_write_json(const nn_stats *s, const nn_frame *f, const char *path, nn_error *err)
+{
+    nn_file *out = nn_file_open(path, err);
+    if (!out) return -1;
+    nn_file_puts(out, "{");
+    put_count(out, "vertices", s->vertices, ", ");
+    put_count(out, "triangles", s->triangles, ", ");
+    put_count(out, "panels", s->panels, ",\n \"kinds\": {");
+    for (int i = 0; i < s->nkinds; i++) put_count(out, s->kinds[i].name, s->kinds[i].count, i + 1 < s->nkinds ? ", " : "");
+    nn_file_puts(out, "},\n \"nodes\": [");
+    for (int i = 0; i < s->nnodes; i++) {
+        nn_file_puts(out, i ? ",\n  {\"name\": \"" : "\n  {\"name\": \"");
+        nn_file_puts(out, f->nodes[i].name); /* names are [A-Za-z0-9_.+-]: nothing to escape */
+        nn_file_puts(out, "\", ");
+        put_count(out, "panels", s->nodes[i].panels, ", ");
+        put_count(out, "triangles", s->nodes[i].triangles, "}");
+    }
+    nn_file_puts(out, "\n]}\n");
+    return nn_file_commit(out, err);
+}

@@ -1,0 +1,40 @@
+/* nn_stats: what a run made — vertices, triangles, sub-panels, shapes by kind,
+ * and per node — for --stats (a summary on stderr) and --stats-json FILE. */
+#ifndef NN_STATS_H
+#define NN_STATS_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "nn_error.h"
+#include "nn_frame.h"
+#include "nn_layout.h"
+#include "nn_mesh.h"
+
+typedef struct nn_stats_kind {
+    char *name;
+    size_t count;
+} nn_stats_kind;
+
+typedef struct nn_stats_node {
+    size_t panels, triangles, vertices;
+} nn_stats_node;
+
+typedef struct nn_stats {
+    size_t vertices, triangles, faces, panels, objects;
+    nn_stats_kind *kinds;
+    int nkinds;
+    nn_stats_node *nodes; /* one per frame node */
+    int nnodes;
+} nn_stats;
+
+int nn_stats_init(nn_stats *s, int nnodes);
+void nn_stats_free(nn_stats *s);
+
+/* Adds a node's mesh and layout (either may be NULL). 0, or -1 out of memory. */
+int nn_stats_add(nn_stats *s, int node, const nn_mesh *m, const nn_layout *l);
+
+void nn_stats_print(const nn_stats *s, FILE *out);
+int nn_stats_write_json(const nn_stats *s, const nn_frame *f, const char *path, nn_error *err);
+
+#endif
