@@ -25,6 +25,7 @@ enum { EXIT_BAD_INPUT = 2, EXIT_INTERNAL = 1 };
 
 #define MAX_SETS 256
 #define MAX_KITBASH 16
+#define MAX_PACK_DIRS 32
 
 static const char USAGE[] =
     "usage: nurnie run STYLE FRAME.json [options]   grow detail on a frame, write an OBJ\n"
@@ -44,6 +45,8 @@ static const char USAGE[] =
     "  --precision N          decimals of the coordinates written, 0 to 9 (default 4)\n"
     "  --layout OUT.svg       also draw every node's cells and sub-panels\n"
     "  --dump-layout OUT.json also write the layout as data (node-local coordinates)\n"
+    "  --pack DIR             look for rule packs in DIR too (repeatable), before\n"
+    "                         $NURNIE_PATH (folders separated by ':') and the built-in rules/\n"
     "  --kitbash DIR          also use the OBJ parts in DIR (repeatable; a DIR with a\n"
     "                         manifest.json lists its parts, else every *.obj is one)\n"
     "  --stats                print what was made: triangles, sub-panels, shapes by kind\n"
@@ -60,7 +63,8 @@ typedef struct options {
     const char *style, *frame, *output, *layout_svg, *layout_json, *stats_json;
     const char *sets[MAX_SETS];
     const char *kitbash[MAX_KITBASH];
-    int nsets, nkitbash, precision, quiet, stats;
+    const char *packs[MAX_PACK_DIRS];
+    int nsets, nkitbash, npacks, precision, quiet, stats;
     unsigned long long seed, max_steps, max_memory_mb, max_faces;
 } options;
 
@@ -126,7 +130,11 @@ static int parse_flag(int argc, char **argv, int *i, options *o)
     int matched = 0;
     if (!strcmp(arg, "-q") || !strcmp(arg, "--quiet")) o->quiet = 1;
     else if (!strcmp(arg, "--stats")) o->stats = 1;
-    else if ((v = flag_value(argc, argv, i, arg, "--kitbash"))) {
+    else if ((v = flag_value(argc, argv, i, arg, "--pack"))) {
+        if (!*v) return usage_error("%s needs a folder", arg);
+        if (o->npacks == MAX_PACK_DIRS / 2) return usage_error("%s: too many --pack folders", arg);
+        o->packs[o->npacks++] = v;
+    } else if ((v = flag_value(argc, argv, i, arg, "--kitbash"))) {
         if (!*v) return usage_error("%s needs a folder", arg);
         if (o->nkitbash == MAX_KITBASH) return usage_error("%s: too many --kitbash folders", arg);
         o->kitbash[o->nkitbash++] = v;
@@ -272,6 +280,8 @@ static int write_result(const nn_frame *f, int node, nn_obj_writer *w, nn_job_re
         if (nn_obj_write_mesh(w, m, err) != 0) return -1;
         if (nn_stats_add(st, nodes[k], m, r->layout[k]) != 0) return nn_error_set(err, "out of memory");
     }
+    for (int i = 0; i < r->nrules; i++)
+        if (nn_stats_add_rule(st, r->rules[i].name, r->rules[i].n) != 0) return nn_error_set(err, "out of memory");
     return 0;
 }
 
@@ -309,13 +319,13 @@ static int run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_obj_writer *
 }
 
 static void fill_config(nn_run_config *cfg, const options *o, const char *style, const char *scripts,
-                        const char *const *packs)
+                        const char *const *packs, int npacks)
 {
     memset(cfg, 0, sizeof *cfg);
     cfg->style_path = style;
     cfg->scripts_dir = scripts;
     cfg->pack_dirs = packs;
-    cfg->npacks = 1;
+    cfg->npacks = npacks;
     cfg->seed = o->seed;
     cfg->sets = o->sets;
     cfg->nsets = o->nsets;
@@ -411,6 +421,28 @@ static int find_data(char *data, size_t n)
     return EXIT_INTERNAL;
 }
 
+/* Where rule packs are looked for: --pack folders, then $NURNIE_PATH, then the
+ * built-in rules/. */
+static int pack_path(const options *o, const char *builtin, char *buf, size_t n, const char **dirs, int *rc)
+{
+    int count = 0;
+    for (int i = 0; i < o->npacks; i++) {
+        if (!is_dir(o->packs[i])) {
+            fprintf(stderr, "nurnie: --pack %s: no such folder\n", o->packs[i]);
+            *rc = EXIT_BAD_INPUT;
+            return 0;
+        }
+        dirs[count++] = o->packs[i];
+    }
+    const char *env = getenv("NURNIE_PATH");
+    snprintf(buf, n, "%s", env ? env : "");
+    for (char *save = NULL, *d = strtok_r(buf, ":", &save); d && count < MAX_PACK_DIRS; d = strtok_r(NULL, ":", &save))
+        dirs[count++] = d;
+    dirs[count++] = builtin;
+    *rc = 0;
+    return count;
+}
+
 /* The run's kitbash library: the built-in parts, then each --kitbash folder. */
 static nn_kitbash *load_kitbash(const char *data, const char *const *extra, int nextra, int *rc)
 {
@@ -447,11 +479,14 @@ static int cmd_run(int argc, char **argv)
     if ((rc = check_output(&o, output, style))) return rc;
     snprintf(scripts, sizeof scripts, "%s/scripts", data);
     snprintf(rules, sizeof rules, "%s/rules", data);
-    const char *packs[] = {rules};
+    char path_copy[4096];
+    const char *packs[MAX_PACK_DIRS + 1];
+    int npacks = pack_path(&o, rules, path_copy, sizeof path_copy, packs, &rc);
+    if (rc) return rc;
     nn_kitbash *kb = load_kitbash(data, o.kitbash, o.nkitbash, &rc);
     if (!kb) return rc;
     nn_run_config cfg;
-    fill_config(&cfg, &o, style, scripts, packs);
+    fill_config(&cfg, &o, style, scripts, packs, npacks);
     cfg.kitbash = kb;
     rc = generate(&o, &cfg, output);
     nn_kitbash_free(kb);
@@ -460,16 +495,20 @@ static int cmd_run(int argc, char **argv)
 
 static int cmd_test(int argc, char **argv)
 {
-    char data[PATH_MAX], scripts[PATH_MAX + 16];
+    char data[PATH_MAX], scripts[PATH_MAX + 16], rules[PATH_MAX + 16];
     int rc = find_data(data, sizeof data);
     if (rc) return rc;
     if (argc < 3) return usage_error("%s", "test needs one or more SCRIPT.lua");
     snprintf(scripts, sizeof scripts, "%s/scripts", data);
+    snprintf(rules, sizeof rules, "%s/rules", data);
+    const char *packs[] = {rules};
     nn_kitbash *kb = load_kitbash(data, NULL, 0, &rc);
     if (!kb) return rc;
     nn_run_config cfg;
     memset(&cfg, 0, sizeof cfg);
     cfg.scripts_dir = scripts;
+    cfg.pack_dirs = packs;
+    cfg.npacks = 1;
     cfg.kitbash = kb;
     for (int i = 2; i < argc; i++) {
         nn_error err;

@@ -17,29 +17,36 @@ void nn_stats_free(nn_stats *s)
 {
     for (int i = 0; i < s->nkinds; i++) free(s->kinds[i].name);
     free(s->kinds);
+    for (int i = 0; i < s->nrules; i++) free(s->rules[i].name);
+    free(s->rules);
     free(s->nodes);
     memset(s, 0, sizeof *s);
 }
 
-/* Kinds stay sorted by name, so the JSON is the same whatever the job order. */
-static int add_kind(nn_stats *s, const char *name, size_t count)
+/* Counts stay sorted by name, so the JSON is the same whatever the job order. */
+static int add_count(nn_stats_kind **list, int *n, const char *name, size_t count)
 {
     int i = 0;
-    while (i < s->nkinds && strcmp(s->kinds[i].name, name) < 0) i++;
-    if (i < s->nkinds && strcmp(s->kinds[i].name, name) == 0) {
-        s->kinds[i].count += count;
+    while (i < *n && strcmp((*list)[i].name, name) < 0) i++;
+    if (i < *n && strcmp((*list)[i].name, name) == 0) {
+        (*list)[i].count += count;
         return 0;
     }
-    nn_stats_kind *k = realloc(s->kinds, sizeof *k * (size_t)(s->nkinds + 1));
+    nn_stats_kind *k = realloc(*list, sizeof *k * (size_t)(*n + 1));
     if (!k) return -1;
-    s->kinds = k;
+    *list = k;
     char *copy = strdup(name);
     if (!copy) return -1;
-    memmove(k + i + 1, k + i, sizeof *k * (size_t)(s->nkinds - i));
+    memmove(k + i + 1, k + i, sizeof *k * (size_t)(*n - i));
     k[i].name = copy;
     k[i].count = count;
-    s->nkinds++;
+    (*n)++;
     return 0;
+}
+
+int nn_stats_add_rule(nn_stats *s, const char *name, size_t count)
+{
+    return add_count(&s->rules, &s->nrules, name, count);
 }
 
 static size_t triangles_of(const nn_mesh *m)
@@ -65,7 +72,7 @@ int nn_stats_add(nn_stats *s, int node, const nn_mesh *m, const nn_layout *l)
     s->faces += m->nfaces;
     s->objects += m->nfaces > 0;
     for (int i = 0; i < m->nmaterials; i++)
-        if (m->shapes[i] && add_kind(s, m->materials[i], m->shapes[i]) != 0) return -1;
+        if (m->shapes[i] && add_count(&s->kinds, &s->nkinds, m->materials[i], m->shapes[i]) != 0) return -1;
     return 0;
 }
 
@@ -77,13 +84,22 @@ void nn_stats_print(const nn_stats *s, FILE *out)
     for (int i = 0; i < s->nkinds; i++) fprintf(out, " %s %zu%s", s->kinds[i].name, s->kinds[i].count,
                                                 i + 1 < s->nkinds ? "," : "\n");
     if (!s->nkinds) fprintf(out, " none\n");
+    size_t applied = 0;
+    for (int i = 0; i < s->nrules; i++) applied += s->rules[i].count;
+    fprintf(out, "nurnie: rules: %zu applications of %d rules\n", applied, s->nrules);
 }
+
 
 static void put_count(nn_file *f, const char *key, size_t n, const char *after)
 {
     char buf[128];
     snprintf(buf, sizeof buf, "\"%s\": %zu%s", key, n, after);
     nn_file_puts(f, buf);
+}
+
+static void put_counts(nn_file *f, const nn_stats_kind *list, int n)
+{
+    for (int i = 0; i < n; i++) put_count(f, list[i].name, list[i].count, i + 1 < n ? ", " : "");
 }
 
 int nn_stats_write_json(const nn_stats *s, const nn_frame *f, const char *path, nn_error *err)
@@ -94,7 +110,9 @@ int nn_stats_write_json(const nn_stats *s, const nn_frame *f, const char *path, 
     put_count(out, "vertices", s->vertices, ", ");
     put_count(out, "triangles", s->triangles, ", ");
     put_count(out, "panels", s->panels, ",\n \"kinds\": {");
-    for (int i = 0; i < s->nkinds; i++) put_count(out, s->kinds[i].name, s->kinds[i].count, i + 1 < s->nkinds ? ", " : "");
+    put_counts(out, s->kinds, s->nkinds);
+    nn_file_puts(out, "},\n \"rules\": {");
+    put_counts(out, s->rules, s->nrules);
     nn_file_puts(out, "},\n \"nodes\": [");
     for (int i = 0; i < s->nnodes; i++) {
         nn_file_puts(out, i ? ",\n  {\"name\": \"" : "\n  {\"name\": \"");

@@ -22,8 +22,10 @@ typedef struct nn_stats_node {
 
 typedef struct nn_stats {
     size_t vertices, triangles, faces, panels, objects;
-    nn_stats_kind *kinds;
+    nn_stats_kind *kinds;   /* shapes by kind (material) */
     int nkinds;
+    nn_stats_kind *rules;   /* rule applications by "pack.rule" */
+    int nrules;
     nn_stats_node *nodes; /* one per frame node */
     int nnodes;
 } nn_stats;
@@ -33,6 +35,9 @@ void nn_stats_free(nn_stats *s);
 
 /* Adds a node's mesh and layout (either may be NULL). 0, or -1 out of memory. */
 int nn_stats_add(nn_stats *s, int node, const nn_mesh *m, const nn_layout *l);
+
+/* Adds a count to a rule's applications. 0, or -1 out of memory. */
+int nn_stats_add_rule(nn_stats *s, const char *name, size_t count);
 
 void nn_stats_print(const nn_stats *s, FILE *out);
 int nn_stats_write_json(const nn_stats *s, const nn_frame *f, const char *path, nn_error *err);

@@ -82,8 +82,11 @@ static void set_limits(lua_State *L, const nn_run_config *cfg)
 }
 
 /* What a job hands back: the node's mesh and layout, and its partner's (or
- * nil), the partner's in the node's own coordinates. */
-#define JOB_RESULTS 4
+ * nil), the partner's in the node's own coordinates; then the rule counts. */
+#define JOB_RESULTS 5
+
+/* JOB_RESULTS counts the rule table too; the userdata come first. */
+#define JOB_USERDATA 4
 
 static void push_results(lua_State *L, const job_args *a)
 {
@@ -108,7 +111,7 @@ static void push_job(lua_State *L, const job_args *a)
 {
     const nn_node *node = &a->f->nodes[a->idx];
     int partner = node->partner;
-    int results = lua_gettop(L) - JOB_RESULTS + 1;
+    int results = lua_gettop(L) - JOB_USERDATA + 1;
     lua_createtable(L, 0, 16);
     set_string(L, "style", a->cfg->style_path);
     set_string(L, "frame", a->f->path);
@@ -148,11 +151,18 @@ static int job_main(lua_State *L)
     lua_getfield(L, -1, "run");
     lua_remove(L, -2);
     if (!lua_isfunction(L, -1)) return luaL_error(L, "scripts/nurnie/job.lua has no 'run' function");
-    push_results(L, a);         /* run, results... */
-    push_job(L, a);             /* run, results..., job */
-    lua_rotate(L, 1, -1);       /* results..., job, run */
-    lua_insert(L, -2);          /* results..., run, job */
-    lua_call(L, 1, 0);
+    push_results(L, a);         /* run, meshes and layouts */
+    push_job(L, a);             /* run, meshes and layouts, job */
+    lua_rotate(L, 1, -1);       /* meshes and layouts, job, run */
+    lua_insert(L, -2);          /* meshes and layouts, run, job */
+    lua_call(L, 1, 1);          /* meshes and layouts, ctx */
+    if (!lua_istable(L, -1)) return luaL_error(L, "scripts/nurnie/job.lua: run returned no context");
+    lua_getfield(L, -1, "rule_counts");
+    lua_remove(L, -2);
+    if (!lua_istable(L, -1)) {
+        lua_pop(L, 1);
+        lua_newtable(L);
+    }
     return JOB_RESULTS;
 }
 
@@ -161,6 +171,31 @@ static int run_protected(lua_State *L, lua_CFunction fn, void *arg, int nres, nn
     lua_pushcfunction(L, fn);
     lua_pushlightuserdata(L, arg);
     return nn_sandbox_pcall(L, 1, nres, err, trace);
+}
+
+static int compare_counts(const void *a, const void *b)
+{
+    return strcmp(((const nn_count *)a)->name, ((const nn_count *)b)->name);
+}
+
+/* The table {["pack.rule"] = n} at idx, copied out before the state closes. */
+static int take_counts(lua_State *L, int idx, nn_job_result *out)
+{
+    idx = lua_absindex(L, idx);
+    int n = 0;
+    for (lua_pushnil(L); lua_next(L, idx); lua_pop(L, 1)) n++;
+    if (n == 0) return 0;
+    out->rules = calloc((size_t)n, sizeof *out->rules);
+    if (!out->rules) return -1;
+    for (lua_pushnil(L); lua_next(L, idx); lua_pop(L, 1)) {
+        if (lua_type(L, -2) != LUA_TSTRING || !lua_isinteger(L, -1)) continue;
+        nn_count *c = &out->rules[out->nrules];
+        if (!(c->name = strdup(lua_tostring(L, -2)))) return lua_pop(L, 2), -1;
+        c->n = (size_t)lua_tointeger(L, -1);
+        out->nrules++;
+    }
+    qsort(out->rules, (size_t)out->nrules, sizeof *out->rules, compare_counts);
+    return 0;
 }
 
 int nn_job_run(const nn_run_config *cfg, const nn_frame *f, int idx, nn_job_result *out,
@@ -173,10 +208,14 @@ int nn_job_run(const nn_run_config *cfg, const nn_frame *f, int idx, nn_job_resu
     job_args a = {cfg, f, idx};
     int status = run_protected(L, job_main, &a, JOB_RESULTS, err, trace);
     if (status == LUA_OK) {
-        out->mesh[0] = nn_take_mesh(L, -4);
-        out->mesh[1] = nn_take_mesh(L, -3);
-        out->layout[0] = nn_take_layout(L, -2);
-        out->layout[1] = nn_take_layout(L, -1);
+        out->mesh[0] = nn_take_mesh(L, -5);
+        out->mesh[1] = nn_take_mesh(L, -4);
+        out->layout[0] = nn_take_layout(L, -3);
+        out->layout[1] = nn_take_layout(L, -2);
+        if (take_counts(L, -1, out) != 0) {
+            nn_error_set(err, "out of memory");
+            status = LUA_ERRMEM;
+        }
     }
     nn_sandbox_close(L);
     if (status == LUA_ERRMEM && !strstr(err->msg, "--max-memory")) return 1;
@@ -185,6 +224,10 @@ int nn_job_run(const nn_run_config *cfg, const nn_frame *f, int idx, nn_job_resu
 
 void nn_job_result_free(nn_job_result *r)
 {
+    for (int i = 0; i < r->nrules; i++) free(r->rules[i].name);
+    free(r->rules);
+    r->rules = NULL;
+    r->nrules = 0;
     for (int k = 0; k < 2; k++) {
         nn_mesh_free(r->mesh[k]);
         nn_layout_free(r->layout[k]);

@@ -28,9 +28,16 @@ typedef struct nn_run_config {
 
 #define NN_DEFAULT_MAX_FACES 20000000L
 
+typedef struct nn_count {
+    char *name;
+    size_t n;
+} nn_count;
+
 typedef struct nn_job_result {
     nn_mesh *mesh[2];               /* the node's, and its partner's or NULL */
     nn_layout *layout[2];           /* the same; the partner's in the node's coordinates */
+    nn_count *rules;                /* applications per rule ("pack.rule"), sorted by name */
+    int nrules;
 } nn_job_result;
 
 /* Runs the style on primary node `idx` of f. Returns 0; 2 when the style or

@@ -18,8 +18,17 @@ static int nurnie_rng(lua_State *L)
     return 1;
 }
 
+/* nurnie.traceback(message [, level]) -> message with the call stack below it,
+ * for handlers that add context to an error without losing where it came from. */
+static int nurnie_traceback(lua_State *L)
+{
+    luaL_traceback(L, L, luaL_checkstring(L, 1), (int)luaL_optinteger(L, 2, 1));
+    return 1;
+}
+
 static const luaL_Reg nurnie_functions[] = {
     {"rng", nurnie_rng},
+    {"traceback", nurnie_traceback},
     {NULL, NULL},
 };
 

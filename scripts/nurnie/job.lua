@@ -6,6 +6,7 @@
 -- sees, and runs the style's phases in order.
 
 local nurnie = require "nurnie"
+local grammar = require "nurnie.grammar"
 local params = require "nurnie.params"
 
 local job = {}
@@ -57,6 +58,12 @@ function job.check_style(style, path)
     fail(path, "node: must be a function(ctx), got %s", params.describe(style.node))
   end
   check_phases(style, path)
+  if style.packs ~= nil then
+    if type(style.packs) ~= "table" then fail(path, "packs: must be a list of pack names, got %s", params.describe(style.packs)) end
+    for i, name in ipairs(style.packs) do
+      if type(name) ~= "string" then fail(path, "packs[%d]: must be a pack name, got %s", i, params.describe(name)) end
+    end
+  end
   params.check_defaults(style.params or {}, path)
   return style
 end
@@ -96,6 +103,8 @@ function job.run(j)
   local style = job.check_style(j.style_chunk(), j.style)
   style.name = style.name or j.style:match("([^/]+)%.lua$") or j.style
   local ctx = new_context(j, style, merge_params(j, style))
+  ctx.rules = grammar.load(style.packs)
+  ctx.rule_counts = {}
   if style.node then style.node(ctx) end
   for _, phase in ipairs(style.phases) do phase(ctx) end
   return ctx

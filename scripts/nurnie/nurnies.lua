@@ -7,6 +7,8 @@
 -- later phases (rules, connectors, pipes) and tests can see it.
 
 local nurnie = require "nurnie"
+local shape = require "nurnie.shape"
+local connectors = require "nurnie.connectors"
 
 local nurnies = {}
 
@@ -159,15 +161,21 @@ local function emit(mesh, n, base)
   else mesh[n.kind](mesh, n.rect, n.height, { base = base }) end
 end
 
---- Phase: the geometry of every nurnie. A cuboid stands on the hull in place
---- of its plate; a wedge rises from its plate to the cuboid's top; the rest
---- stand on their plates.
+--- Phase: the geometry of every nurnie — the shapes the rules made of it, if
+--- any — and of the connectors. A cuboid stands on the hull in place of its
+--- plate; a wedge rises from its plate to the cuboid's top; the rest stand on
+--- their plates.
 function nurnies.emit(ctx)
   for _, side in ipairs(ctx.sides) do
     for _, panel in ipairs(side.panels) do
-      if panel.nurnie then emit(side.mesh, panel.nurnie, ctx.params.plate_depth) end
+      if panel.shapes then
+        for _, s in ipairs(panel.shapes) do shape.emit(side.mesh, s) end
+      elseif panel.nurnie then
+        emit(side.mesh, panel.nurnie, ctx.params.plate_depth)
+      end
     end
   end
+  connectors.emit(ctx)
 end
 
 return nurnies

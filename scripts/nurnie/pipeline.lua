@@ -2,6 +2,8 @@
 -- A style uses `pipeline.default` as it is, or builds its own list from
 -- `pipeline.phases`, replacing any phase with a function of its own.
 
+local connectors = require "nurnie.connectors"
+local grammar = require "nurnie.grammar"
 local layout = require "nurnie.layout"
 local nurnies = require "nurnie.nurnies"
 local surface = require "nurnie.surface"
@@ -18,6 +20,8 @@ pipeline.phases = {
   cuboids = nurnies.cuboids,     -- §3.3: cuboids on a share of the sub-panels
   wedges = nurnies.wedges,       -- §3.3: complementary geometry beside cuboids
   fill = nurnies.fill,           -- §3.3: primitives and kitbash parts everywhere else
+  rules = grammar.phase,         -- §3.4: substitution rules, recursively
+  connectors = connectors.phase, -- §3.4: square pipes between kitbash parts
   plates = surface.plates,       -- the hull plates
   tiles = tiles.pattern,         -- §3.2: the six pattern-cell models
   emit = nurnies.emit,           -- the geometry of what was placed
@@ -26,7 +30,7 @@ pipeline.phases = {
 local P = pipeline.phases
 pipeline.default = {
   P.grid, P.pattern, P.subpanels, P.seams, P.record,
-  P.cuboids, P.wedges, P.fill, P.plates, P.tiles, P.emit,
+  P.cuboids, P.wedges, P.fill, P.rules, P.connectors, P.plates, P.tiles, P.emit,
 }
 
 --- The paper's parameter values (§3.1) and the hull's.
@@ -44,13 +48,18 @@ pipeline.params = {
   plate_inset = 0.06,      -- half the width of a panel line
   plate_depth = 0.12,      -- plate thickness
   cuboid_fraction = 0.3,   -- share of the sub-panels given a cuboid ("30%")
-  cuboid_height = { 0.2, 1.6 }, -- cuboid heights
+  cuboid_height = { 0.15, 0.9 }, -- cuboid heights
   wedge_chance = 0.5,      -- chance of a wedge beside a fully shared cuboid edge ("50%")
   kitbash_chance = 0.5,    -- share of the filled sub-panels given a kitbash part
   kitbash_tag = "",        -- only parts with this tag ("" for any)
   fill_height = { 0.15, 0.5 }, -- primitive heights, in units of their footprint's shorter side
   fill_max_height = 2.5,   -- no filled nurnie taller than this
   tile_height = 2.4,       -- height of the pattern-cell models
+  rule_depth = 3,          -- how many times a shape may be rewritten, recursively
+  rule_chance = 0.75,      -- chance that a shape is rewritten when rules apply
+  connector_chance = 0.5,  -- chance of a square pipe between neighbouring kitbash parts with room
+  connector_width = 0.18,  -- the square pipes' width
+  connector_clearance = 0.25, -- how far the pipes' run passes above the taller part
 }
 
 --- pipeline.params with some values replaced, for a style's own table.

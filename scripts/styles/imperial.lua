@@ -7,6 +7,7 @@ local pipeline = require "nurnie.pipeline"
 return {
   name = "imperial",
   description = "Star Destroyer and trench: grey, dense, orderly (the paper's parameters)",
+  packs = { "core" },
   params = pipeline.with {},
   phases = pipeline.default,
 }

@@ -1,0 +1,1 @@
+return { name = "badmanifest", version = "1", rules = {} }

@@ -1,0 +1,2 @@
+local pipeline = require "nurnie.pipeline"
+return { packs = { "badmanifest" }, params = pipeline.with {}, phases = pipeline.default }
