@@ -4,10 +4,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <math.h>
 #include <time.h>
 
 #include "nn_frame.h"
 #include "nn_job.h"
+#include "nn_planar.h"
+#include "nn_rng.h"
 #include "nn_split.h"
 
 #ifndef NN_SOURCE_DIR
@@ -106,6 +109,67 @@ static void layout_row(const nn_run_config *cfg, const char *label, int count, d
     nn_frame_free(f);
 }
 
+/* A random tiling of the unit square by n rectangles: the split step of the
+ * layout, repeated on a random panel, gives the T junctions pipes meet. */
+static nn_rect *random_tiling(int n)
+{
+    nn_rect *r = malloc(sizeof *r * (size_t)n);
+    if (!r) return NULL;
+    nn_rng rng;
+    nn_rng_init(&rng, 7, "bench", "tiling");
+    r[0] = (nn_rect){0, 0, 1000, 1000};
+    for (int k = 1; k < n; k++) {
+        int i = (int)nn_rng_int(&rng, 0, k - 1);
+        nn_rect a = r[i];
+        int vertical = nn_rect_w(a) > nn_rect_h(a) ? 1 : nn_rect_w(a) < nn_rect_h(a) ? 0 : (int)nn_rng_int(&rng, 0, 1);
+        double f = 0.3 + 0.4 * nn_rng_float(&rng);
+        if (vertical) {
+            double x = a.u0 + f * nn_rect_w(a);
+            r[i].u1 = x;
+            r[k] = (nn_rect){x, a.v0, a.u1, a.v1};
+        } else {
+            double y = a.v0 + f * nn_rect_h(a);
+            r[i].v1 = y;
+            r[k] = (nn_rect){a.u0, y, a.u1, a.v1};
+        }
+    }
+    return r;
+}
+
+/* Seconds to build the planar map of n panels and route a tree to 8 destinations. */
+static double pipes_time(int n, int *edges)
+{
+    nn_rect *r = random_tiling(n);
+    if (!r) return -1;
+    nn_error err;
+    double t0 = now();
+    nn_planar *m = nn_planar_build(r, n, &err);
+    double t = -1;
+    if (m) {
+        int dest[8];
+        for (int i = 0; i < 8; i++) dest[i] = (int)((long)m->nedges * (i + 1) / 9);
+        nn_pipe_tree *tree = nn_planar_pipe_tree(m, 0, dest, 8, 6.0, &err);
+        t = now() - t0;
+        *edges = m->nedges;
+        nn_pipe_tree_free(tree);
+        nn_planar_free(m);
+    } else fprintf(stderr, "nn_bench: %s\n", err.msg);
+    free(r);
+    return t;
+}
+
+static void pipes_rows(int quick)
+{
+    int small = quick ? 1000 : 10000, large = small * 10, e1 = 0, e2 = 0;
+    double t1 = pipes_time(small, &e1), t2 = pipes_time(large, &e2);
+    printf("\npipes (planar map + spanning tree to 8 destinations), 1 thread\n");
+    printf("%-24s %10s %10s %9s\n", "sub-panels", "edges", "", "seconds");
+    printf("%-24d %10d %10s %9.3f\n", small, e1, "", t1);
+    printf("%-24d %10d %10s %9.3f\n", large, e2, "", t2);
+    double nlogn = 10.0 * log((double)large) / log((double)small);
+    printf("time ratio %.2f for 10x the sub-panels (n log n predicts %.2f, linear 10)\n", t2 / t1, nlogn);
+}
+
 int main(int argc, char **argv)
 {
     int quick = argc > 1 && !strcmp(argv[1], "--quick");
@@ -120,5 +184,6 @@ int main(int argc, char **argv)
            "baseline/s", "ratio");
     layout_row(&cfg, "one large node", 1, quick ? 400 : 1600);
     layout_row(&cfg, "many nodes (pairs)", quick ? 40 : 400, 96);
+    pipes_rows(quick);
     return 0;
 }

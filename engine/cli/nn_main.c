@@ -282,6 +282,8 @@ static int write_result(const nn_frame *f, int node, nn_obj_writer *w, nn_job_re
     }
     for (int i = 0; i < r->nrules; i++)
         if (nn_stats_add_rule(st, r->rules[i].name, r->rules[i].n) != 0) return nn_error_set(err, "out of memory");
+    st->pipes += r->pipes;
+    st->pipe_length += r->pipe_length;
     return 0;
 }
 

@@ -87,6 +87,7 @@ void nn_stats_print(const nn_stats *s, FILE *out)
     size_t applied = 0;
     for (int i = 0; i < s->nrules; i++) applied += s->rules[i].count;
     fprintf(out, "nurnie: rules: %zu applications of %d rules\n", applied, s->nrules);
+    fprintf(out, "nurnie: pipes: %zu runs, %.1f long\n", s->pipes, s->pipe_length);
 }
 
 
@@ -113,7 +114,10 @@ int nn_stats_write_json(const nn_stats *s, const nn_frame *f, const char *path, 
     put_counts(out, s->kinds, s->nkinds);
     nn_file_puts(out, "},\n \"rules\": {");
     put_counts(out, s->rules, s->nrules);
-    nn_file_puts(out, "},\n \"nodes\": [");
+    nn_file_puts(out, "},\n ");
+    put_count(out, "pipes", s->pipes, ", \"pipe_length\": ");
+    nn_file_fixed(out, s->pipe_length, 3);
+    nn_file_puts(out, ",\n \"nodes\": [");
     for (int i = 0; i < s->nnodes; i++) {
         nn_file_puts(out, i ? ",\n  {\"name\": \"" : "\n  {\"name\": \"");
         nn_file_puts(out, f->nodes[i].name); /* names are [A-Za-z0-9_.+-]: nothing to escape */

@@ -26,6 +26,8 @@ typedef struct nn_stats {
     int nkinds;
     nn_stats_kind *rules;   /* rule applications by "pack.rule" */
     int nrules;
+    size_t pipes;           /* pipe runs, and their total length */
+    double pipe_length;
     nn_stats_node *nodes; /* one per frame node */
     int nnodes;
 } nn_stats;

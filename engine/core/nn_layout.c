@@ -25,6 +25,8 @@ void nn_layout_free(nn_layout *l)
     if (!l) return;
     free(l->cells);
     free(l->panels);
+    free(l->pipe_pts);
+    free(l->pipe_end);
     free(l);
 }
 
@@ -70,6 +72,19 @@ int nn_layout_add_panel(nn_layout *l, nn_rect r, int blocked)
 
 /* ---- mirroring ----------------------------------------------------------- */
 
+int nn_layout_add_pipe(nn_layout *l, const double *pts, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        if (reserve((void **)&l->pipe_pts, &l->cap_pipe_pts, l->npipe_pts + 1, 2 * sizeof(double))) return -1;
+        l->pipe_pts[2 * l->npipe_pts] = pts[2 * i];
+        l->pipe_pts[2 * l->npipe_pts + 1] = pts[2 * i + 1];
+        l->npipe_pts++;
+    }
+    if (reserve((void **)&l->pipe_end, &l->cap_pipes, l->npipes, sizeof(size_t))) return -1;
+    l->pipe_end[l->npipes++] = l->npipe_pts;
+    return 0;
+}
+
 static nn_rect map_rect(const double m[6], nn_rect r)
 {
     double a0 = m[0] * r.u0 + m[1] * r.v0 + m[2], b0 = m[3] * r.u0 + m[4] * r.v0 + m[5];
@@ -96,6 +111,26 @@ static int map_mask(const double m[6], int mask)
     return out;
 }
 
+static int mirror_pipes(const nn_layout *in, const double m[6], nn_layout *out)
+{
+    size_t start = 0;
+    for (size_t k = 0; k < in->npipes; k++) {
+        size_t end = in->pipe_end[k], n = end - start;
+        double *pts = malloc(sizeof *pts * 2 * (n ? n : 1));
+        if (!pts) return -1;
+        for (size_t i = 0; i < n; i++) {
+            double s = in->pipe_pts[2 * (start + i)], t = in->pipe_pts[2 * (start + i) + 1];
+            pts[2 * i] = m[0] * s + m[1] * t + m[2];
+            pts[2 * i + 1] = m[3] * s + m[4] * t + m[5];
+        }
+        int rc = nn_layout_add_pipe(out, pts, n);
+        free(pts);
+        if (rc) return -1;
+        start = end;
+    }
+    return 0;
+}
+
 nn_layout *nn_layout_mirror(const nn_layout *in_primary, const nn_frame *f, int partner)
 {
     if (!in_primary || !f || partner < 0 || partner >= f->nnodes) return NULL;
@@ -112,6 +147,7 @@ nn_layout *nn_layout_mirror(const nn_layout *in_primary, const nn_frame *f, int 
             if (nn_layout_add_panel(out, map_rect(m, p->r), p->blocked)) goto oom;
         }
     }
+    if (mirror_pipes(in_primary, m, out)) goto oom;
     return out;
 oom:
     nn_layout_free(out);
@@ -514,6 +550,27 @@ static void svg_label(nn_file *o, const nn_frame *f, const svg_item *it)
     nn_file_puts(o, "</text>\n");
 }
 
+/* Figure 1(g): the routed pipes over everything else. */
+static void svg_pipes(nn_file *o, const svg_plan *p, const svg_item *it, double width)
+{
+    const nn_layout *l = it->l;
+    double s = p->scale, top = it->y + s * it->nd->size[1];
+    size_t start = 0;
+    svg_group(o, "class=\"pipes\" fill=\"none\" stroke=\"#e08a1e\" stroke-linejoin=\"round\"", width);
+    for (size_t k = 0; k < l->npipes; k++) {
+        nn_file_puts(o, "<polyline points=\"");
+        for (size_t i = start; i < l->pipe_end[k]; i++) {
+            nn_file_fixed(o, it->x + s * l->pipe_pts[2 * i], SVG_PREC);
+            nn_file_putc(o, ',');
+            nn_file_fixed(o, top - s * l->pipe_pts[2 * i + 1], SVG_PREC);
+            nn_file_putc(o, ' ');
+        }
+        nn_file_puts(o, "\"/>\n");
+        start = l->pipe_end[k];
+    }
+    nn_file_puts(o, "</g>\n");
+}
+
 /* Figure 1(a) and (b) in one: fills under outlines, cells over panels. */
 static void svg_node(nn_file *o, const nn_frame *f, const svg_plan *p, const svg_item *it)
 {
@@ -537,6 +594,7 @@ static void svg_node(nn_file *o, const nn_frame *f, const svg_plan *p, const svg
     svg_group(o, "class=\"cells\" fill=\"none\" stroke=\"#000000\"", cw);
     svg_cells(o, p, it, SVG_ALL);
     nn_file_puts(o, "</g>\n");
+    svg_pipes(o, p, it, 3 * cw);
     svg_box(o, it->x, it->y, p->scale * it->nd->size[0], p->scale * it->nd->size[1]);
     nn_file_puts(o, " fill=\"none\" stroke=\"#000000\" stroke-width=\"1.5\"/>\n</g>\n");
 }

@@ -29,6 +29,10 @@ typedef struct nn_layout {
     size_t ncells, cap_cells;
     nn_layout_panel *panels;
     size_t npanels, cap_panels;
+    double *pipe_pts;    /* the pipes' polylines, s and t per point, one after another */
+    size_t npipe_pts, cap_pipe_pts;
+    size_t *pipe_end;    /* per pipe: the index in pipe_pts past its last point */
+    size_t npipes, cap_pipes;
 } nn_layout;
 
 nn_layout *nn_layout_new(int node);
@@ -36,6 +40,8 @@ void nn_layout_free(nn_layout *l);
 /* 0, or -1 when out of memory. A panel belongs to the cell added last. */
 int nn_layout_add_cell(nn_layout *l, nn_rect r, int pattern, int edge, int mask);
 int nn_layout_add_panel(nn_layout *l, nn_rect r, int blocked);
+/* A routed pipe: n points (s, t pairs), drawn in the SVG. 0 or -1. */
+int nn_layout_add_pipe(nn_layout *l, const double *pts, size_t n);
 
 /* The layout of node `partner`, from one made in the coordinates of its mirror
  * image (the primary): rectangles mapped through the primary's mirror_map into
@@ -51,7 +57,8 @@ int nn_layout_write_json(const char *path, const nn_frame *f, nn_layout *const *
 
 /* The drawing: every node to scale, side by side in rows, labelled with its
  * name; cells outlined, pattern cells blue and edge cells red as in Figure 1a,
- * sub-panels outlined as in Figure 1b, blocked panels grey and hatched. */
+ * sub-panels outlined as in Figure 1b, blocked panels grey and hatched, and
+ * the routed pipes as in Figure 1g. */
 int nn_layout_write_svg(const char *path, const nn_frame *f, nn_layout *const *layouts, int n, nn_error *err);
 
 #endif

@@ -157,12 +157,6 @@ static int job_main(lua_State *L)
     lua_insert(L, -2);          /* meshes and layouts, run, job */
     lua_call(L, 1, 1);          /* meshes and layouts, ctx */
     if (!lua_istable(L, -1)) return luaL_error(L, "scripts/nurnie/job.lua: run returned no context");
-    lua_getfield(L, -1, "rule_counts");
-    lua_remove(L, -2);
-    if (!lua_istable(L, -1)) {
-        lua_pop(L, 1);
-        lua_newtable(L);
-    }
     return JOB_RESULTS;
 }
 
@@ -178,22 +172,43 @@ static int compare_counts(const void *a, const void *b)
     return strcmp(((const nn_count *)a)->name, ((const nn_count *)b)->name);
 }
 
-/* The table {["pack.rule"] = n} at idx, copied out before the state closes. */
-static int take_counts(lua_State *L, int idx, nn_job_result *out)
+/* ctx.pipe_stats = {count =, length =}, if the pipes phase ran. */
+static void take_pipe_stats(lua_State *L, int ctx, nn_job_result *out)
 {
-    idx = lua_absindex(L, idx);
+    lua_pushliteral(L, "pipe_stats");
+    if (lua_rawget(L, ctx) == LUA_TTABLE) {
+        lua_pushliteral(L, "count");
+        lua_rawget(L, -2);
+        lua_pushliteral(L, "length");
+        lua_rawget(L, -3);
+        out->pipes = lua_isinteger(L, -2) ? (size_t)lua_tointeger(L, -2) : 0;
+        out->pipe_length = lua_isnumber(L, -1) ? lua_tonumber(L, -1) : 0;
+        lua_pop(L, 2);
+    }
+    lua_pop(L, 1);
+}
+
+/* ctx.rule_counts = {["pack.rule"] = n}, copied out before the state closes. */
+static int take_counts(lua_State *L, int ctx, nn_job_result *out)
+{
+    ctx = lua_absindex(L, ctx);
+    take_pipe_stats(L, ctx, out);
+    lua_pushliteral(L, "rule_counts");
+    if (lua_rawget(L, ctx) != LUA_TTABLE) return lua_pop(L, 1), 0;
+    int idx = lua_gettop(L);
     int n = 0;
     for (lua_pushnil(L); lua_next(L, idx); lua_pop(L, 1)) n++;
-    if (n == 0) return 0;
+    if (n == 0) return lua_pop(L, 1), 0;
     out->rules = calloc((size_t)n, sizeof *out->rules);
-    if (!out->rules) return -1;
+    if (!out->rules) return lua_pop(L, 1), -1;
     for (lua_pushnil(L); lua_next(L, idx); lua_pop(L, 1)) {
         if (lua_type(L, -2) != LUA_TSTRING || !lua_isinteger(L, -1)) continue;
         nn_count *c = &out->rules[out->nrules];
-        if (!(c->name = strdup(lua_tostring(L, -2)))) return lua_pop(L, 2), -1;
+        if (!(c->name = strdup(lua_tostring(L, -2)))) return lua_pop(L, 3), -1;
         c->n = (size_t)lua_tointeger(L, -1);
         out->nrules++;
     }
+    lua_pop(L, 1);
     qsort(out->rules, (size_t)out->nrules, sizeof *out->rules, compare_counts);
     return 0;
 }

@@ -38,6 +38,8 @@ typedef struct nn_job_result {
     nn_layout *layout[2];           /* the same; the partner's in the node's coordinates */
     nn_count *rules;                /* applications per rule ("pack.rule"), sorted by name */
     int nrules;
+    size_t pipes;                   /* pipe runs routed, and their total length */
+    double pipe_length;
 } nn_job_result;
 
 /* Runs the style on primary node `idx` of f. Returns 0; 2 when the style or

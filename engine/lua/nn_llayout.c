@@ -54,6 +54,27 @@ static int layout_panel(lua_State *L)
     return 0;
 }
 
+/* layout:pipe(points): a routed pipe, a list of {s, t} */
+static int layout_pipe(lua_State *L)
+{
+    nn_layout *l = check_layout(L, 1);
+    luaL_checktype(L, 2, LUA_TTABLE);
+    lua_Integer n = (lua_Integer)lua_rawlen(L, 2);
+    luaL_argcheck(L, n >= 2 && n <= 1000000, 2, "a pipe has 2 or more points");
+    double *pts = lua_newuserdatauv(L, sizeof *pts * 2 * (size_t)n, 0); /* scratch the GC owns */
+    for (lua_Integer i = 1; i <= n; i++) {
+        lua_rawgeti(L, 2, i);
+        luaL_argcheck(L, lua_istable(L, -1), 2, "a point is {s, t}");
+        lua_rawgeti(L, -1, 1);
+        lua_rawgeti(L, -2, 2);
+        pts[2 * (i - 1)] = luaL_checknumber(L, -2);
+        pts[2 * (i - 1) + 1] = luaL_checknumber(L, -1);
+        lua_pop(L, 3);
+    }
+    if (nn_layout_add_pipe(l, pts, (size_t)n) != 0) return luaL_error(L, "not enough memory");
+    return 0;
+}
+
 /* layout:counts() -> cells, panels */
 static int layout_counts(lua_State *L)
 {
@@ -72,7 +93,8 @@ static int layout_gc(lua_State *L)
 }
 
 static const luaL_Reg layout_methods[] = {
-    {"cell", layout_cell}, {"panel", layout_panel}, {"counts", layout_counts}, {NULL, NULL},
+    {"cell", layout_cell}, {"panel", layout_panel}, {"pipe", layout_pipe}, {"counts", layout_counts},
+    {NULL, NULL},
 };
 
 static const luaL_Reg layout_meta[] = {

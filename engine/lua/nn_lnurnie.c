@@ -3,6 +3,8 @@
 #include <lauxlib.h>
 
 #include "nn_lgrid.h"
+#include "nn_lplanar.h"
+#include "nn_ltube.h"
 #include "nn_lua.h"
 #include "nn_sandbox.h"
 
@@ -36,6 +38,7 @@ int nn_open_nurnie(lua_State *L)
 {
     nn_open_rng(L);
     nn_open_mesh(L);
+    nn_ltube_register(L);
     nn_open_node(L);
     nn_open_grid(L);
     nn_open_layout(L);
@@ -43,6 +46,7 @@ int nn_open_nurnie(lua_State *L)
     nn_lgrid_register(L, -1);
     nn_lsplit_register(L, -1);
     nn_lframe_register(L, -1);
+    nn_lplanar_register(L, -1);
     lua_pushliteral(L, NN_VERSION);
     lua_setfield(L, -2, "version");
     lua_pushvalue(L, -1);

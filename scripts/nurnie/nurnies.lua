@@ -9,6 +9,7 @@
 local nurnie = require "nurnie"
 local shape = require "nurnie.shape"
 local connectors = require "nurnie.connectors"
+local pipes = require "nurnie.pipes"
 
 local nurnies = {}
 
@@ -162,7 +163,7 @@ local function emit(mesh, n, base)
 end
 
 --- Phase: the geometry of every nurnie — the shapes the rules made of it, if
---- any — and of the connectors. A cuboid stands on the hull in place of its
+--- any — and of the connectors and pipes. A cuboid stands on the hull in place of its
 --- plate; a wedge rises from its plate to the cuboid's top; the rest stand on
 --- their plates.
 function nurnies.emit(ctx)
@@ -176,6 +177,7 @@ function nurnies.emit(ctx)
     end
   end
   connectors.emit(ctx)
+  pipes.emit(ctx)
 end
 
 return nurnies

@@ -6,6 +6,7 @@ local connectors = require "nurnie.connectors"
 local grammar = require "nurnie.grammar"
 local layout = require "nurnie.layout"
 local nurnies = require "nurnie.nurnies"
+local pipes = require "nurnie.pipes"
 local surface = require "nurnie.surface"
 local tiles = require "nurnie.tiles"
 
@@ -21,6 +22,7 @@ pipeline.phases = {
   wedges = nurnies.wedges,       -- §3.3: complementary geometry beside cuboids
   fill = nurnies.fill,           -- §3.3: primitives and kitbash parts everywhere else
   rules = grammar.phase,         -- §3.4: substitution rules, recursively
+  pipes = pipes.phase,           -- §3.5: planar map, spanning tree, room for the pipes
   connectors = connectors.phase, -- §3.4: square pipes between kitbash parts
   plates = surface.plates,       -- the hull plates
   tiles = tiles.pattern,         -- §3.2: the six pattern-cell models
@@ -30,7 +32,7 @@ pipeline.phases = {
 local P = pipeline.phases
 pipeline.default = {
   P.grid, P.pattern, P.subpanels, P.seams, P.record,
-  P.cuboids, P.wedges, P.fill, P.rules, P.connectors, P.plates, P.tiles, P.emit,
+  P.cuboids, P.wedges, P.fill, P.rules, P.pipes, P.connectors, P.plates, P.tiles, P.emit,
 }
 
 --- The paper's parameter values (§3.1) and the hull's.
@@ -60,6 +62,10 @@ pipeline.params = {
   connector_chance = 0.5,  -- chance of a square pipe between neighbouring kitbash parts with room
   connector_width = 0.18,  -- the square pipes' width
   connector_clearance = 0.25, -- how far the pipes' run passes above the taller part
+  pipe_destinations = 5,   -- destinations of each node's pipe network (0: no pipes)
+  pipe_bend_penalty = 6,   -- added to an edge's cost where the pipe turns, so pipes run straight
+  pipe_radius = 0.22,      -- the pipes' radius
+  pipe_collar_spacing = 3, -- about how far apart the collars are along a pipe
 }
 
 --- pipeline.params with some values replaced, for a style's own table.

@@ -36,7 +36,7 @@ end
 local totals = { free = 0, cuboids = 0, wedges = 0, rows = 0, parts = 0 }
 for _, frame in ipairs { TRENCH, CUBE } do
   for seed = 1, 12 do
-    local contexts = testing.run(imperial, frame, seed)
+    local contexts = testing.run(imperial, frame, seed, { "pipe_destinations=0" }) -- pipes squeeze rows; see test_pipes
     testing.each_panel(contexts, function(panel)
       local n = panel.nurnie
       if panel.blocked then

@@ -195,11 +195,40 @@ std::string face_name(const std::vector<tinyobj::shape_t> &shapes, const Face &f
     return "object '" + shapes[f.shape].name + "' face " + std::to_string(f.index + 1);
 }
 
-// One piece: faces point away from its centroid, or, for a flat piece, all
-// the same way.
+// A closed piece (every edge walked once each way: consistent winding) faces
+// outward exactly when its signed volume is positive, convex or not (a bent
+// pipe is not convex, so the centroid test below would not do).
+bool closed_piece(const std::vector<const Face *> &faces)
+{
+    std::map<std::pair<int, int>, int> walked;
+    for (const Face *f : faces)
+        for (size_t k = 0; k < f->v.size(); k++) walked[{f->v[k], f->v[(k + 1) % f->v.size()]}]++;
+    for (const auto &e : walked)
+        if (e.second != 1 || walked.count({e.first.second, e.first.first}) == 0) return false;
+    return true;
+}
+
+double signed_volume(const Geometry &g, const std::vector<const Face *> &faces)
+{
+    double v = 0;
+    for (const Face *f : faces)
+        for (size_t k = 1; k + 1 < f->v.size(); k++) {
+            Vec a = g.at(f->v[0]), b = g.at(f->v[k]), c = g.at(f->v[k + 1]);
+            v += a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) + a.z * (b.x * c.y - b.y * c.x);
+        }
+    return v / 6;
+}
+
+// One piece: a closed one has a positive volume; an open one (a primitive
+// standing on the hull) has faces pointing away from its centroid, or, for a
+// flat piece, all the same way.
 void check_piece(const Geometry &g, const std::vector<tinyobj::shape_t> &shapes,
                  const std::vector<const Face *> &faces, Report *r)
 {
+    if (closed_piece(faces)) {
+        if (!(signed_volume(g, faces) > 0)) r->fail(face_name(shapes, *faces[0]) + ": a closed piece turned inside out");
+        return;
+    }
     std::set<int> uniq;
     for (const Face *f : faces) uniq.insert(f->v.begin(), f->v.end());
     std::vector<int> verts(uniq.begin(), uniq.end());
