@@ -58,7 +58,7 @@ nn_rect nn_check_rect(lua_State *L, int arg)
 
 /* ---- options tables ------------------------------------------------------ */
 
-static lua_Number opt_number(lua_State *L, int opts, const char *key, lua_Number def)
+lua_Number nn_opt_number(lua_State *L, int opts, const char *key, lua_Number def)
 {
     if (lua_isnoneornil(L, opts)) return def;
     lua_getfield(L, opts, key);
@@ -73,7 +73,7 @@ static lua_Number opt_number(lua_State *L, int opts, const char *key, lua_Number
     return x;
 }
 
-static int opt_material(lua_State *L, nn_mesh *m, int opts, const char *kind)
+int nn_opt_material(lua_State *L, nn_mesh *m, int opts, const char *kind)
 {
     const char *name = kind;
     if (!lua_isnoneornil(L, opts)) {
@@ -89,7 +89,7 @@ static int opt_material(lua_State *L, nn_mesh *m, int opts, const char *kind)
     return id;
 }
 
-static int check_opts(lua_State *L, int arg)
+int nn_check_opts(lua_State *L, int arg)
 {
     if (!lua_isnoneornil(L, arg)) luaL_checktype(L, arg, LUA_TTABLE);
     return arg;
@@ -125,9 +125,9 @@ static int mesh_plate(lua_State *L)
 {
     nn_mesh *m = check_mesh(L, 1);
     nn_rect r = nn_check_rect(L, 2);
-    int o = check_opts(L, 3);
-    double inset = opt_number(L, o, "inset", 0), depth = opt_number(L, o, "depth", 0);
-    int mat = opt_material(L, m, o, "plate");
+    int o = nn_check_opts(L, 3);
+    double inset = nn_opt_number(L, o, "inset", 0), depth = nn_opt_number(L, o, "depth", 0);
+    int mat = nn_opt_material(L, m, o, "plate");
     nn_error err;
     return primitive_result(L, m, mat, nn_mesh_plate(m, r, inset, depth, mat, &err), &err);
 }
@@ -139,9 +139,9 @@ static int solid(lua_State *L, solid_fn fn, const char *kind)
     nn_mesh *m = check_mesh(L, 1);
     nn_rect r = nn_check_rect(L, 2);
     double h = luaL_checknumber(L, 3);
-    int o = check_opts(L, 4);
-    double base = opt_number(L, o, "base", 0);
-    int mat = opt_material(L, m, o, kind);
+    int o = nn_check_opts(L, 4);
+    double base = nn_opt_number(L, o, "base", 0);
+    int mat = nn_opt_material(L, m, o, kind);
     nn_error err;
     return primitive_result(L, m, mat, fn(m, r, base, h, mat, &err), &err);
 }
@@ -158,11 +158,11 @@ static int round_solid(lua_State *L, round_fn fn, const char *kind)
     nn_mesh *m = check_mesh(L, 1);
     nn_rect r = nn_check_rect(L, 2);
     double h = luaL_checknumber(L, 3);
-    int o = check_opts(L, 4);
-    double base = opt_number(L, o, "base", 0);
-    double seg = opt_number(L, o, "segments", DEFAULT_SEGMENTS);
+    int o = nn_check_opts(L, 4);
+    double base = nn_opt_number(L, o, "base", 0);
+    double seg = nn_opt_number(L, o, "segments", DEFAULT_SEGMENTS);
     luaL_argcheck(L, seg >= 3 && seg <= 256 && seg == floor(seg), 4, "segments must be an integer from 3 to 256");
-    int mat = opt_material(L, m, o, kind);
+    int mat = nn_opt_material(L, m, o, kind);
     nn_error err;
     return primitive_result(L, m, mat, fn(m, r, base, h, (int)seg, mat, &err), &err);
 }
@@ -181,9 +181,9 @@ static int mesh_wedge(lua_State *L)
     nn_rect r = nn_check_rect(L, 2);
     double h = luaL_checknumber(L, 3);
     int side = luaL_checkoption(L, 4, NULL, sides);
-    int o = check_opts(L, 5);
-    double base = opt_number(L, o, "base", 0);
-    int mat = opt_material(L, m, o, "wedge");
+    int o = nn_check_opts(L, 5);
+    double base = nn_opt_number(L, o, "base", 0);
+    int mat = nn_opt_material(L, m, o, "wedge");
     nn_error err;
     return primitive_result(L, m, mat, nn_mesh_wedge(m, r, base, h, (enum nn_side)side, mat, &err), &err);
 }

@@ -171,43 +171,6 @@ static int part_tostring(lua_State *L)
 
 /* ---- mesh:part ----------------------------------------------------------- */
 
-static int check_opts(lua_State *L, int arg)
-{
-    if (!lua_isnoneornil(L, arg)) luaL_checktype(L, arg, LUA_TTABLE);
-    return arg;
-}
-
-static lua_Number opt_number(lua_State *L, int opts, const char *key, lua_Number def)
-{
-    if (lua_isnoneornil(L, opts)) return def;
-    lua_getfield(L, opts, key);
-    if (lua_isnil(L, -1)) {
-        lua_pop(L, 1);
-        return def;
-    }
-    int ok;
-    lua_Number x = lua_tonumberx(L, -1, &ok);
-    lua_pop(L, 1);
-    if (!ok || !isfinite(x)) luaL_error(L, "option '%s' must be a finite number", key);
-    return x;
-}
-
-static int opt_material(lua_State *L, nn_mesh *m, int opts, const char *def)
-{
-    const char *name = def;
-    if (!lua_isnoneornil(L, opts)) {
-        lua_getfield(L, opts, "material");
-        if (!lua_isnil(L, -1)) {
-            if (lua_type(L, -1) != LUA_TSTRING) luaL_error(L, "option 'material' must be a string");
-            name = lua_tostring(L, -1);
-        }
-        lua_pop(L, 1); /* the string stays alive in the options table */
-    }
-    int id = nn_mesh_material(m, name);
-    if (id < 0) luaL_error(L, "material '%s': names are 1 to 63 of A-Z a-z 0-9 _ . -", name);
-    return id;
-}
-
 /* mesh:part(part, rect, height [, {base=, material=}]): the part stretched
  * onto rect, from base to base + height; counts against the face budget. */
 static int mesh_part(lua_State *L)
@@ -216,9 +179,9 @@ static int mesh_part(lua_State *L)
     const nn_part *p = check_part(L, 2);
     nn_rect r = nn_check_rect(L, 3);
     double h = luaL_checknumber(L, 4);
-    int o = check_opts(L, 5);
-    double base = opt_number(L, o, "base", 0);
-    int mat = opt_material(L, m, o, "kitbash");
+    int o = nn_check_opts(L, 5);
+    double base = nn_opt_number(L, o, "base", 0);
+    int mat = nn_opt_material(L, m, o, "kitbash");
     nn_error err;
     if (nn_mesh_part(m, p, r, base, h, mat, &err) != 0) return luaL_error(L, "%s", err.msg);
     nn_mesh_count_shape(m, mat);

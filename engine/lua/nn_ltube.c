@@ -12,53 +12,13 @@
 #define DEFAULT_SEGMENTS 10
 #define DEFAULT_MATERIAL "pipe"
 
-/* ---- options tables (as in nn_lmesh.c) ----------------------------------- */
-
-static int check_opts(lua_State *L, int arg)
-{
-    if (!lua_isnoneornil(L, arg)) luaL_checktype(L, arg, LUA_TTABLE);
-    return arg;
-}
-
-static lua_Number opt_number(lua_State *L, int opts, const char *key, lua_Number def)
-{
-    if (lua_isnoneornil(L, opts)) return def;
-    lua_getfield(L, opts, key);
-    if (lua_isnil(L, -1)) {
-        lua_pop(L, 1);
-        return def;
-    }
-    int ok;
-    lua_Number x = lua_tonumberx(L, -1, &ok);
-    lua_pop(L, 1);
-    if (!ok || !isfinite(x)) luaL_error(L, "option '%s' must be a finite number", key);
-    return x;
-}
-
 static int opt_segments(lua_State *L, int opts)
 {
-    lua_Number seg = opt_number(L, opts, "segments", DEFAULT_SEGMENTS);
+    lua_Number seg = nn_opt_number(L, opts, "segments", DEFAULT_SEGMENTS);
     if (seg < NN_TUBE_SEGMENTS_MIN || seg > NN_TUBE_SEGMENTS_MAX || seg != floor(seg))
         luaL_error(L, "option 'segments' must be an integer from %d to %d", NN_TUBE_SEGMENTS_MIN,
                    NN_TUBE_SEGMENTS_MAX);
     return (int)seg;
-}
-
-static int opt_material(lua_State *L, nn_mesh *m, int opts)
-{
-    const char *name = DEFAULT_MATERIAL;
-    if (!lua_isnoneornil(L, opts)) {
-        lua_getfield(L, opts, "material");
-        if (!lua_isnil(L, -1)) {
-            if (lua_type(L, -1) != LUA_TSTRING) luaL_error(L, "option 'material' must be a string");
-            name = lua_tostring(L, -1);
-        }
-        /* The string stays alive in the options table after the pop. */
-        lua_pop(L, 1);
-    }
-    int id = nn_mesh_material(m, name);
-    if (id < 0) luaL_error(L, "material '%s': names are 1 to 63 of A-Z a-z 0-9 _ . -", name);
-    return id;
 }
 
 /* Like the primitives of nn_lmesh.c: raise the core's message, or count the
@@ -114,10 +74,10 @@ static int mesh_tube(lua_State *L)
 {
     nn_mesh *m = nn_check_mesh(L, 1);
     double radius = luaL_checknumber(L, 3);
-    int o = check_opts(L, 4);
-    double height = opt_number(L, o, "height", radius);
+    int o = nn_check_opts(L, 4);
+    double height = nn_opt_number(L, o, "height", radius);
     int segments = opt_segments(L, o);
-    int mat = opt_material(L, m, o);
+    int mat = nn_opt_material(L, m, o, DEFAULT_MATERIAL);
     int npts;
     const double *pts = check_points(L, 2, &npts);
     nn_error err;
@@ -131,10 +91,10 @@ static int mesh_collar(lua_State *L)
     double s = luaL_checknumber(L, 2), t = luaL_checknumber(L, 3);
     double ds = luaL_checknumber(L, 4), dt = luaL_checknumber(L, 5);
     double radius = luaL_checknumber(L, 6), length = luaL_checknumber(L, 7);
-    int o = check_opts(L, 8);
-    double height = opt_number(L, o, "height", radius);
+    int o = nn_check_opts(L, 8);
+    double height = nn_opt_number(L, o, "height", radius);
     int segments = opt_segments(L, o);
-    int mat = opt_material(L, m, o);
+    int mat = nn_opt_material(L, m, o, DEFAULT_MATERIAL);
     nn_error err;
     int status = nn_mesh_collar(m, s, t, ds, dt, height, radius, length, segments, mat, &err);
     return result(L, m, mat, status, &err);

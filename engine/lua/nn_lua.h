@@ -52,6 +52,13 @@ nn_layout *nn_take_layout(lua_State *L, int idx);
 /* A Node userdata for node `idx` of f; f must outlive the state. */
 void nn_push_node(lua_State *L, const nn_frame *f, int idx);
 
+/* Options tables of the Mesh methods ({base=, material=, ...}): the table at
+ * arg or none; a finite number field or its default; the material named by
+ * the `material` field (or `kind`), interned in m. They raise on bad values. */
+int nn_check_opts(lua_State *L, int arg);
+lua_Number nn_opt_number(lua_State *L, int opts, const char *key, lua_Number def);
+int nn_opt_material(lua_State *L, nn_mesh *m, int opts, const char *kind);
+
 /* Reads {u0, v0, u1, v1} at stack index arg, raising an argument error. */
 nn_rect nn_check_rect(lua_State *L, int arg);
 

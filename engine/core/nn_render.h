@@ -1,0 +1,47 @@
+/* nn_render: an ambient-occlusion preview of a mesh, written as a PNG.
+ *
+ * The look of the figures in the paper: a light grey model on a very light
+ * background, soft occlusion in the creases, a faint key light so that faces
+ * read, materials as faint tints. Rendering is deterministic (each pixel's
+ * samples are seeded from its index) and keeps no global state; it uses
+ * Embree 3 for the rays, one device per call.
+ *
+ * Errors read "<file>: <what>", naming the OBJ for reading problems and the
+ * PNG for everything else. */
+#ifndef NN_RENDER_H
+#define NN_RENDER_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "nn_error.h"
+
+/* Zero fields (and a NULL opts) mean the defaults: 1200x800, 16 samples, "iso". */
+typedef struct nn_render_opts {
+    int width, height, samples;
+    const char *view; /* "iso" (default), "top", "front", "side", "closeup" */
+} nn_render_opts;
+
+#define NN_RENDER_MAX_SIZE 16384
+#define NN_RENDER_MAX_SAMPLES 4096
+/* The background, exactly, in every pixel that no ray of it hits. */
+#define NN_RENDER_BG 250
+
+/* The valid view names, for messages: "iso, top, front, side, closeup". */
+const char *nn_render_views(void);
+/* 1 when `view` is NULL or one of the valid names. */
+int nn_render_view_ok(const char *view);
+
+/* Renders the OBJ (v and f lines, polygons as fans; usemtl names matched to Kd
+ * in its mtllib, else light grey). 0, or -1 with err set. An OBJ without faces
+ * is an error. */
+int nn_render_obj(const char *obj_path, const char *png_path, const nn_render_opts *o, nn_error *err);
+
+/* Renders triangles `tri` (3 indices into `pos`, xyz per vertex). tri_material
+ * (one per triangle, < nmaterials) and material_rgb (Kd, 0..1) may be NULL for
+ * an untinted model. The PNG is written atomically. 0, or -1 with err set. */
+int nn_render_mesh(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *tri_material, size_t ntris,
+                   const float (*material_rgb)[3], int nmaterials, const char *png_path, const nn_render_opts *o,
+                   nn_error *err);
+
+#endif
