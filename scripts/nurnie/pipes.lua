@@ -5,6 +5,7 @@
 -- tubes with collars. Nurnies beside a pipe are squeezed away from it.
 
 local nurnie = require "nurnie"
+local connectors = require "nurnie.connectors"
 
 local pipes = {}
 
@@ -12,22 +13,34 @@ local EPS = 1e-7
 
 local function key(p) return string.format("%.6f,%.6f", p[1], p[2]) end
 
+-- Pattern cells side by side carry one continuous model across their shared
+-- edge: no pipe may run there.
+local function exclude_pattern_joins(map, first, cells)
+  for a = 1, #cells do
+    for b = a + 1, #cells do
+      if connectors.adjacent(cells[a].rect, cells[b].rect) then map:exclude_between(first + a - 1, first + b - 1) end
+    end
+  end
+end
+
 -- The map's input: every sub-panel, then every pattern cell (pipes may run
 -- along them too), and the exclusions between cuboids and their wedges.
 local function build_map(ctx, side)
-  local rects, index = {}, {}
+  local rects, index, cells = {}, {}, {}
   for _, panel in ipairs(side.panels) do
     rects[#rects + 1] = panel.rect
     index[panel] = #rects
   end
   for _, cell in ipairs(ctx.cells) do
-    if cell.pattern then rects[#rects + 1] = cell.rect end
+    if cell.pattern then cells[#cells + 1] = cell end
   end
+  for _, cell in ipairs(cells) do rects[#rects + 1] = cell.rect end
   local map = nurnie.planar_map(rects)
   for _, panel in ipairs(side.panels) do
     local n = panel.nurnie
     if n and n.kind == "wedge" then map:exclude_between(index[panel], index[n.against]) end
   end
+  exclude_pattern_joins(map, #side.panels + 1, cells)
   return map
 end
 

@@ -1,0 +1,683 @@
+/* nn_render: ambient-occlusion preview renderer (see nn_render.h).
+ *
+ * Per pixel, `samples` primary rays jittered inside the pixel (which also
+ * anti-aliases the silhouettes), each followed by one cosine-weighted occlusion
+ * ray. The sample positions are a Hammersley/Halton set shifted per pixel by a
+ * hash of the pixel index: stratified, so 16 samples already look smooth, and
+ * deterministic without any random state. */
+#include "nn_render.h"
+
+#include <embree3/rtcore.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "nn_file.h"
+
+/* stb is not written for -Wextra; its functions stay private to this file so
+ * that another user of stb_image_write in the program cannot clash. */
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#endif
+#include <stb/stb_image_write.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+#define DEFAULT_W 1200
+#define DEFAULT_H 800
+#define DEFAULT_SAMPLES 16
+#define FOV_Y_DEG 35.0f
+#define AO_REACH 0.02f    /* occlusion ray length, of the bbox diagonal */
+#define BASE_GREY 0.80f   /* the model's albedo before tinting */
+#define TINT 0.20f        /* share of a material's Kd mixed into the grey */
+#define AMBIENT 0.82f     /* weight of the occlusion term */
+#define KEY 0.25f         /* weight of the Lambert key light */
+#define PROGRESS_WORK 250000.0 /* pixels x samples above which progress shows */
+
+static const char *const VIEWS[] = {"iso", "top", "front", "side", "closeup"};
+enum { VIEW_ISO, VIEW_TOP, VIEW_FRONT, VIEW_SIDE, VIEW_CLOSEUP, NVIEWS };
+
+const char *nn_render_views(void) { return "iso, top, front, side, closeup"; }
+
+static int view_index(const char *view)
+{
+    if (!view) return VIEW_ISO;
+    for (int i = 0; i < NVIEWS; i++)
+        if (strcmp(view, VIEWS[i]) == 0) return i;
+    return -1;
+}
+
+int nn_render_view_ok(const char *view) { return view_index(view) >= 0; }
+
+/* ---- small vector helpers ------------------------------------------------ */
+
+typedef struct v3 {
+    float x, y, z;
+} v3;
+
+static v3 mk(float x, float y, float z) { return (v3){x, y, z}; }
+static v3 add(v3 a, v3 b) { return mk(a.x + b.x, a.y + b.y, a.z + b.z); }
+static v3 sub(v3 a, v3 b) { return mk(a.x - b.x, a.y - b.y, a.z - b.z); }
+static v3 scale(v3 a, float s) { return mk(a.x * s, a.y * s, a.z * s); }
+static float dot(v3 a, v3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static v3 cross(v3 a, v3 b) { return mk(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x); }
+
+static v3 norm(v3 a)
+{
+    float l = sqrtf(dot(a, a));
+    return l > 0 ? scale(a, 1.0f / l) : mk(0, 1, 0);
+}
+
+/* ---- options and input checks -------------------------------------------- */
+
+typedef struct params {
+    int w, h, samples, view;
+} params;
+
+static int get_params(const nn_render_opts *o, const char *png, params *p, nn_error *err)
+{
+    nn_render_opts d = {0};
+    if (!o) o = &d;
+    p->w = o->width ? o->width : DEFAULT_W;
+    p->h = o->height ? o->height : DEFAULT_H;
+    p->samples = o->samples ? o->samples : DEFAULT_SAMPLES;
+    p->view = view_index(o->view);
+    if (p->w < 1 || p->h < 1 || p->w > NN_RENDER_MAX_SIZE || p->h > NN_RENDER_MAX_SIZE)
+        return nn_error_set(err, "%s: image size %dx%d out of range (1 to %d)", png, p->w, p->h, NN_RENDER_MAX_SIZE);
+    if (p->samples < 1 || p->samples > NN_RENDER_MAX_SAMPLES)
+        return nn_error_set(err, "%s: samples %d out of range (1 to %d)", png, p->samples, NN_RENDER_MAX_SAMPLES);
+    if (p->view < 0) return nn_error_set(err, "%s: unknown view '%s' (valid: %s)", png, o->view, nn_render_views());
+    return 0;
+}
+
+static int check_mesh(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *mat, size_t ntris,
+                      const float (*rgb)[3], int nmat, const char *png, nn_error *err)
+{
+    if (!pos || !tri || nverts == 0 || ntris == 0) return nn_error_set(err, "%s: nothing to render (no triangles)", png);
+    if (nverts > UINT32_MAX || ntris > UINT32_MAX) return nn_error_set(err, "%s: mesh too large", png);
+    for (size_t i = 0; i < 3 * nverts; i++)
+        if (!isfinite(pos[i])) return nn_error_set(err, "%s: vertex %zu is not finite", png, i / 3);
+    for (size_t i = 0; i < 3 * ntris; i++)
+        if (tri[i] >= nverts) return nn_error_set(err, "%s: triangle %zu: vertex index out of range", png, i / 3);
+    if (mat && (!rgb || nmat <= 0)) return nn_error_set(err, "%s: triangle materials without colours", png);
+    for (size_t i = 0; mat && i < ntris; i++)
+        if (mat[i] >= nmat) return nn_error_set(err, "%s: triangle %zu: material out of range", png, i);
+    return 0;
+}
+
+/* ---- camera -------------------------------------------------------------- */
+
+typedef struct camera {
+    v3 eye, fwd, right, up; /* right and up scaled to the image plane at distance 1 */
+    v3 key;                 /* unit direction towards the key light */
+    float reach, eps;       /* occlusion ray length; offset off the surface */
+} camera;
+
+/* Fits the bounding sphere of the bbox into the narrower field of view. The key
+ * light sits above and to the left of the camera so that every view shows the
+ * faces of a box in three different tones. */
+static camera make_camera(const float *pos, size_t nverts, const params *p)
+{
+    v3 lo = mk(pos[0], pos[1], pos[2]), hi = lo;
+    for (size_t i = 1; i < nverts; i++) {
+        const float *q = pos + 3 * i;
+        lo = mk(fminf(lo.x, q[0]), fminf(lo.y, q[1]), fminf(lo.z, q[2]));
+        hi = mk(fmaxf(hi.x, q[0]), fmaxf(hi.y, q[1]), fmaxf(hi.z, q[2]));
+    }
+    v3 centre = scale(add(lo, hi), 0.5f);
+    float diag = sqrtf(dot(sub(hi, lo), sub(hi, lo)));
+    if (!(diag > 0)) diag = 1; /* a single point: any scale will do */
+    static const v3 dirs[NVIEWS] = {{1, 0.8f, 1}, {0, 1, 0}, {0, 0, 1}, {1, 0, 0}, {1, 0.8f, 1}};
+    v3 back = norm(dirs[p->view]);
+    v3 world_up = p->view == VIEW_TOP ? mk(0, 0, -1) : mk(0, 1, 0);
+    float ty = tanf(FOV_Y_DEG * 0.5f * (float)M_PI / 180.0f), aspect = (float)p->w / (float)p->h;
+    float half = atanf(ty * fminf(aspect, 1.0f)); /* half of the narrower field of view */
+    float dist = 0.5f * diag / sinf(half);
+    if (p->view == VIEW_CLOSEUP) dist /= 3;
+    camera c;
+    c.eye = add(centre, scale(back, dist));
+    c.fwd = scale(back, -1);
+    v3 r = norm(cross(c.fwd, world_up)), u = cross(r, c.fwd);
+    c.right = scale(r, ty * aspect);
+    c.up = scale(u, ty);
+    c.key = norm(add(add(scale(r, -0.45f), scale(u, 0.8f)), scale(back, 0.55f)));
+    c.reach = AO_REACH * diag;
+    c.eps = 1e-5f * (diag + dist);
+    return c;
+}
+
+/* ---- deterministic samples ----------------------------------------------- */
+
+/* A small integer hash (lowbias32) with good avalanche. */
+static uint32_t hash32(uint32_t x)
+{
+    x ^= x >> 16;
+    x *= 0x7feb352du;
+    x ^= x >> 15;
+    x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+
+static float unit(uint32_t x) { return (float)(x >> 8) * (1.0f / 16777216.0f); }
+
+static float radical_inverse(uint32_t i, uint32_t base)
+{
+    float inv = 1.0f / (float)base, f = inv, r = 0;
+    for (; i; i /= base, f *= inv) r += f * (float)(i % base);
+    return r;
+}
+
+static float wrap(float x) { return x - floorf(x); }
+
+/* Sample i of n in 4 dimensions (pixel jitter x, y; hemisphere u1, u2), each
+ * dimension shifted by the pixel's own offset (Cranley-Patterson rotation). */
+static void sample4(uint32_t pixel, int i, int n, float s[4])
+{
+    uint32_t seed = hash32(pixel * 0x9e3779b9u + 0x632be5abu);
+    s[0] = wrap(radical_inverse((uint32_t)i, 3) + unit(hash32(seed + 1)));
+    s[1] = wrap(radical_inverse((uint32_t)i, 5) + unit(hash32(seed + 2)));
+    s[2] = wrap(((float)i + 0.5f) / (float)n + unit(hash32(seed + 3)));
+    s[3] = wrap(radical_inverse((uint32_t)i, 2) + unit(hash32(seed + 4)));
+}
+
+/* Cosine-weighted direction around unit normal n (Malley's method). */
+static v3 cosine_dir(v3 n, float u1, float u2)
+{
+    v3 a = fabsf(n.x) > 0.5f ? mk(0, 1, 0) : mk(1, 0, 0);
+    v3 t = norm(cross(a, n)), b = cross(n, t);
+    float r = sqrtf(u1), phi = 2.0f * (float)M_PI * u2;
+    v3 d = add(scale(t, r * cosf(phi)), scale(b, r * sinf(phi)));
+    return add(d, scale(n, sqrtf(fmaxf(0.0f, 1.0f - u1))));
+}
+
+/* ---- rays ---------------------------------------------------------------- */
+
+typedef struct scene {
+    RTCScene rtc;
+    const uint16_t *mat;
+    const float (*rgb)[3];
+    camera cam;
+} scene;
+
+static struct RTCRay make_ray(v3 org, v3 dir, float tnear, float tfar)
+{
+    struct RTCRay r;
+    memset(&r, 0, sizeof r);
+    r.org_x = org.x, r.org_y = org.y, r.org_z = org.z;
+    r.dir_x = dir.x, r.dir_y = dir.y, r.dir_z = dir.z;
+    r.tnear = tnear;
+    r.tfar = tfar;
+    r.mask = 0xffffffffu;
+    return r;
+}
+
+static int occluded(const scene *s, v3 org, v3 dir)
+{
+    struct RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    struct RTCRay r = make_ray(org, dir, 0.0f, s->cam.reach);
+    rtcOccluded1(s->rtc, &ctx, &r);
+    return r.tfar < 0; /* Embree marks a blocked ray with tfar = -inf */
+}
+
+static v3 albedo(const scene *s, unsigned prim)
+{
+    v3 g = mk(BASE_GREY, BASE_GREY, BASE_GREY);
+    if (!s->mat) return g;
+    const float *kd = s->rgb[s->mat[prim]];
+    return add(scale(g, 1.0f - TINT), scale(mk(kd[0], kd[1], kd[2]), TINT));
+}
+
+/* One sample's colour: background on a miss, else tinted grey lit by
+ * (occlusion + key). Faces are two-sided: the normal turns to the viewer. */
+static v3 shade_sample(const scene *s, v3 dir, const float u[4])
+{
+    const camera *c = &s->cam;
+    struct RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    struct RTCRayHit rh;
+    rh.ray = make_ray(c->eye, dir, 0.0f, INFINITY);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(s->rtc, &ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return mk(NN_RENDER_BG / 255.0f, NN_RENDER_BG / 255.0f, NN_RENDER_BG / 255.0f);
+    v3 n = norm(mk(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+    if (dot(n, dir) > 0) n = scale(n, -1);
+    v3 p = add(add(c->eye, scale(dir, rh.ray.tfar)), scale(n, c->eps));
+    float ao = occluded(s, p, cosine_dir(n, u[2], u[3])) ? 0.0f : 1.0f;
+    float light = AMBIENT * ao + KEY * fmaxf(0.0f, dot(n, c->key));
+    return scale(albedo(s, rh.hit.primID), light);
+}
+
+static unsigned char to_byte(float v)
+{
+    v = fminf(fmaxf(v, 0.0f), 1.0f);
+    return (unsigned char)(v * 255.0f + 0.5f);
+}
+
+/* All samples missed: exactly the background, free of rounding. */
+static void shade_pixel(const scene *s, const params *p, int x, int y, unsigned char *out)
+{
+    const camera *c = &s->cam;
+    uint32_t index = (uint32_t)y * (uint32_t)p->w + (uint32_t)x;
+    v3 sum = mk(0, 0, 0);
+    int hits = 0;
+    for (int i = 0; i < p->samples; i++) {
+        float u[4];
+        sample4(index, i, p->samples, u);
+        float sx = 2.0f * ((float)x + u[0]) / (float)p->w - 1.0f;
+        float sy = 1.0f - 2.0f * ((float)y + u[1]) / (float)p->h;
+        v3 dir = norm(add(c->fwd, add(scale(c->right, sx), scale(c->up, sy))));
+        v3 col = shade_sample(s, dir, u);
+        hits += col.x != NN_RENDER_BG / 255.0f || col.y != col.x || col.z != col.x;
+        sum = add(sum, col);
+    }
+    if (!hits) {
+        memset(out, NN_RENDER_BG, 3);
+        return;
+    }
+    sum = scale(sum, 1.0f / (float)p->samples);
+    out[0] = to_byte(sum.x), out[1] = to_byte(sum.y), out[2] = to_byte(sum.z);
+}
+
+/* ---- progress ------------------------------------------------------------ */
+
+static void progress(int pct, int *shown)
+{
+    if (pct == *shown) return;
+    *shown = pct;
+    char bar[21];
+    int k = pct / 5;
+    memset(bar, '#', (size_t)k);
+    memset(bar + k, ' ', (size_t)(20 - k));
+    bar[20] = 0;
+    fprintf(stderr, "\r[%s] %3d%%", bar, pct);
+    if (pct == 100) fputc('\n', stderr);
+    fflush(stderr);
+}
+
+static void render_rows(const scene *s, const params *p, unsigned char *img)
+{
+    int show = (double)p->w * p->h * p->samples > PROGRESS_WORK && isatty(STDERR_FILENO);
+    int shown = -1;
+    for (int y = 0; y < p->h; y++) {
+        for (int x = 0; x < p->w; x++) shade_pixel(s, p, x, y, img + 3 * ((size_t)y * (size_t)p->w + (size_t)x));
+        if (show) progress((int)(100L * (y + 1) / p->h), &shown);
+    }
+}
+
+/* ---- Embree scene -------------------------------------------------------- */
+
+static int rtc_failed(RTCDevice dev, const char *png, const char *what, nn_error *err)
+{
+    enum RTCError e = dev ? rtcGetDeviceError(dev) : RTC_ERROR_UNKNOWN;
+    if (e == RTC_ERROR_NONE) return 0;
+    return nn_error_set(err, "%s: embree: %s failed (error %d)", png, what, (int)e);
+}
+
+/* Copies the mesh into Embree's own buffers: shared buffers would need 16
+ * bytes of padding past the caller's last vertex. */
+static RTCScene build_scene(RTCDevice dev, const float *pos, size_t nverts, const uint32_t *tri, size_t ntris)
+{
+    RTCScene sc = rtcNewScene(dev);
+    RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
+    float *v = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nverts);
+    uint32_t *ix = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), ntris);
+    if (!sc || !g || !v || !ix) {
+        if (g) rtcReleaseGeometry(g);
+        if (sc) rtcReleaseScene(sc);
+        return NULL;
+    }
+    memcpy(v, pos, 3 * nverts * sizeof(float));
+    memcpy(ix, tri, 3 * ntris * sizeof(uint32_t));
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(sc, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(sc);
+    return sc;
+}
+
+/* ---- PNG ----------------------------------------------------------------- */
+
+static void put_png(void *ctx, void *data, int size) { nn_file_put(ctx, data, (size_t)size); }
+
+static int write_png(const char *path, const unsigned char *img, const params *p, nn_error *err)
+{
+    nn_file *f = nn_file_open(path, err);
+    if (!f) return -1;
+    if (!stbi_write_png_to_func(put_png, f, p->w, p->h, 3, img, 3 * p->w)) {
+        nn_file_abort(f);
+        return nn_error_set(err, "%s: out of memory encoding the PNG", path);
+    }
+    return nn_file_commit(f, err);
+}
+
+/* ---- entry points -------------------------------------------------------- */
+
+static int render(const float *pos, size_t nverts, const uint32_t *tri, size_t ntris, scene *s, const params *p,
+                  const char *png, nn_error *err)
+{
+    unsigned char *img = malloc((size_t)p->w * (size_t)p->h * 3);
+    if (!img) return nn_error_set(err, "%s: out of memory", png);
+    RTCDevice dev = rtcNewDevice(NULL);
+    if (!dev) {
+        free(img);
+        return nn_error_set(err, "%s: embree: no device", png);
+    }
+    int rc = -1;
+    s->rtc = build_scene(dev, pos, nverts, tri, ntris);
+    if (!s->rtc) nn_error_set(err, "%s: embree: out of memory building the scene", png);
+    else if (!rtc_failed(dev, png, "building the scene", err)) {
+        render_rows(s, p, img);
+        rc = write_png(png, img, p, err);
+    }
+    if (s->rtc) rtcReleaseScene(s->rtc);
+    rtcReleaseDevice(dev);
+    free(img);
+    return rc;
+}
+
+int nn_render_mesh(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *tri_material, size_t ntris,
+                   const float (*material_rgb)[3], int nmaterials, const char *png_path, const nn_render_opts *o,
+                   nn_error *err)
+{
+    if (!png_path || !*png_path) return nn_error_set(err, "render: no output file");
+    params p;
+    if (get_params(o, png_path, &p, err)) return -1;
+    if (check_mesh(pos, nverts, tri, tri_material, ntris, material_rgb, nmaterials, png_path, err)) return -1;
+    scene s = {.mat = tri_material, .rgb = material_rgb, .cam = make_camera(pos, nverts, &p)};
+    return render(pos, nverts, tri, ntris, &s, &p, png_path, err);
+}
+
+/* ---- OBJ reader ---------------------------------------------------------- */
+
+/* Only what a preview needs: positions, faces and which material each face
+ * uses. Material 0 is the unnamed default, for faces before any usemtl. */
+typedef struct objdata {
+    float *pos;
+    size_t nverts, cap_pos;
+    uint32_t *tri;
+    size_t ntris, cap_tri;
+    uint16_t *tmat;
+    size_t cap_tmat;
+    char **names;
+    float (*rgb)[3];
+    size_t nmat, cap_names, cap_rgb;
+    int cur;
+    char *mtllib; /* the first mtllib, as written */
+} objdata;
+
+#define MAX_MATERIALS 65535 /* triangle materials are 16 bits */
+
+static void obj_free(objdata *d)
+{
+    free(d->pos);
+    free(d->tri);
+    free(d->tmat);
+    for (size_t i = 0; i < d->nmat; i++) free(d->names[i]);
+    free(d->names);
+    free(d->rgb);
+    free(d->mtllib);
+}
+
+/* Reads a whole file, NUL-terminated. NULL with err naming it. */
+static char *slurp(const char *path, nn_error *err)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return nn_file_error(err, path, errno), NULL;
+    char *buf = NULL;
+    size_t n = 0, cap = 0;
+    int e = 0;
+    for (;;) {
+        if (cap - n < 65536) {
+            size_t nc = cap ? 2 * cap : (size_t)1 << 20;
+            char *b = realloc(buf, nc + 1);
+            if (!b) {
+                e = ENOMEM;
+                break;
+            }
+            buf = b, cap = nc;
+        }
+        size_t got = fread(buf + n, 1, cap - n, f);
+        n += got;
+        if (got == 0) {
+            if (ferror(f)) e = errno ? errno : EIO;
+            break;
+        }
+    }
+    fclose(f);
+    if (e) {
+        free(buf);
+        return nn_file_error(err, path, e), NULL;
+    }
+    buf[n] = 0;
+    return buf;
+}
+
+/* Grows *p (of elem-sized items) to hold at least `need`; -1 out of memory. */
+static int grow(void *p, size_t *cap, size_t need, size_t elem)
+{
+    if (need <= *cap) return 0;
+    size_t nc = *cap ? *cap : 1024;
+    while (nc < need) nc *= 2;
+    void *q = realloc(*(void **)p, nc * elem);
+    if (!q) return -1;
+    *(void **)p = q;
+    *cap = nc;
+    return 0;
+}
+
+static const char *skip_blank(const char *s)
+{
+    while (*s == ' ' || *s == '\t' || *s == '\r') s++;
+    return s;
+}
+
+static int end_of_line(const char *s) { return *s == '\n' || *s == 0 || *s == '#'; }
+
+/* The rest of the line, trimmed, as a new string ("" when empty). */
+static char *line_word(const char *s)
+{
+    s = skip_blank(s);
+    const char *e = s;
+    while (*e && *e != '\n' && *e != '#') e++;
+    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r')) e--;
+    char *w = malloc((size_t)(e - s) + 1);
+    if (w) memcpy(w, s, (size_t)(e - s)), w[e - s] = 0;
+    return w;
+}
+
+/* Up to n floats; strtof would skip a newline, so blanks are skipped first. */
+static int parse_floats(const char *s, float *out, int n)
+{
+    for (int k = 0; k < n; k++) {
+        s = skip_blank(s);
+        if (end_of_line(s)) return -1;
+        char *e;
+        out[k] = strtof(s, &e);
+        if (e == s || !isfinite(out[k])) return -1;
+        s = e;
+    }
+    return 0;
+}
+
+/* 0, -1 malformed, -2 out of memory (the same below). */
+static int parse_v(objdata *d, const char *s)
+{
+    float xyz[3];
+    if (parse_floats(s, xyz, 3)) return -1;
+    if (d->nverts >= UINT32_MAX || grow(&d->pos, &d->cap_pos, 3 * (d->nverts + 1), sizeof(float))) return -2;
+    memcpy(d->pos + 3 * d->nverts++, xyz, sizeof xyz);
+    return 0;
+}
+
+/* One face corner: "i", "i/t", "i//n" or "i/t/n"; a negative i counts back. */
+static int parse_corner(const objdata *d, const char **sp, uint32_t *out)
+{
+    char *e;
+    long long i = strtoll(*sp, &e, 10);
+    if (e == *sp || (*e != '/' && *e != ' ' && *e != '\t' && *e != '\r' && *e != '\n' && *e)) return -1;
+    while (*e && *e != ' ' && *e != '\t' && *e != '\r' && *e != '\n') e++;
+    *sp = e;
+    long long n = (long long)d->nverts;
+    if (i < 0) i += n + 1;
+    if (i < 1 || i > n) return -1;
+    *out = (uint32_t)(i - 1);
+    return 0;
+}
+
+static int add_tri(objdata *d, uint32_t a, uint32_t b, uint32_t c)
+{
+    if (d->ntris >= UINT32_MAX || grow(&d->tri, &d->cap_tri, 3 * (d->ntris + 1), sizeof(uint32_t)) ||
+        grow(&d->tmat, &d->cap_tmat, d->ntris + 1, sizeof(uint16_t)))
+        return -2;
+    uint32_t *t = d->tri + 3 * d->ntris;
+    t[0] = a, t[1] = b, t[2] = c;
+    d->tmat[d->ntris++] = (uint16_t)d->cur;
+    return 0;
+}
+
+/* Polygons become fans around their first corner. */
+static int parse_f(objdata *d, const char *s)
+{
+    uint32_t first = 0, prev = 0, cur;
+    int n = 0;
+    for (;; n++) {
+        s = skip_blank(s);
+        if (end_of_line(s)) break;
+        if (parse_corner(d, &s, &cur)) return -1;
+        if (n == 0) first = cur;
+        else if (n >= 2 && add_tri(d, first, prev, cur)) return -2;
+        prev = cur;
+    }
+    return n >= 3 ? 0 : -1;
+}
+
+static int find_material(const objdata *d, const char *name)
+{
+    for (size_t i = 0; i < d->nmat; i++)
+        if (strcmp(d->names[i], name) == 0) return (int)i;
+    return -1;
+}
+
+/* Takes `name`; the new index, or -2 out of memory / too many. */
+static int add_material(objdata *d, char *name)
+{
+    if (!name || d->nmat >= MAX_MATERIALS || grow(&d->names, &d->cap_names, d->nmat + 1, sizeof *d->names) ||
+        grow(&d->rgb, &d->cap_rgb, d->nmat + 1, sizeof *d->rgb))
+        return free(name), -2;
+    d->names[d->nmat] = name;
+    d->rgb[d->nmat][0] = d->rgb[d->nmat][1] = d->rgb[d->nmat][2] = BASE_GREY;
+    return (int)d->nmat++;
+}
+
+static int parse_usemtl(objdata *d, const char *s)
+{
+    char *name = line_word(s);
+    if (!name) return -2;
+    int i = find_material(d, name);
+    if (i >= 0) free(name);
+    else if ((i = add_material(d, name)) < 0) return -2;
+    d->cur = i;
+    return 0;
+}
+
+/* `word` followed by a blank: the rest of the line, else NULL. */
+static const char *keyword(const char *s, const char *word)
+{
+    size_t n = strlen(word);
+    if (strncmp(s, word, n) != 0) return NULL;
+    return s[n] == ' ' || s[n] == '\t' ? s + n : NULL;
+}
+
+static int parse_line(objdata *d, const char *s)
+{
+    const char *rest;
+    if ((rest = keyword(s, "v"))) return parse_v(d, rest);
+    if ((rest = keyword(s, "f"))) return parse_f(d, rest);
+    if ((rest = keyword(s, "usemtl"))) return parse_usemtl(d, rest);
+    if ((rest = keyword(s, "mtllib")) && !d->mtllib) return (d->mtllib = line_word(rest)) ? 0 : -2;
+    return 0; /* vt, vn, o, g, s, l, comments: not needed for a preview */
+}
+
+static int parse_obj(objdata *d, const char *text, const char *path, nn_error *err)
+{
+    if (add_material(d, calloc(1, 1)) < 0) return nn_error_set(err, "%s: out of memory", path);
+    size_t line = 1;
+    for (const char *s = text; *s; line++) {
+        int rc = parse_line(d, skip_blank(s));
+        if (rc == -2) return nn_error_set(err, "%s: out of memory", path);
+        if (rc == -1) return nn_error_set(err, "%s:%zu: malformed %s line", path, line, *skip_blank(s) == 'v' ? "v" : "f");
+        const char *nl = strchr(s, '\n');
+        if (!nl) break;
+        s = nl + 1;
+    }
+    if (d->ntris == 0) return nn_error_set(err, "%s: no faces to render", path);
+    return 0;
+}
+
+/* ---- MTL: Kd of the materials the OBJ uses --------------------------------- */
+
+/* The mtllib path, relative to the OBJ's folder. */
+static char *mtl_path(const char *obj_path, const char *lib)
+{
+    const char *slash = strrchr(obj_path, '/');
+    size_t dir = lib[0] == '/' || !slash ? 0 : (size_t)(slash - obj_path) + 1;
+    char *p = malloc(dir + strlen(lib) + 1);
+    if (p) memcpy(p, obj_path, dir), strcpy(p + dir, lib);
+    return p;
+}
+
+/* Best effort: a missing or odd MTL leaves the model grey, as promised. */
+static void read_mtl(objdata *d, const char *obj_path)
+{
+    if (!d->mtllib || !*d->mtllib) return;
+    char *path = mtl_path(obj_path, d->mtllib);
+    char *text = path ? slurp(path, NULL) : NULL;
+    int cur = -1;
+    for (const char *s = text; s && *s;) {
+        const char *l = skip_blank(s), *rest;
+        float kd[3];
+        if ((rest = keyword(l, "newmtl"))) {
+            char *name = line_word(rest);
+            cur = name ? find_material(d, name) : -1;
+            free(name);
+        } else if ((rest = keyword(l, "Kd")) && cur >= 0 && !parse_floats(rest, kd, 3)) {
+            for (int k = 0; k < 3; k++) d->rgb[cur][k] = fminf(fmaxf(kd[k], 0.0f), 1.0f);
+        }
+        const char *nl = strchr(s, '\n');
+        s = nl ? nl + 1 : NULL;
+    }
+    free(text);
+    free(path);
+}
+
+int nn_render_obj(const char *obj_path, const char *png_path, const nn_render_opts *o, nn_error *err)
+{
+    if (!obj_path || !*obj_path) return nn_error_set(err, "render: no input file");
+    params p; /* checked first: a bad option should not wait for a big OBJ */
+    if (get_params(o, png_path ? png_path : "render", &p, err)) return -1;
+    char *text = slurp(obj_path, err);
+    if (!text) return -1;
+    objdata d;
+    memset(&d, 0, sizeof d);
+    int rc = parse_obj(&d, text, obj_path, err);
+    free(text);
+    if (rc == 0) {
+        read_mtl(&d, obj_path);
+        rc = nn_render_mesh(d.pos, d.nverts, d.tri, d.tmat, d.ntris, (const float(*)[3])d.rgb, (int)d.nmat, png_path,
+                            o, err);
+    }
+    obj_free(&d);
+    return rc;
+}
