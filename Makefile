@@ -5,7 +5,8 @@ BUILD     ?= build
 SAN_BUILD ?= build-san
 PREFIX    ?= /usr/local
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
-DEPS      := cmake make gcc g++ pkg-config liblua5.4-dev libcjson-dev libtinyobjloader-dev check
+DEPS      := cmake make gcc g++ pkg-config liblua5.4-dev libcjson-dev libtinyobjloader-dev check \
+             libembree-dev libstb-dev
 DEMO_FRAME ?= trench
 
 .PHONY: all deps build san demo test test-fast bench kitbash install clean

@@ -15,6 +15,7 @@
 #include "nn_layout.h"
 #include "nn_obj.h"
 #include "nn_paths.h"
+#include "nn_render_cmd.h"
 #include "nn_stats.h"
 
 #ifndef NN_VERSION
@@ -30,6 +31,8 @@ enum { EXIT_BAD_INPUT = 2, EXIT_INTERNAL = 1 };
 static const char USAGE[] =
     "usage: nurnie run STYLE FRAME.json [options]   grow detail on a frame, write an OBJ\n"
     "       nurnie test SCRIPT.lua ...             run Lua test scripts in the sandbox\n"
+    "       nurnie render MESH.obj -o OUT.png [--size WxH] [--view iso|top|front|side|closeup]\n"
+    "                     [--samples N]          an ambient-occlusion preview of a mesh\n"
     "       nurnie bake SRC_DIR OUT_DIR            bake kitbash part scripts into OBJ parts\n"
     "                                              and OUT_DIR/manifest.json (make kitbash)\n"
     "       nurnie --help | --version\n"
@@ -564,5 +567,6 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "run")) return cmd_run(argc, argv);
     if (!strcmp(cmd, "test")) return cmd_test(argc, argv);
     if (!strcmp(cmd, "bake")) return cmd_bake(argc, argv);
+    if (!strcmp(cmd, "render")) return nn_cmd_render(argc, argv);
     return usage_error("unknown command '%s'", cmd);
 }

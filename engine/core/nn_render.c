@@ -238,9 +238,9 @@ static v3 albedo(const scene *s, unsigned prim)
     return add(scale(g, 1.0f - TINT), scale(mk(kd[0], kd[1], kd[2]), TINT));
 }
 
-/* One sample's colour: background on a miss, else tinted grey lit by
- * (occlusion + key). Faces are two-sided: the normal turns to the viewer. */
-static v3 shade_sample(const scene *s, v3 dir, const float u[4])
+/* One sample's colour: tinted grey lit by (occlusion + key), or 0 on a miss.
+ * Faces are two-sided: the normal turns to the viewer. */
+static int shade_sample(const scene *s, v3 dir, const float u[4], v3 *col)
 {
     const camera *c = &s->cam;
     struct RTCIntersectContext ctx;
@@ -250,13 +250,14 @@ static v3 shade_sample(const scene *s, v3 dir, const float u[4])
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(s->rtc, &ctx, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return mk(NN_RENDER_BG / 255.0f, NN_RENDER_BG / 255.0f, NN_RENDER_BG / 255.0f);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return 0;
     v3 n = norm(mk(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
     if (dot(n, dir) > 0) n = scale(n, -1);
     v3 p = add(add(c->eye, scale(dir, rh.ray.tfar)), scale(n, c->eps));
     float ao = occluded(s, p, cosine_dir(n, u[2], u[3])) ? 0.0f : 1.0f;
     float light = AMBIENT * ao + KEY * fmaxf(0.0f, dot(n, c->key));
-    return scale(albedo(s, rh.hit.primID), light);
+    *col = scale(albedo(s, rh.hit.primID), light);
+    return 1;
 }
 
 static unsigned char to_byte(float v)
@@ -265,11 +266,13 @@ static unsigned char to_byte(float v)
     return (unsigned char)(v * 255.0f + 0.5f);
 }
 
-/* All samples missed: exactly the background, free of rounding. */
+/* Misses count as background, so silhouettes blend into it; a pixel that all
+ * samples missed is exactly the background, free of rounding. */
 static void shade_pixel(const scene *s, const params *p, int x, int y, unsigned char *out)
 {
     const camera *c = &s->cam;
     uint32_t index = (uint32_t)y * (uint32_t)p->w + (uint32_t)x;
+    const v3 bg = mk(NN_RENDER_BG / 255.0f, NN_RENDER_BG / 255.0f, NN_RENDER_BG / 255.0f);
     v3 sum = mk(0, 0, 0);
     int hits = 0;
     for (int i = 0; i < p->samples; i++) {
@@ -278,8 +281,8 @@ static void shade_pixel(const scene *s, const params *p, int x, int y, unsigned 
         float sx = 2.0f * ((float)x + u[0]) / (float)p->w - 1.0f;
         float sy = 1.0f - 2.0f * ((float)y + u[1]) / (float)p->h;
         v3 dir = norm(add(c->fwd, add(scale(c->right, sx), scale(c->up, sy))));
-        v3 col = shade_sample(s, dir, u);
-        hits += col.x != NN_RENDER_BG / 255.0f || col.y != col.x || col.z != col.x;
+        v3 col = bg;
+        hits += shade_sample(s, dir, u, &col);
         sum = add(sum, col);
     }
     if (!hits) {

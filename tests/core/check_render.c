@@ -1,0 +1,304 @@
+/* Check suite for nn_render: the ambient-occlusion preview renderer. */
+#include <check.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "nn_render.h"
+
+#define STB_IMAGE_IMPLEMENTATION
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#endif
+#include <stb/stb_image.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+#define W 160
+#define H 120
+#define BG NN_RENDER_BG
+
+/* A 4x4 floor at y = 0 with a 1x0.5x1 box standing on its middle. The floor's
+ * own vertices come first, so that `floor_only` can reuse the array. */
+static const float POS[] = {
+    -2, 0, -2, 2, 0, -2, 2, 0, 2, -2, 0, 2,                                          /* floor */
+    -0.5f, 0, -0.5f, 0.5f, 0, -0.5f, 0.5f, 0, 0.5f, -0.5f, 0, 0.5f,                  /* box bottom */
+    -0.5f, 0.5f, -0.5f, 0.5f, 0.5f, -0.5f, 0.5f, 0.5f, 0.5f, -0.5f, 0.5f, 0.5f,      /* box top */
+};
+static const uint32_t TRI[] = {
+    0, 2, 1, 0, 3, 2,                     /* floor */
+    8, 10, 9, 8, 11, 10,                  /* top */
+    4, 5, 9, 4, 9, 8, 5, 6, 10, 5, 10, 9, /* sides */
+    6, 7, 11, 6, 11, 10, 7, 4, 8, 7, 8, 11,
+};
+#define NVERTS (sizeof POS / sizeof POS[0] / 3)
+#define NTRIS (sizeof TRI / sizeof TRI[0] / 3)
+
+static char dir[64];
+
+static void make_dir(void)
+{
+    strcpy(dir, "/tmp/check_render.XXXXXX");
+    ck_assert_ptr_nonnull(mkdtemp(dir));
+}
+
+static void remove_dir(void)
+{
+    char cmd[128];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    ck_assert_int_eq(system(cmd), 0);
+}
+
+static const char *in_dir(char *buf, const char *name)
+{
+    snprintf(buf, 256, "%s/%s", dir, name);
+    return buf;
+}
+
+static unsigned char *load(const char *path, int *w, int *h)
+{
+    int comp;
+    unsigned char *img = stbi_load(path, w, h, &comp, 3);
+    ck_assert_msg(img != NULL, "%s: %s", path, stbi_failure_reason());
+    return img;
+}
+
+static void render_box(const char *png, const char *view, int samples)
+{
+    nn_render_opts o = {W, H, samples, view};
+    nn_error err = {{0}};
+    int rc = nn_render_mesh(POS, NVERTS, TRI, NULL, NTRIS, NULL, 0, png, &o, &err);
+    ck_assert_msg(rc == 0, "%s", err.msg);
+}
+
+static int grey(const unsigned char *img, int x, int y)
+{
+    const unsigned char *p = img + 3 * (y * W + x);
+    return p[0] + p[1] + p[2];
+}
+
+static int is_bg(const unsigned char *img, int x, int y) { return grey(img, x, y) == 3 * BG; }
+
+START_TEST(size_and_background)
+{
+    make_dir();
+    char png[256];
+    render_box(in_dir(png, "box.png"), NULL, 32);
+    int w, h;
+    unsigned char *img = load(png, &w, &h);
+    ck_assert_int_eq(w, W);
+    ck_assert_int_eq(h, H);
+    ck_assert(is_bg(img, 0, 0) && is_bg(img, W - 1, 0) && is_bg(img, 0, H - 1) && is_bg(img, W - 1, H - 1));
+    ck_assert_msg(!is_bg(img, W / 2, H / 2), "the model is in the middle");
+    stbi_image_free(img);
+    remove_dir();
+}
+END_TEST
+
+/* Seen from the top the floor maps linearly to pixels, so the test can find
+ * world x on the row through z = 0: the camera fits the bounding sphere of the
+ * bbox with a 35 degree vertical field of view (the image is wider than tall). */
+static int column_of(double x)
+{
+    double lo[3] = {-2, 0, -2}, hi[3] = {2, 0.5, 2};
+    double r = 0.5 * sqrt(pow(hi[0] - lo[0], 2) + pow(hi[1] - lo[1], 2) + pow(hi[2] - lo[2], 2));
+    double half = 17.5 * M_PI / 180, ty = tan(half);
+    double depth = r / sin(half) + 0.5 * (lo[1] + hi[1]); /* eye to floor */
+    double sx = x / (depth * ty * W / H);
+    return (int)floor((sx + 1) * W / 2);
+}
+
+static double mean_column(const unsigned char *img, int x)
+{
+    double s = 0;
+    for (int y = H / 2 - 8; y < H / 2 + 8; y++) s += grey(img, x, y);
+    return s / 16;
+}
+
+START_TEST(crease_is_darker)
+{
+    make_dir();
+    char png[256];
+    render_box(in_dir(png, "top.png"), "top", 32);
+    int w, h;
+    unsigned char *img = load(png, &w, &h);
+    /* The box's top edge hides the floor up to about x = 0.53 from up here;
+     * occlusion reaches 2% of the diagonal (0.11) out from the wall. */
+    int crease = column_of(0.56) + 1, far = column_of(1.6), top = column_of(0.2);
+    double c = mean_column(img, crease), f = mean_column(img, far), t = mean_column(img, top);
+    ck_assert_msg(c < f - 15, "crease %.1f vs far floor %.1f", c, f);
+    ck_assert_msg(fabs(t - f) < 6, "the box top (%.1f) and the open floor (%.1f) are both unoccluded", t, f);
+    stbi_image_free(img);
+    remove_dir();
+}
+END_TEST
+
+static char *read_all(const char *path, long *n)
+{
+    FILE *f = fopen(path, "rb");
+    ck_assert_ptr_nonnull(f);
+    fseek(f, 0, SEEK_END);
+    *n = ftell(f);
+    rewind(f);
+    char *b = malloc((size_t)*n);
+    ck_assert_int_eq(fread(b, 1, (size_t)*n, f), (size_t)*n);
+    fclose(f);
+    return b;
+}
+
+START_TEST(deterministic)
+{
+    make_dir();
+    char a[256], b[256];
+    render_box(in_dir(a, "a.png"), "iso", 8);
+    render_box(in_dir(b, "b.png"), "iso", 8);
+    long na, nb;
+    char *da = read_all(a, &na), *db = read_all(b, &nb);
+    ck_assert_int_eq(na, nb);
+    ck_assert(memcmp(da, db, (size_t)na) == 0);
+    free(da);
+    free(db);
+    remove_dir();
+}
+END_TEST
+
+/* Fails with -1, a message containing `want`, and no file left behind. */
+static void expect_fail(const float *pos, size_t nv, const uint32_t *tri, const uint16_t *mat, size_t nt,
+                        const float (*rgb)[3], int nmat, const nn_render_opts *o, const char *want)
+{
+    char png[256];
+    in_dir(png, "bad.png");
+    nn_error err = {{0}};
+    ck_assert_int_eq(nn_render_mesh(pos, nv, tri, mat, nt, rgb, nmat, png, o, &err), -1);
+    ck_assert_msg(strstr(err.msg, want) != NULL, "'%s' lacks '%s'", err.msg, want);
+    ck_assert_msg(strstr(err.msg, "bad.png") != NULL, "'%s' names no file", err.msg);
+    ck_assert_ptr_null(strchr(err.msg, '\n'));
+    ck_assert_int_ne(access(png, F_OK), 0);
+}
+
+START_TEST(bad_inputs)
+{
+    make_dir();
+    nn_render_opts ok = {W, H, 4, NULL};
+    expect_fail(NULL, 0, NULL, NULL, 0, NULL, 0, &ok, "no triangles");
+    expect_fail(POS, NVERTS, TRI, NULL, 0, NULL, 0, &ok, "no triangles");
+    uint32_t bad_tri[] = {0, 1, 99};
+    expect_fail(POS, NVERTS, bad_tri, NULL, 1, NULL, 0, &ok, "out of range");
+    float nan_pos[9] = {0, 0, 0, 1, 0, 0, 0, NAN, 0};
+    expect_fail(nan_pos, 3, TRI, NULL, 1, NULL, 0, &ok, "not finite");
+    uint16_t mat[1] = {3};
+    const float rgb[1][3] = {{1, 0, 0}};
+    expect_fail(POS, NVERTS, TRI, mat, 1, rgb, 1, &ok, "material out of range");
+    nn_render_opts view = {W, H, 4, "fisheye"};
+    expect_fail(POS, NVERTS, TRI, NULL, NTRIS, NULL, 0, &view, "iso, top, front, side, closeup");
+    nn_render_opts size = {-3, H, 4, NULL};
+    expect_fail(POS, NVERTS, TRI, NULL, NTRIS, NULL, 0, &size, "size");
+    nn_render_opts samples = {W, H, 100000, NULL};
+    expect_fail(POS, NVERTS, TRI, NULL, NTRIS, NULL, 0, &samples, "samples");
+    nn_error err = {{0}};
+    ck_assert_int_eq(nn_render_mesh(POS, NVERTS, TRI, NULL, NTRIS, NULL, 0, "/nonexistent/dir/x.png", &ok, &err), -1);
+    ck_assert_msg(strstr(err.msg, "/nonexistent/dir/x.png") != NULL, "%s", err.msg);
+    remove_dir();
+}
+END_TEST
+
+static void write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    ck_assert_ptr_nonnull(f);
+    fputs(text, f);
+    ck_assert_int_eq(fclose(f), 0);
+}
+
+/* A red quad (a polygon, negative and v/vt/vn indices, CRLF) beside a blue one. */
+static const char OBJ[] =
+    "# test\r\nmtllib t.mtl\r\n"
+    "v -2 0 -1\nv 0 0 -1\nv 0 0 1\nv -2 0 1\n"
+    "v 0 0 -1\nv 2 0 -1\nv 2 0 1\nv 0 0 1\n"
+    "vn 0 1 0\nvt 0 0\n"
+    "usemtl red\nf -8/1/1 -5/1/1 -6/1/1 -7/1/1\r\n"
+    "usemtl blue\nf 5//1 8//1 7//1\nf 5 7 6 # comment\n";
+static const char MTL[] = "newmtl red\nKd 1 0 0\n\nnewmtl blue\n  Kd 0 0 1\n";
+
+START_TEST(obj_from_disk)
+{
+    make_dir();
+    char obj[256], mtl[256], png[256];
+    write_text(in_dir(obj, "t.obj"), OBJ);
+    write_text(in_dir(mtl, "t.mtl"), MTL);
+    nn_render_opts o = {W, H, 8, "top"};
+    nn_error err = {{0}};
+    ck_assert_msg(nn_render_obj(obj, in_dir(png, "t.png"), &o, &err) == 0, "%s", err.msg);
+    int w, h;
+    unsigned char *img = load(png, &w, &h);
+    ck_assert_int_eq(w, W);
+    ck_assert_int_eq(h, H);
+    const unsigned char *left = img + 3 * (H / 2 * W + W / 4), *right = img + 3 * (H / 2 * W + 3 * W / 4);
+    ck_assert_msg(left[0] > left[2] + 20, "the left quad is tinted red (%d %d %d)", left[0], left[1], left[2]);
+    ck_assert_msg(right[2] > right[0] + 20, "the right quad is tinted blue (%d %d %d)", right[0], right[1], right[2]);
+    stbi_image_free(img);
+    remove_dir();
+}
+END_TEST
+
+static void expect_obj_fail(const char *obj_text, const char *want)
+{
+    char obj[256], png[256];
+    in_dir(obj, "e.obj");
+    if (obj_text) write_text(obj, obj_text);
+    nn_error err = {{0}};
+    ck_assert_int_eq(nn_render_obj(obj, in_dir(png, "e.png"), NULL, &err), -1);
+    ck_assert_msg(strstr(err.msg, obj) != NULL, "'%s' names no OBJ", err.msg);
+    ck_assert_msg(strstr(err.msg, want) != NULL, "'%s' lacks '%s'", err.msg, want);
+    ck_assert_int_ne(access(png, F_OK), 0);
+}
+
+START_TEST(bad_obj)
+{
+    make_dir();
+    expect_obj_fail(NULL, "No such file");
+    expect_obj_fail("", "no faces");
+    expect_obj_fail("v 0 0 0\nv 1 0 0\nv 0 1 0\n", "no faces");
+    expect_obj_fail("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", ":4: malformed f");
+    expect_obj_fail("v 0 0\nv 1 0 0\n", ":1: malformed v");
+    expect_obj_fail("v 0 0 0\nv 1 0 0\nf 1 2\n", ":3: malformed f");
+    /* A missing MTL is not an error: the model stays grey. */
+    char obj[256], png[256];
+    write_text(in_dir(obj, "g.obj"), "mtllib none.mtl\nusemtl x\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    nn_error err = {{0}};
+    ck_assert_msg(nn_render_obj(obj, in_dir(png, "g.png"), &(nn_render_opts){64, 48, 2, NULL}, &err) == 0, "%s",
+                  err.msg);
+    remove_dir();
+}
+END_TEST
+
+static Suite *render_suite(void)
+{
+    Suite *s = suite_create("render");
+    TCase *tc = tcase_create("render");
+    tcase_add_test(tc, size_and_background);
+    tcase_add_test(tc, crease_is_darker);
+    tcase_add_test(tc, deterministic);
+    tcase_add_test(tc, bad_inputs);
+    tcase_add_test(tc, obj_from_disk);
+    tcase_add_test(tc, bad_obj);
+    tcase_set_timeout(tc, 120);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+int main(void)
+{
+    SRunner *sr = srunner_create(render_suite());
+    srunner_run_all(sr, CK_NORMAL);
+    int failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+}
