@@ -15,6 +15,7 @@
 #include "nn_layout.h"
 #include "nn_obj.h"
 #include "nn_paths.h"
+#include "nn_render.h"
 #include "nn_render_cmd.h"
 #include "nn_stats.h"
 
@@ -52,6 +53,7 @@ static const char USAGE[] =
     "                         $NURNIE_PATH (folders separated by ':') and the built-in rules/\n"
     "  --kitbash DIR          also use the OBJ parts in DIR (repeatable; a DIR with a\n"
     "                         manifest.json lists its parts, else every *.obj is one)\n"
+    "  --preview OUT.png      also render the result (as nurnie render, iso view)\n"
     "  --stats                print what was made: triangles, sub-panels, shapes by kind\n"
     "  --stats-json OUT.json  write the same, and per node, as JSON\n"
     "  --max-steps N          Lua instructions a job may run (default 500000000)\n"
@@ -63,7 +65,7 @@ static const char USAGE[] =
     "exit status: 0 success, 2 bad input (frame, style, arguments), 1 internal failure\n";
 
 typedef struct options {
-    const char *style, *frame, *output, *layout_svg, *layout_json, *stats_json;
+    const char *style, *frame, *output, *layout_svg, *layout_json, *stats_json, *preview;
     const char *sets[MAX_SETS];
     const char *kitbash[MAX_KITBASH];
     const char *packs[MAX_PACK_DIRS];
@@ -141,6 +143,9 @@ static int parse_flag(int argc, char **argv, int *i, options *o)
         if (!*v) return usage_error("%s needs a folder", arg);
         if (o->nkitbash == MAX_KITBASH) return usage_error("%s: too many --kitbash folders", arg);
         o->kitbash[o->nkitbash++] = v;
+    } else if ((v = flag_value(argc, argv, i, arg, "--preview"))) {
+        if (!*v) return usage_error("%s needs a file name", arg);
+        o->preview = v;
     } else if ((v = flag_value(argc, argv, i, arg, "--stats-json"))) {
         if (!*v) return usage_error("%s needs a file name", arg);
         o->stats_json = v;
@@ -261,6 +266,7 @@ static int check_output(const options *o, const char *output, const char *style)
     if (!rc) rc = check_one_output(o, o->layout_svg, ".svg", style);
     if (!rc) rc = check_one_output(o, o->layout_json, ".json", style);
     if (!rc) rc = check_one_output(o, o->stats_json, ".json", style);
+    if (!rc) rc = check_one_output(o, o->preview, ".png", style);
     return rc;
 }
 
@@ -404,6 +410,19 @@ static int generate_into(const options *o, const nn_run_config *cfg, const nn_fr
     return rc;
 }
 
+/* --preview: the written mesh, rendered as `nurnie render` would. */
+static int preview(const options *o, const char *output)
+{
+    nn_render_opts ro = {1200, 800, 16, "iso"};
+    nn_error err;
+    if (nn_render_obj(output, o->preview, &ro, &err) == 0) {
+        if (!o->quiet) fprintf(stderr, "nurnie: wrote %s\n", o->preview);
+        return 0;
+    }
+    fprintf(stderr, "nurnie: %s\n", err.msg);
+    return EXIT_INTERNAL;
+}
+
 static int generate(const options *o, const nn_run_config *cfg, const char *output)
 {
     nn_error err;
@@ -416,6 +435,7 @@ static int generate(const options *o, const nn_run_config *cfg, const char *outp
     int rc = w ? generate_into(o, cfg, f, w, output) : EXIT_BAD_INPUT;
     if (!w) fprintf(stderr, "nurnie: %s\n", err.msg);
     nn_frame_free(f);
+    if (rc == 0 && o->preview) rc = preview(o, output);
     return rc;
 }
 

@@ -14,4 +14,8 @@ expect_exit 2 "missing mesh" -- "$NURNIE" render "$WORK/nope.obj" -o "$WORK/x.pn
 expect_exit 2 "empty mesh" -- "$NURNIE" render "$WORK/empty.obj" -o "$WORK/x.png" && stderr_has "empty.obj" "empty mesh" && pass "an empty mesh is named"
 expect_exit 2 "bad size" -- "$NURNIE" render "$WORK/p.obj" -o "$WORK/x.png" --size 0x10 && pass "a bad size"
 [ -e "$WORK/x.png" ] && fail "a failed render wrote x.png"
+"$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/q.obj" -q --preview "$WORK/q.png" && [ -s "$WORK/q.png" ] &&
+  pass "run --preview renders the result" || fail "run --preview"
+expect_exit 2 "preview kind" -- "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/y.obj" --preview "$WORK/y.jpg" &&
+  stderr_has ".png" "preview kind" && pass "--preview wants .png"
 finish
