@@ -39,7 +39,7 @@ san: $(SAN_BUILD)/Makefile
 demo: deps
 	$(MAKE) build
 	@mkdir -p out
-	./$(BUILD)/nurnie run imperial examples/frames/$(DEMO_FRAME).json -o out/$(DEMO_FRAME).obj --seed 7 --layout out/$(DEMO_FRAME).svg
+	./$(BUILD)/nurnie run imperial examples/frames/$(DEMO_FRAME).json -o out/$(DEMO_FRAME).obj --seed 7 --layout out/$(DEMO_FRAME).svg --preview out/$(DEMO_FRAME).png
 
 # The whole suite, in the plain build and under ASan + UBSan.
 test: deps
