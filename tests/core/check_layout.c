@@ -17,81 +17,7 @@
 #include "nn_grid.h"
 #include "nn_layout.h"
 
-/* ---- a scratch directory per test ---------------------------------------- */
-
-static char tmpdir[64];
-
-static void make_tmpdir(void)
-{
-    strcpy(tmpdir, "/tmp/nn_check_layout.XXXXXX");
-    ck_assert_ptr_nonnull(mkdtemp(tmpdir));
-}
-
-static void remove_tmpdir(void)
-{
-    DIR *d = opendir(tmpdir);
-    if (!d) return;
-    struct dirent *e;
-    char p[512];
-    while ((e = readdir(d)) != NULL) {
-        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
-        snprintf(p, sizeof p, "%s/%s", tmpdir, e->d_name);
-        if (remove(p) != 0) rmdir(p);
-    }
-    closedir(d);
-    rmdir(tmpdir);
-}
-
-static const char *in_tmp(const char *name)
-{
-    static char p[512]; /* tests only: one path at a time */
-    snprintf(p, sizeof p, "%s/%s", tmpdir, name);
-    return p;
-}
-
-/* Entries whose names start with '.': what temporaries look like. */
-static int count_hidden(void)
-{
-    DIR *d = opendir(tmpdir);
-    ck_assert_ptr_nonnull(d);
-    int n = 0;
-    struct dirent *e;
-    while ((e = readdir(d)) != NULL)
-        if (e->d_name[0] == '.' && strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) n++;
-    closedir(d);
-    return n;
-}
-
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    rewind(f);
-    char *s = malloc((size_t)n + 1);
-    ck_assert_ptr_nonnull(s);
-    ck_assert_uint_eq(fread(s, 1, (size_t)n, f), (size_t)n);
-    s[n] = '\0';
-    fclose(f);
-    return s;
-}
-
-static void spit(const char *path, const char *text)
-{
-    FILE *f = fopen(path, "wb");
-    ck_assert_ptr_nonnull(f);
-    fputs(text, f);
-    ck_assert_int_eq(fclose(f), 0);
-}
-
-static void assert_file(const char *path, const char *want)
-{
-    char *got = slurp(path);
-    ck_assert_msg(got != NULL, "%s is gone", path);
-    ck_assert_str_eq(got, want);
-    free(got);
-}
+#include "scratch.h"
 
 static nn_frame *parse_frame(const char *text)
 {
@@ -462,7 +388,7 @@ static void assert_json_node(const cJSON *j, const nn_frame *f, const nn_layout 
 
 static cJSON *read_json(const char *path)
 {
-    char *text = slurp(path);
+    char *text = slurp(path, NULL);
     ck_assert_msg(text != NULL, "%s missing", path);
     cJSON *j = cJSON_Parse(text);
     ck_assert_msg(j != NULL, "%s does not parse", path);
@@ -481,7 +407,7 @@ START_TEST(json_round_trips)
     ck_assert_msg(nn_layout_write_json(in_tmp("l.json"), f, given, 3, &err) == 0, "%s", err.msg);
     ck_assert_int_eq(count_hidden(), 0);
 
-    char *text = slurp(in_tmp("l.json"));
+    char *text = slurp(in_tmp("l.json"), NULL);
     ck_assert_ptr_nonnull(strstr(text, "0.333333,")); /* six decimals, no more */
     ck_assert_ptr_null(strstr(text, "0.3333333"));
     free(text);
@@ -616,7 +542,7 @@ START_TEST(failed_write_keeps_existing)
     ck_assert_int_eq(count_hidden(), 0);
     /* Without the limit the same layout goes through and replaces the file. */
     ck_assert_int_eq(write(in_tmp("out"), f, &l, 1, &err), 0);
-    char *text = slurp(in_tmp("out"));
+    char *text = slurp(in_tmp("out"), NULL);
     ck_assert_uint_gt(strlen(text), 1u << 20);
     free(text);
     ck_assert_int_eq(count_hidden(), 0);
@@ -715,7 +641,7 @@ START_TEST(svg_draws_figure_1)
     nn_error err = {{0}};
     ck_assert_msg(nn_layout_write_svg(in_tmp("l.svg"), f, given, 3, &err) == 0, "%s", err.msg);
     ck_assert_int_eq(count_hidden(), 0);
-    char *svg = slurp(in_tmp("l.svg"));
+    char *svg = slurp(in_tmp("l.svg"), NULL);
     ck_assert_int_eq(strncmp(svg, "<svg", 4), 0);
     ck_assert_ptr_nonnull(strstr(svg, "xmlns=\"http://www.w3.org/2000/svg\""));
     ck_assert_ptr_nonnull(strstr(svg, "version=\"1.1\""));
@@ -756,7 +682,7 @@ START_TEST(svg_draws_figure_1)
     free(svg);
     /* Nothing to draw is still a drawing: the legend alone. */
     ck_assert_int_eq(nn_layout_write_svg(in_tmp("none.svg"), f, NULL, 0, &err), 0);
-    svg = slurp(in_tmp("none.svg"));
+    svg = slurp(in_tmp("none.svg"), NULL);
     assert_tags_balance(svg);
     ck_assert_ptr_nonnull(strstr(svg, "<g class=\"legend\">"));
     free(svg);
@@ -774,7 +700,7 @@ START_TEST(svg_flips_v)
     nn_frame *f = parse_frame(trio_frame);
     nn_layout *fin = trio_fin();
     ck_assert_int_eq(nn_layout_write_svg(in_tmp("l.svg"), f, &fin, 1, NULL), 0);
-    char *svg = slurp(in_tmp("l.svg"));
+    char *svg = slurp(in_tmp("l.svg"), NULL);
     char *g = group(svg, "cells", 0);
     const char *second = strstr(strstr(g, "<rect") + 1, "<rect");
     double y_bottom = attr(g, "y"), y_top = attr(second, "y");
@@ -802,7 +728,7 @@ START_TEST(svg_keeps_small_nodes_visible)
     ck_assert_int_eq(nn_layout_add_cell(b, R(0, 0, 0.5, 0.2), 0, 1, 0), 0);
     nn_layout *given[] = {a, b};
     ck_assert_int_eq(nn_layout_write_svg(in_tmp("l.svg"), f, given, 2, NULL), 0);
-    char *svg = slurp(in_tmp("l.svg"));
+    char *svg = slurp(in_tmp("l.svg"), NULL);
     assert_tags_balance(svg);
     /* The node outlines are the rects drawn 1.5 px wide. */
     const char *hull = strstr(svg, "stroke-width=\"1.5\"");
@@ -861,7 +787,7 @@ START_TEST(file_large_writes)
     nn_file_put(o, big, n);
     for (size_t i = 0; i < (1u << 20) + 7; i++) nn_file_putc(o, 'z');
     ck_assert_int_eq(nn_file_commit(o, NULL), 0);
-    char *got = slurp(in_tmp("big"));
+    char *got = slurp(in_tmp("big"), NULL);
     size_t len = strlen(got);
     ck_assert_uint_eq(len, 100000 + n + (1u << 20) + 7);
     for (size_t i = 0; i < 100000; i++)

@@ -7,22 +7,9 @@
 
 #include "nn_mesh.h"
 
-/* ---- fixtures ------------------------------------------------------------ */
+#include "hand_node.h"
 
-static nn_node make_node(nn_vec3 origin, nn_vec3 u, nn_vec3 v)
-{
-    nn_node nd;
-    memset(&nd, 0, sizeof nd);
-    nd.name = "test";
-    nd.origin = origin;
-    nd.u = nn_v3_norm(u);
-    nd.v = nn_v3_norm(v);
-    nd.n = nn_v3_cross(nd.u, nd.v);
-    nd.size[0] = nd.size[1] = 10;
-    nd.partner = -1;
-    nd.primary = 1;
-    return nd;
-}
+/* ---- fixtures ------------------------------------------------------------ */
 
 static nn_node axis_node(void) { return make_node(nn_v3(0, 0, 0), nn_v3(1, 0, 0), nn_v3(0, 1, 0)); }
 

@@ -15,6 +15,8 @@
 
 #include "nn_part.h"
 
+#include "hand_node.h"
+
 #ifndef NN_TEST_DATA
 #error "NN_TEST_DATA must point to tests/data"
 #endif
@@ -162,21 +164,6 @@ static void check_mesh_outward(const nn_mesh *m, size_t first_vert, size_t first
         ck_assert_msg(d > 1e-9, "instance face %zu faces inward (%g)", f, d);
     }
     free(all);
-}
-
-static nn_node make_node(nn_vec3 origin, nn_vec3 u, nn_vec3 v)
-{
-    nn_node nd;
-    memset(&nd, 0, sizeof nd);
-    nd.name = "test";
-    nd.origin = origin;
-    nd.u = nn_v3_norm(u);
-    nd.v = nn_v3_norm(v);
-    nd.n = nn_v3_cross(nd.u, nd.v);
-    nd.size[0] = nd.size[1] = 10;
-    nd.partner = -1;
-    nd.primary = 1;
-    return nd;
 }
 
 /* u and v along no axis, origin off the mirror planes. */

@@ -9,6 +9,8 @@
 
 #include "nn_tube.h"
 
+#include "hand_node.h"
+
 #define R 0.5
 #define H 0.75
 #define SEGS 8
@@ -39,21 +41,6 @@ static const path paths[] = {
     {"hairpin160", {0, 0, 10, 0, 10 + 10 * C160, 10 * S160}, 3, 3},
 };
 #define NPATHS ((int)(sizeof paths / sizeof paths[0]))
-
-static nn_node make_node(nn_vec3 origin, nn_vec3 u, nn_vec3 v)
-{
-    nn_node nd;
-    memset(&nd, 0, sizeof nd);
-    nd.name = "test";
-    nd.origin = origin;
-    nd.u = nn_v3_norm(u);
-    nd.v = nn_v3_norm(v);
-    nd.n = nn_v3_cross(nd.u, nd.v);
-    nd.size[0] = nd.size[1] = 10;
-    nd.partner = -1;
-    nd.primary = 1;
-    return nd;
-}
 
 /* 0: identity; 1: rotated, off the origin; 2..4: that, mirrored across x, y, z. */
 static nn_xform transform_variant(int t)
