@@ -8,6 +8,7 @@ pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(TINYOBJ REQUIRED IMPORTED_TARGET tinyobjloader)
 pkg_check_modules(CHECK IMPORTED_TARGET check)
 find_package(embree 3 REQUIRED) # Debian's libembree-dev ships a CMake package, no .pc
+find_package(Threads REQUIRED)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -29,7 +30,7 @@ endif()
 file(GLOB NN_CORE_SOURCES CONFIGURE_DEPENDS engine/core/*.c engine/core/*.cpp)
 add_library(nn_core STATIC ${NN_CORE_SOURCES})
 target_include_directories(nn_core PUBLIC engine/core)
-target_link_libraries(nn_core PUBLIC PkgConfig::CJSON PkgConfig::TINYOBJ embree m)
+target_link_libraries(nn_core PUBLIC PkgConfig::CJSON PkgConfig::TINYOBJ embree Threads::Threads m)
 
 # engine/lua: the bindings and the sandboxed host.
 file(GLOB NN_LUA_SOURCES CONFIGURE_DEPENDS engine/lua/*.c)
