@@ -15,6 +15,8 @@
 #include "nn_layout.h"
 #include "nn_obj.h"
 #include "nn_paths.h"
+#include "nn_pool.h"
+#include "nn_progress.h"
 #include "nn_render.h"
 #include "nn_render_cmd.h"
 #include "nn_stats.h"
@@ -59,7 +61,9 @@ static const char USAGE[] =
     "  --max-steps N          Lua instructions a job may run (default 500000000)\n"
     "  --max-memory MB        memory a job's Lua state may use (default 512)\n"
     "  --max-faces N          faces one node's mesh may reach (default 20000000)\n"
-    "  -q, --quiet            print nothing but errors\n"
+    "  --threads N            jobs run at once (default: every core); the output is the\n"
+    "                         same bytes whatever N is\n"
+    "  -q, --quiet            print nothing but errors (and no progress bar)\n"
     "  -h, --help             this text\n"
     "\n"
     "exit status: 0 success, 2 bad input (frame, style, arguments), 1 internal failure\n";
@@ -70,7 +74,7 @@ typedef struct options {
     const char *kitbash[MAX_KITBASH];
     const char *packs[MAX_PACK_DIRS];
     int nsets, nkitbash, npacks, precision, quiet, stats;
-    unsigned long long seed, max_steps, max_memory_mb, max_faces;
+    unsigned long long seed, max_steps, max_memory_mb, max_faces, threads;
 } options;
 
 static int usage_error(const char *fmt, const char *arg)
@@ -118,6 +122,7 @@ static int parse_numeric_flag(int argc, char **argv, int *i, options *o, int *ma
         {"--max-steps", 1, ~0ULL, offsetof(options, max_steps)},
         {"--max-memory", 1, 1u << 20, offsetof(options, max_memory_mb)},
         {"--max-faces", 1, 1ULL << 31, offsetof(options, max_faces)},
+        {"--threads", 1, 1024, offsetof(options, threads)},
     };
     for (size_t k = 0; k < sizeof flags / sizeof flags[0]; k++) {
         const char *v = flag_value(argc, argv, i, argv[*i], flags[k].name);
@@ -310,23 +315,81 @@ static int keep_layouts(const nn_frame *f, int node, nn_job_result *r, nn_layout
     return 0;
 }
 
-static int run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_obj_writer *w, nn_layout **layouts,
-                    nn_stats *st)
+/* The run's jobs, handed to the pool: job k is the k-th primary node. */
+typedef struct run_state {
+    const nn_run_config *cfg;
+    const nn_frame *f;
+    nn_obj_writer *w;
+    nn_layout **layouts;
+    nn_stats *st;
+    int *primary;
+    int njobs;
+    size_t panels;
+    nn_progress progress;
+} run_state;
+
+typedef struct job_out {
+    nn_job_result r;
+    int rc;
+    nn_error err;
+    char *trace;
+} job_out;
+
+/* A failure is kept with the job and reported when its turn to be written
+ * comes, so that the error shown is the one a single thread would meet. */
+static int work_job(void *ctx, int job, void *out)
 {
-    for (int i = 0; i < f->nnodes; i++) {
-        if (!f->nodes[i].primary) continue;
-        nn_job_result r;
-        nn_error err;
-        char *trace = NULL;
-        int rc = nn_job_run(cfg, f, i, &r, &err, &trace);
-        if (rc == 0 && (write_result(f, i, w, &r, st, &err) != 0 || keep_layouts(f, i, &r, layouts, &err) != 0))
-            rc = EXIT_INTERNAL;
-        nn_job_result_free(&r);
-        if (rc != 0) report(&err, trace);
-        free(trace);
-        if (rc != 0) return rc;
-    }
+    run_state *s = ctx;
+    job_out *o = out;
+    o->rc = nn_job_run(s->cfg, s->f, s->primary[job], &o->r, &o->err, &o->trace);
     return 0;
+}
+
+static void show_progress(run_state *s, int job)
+{
+    char detail[64];
+    snprintf(detail, sizeof detail, "%d/%d jobs, %zu sub-panels", job + 1, s->njobs, s->panels);
+    nn_progress_update(&s->progress, (double)(job + 1) / s->njobs, detail);
+}
+
+static int deliver_job(void *ctx, int job, void *out)
+{
+    run_state *s = ctx;
+    job_out *o = out;
+    int node = s->primary[job], rc = o->rc;
+    for (int k = 0; k < 2; k++) s->panels += o->r.layout[k] ? o->r.layout[k]->npanels : 0;
+    if (rc == 0 && (write_result(s->f, node, s->w, &o->r, s->st, &o->err) != 0 ||
+                    keep_layouts(s->f, node, &o->r, s->layouts, &o->err) != 0))
+        rc = EXIT_INTERNAL;
+    nn_job_result_free(&o->r);
+    if (rc != 0) nn_progress_end(&s->progress), report(&o->err, o->trace);
+    free(o->trace);
+    if (rc == 0) show_progress(s, job);
+    return rc;
+}
+
+static void discard_job(void *ctx, int job, void *out)
+{
+    job_out *o = out;
+    (void)ctx, (void)job;
+    nn_job_result_free(&o->r);
+    free(o->trace);
+}
+
+static int run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_obj_writer *w, nn_layout **layouts,
+                    nn_stats *st, int threads, int quiet)
+{
+    run_state s = {cfg, f, w, layouts, st, malloc(sizeof(int) * (size_t)f->nnodes), 0, 0, {0}};
+    if (!s.primary) return fprintf(stderr, "nurnie: out of memory\n"), EXIT_INTERNAL;
+    for (int i = 0; i < f->nnodes; i++)
+        if (f->nodes[i].primary) s.primary[s.njobs++] = i;
+    nn_progress_start(&s.progress, "nurnie", quiet);
+    nn_pool_spec spec = {s.njobs, threads, 0, sizeof(job_out), work_job, deliver_job, discard_job, &s};
+    int rc = nn_pool_run(&spec);
+    nn_progress_end(&s.progress);
+    free(s.primary);
+    if (rc < 0) return fprintf(stderr, "nurnie: cannot start %d threads\n", threads), EXIT_INTERNAL;
+    return rc;
 }
 
 static void fill_config(nn_run_config *cfg, const options *o, const char *style, const char *scripts,
@@ -399,7 +462,7 @@ static int generate_into(const options *o, const nn_run_config *cfg, const nn_fr
         fprintf(stderr, "nurnie: out of memory\n");
         return EXIT_INTERNAL;
     }
-    int rc = run_jobs(cfg, f, w, layouts, &st);
+    int rc = run_jobs(cfg, f, w, layouts, &st, o->threads ? (int)o->threads : nn_pool_cores(), o->quiet);
     if (rc == 0 && write_extras(o, f, layouts, &st, &err) != 0) rc = EXIT_INTERNAL;
     else if (rc == 0 && nn_obj_commit(w, &err) != 0) rc = EXIT_INTERNAL, w = NULL;
     else if (rc == 0) report_done(o, output, &st), w = NULL;

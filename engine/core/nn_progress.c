@@ -1,0 +1,57 @@
+#include "nn_progress.h"
+
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#define SHOW_AFTER 0.5   /* seconds: quicker work never shows a bar */
+#define REDRAW_EVERY 0.1
+#define BAR 24
+
+double nn_progress_now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+void nn_progress_start(nn_progress *p, const char *label, int quiet)
+{
+    memset(p, 0, sizeof *p);
+    p->label = label;
+    p->enabled = !quiet && isatty(STDERR_FILENO);
+    p->start = nn_progress_now();
+}
+
+static void draw(nn_progress *p, double done, const char *detail, double elapsed)
+{
+    char bar[BAR + 1];
+    int k = (int)(done * BAR + 0.5);
+    memset(bar, '#', (size_t)k);
+    memset(bar + k, '-', (size_t)(BAR - k));
+    bar[BAR] = 0;
+    char eta[32] = "";
+    if (done > 0.02 && done < 1) snprintf(eta, sizeof eta, ", about %.0f s left", elapsed * (1 - done) / done);
+    fprintf(stderr, "\r\033[K%s [%s] %3d%% %.1f s%s%s%s", p->label, bar, (int)(done * 100), elapsed, eta,
+            detail ? "  " : "", detail ? detail : "");
+    fflush(stderr);
+    p->shown = 1;
+}
+
+void nn_progress_update(nn_progress *p, double done, const char *detail)
+{
+    if (!p->enabled) return;
+    double t = nn_progress_now(), elapsed = t - p->start;
+    if (elapsed < SHOW_AFTER || t - p->last_draw < REDRAW_EVERY) return;
+    p->last_draw = t;
+    draw(p, done < 0 ? 0 : done > 1 ? 1 : done, detail, elapsed);
+}
+
+void nn_progress_end(nn_progress *p)
+{
+    if (!p->shown) return;
+    fputs("\r\033[K", stderr);
+    fflush(stderr);
+    p->shown = 0;
+}
