@@ -6,8 +6,9 @@ SAN_BUILD ?= build-san
 PREFIX    ?= /usr/local
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 DEPS      := cmake make gcc g++ pkg-config liblua5.4-dev libcjson-dev libtinyobjloader-dev check \
-             libembree-dev libstb-dev
+             libembree-dev libstb-dev time
 DEMO_FRAME ?= trench
+BENCH_MAX ?= 6
 
 .PHONY: all deps build san demo test test-fast bench kitbash install clean
 
@@ -58,6 +59,8 @@ kitbash: build
 # Figures, not tests: each beside a baseline measured in the same run.
 bench: build
 	./$(BUILD)/nn_bench
+	@echo
+	sh bench/scale.sh ./$(BUILD)/nurnie $(BENCH_MAX)
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

@@ -291,11 +291,16 @@ static int write_result(const nn_frame *f, int node, nn_obj_writer *w, nn_job_re
     for (int k = 0; k < 2; k++) {
         const nn_mesh *m = r->mesh[k];
         if (!m) continue;
+        double t0 = nn_progress_now();
         if (nn_obj_write_mesh(w, m, err) != 0) return -1;
+        st->write_seconds += nn_progress_now() - t0;
         if (nn_stats_add(st, nodes[k], m, r->layout[k]) != 0) return nn_error_set(err, "out of memory");
     }
     for (int i = 0; i < r->nrules; i++)
         if (nn_stats_add_rule(st, r->rules[i].name, r->rules[i].n) != 0) return nn_error_set(err, "out of memory");
+    for (int i = 0; i < r->nphases; i++)
+        if (nn_stats_add_phase(st, r->phases[i].name, r->phases[i].seconds) != 0)
+            return nn_error_set(err, "out of memory");
     st->pipes += r->pipes;
     st->pipe_length += r->pipe_length;
     return 0;
@@ -406,6 +411,7 @@ static void fill_config(nn_run_config *cfg, const options *o, const char *style,
     cfg->max_steps = o->max_steps;
     cfg->max_memory = (size_t)o->max_memory_mb << 20;
     cfg->max_faces = (long)o->max_faces;
+    cfg->time_phases = o->stats;
 }
 
 /* The layouts of the nodes that have one, in frame order. */

@@ -20,6 +20,8 @@ void nn_stats_free(nn_stats *s)
     for (int i = 0; i < s->nrules; i++) free(s->rules[i].name);
     free(s->rules);
     free(s->nodes);
+    for (int i = 0; i < s->nphases; i++) free(s->phases[i].name);
+    free(s->phases);
     memset(s, 0, sizeof *s);
 }
 
@@ -47,6 +49,18 @@ static int add_count(nn_stats_kind **list, int *n, const char *name, size_t coun
 int nn_stats_add_rule(nn_stats *s, const char *name, size_t count)
 {
     return add_count(&s->rules, &s->nrules, name, count);
+}
+
+int nn_stats_add_phase(nn_stats *s, const char *name, double seconds)
+{
+    for (int i = 0; i < s->nphases; i++)
+        if (!strcmp(s->phases[i].name, name)) return s->phases[i].seconds += seconds, 0;
+    nn_stats_phase *grown = realloc(s->phases, sizeof *grown * (size_t)(s->nphases + 1));
+    if (!grown) return -1;
+    s->phases = grown;
+    if (!(grown[s->nphases].name = strdup(name))) return -1;
+    grown[s->nphases++].seconds = seconds;
+    return 0;
 }
 
 static size_t triangles_of(const nn_mesh *m)
@@ -88,6 +102,10 @@ void nn_stats_print(const nn_stats *s, FILE *out)
     for (int i = 0; i < s->nrules; i++) applied += s->rules[i].count;
     fprintf(out, "nurnie: rules: %zu applications of %d rules\n", applied, s->nrules);
     fprintf(out, "nurnie: pipes: %zu runs, %.1f long\n", s->pipes, s->pipe_length);
+    if (!s->nphases) return;
+    fprintf(out, "nurnie: seconds by phase (summed over jobs):");
+    for (int i = 0; i < s->nphases; i++) fprintf(out, " %s %.3f,", s->phases[i].name, s->phases[i].seconds);
+    fprintf(out, " write %.3f\n", s->write_seconds);
 }
 
 

@@ -20,6 +20,11 @@ typedef struct nn_stats_node {
     size_t panels, triangles, vertices;
 } nn_stats_node;
 
+typedef struct nn_stats_phase {
+    char *name;
+    double seconds;
+} nn_stats_phase;
+
 typedef struct nn_stats {
     size_t vertices, triangles, faces, panels, objects;
     nn_stats_kind *kinds;   /* shapes by kind (material) */
@@ -30,6 +35,9 @@ typedef struct nn_stats {
     double pipe_length;
     nn_stats_node *nodes; /* one per frame node */
     int nnodes;
+    nn_stats_phase *phases; /* seconds per phase, summed over jobs, in first-run order; */
+    int nphases;            /* printed by --stats only: times never go into the JSON */
+    double write_seconds;
 } nn_stats;
 
 int nn_stats_init(nn_stats *s, int nnodes);
@@ -40,6 +48,9 @@ int nn_stats_add(nn_stats *s, int node, const nn_mesh *m, const nn_layout *l);
 
 /* Adds a count to a rule's applications. 0, or -1 out of memory. */
 int nn_stats_add_rule(nn_stats *s, const char *name, size_t count);
+
+/* Adds seconds spent in a phase. 0, or -1 out of memory. */
+int nn_stats_add_phase(nn_stats *s, const char *name, double seconds);
 
 void nn_stats_print(const nn_stats *s, FILE *out);
 int nn_stats_write_json(const nn_stats *s, const nn_frame *f, const char *path, nn_error *err);

@@ -9,6 +9,7 @@
 #include <lauxlib.h>
 
 #include "nn_lpart.h"
+#include "nn_progress.h"
 #include "nn_lua.h"
 #include "nn_sandbox.h"
 
@@ -106,6 +107,14 @@ static void set_result(lua_State *L, int result, const char *key)
     lua_setfield(L, -2, key);
 }
 
+/* Seconds on a monotonic clock; only job.lua sees it, and only when timings
+ * are asked for, so that no style can make its output depend on time. */
+static int job_clock(lua_State *L)
+{
+    lua_pushnumber(L, nn_progress_now());
+    return 1;
+}
+
 /* The job table handed to scripts/nurnie/job.lua, above the results. */
 static void push_job(lua_State *L, const job_args *a)
 {
@@ -132,6 +141,10 @@ static void push_job(lua_State *L, const job_args *a)
     lua_setfield(L, -2, "rng");
     push_sets(L, a->cfg);
     lua_setfield(L, -2, "sets");
+    if (a->cfg->time_phases) {
+        lua_pushcfunction(L, job_clock);
+        lua_setfield(L, -2, "clock");
+    }
     if (nn_sandbox_loadfile(L, a->cfg->style_path) != LUA_OK) lua_error(L);
     lua_setfield(L, -2, "style_chunk");
 }
@@ -188,11 +201,34 @@ static void take_pipe_stats(lua_State *L, int ctx, nn_job_result *out)
     lua_pop(L, 1);
 }
 
+/* ctx.phase_times = {{name, seconds}, ...}, when the job was timed. */
+static int take_phase_times(lua_State *L, int ctx, nn_job_result *out)
+{
+    lua_pushliteral(L, "phase_times");
+    if (lua_rawget(L, ctx) != LUA_TTABLE) return lua_pop(L, 1), 0;
+    int n = (int)lua_rawlen(L, -1);
+    if (n > 0 && !(out->phases = calloc((size_t)n, sizeof *out->phases))) return lua_pop(L, 1), -1;
+    for (int i = 1; i <= n; i++) {
+        int top = lua_gettop(L);
+        lua_rawgeti(L, -1, i);
+        if (lua_istable(L, -1) && lua_rawgeti(L, -1, 1) == LUA_TSTRING && lua_rawgeti(L, -2, 2) == LUA_TNUMBER) {
+            nn_timing *t = &out->phases[out->nphases];
+            if (!(t->name = strdup(lua_tostring(L, -2)))) return lua_settop(L, top - 1), -1;
+            t->seconds = lua_tonumber(L, -1);
+            out->nphases++;
+        }
+        lua_settop(L, top);
+    }
+    lua_pop(L, 1);
+    return 0;
+}
+
 /* ctx.rule_counts = {["pack.rule"] = n}, copied out before the state closes. */
 static int take_counts(lua_State *L, int ctx, nn_job_result *out)
 {
     ctx = lua_absindex(L, ctx);
     take_pipe_stats(L, ctx, out);
+    if (take_phase_times(L, ctx, out) != 0) return -1;
     lua_pushliteral(L, "rule_counts");
     if (lua_rawget(L, ctx) != LUA_TTABLE) return lua_pop(L, 1), 0;
     int idx = lua_gettop(L);
@@ -242,6 +278,10 @@ void nn_job_result_free(nn_job_result *r)
     for (int i = 0; i < r->nrules; i++) free(r->rules[i].name);
     free(r->rules);
     r->rules = NULL;
+    for (int i = 0; i < r->nphases; i++) free(r->phases[i].name);
+    free(r->phases);
+    r->phases = NULL;
+    r->nphases = 0;
     r->nrules = 0;
     for (int k = 0; k < 2; k++) {
         nn_mesh_free(r->mesh[k]);

@@ -24,6 +24,7 @@ typedef struct nn_run_config {
     size_t max_memory;              /* bytes; 0: the default */
     long max_faces;                 /* per node; 0: the default */
     const nn_kitbash *kitbash;      /* the run's parts (read-only, shared); NULL: none */
+    int time_phases;                /* 1: measure each phase's seconds (nn_job_result.phases) */
 } nn_run_config;
 
 #define NN_DEFAULT_MAX_FACES 20000000L
@@ -33,6 +34,11 @@ typedef struct nn_count {
     size_t n;
 } nn_count;
 
+typedef struct nn_timing {
+    char *name;                     /* a phase: "grid", "cuboids", ... or "phase N" */
+    double seconds;
+} nn_timing;
+
 typedef struct nn_job_result {
     nn_mesh *mesh[2];               /* the node's, and its partner's or NULL */
     nn_layout *layout[2];           /* the same; the partner's in the node's coordinates */
@@ -40,6 +46,8 @@ typedef struct nn_job_result {
     int nrules;
     size_t pipes;                   /* pipe runs routed, and their total length */
     double pipe_length;
+    nn_timing *phases;              /* with cfg->time_phases: in run order */
+    int nphases;
 } nn_job_result;
 
 /* Runs the style on primary node `idx` of f. Returns 0; 2 when the style or

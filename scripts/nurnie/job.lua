@@ -11,7 +11,7 @@ local params = require "nurnie.params"
 
 local job = {}
 
-local STYLE_KEYS = { "description", "name", "node", "packs", "params", "phases", "version" }
+local STYLE_KEYS = { "description", "materials", "name", "node", "packs", "params", "phases", "version" }
 
 local function fail(where, fmt, ...)
   error(where .. ": " .. string.format(fmt, ...), 0)
@@ -43,6 +43,32 @@ local function check_phases(style, path)
   end
 end
 
+-- materials = { name = {r, g, b}, ... }: colours of the style's own materials.
+local function check_materials(style, path)
+  local m = style.materials
+  if m == nil then return end
+  if type(m) ~= "table" then fail(path, "materials: must be a table of name = {r, g, b}, got %s", params.describe(m)) end
+  for name, rgb in pairs(m) do
+    if type(name) ~= "string" or #name > 63 or not name:match("^[%w_%.%-]+$") then
+      fail(path, "materials: '%s' is not a material name (1 to 63 of A-Z a-z 0-9 _ . -)", tostring(name))
+    end
+    local ok = type(rgb) == "table" and #rgb == 3
+    for k = 1, 3 do ok = ok and type(rgb[k]) == "number" and rgb[k] >= 0 and rgb[k] <= 1 end
+    if not ok then fail(path, "materials.%s: must be {r, g, b}, three numbers from 0 to 1", name) end
+  end
+end
+
+-- The style's colours, given to every mesh of the job (in sorted order: the
+-- same run makes the same bytes).
+local function paint(style, meshes)
+  local names = {}
+  for name in pairs(style.materials or {}) do names[#names + 1] = name end
+  table.sort(names)
+  for _, mesh in ipairs(meshes) do
+    for _, name in ipairs(names) do mesh:color(name, style.materials[name]) end
+  end
+end
+
 --- Checks what a style file returned and fills in what it may leave out.
 function job.check_style(style, path)
   if type(style) ~= "table" then
@@ -65,6 +91,7 @@ function job.check_style(style, path)
     end
   end
   params.check_defaults(style.params or {}, path)
+  check_materials(style, path)
   return style
 end
 
@@ -98,6 +125,29 @@ local function merge_params(j, style)
   return params.apply_sets(merged, style.params or {}, j.sets, style.name)
 end
 
+-- The names the default pipeline gives its phases, for timings.
+local function phase_names()
+  local names = {}
+  for name, fn in pairs(require("nurnie.pipeline").phases) do names[fn] = name end
+  return names
+end
+
+-- With a clock (the engine passes one only when timings are asked for), each
+-- phase's seconds go to ctx.phase_times as {name, seconds}, in run order.
+local function run_phases(ctx, phases, clock)
+  if not clock then
+    for _, phase in ipairs(phases) do phase(ctx) end
+    return
+  end
+  local names, times = phase_names(), {}
+  for i, phase in ipairs(phases) do
+    local t0 = clock()
+    phase(ctx)
+    times[#times + 1] = { names[phase] or ("phase " .. i), clock() - t0 }
+  end
+  ctx.phase_times = times
+end
+
 --- Runs one job: the style's node hook, then each phase in order; returns the context.
 function job.run(j)
   local style = job.check_style(j.style_chunk(), j.style)
@@ -105,8 +155,9 @@ function job.run(j)
   local ctx = new_context(j, style, merge_params(j, style))
   ctx.rules = grammar.load(style.packs)
   ctx.rule_counts = {}
+  paint(style, { ctx.mesh, ctx.partner_mesh })
   if style.node then style.node(ctx) end
-  for _, phase in ipairs(style.phases) do phase(ctx) end
+  run_phases(ctx, style.phases, j.clock)
   return ctx
 end
 

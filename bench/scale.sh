@@ -1,0 +1,91 @@
+#!/bin/sh
+# The scale benchmark of `make bench`: generated frames of about 10^3 .. 10^6
+# sub-panels, run end to end with the imperial style on one thread and on all
+# of them. Prints a table; asserts nothing.
+#
+# Per run: sub-panels, triangles, wall seconds, sub-panels/s, triangles/s,
+# MB/s of OBJ, peak RSS (GNU time), and the seconds by phase from --stats
+# (summed over jobs): layout (grid .. record), place (cuboids, wedges, fill),
+# rules, pipes (pipes, connectors), mesh (plates, tiles, emit) and write.
+# "limit" is the bare write limit, measured in the same run: the OBJ's bytes
+# over the seconds spent writing the very same meshes (no generation in it).
+#
+# usage: bench/scale.sh NURNIE [MAX_EXPONENT (3..6, default 6)]
+set -eu
+NURNIE=${1:?usage: bench/scale.sh NURNIE [MAX_EXPONENT]}
+MAX=${2:-6}
+CORES=$(nproc)
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/nurnie-bench.XXXXXX")
+trap 'rm -rf "$WORK"' EXIT
+TIME=/usr/bin/time
+[ -x "$TIME" ] || { echo "bench/scale.sh: needs GNU time (apt-get install time)" >&2; exit 1; }
+
+# COUNT square nodes of side SIDE in mirror pairs across x = 0 (one node: no symmetry).
+frame() {
+  count=$1 side=$2
+  sym=x; [ "$count" -eq 1 ] && sym=none
+  awk -v n="$count" -v s="$side" -v sym="$sym" 'BEGIN {
+    printf "{\"nurnie_frame\": 1, \"name\": \"bench\", \"symmetry\": \"%s\", \"nodes\": [", sym
+    for (i = 0; i < n; i++) {
+      x = (i % 2) ? -0.5 - s : 0.5; z = int(i / 2) * (s + 2)
+      printf "%s{\"name\": \"n%d\", \"origin\": [%g, 0, %g], \"u\": [0, 0, 1], \"v\": [1, 0, 0], \"size\": [%d, %d]}",
+        (i ? ", " : ""), i, x, z, s, s
+    }
+    print "]}"
+  }'
+}
+
+# One run; prints its row.
+run() {
+  label=$1 json=$2 threads=$3
+  obj="$WORK/ship.obj"
+  $TIME -f "%e %M" -o "$WORK/time" "$NURNIE" run imperial "$json" -o "$obj" --seed 1 --threads "$threads" \
+    --stats 2>"$WORK/stats"
+  bytes=$(stat -c %s "$obj")
+  rm -f "$obj" "$WORK/ship.mtl"
+  awk -v label="$label" -v threads="$threads" -v bytes="$bytes" '
+    FILENAME ~ /time$/ { wall = $1; rss = $2 / 1024; next }
+    /triangles \(/ { tri = $4; panels = $8 }
+    /seconds by phase/ {
+      sub(/.*jobs\):/, "")
+      n = split($0, parts, ",")
+      for (i = 1; i <= n; i++) {
+        split(parts[i], kv, " ")
+        name = kv[1]; s = kv[2] + 0
+        if (name ~ /^(grid|pattern|subpanels|seams|record)$/) layout += s
+        else if (name ~ /^(cuboids|wedges|fill)$/) place += s
+        else if (name == "rules") rules += s
+        else if (name ~ /^(pipes|connectors)$/) pipes += s
+        else if (name == "write") write = s
+        else mesh += s
+      }
+    }
+    END {
+      mb = bytes / 1e6
+      limit = write > 0 ? mb / write : 0
+      share = limit > 0 ? 100 * (mb / wall) / limit : 0
+      lp = (layout + place) > 0 ? panels / (layout + place) : 0
+      printf "%-6s %2d %9d %11d %8.2f %10.0f %11.0f %7.0f %7.0f %6.0f | %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f | %7.0f %5.0f%% %9.0f\n",
+        label, threads, panels, tri, wall, panels / wall, tri / wall, mb, mb / wall, rss,
+        layout, place, rules, pipes, mesh, write, limit, share, lp
+    }' "$WORK/time" "$WORK/stats"
+}
+
+echo "imperial, end to end (OBJ written to a file and removed); phase seconds are summed over jobs"
+printf "%-6s %2s %9s %11s %8s %10s %11s %7s %7s %6s | %6s %6s %6s %6s %6s %6s | %7s %6s %9s\n" \
+  size thr sub-panels triangles seconds panels/s tris/s MB MB/s RSS_MB \
+  layout place rules pipes mesh write limit of_lim lay+pl/s
+exp=3
+while [ "$exp" -le "$MAX" ]; do
+  case $exp in
+    3) count=2 ;;
+    4) count=10 ;;
+    5) count=100 ;;
+    6) count=1000 ;;
+  esac
+  side=76; [ "$exp" -eq 3 ] && side=57
+  frame "$count" "$side" > "$WORK/frame.json"
+  run "1e$exp" "$WORK/frame.json" 1
+  [ "$CORES" -gt 1 ] && run "1e$exp" "$WORK/frame.json" "$CORES"
+  exp=$((exp + 1))
+done
