@@ -482,7 +482,7 @@ static int generate_into(const options *o, const nn_run_config *cfg, const nn_fr
 /* --preview: the written mesh, rendered as `nurnie render` would. */
 static int preview(const options *o, const char *output)
 {
-    nn_render_opts ro = {1200, 800, 16, "iso"};
+    nn_render_opts ro = {1200, 800, 16, "iso", 0, o->quiet};
     nn_error err;
     if (nn_render_obj(output, o->preview, &ro, &err) == 0) {
         if (!o->quiet) fprintf(stderr, "nurnie: wrote %s\n", o->preview);

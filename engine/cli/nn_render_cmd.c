@@ -19,7 +19,9 @@ static const char RENDER_USAGE[] =
     "  -o, --output OUT.png   where to write the preview (required)\n"
     "  --size WxH             image size in pixels (default 1200x800)\n"
     "  --view NAME            iso (default), top, front, side or closeup\n"
-    "  --samples N            occlusion samples per pixel (default 16)\n";
+    "  --samples N            occlusion samples per pixel (default 16)\n"
+    "  --threads N            threads shading the image (default: every core)\n"
+    "  -q, --quiet            no progress bar\n";
 
 static int bad(const char *fmt, const char *arg)
 {
@@ -83,6 +85,11 @@ static int parse_flag(int argc, char **argv, int *i, render_args *a)
             return EXIT_BAD_INPUT;
         }
         a->o.view = v;
+    } else if ((v = flag_value(argc, argv, i, "--threads"))) {
+        if (parse_int(v, 0, 1, 1024, &a->o.threads, NULL))
+            return bad("--threads: '%s' is not an integer from 1 to 1024", v);
+    } else if (!strcmp(argv[*i], "-q") || !strcmp(argv[*i], "--quiet")) {
+        a->o.quiet = 1;
     } else if (!strcmp(argv[*i], "-h") || !strcmp(argv[*i], "--help")) {
         fputs(RENDER_USAGE, stdout);
         return 1;

@@ -16,6 +16,8 @@
 #include <unistd.h>
 
 #include "nn_file.h"
+#include "nn_pool.h"
+#include "nn_progress.h"
 
 /* stb is not written for -Wextra; its functions stay private to this file so
  * that another user of stb_image_write in the program cannot clash. */
@@ -80,7 +82,7 @@ static v3 norm(v3 a)
 /* ---- options and input checks -------------------------------------------- */
 
 typedef struct params {
-    int w, h, samples, view;
+    int w, h, samples, view, threads, quiet;
 } params;
 
 static int get_params(const nn_render_opts *o, const char *png, params *p, nn_error *err)
@@ -91,6 +93,8 @@ static int get_params(const nn_render_opts *o, const char *png, params *p, nn_er
     p->h = o->height ? o->height : DEFAULT_H;
     p->samples = o->samples ? o->samples : DEFAULT_SAMPLES;
     p->view = view_index(o->view);
+    p->threads = o->threads;
+    p->quiet = o->quiet;
     if (p->w < 1 || p->h < 1 || p->w > NN_RENDER_MAX_SIZE || p->h > NN_RENDER_MAX_SIZE)
         return nn_error_set(err, "%s: image size %dx%d out of range (1 to %d)", png, p->w, p->h, NN_RENDER_MAX_SIZE);
     if (p->samples < 1 || p->samples > NN_RENDER_MAX_SAMPLES)
@@ -293,30 +297,49 @@ static void shade_pixel(const scene *s, const params *p, int x, int y, unsigned 
     out[0] = to_byte(sum.x), out[1] = to_byte(sum.y), out[2] = to_byte(sum.z);
 }
 
-/* ---- progress ------------------------------------------------------------ */
+/* ---- rows, on every core ------------------------------------------------ */
 
-static void progress(int pct, int *shown)
+/* Each band of rows is one pool job writing its own pixels; the pool hands
+ * bands back in order only for the progress bar, the image does not depend on
+ * which thread shaded what. */
+#define BAND_ROWS 8
+
+typedef struct rows_job {
+    const scene *s;
+    const params *p;
+    unsigned char *img;
+    nn_progress progress;
+    int bands;
+} rows_job;
+
+static int shade_band(void *ctx, int band, void *unused)
 {
-    if (pct == *shown) return;
-    *shown = pct;
-    char bar[21];
-    int k = pct / 5;
-    memset(bar, '#', (size_t)k);
-    memset(bar + k, ' ', (size_t)(20 - k));
-    bar[20] = 0;
-    fprintf(stderr, "\r[%s] %3d%%", bar, pct);
-    if (pct == 100) fputc('\n', stderr);
-    fflush(stderr);
+    rows_job *j = ctx;
+    (void)unused;
+    int y1 = (band + 1) * BAND_ROWS < j->p->h ? (band + 1) * BAND_ROWS : j->p->h;
+    for (int y = band * BAND_ROWS; y < y1; y++)
+        for (int x = 0; x < j->p->w; x++)
+            shade_pixel(j->s, j->p, x, y, j->img + 3 * ((size_t)y * (size_t)j->p->w + (size_t)x));
+    return 0;
 }
 
-static void render_rows(const scene *s, const params *p, unsigned char *img)
+static int band_done(void *ctx, int band, void *unused)
 {
-    int show = (double)p->w * p->h * p->samples > PROGRESS_WORK && isatty(STDERR_FILENO);
-    int shown = -1;
-    for (int y = 0; y < p->h; y++) {
-        for (int x = 0; x < p->w; x++) shade_pixel(s, p, x, y, img + 3 * ((size_t)y * (size_t)p->w + (size_t)x));
-        if (show) progress((int)(100L * (y + 1) / p->h), &shown);
-    }
+    rows_job *j = ctx;
+    (void)unused;
+    nn_progress_update(&j->progress, (double)(band + 1) / j->bands, NULL);
+    return 0;
+}
+
+static int render_rows(const scene *s, const params *p, unsigned char *img, int quiet)
+{
+    rows_job j = {s, p, img, {0}, (p->h + BAND_ROWS - 1) / BAND_ROWS};
+    nn_progress_start(&j.progress, "render", quiet || (double)p->w * p->h * p->samples < PROGRESS_WORK);
+    int threads = p->threads > 0 ? p->threads : nn_pool_cores();
+    nn_pool_spec spec = {j.bands, threads, 4 * threads, 1, shade_band, band_done, NULL, &j};
+    int rc = nn_pool_run(&spec);
+    nn_progress_end(&j.progress);
+    return rc;
 }
 
 /* ---- Embree scene -------------------------------------------------------- */
@@ -354,11 +377,11 @@ static RTCScene build_scene(RTCDevice dev, const float *pos, size_t nverts, cons
 
 static void put_png(void *ctx, void *data, int size) { nn_file_put(ctx, data, (size_t)size); }
 
-static int write_png(const char *path, const unsigned char *img, const params *p, nn_error *err)
+int nn_png_write(const char *path, const unsigned char *rgb, int w, int h, nn_error *err)
 {
     nn_file *f = nn_file_open(path, err);
     if (!f) return -1;
-    if (!stbi_write_png_to_func(put_png, f, p->w, p->h, 3, img, 3 * p->w)) {
+    if (!stbi_write_png_to_func(put_png, f, w, h, 3, rgb, 3 * w)) {
         nn_file_abort(f);
         return nn_error_set(err, "%s: out of memory encoding the PNG", path);
     }
@@ -367,27 +390,42 @@ static int write_png(const char *path, const unsigned char *img, const params *p
 
 /* ---- entry points -------------------------------------------------------- */
 
-static int render(const float *pos, size_t nverts, const uint32_t *tri, size_t ntris, scene *s, const params *p,
-                  const char *png, nn_error *err)
+/* Shades the image into img (w x h x 3). */
+static int render_into(const float *pos, size_t nverts, const uint32_t *tri, size_t ntris, scene *s,
+                       const params *p, unsigned char *img, const char *png, nn_error *err)
 {
-    unsigned char *img = malloc((size_t)p->w * (size_t)p->h * 3);
-    if (!img) return nn_error_set(err, "%s: out of memory", png);
     RTCDevice dev = rtcNewDevice(NULL);
-    if (!dev) {
-        free(img);
-        return nn_error_set(err, "%s: embree: no device", png);
-    }
+    if (!dev) return nn_error_set(err, "%s: embree: no device", png);
     int rc = -1;
     s->rtc = build_scene(dev, pos, nverts, tri, ntris);
     if (!s->rtc) nn_error_set(err, "%s: embree: out of memory building the scene", png);
     else if (!rtc_failed(dev, png, "building the scene", err)) {
-        render_rows(s, p, img);
-        rc = write_png(png, img, p, err);
+        rc = render_rows(s, p, img, p->quiet);
+        if (rc) nn_error_set(err, "%s: cannot start the render threads", png);
     }
     if (s->rtc) rtcReleaseScene(s->rtc);
     rtcReleaseDevice(dev);
-    free(img);
     return rc;
+}
+
+static int prepare(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *tri_material,
+                   size_t ntris, const float (*material_rgb)[3], int nmaterials, const char *name,
+                   const nn_render_opts *o, params *p, scene *s, nn_error *err)
+{
+    if (get_params(o, name, p, err)) return -1;
+    if (check_mesh(pos, nverts, tri, tri_material, ntris, material_rgb, nmaterials, name, err)) return -1;
+    *s = (scene){.mat = tri_material, .rgb = material_rgb, .cam = make_camera(pos, nverts, p)};
+    return 0;
+}
+
+int nn_render_rgb(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *tri_material, size_t ntris,
+                  const float (*material_rgb)[3], int nmaterials, unsigned char *rgb, const nn_render_opts *o,
+                  nn_error *err)
+{
+    params p;
+    scene s;
+    if (prepare(pos, nverts, tri, tri_material, ntris, material_rgb, nmaterials, "render", o, &p, &s, err)) return -1;
+    return render_into(pos, nverts, tri, ntris, &s, &p, rgb, "render", err);
 }
 
 int nn_render_mesh(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *tri_material, size_t ntris,
@@ -396,10 +434,15 @@ int nn_render_mesh(const float *pos, size_t nverts, const uint32_t *tri, const u
 {
     if (!png_path || !*png_path) return nn_error_set(err, "render: no output file");
     params p;
-    if (get_params(o, png_path, &p, err)) return -1;
-    if (check_mesh(pos, nverts, tri, tri_material, ntris, material_rgb, nmaterials, png_path, err)) return -1;
-    scene s = {.mat = tri_material, .rgb = material_rgb, .cam = make_camera(pos, nverts, &p)};
-    return render(pos, nverts, tri, ntris, &s, &p, png_path, err);
+    scene s;
+    if (prepare(pos, nverts, tri, tri_material, ntris, material_rgb, nmaterials, png_path, o, &p, &s, err))
+        return -1;
+    unsigned char *img = malloc((size_t)p.w * (size_t)p.h * 3);
+    if (!img) return nn_error_set(err, "%s: out of memory", png_path);
+    int rc = render_into(pos, nverts, tri, ntris, &s, &p, img, png_path, err);
+    if (!rc) rc = nn_png_write(png_path, img, p.w, p.h, err);
+    free(img);
+    return rc;
 }
 
 /* ---- OBJ reader ---------------------------------------------------------- */

@@ -20,6 +20,8 @@
 typedef struct nn_render_opts {
     int width, height, samples;
     const char *view; /* "iso" (default), "top", "front", "side", "closeup" */
+    int threads;      /* 0: every core; the image is the same for any count */
+    int quiet;        /* 1: no progress bar */
 } nn_render_opts;
 
 #define NN_RENDER_MAX_SIZE 16384
@@ -43,5 +45,14 @@ int nn_render_obj(const char *obj_path, const char *png_path, const nn_render_op
 int nn_render_mesh(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *tri_material, size_t ntris,
                    const float (*material_rgb)[3], int nmaterials, const char *png_path, const nn_render_opts *o,
                    nn_error *err);
+
+/* The same, into the caller's buffer `rgb` of width x height x 3 bytes (the
+ * options' size, or the defaults), for callers composing images. */
+int nn_render_rgb(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *tri_material, size_t ntris,
+                  const float (*material_rgb)[3], int nmaterials, unsigned char *rgb, const nn_render_opts *o,
+                  nn_error *err);
+
+/* Writes an RGB image as a PNG, atomically. 0, or -1 with err set. */
+int nn_png_write(const char *path, const unsigned char *rgb, int w, int h, nn_error *err);
 
 #endif
