@@ -1,0 +1,42 @@
+# --seeds/--sheet: one labelled thumbnail per seed in a grid, the same bytes
+# on any thread count, and the usual care with bad arguments and failures.
+. "$(dirname "$0")/lib.sh"
+
+# The PNG's width and height, from its IHDR chunk.
+png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%dx%d\n", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }'; }
+
+"$NURNIE" run plates "$FRAMES/plate.json" --seeds 1-4 --sheet "$WORK/a.png" --threads 1 -q || fail "sheet of 4 seeds"
+# 2 x 2 thumbnails of 320x240, 8 px margins and a 24 px label under each.
+[ "$(png_size "$WORK/a.png")" = "664x552" ] && pass "4 seeds: a 2x2 grid" || fail "sheet size $(png_size "$WORK/a.png")"
+"$NURNIE" run plates "$FRAMES/plate.json" --seeds 1,2,3-4 --sheet "$WORK/b.png" --threads 2 -q || fail "sheet, 2 threads"
+cmp -s "$WORK/a.png" "$WORK/b.png" && pass "same sheet on 1 and 2 threads, and for 1-4 and 1,2,3-4" || fail "sheets differ across threads"
+"$NURNIE" run plates "$FRAMES/plate.json" --seeds 5-8 --sheet "$WORK/c.png" -q || fail "sheet of seeds 5-8"
+cmp -s "$WORK/a.png" "$WORK/c.png" && fail "seeds 5-8 gave the sheet of 1-4" || pass "other seeds, another sheet"
+"$NURNIE" run plates "$FRAMES/plate.json" --seeds 9 --sheet "$WORK/one.png" -q || fail "sheet of one seed"
+[ "$(png_size "$WORK/one.png")" = "336x280" ] && pass "1 seed: one thumbnail" || fail "one-seed size $(png_size "$WORK/one.png")"
+ls "$WORK"/*.obj 2>/dev/null && fail "--sheet wrote a mesh"
+
+expect_exit 2 "bad --seeds" -- "$NURNIE" run plates "$FRAMES/plate.json" --seeds 4-1 --sheet "$WORK/x.png" &&
+  stderr_has "--seeds: '4-1' is not a list of seeds" "bad --seeds" && pass "a backwards range is refused"
+expect_exit 2 "too many seeds" -- "$NURNIE" run plates "$FRAMES/plate.json" --seeds 1-100000 --sheet "$WORK/x.png" &&
+  stderr_has "more than 256 seeds" "too many seeds" && pass "too many seeds"
+expect_exit 2 "--seeds alone" -- "$NURNIE" run plates "$FRAMES/plate.json" --seeds 1-3 &&
+  stderr_has "--seeds needs --sheet" "--seeds alone" && pass "--seeds needs --sheet"
+expect_exit 2 "--sheet with -o" -- "$NURNIE" run plates "$FRAMES/plate.json" --sheet "$WORK/x.png" -o "$WORK/x.obj" &&
+  stderr_has "--sheet writes only the contact sheet" "--sheet with -o" && pass "--sheet with -o refused"
+expect_exit 2 "--sheet not png" -- "$NURNIE" run plates "$FRAMES/plate.json" --sheet "$WORK/x.jpg" &&
+  stderr_has "must be a .png file" "--sheet extension" && pass "--sheet must be a PNG"
+
+# A style that fails on seed 3 only: the seed is named, no sheet is written.
+cat > "$WORK/seed3.lua" <<'LUA'
+local function plates(ctx)
+  if ctx.seed == 3 then error("no ship for seed 3") end
+  ctx.mesh:plate({ 0, 0, ctx.node.size[1], ctx.node.size[2] }, { inset = 0.1, depth = 0.2 })
+end
+return { name = "seed3", params = {}, phases = { plates } }
+LUA
+cp "$WORK/a.png" "$WORK/keep.png"
+expect_exit 2 "failing seed" -- "$NURNIE" run "$WORK/seed3.lua" "$FRAMES/plate.json" --seeds 1-5 --sheet "$WORK/keep.png" &&
+  stderr_has "no ship for seed 3" "failing seed" && stderr_has "(seed 3)" "failing seed named" && pass "the failing seed is named"
+cmp -s "$WORK/a.png" "$WORK/keep.png" && pass "the earlier sheet is untouched" || fail "a failed sheet clobbered the file"
+finish
