@@ -20,7 +20,7 @@ foreach(script ${NN_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli/${name} COMMAND sh ${script})
   set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT 300
-    ENVIRONMENT "NURNIE=$<TARGET_FILE:nurnie>;OBJCHECK=$<TARGET_FILE:nn_objcheck>;LAYOUTCHECK=$<TARGET_FILE:nn_layoutcheck>;NN_SRC=${CMAKE_SOURCE_DIR};NN_TESTS=${CMAKE_CURRENT_SOURCE_DIR}")
+    ENVIRONMENT "NURNIE=$<TARGET_FILE:nurnie>;OBJCHECK=$<TARGET_FILE:nn_objcheck>;LAYOUTCHECK=$<TARGET_FILE:nn_layoutcheck>;NN_SRC=${CMAKE_SOURCE_DIR};NN_TESTS=${CMAKE_CURRENT_SOURCE_DIR};NN_SANITIZED=${NN_SANITIZE}")
 endforeach()
 
 # Lua tests: tests/lua/test_*.lua, run in the engine's sandbox by `nurnie test`.
