@@ -1219,3 +1219,11 @@ nn_vec3 nn_node_point(const nn_node *n, double s, double t, double h)
 {
     return nn_v3_add(n->origin, nn_v3_add(nn_v3_scale(n->u, s), nn_v3_add(nn_v3_scale(n->v, t), nn_v3_scale(n->n, h))));
 }
+
+int nn_frame_read(const char *path, char **text, size_t *len, nn_error *err)
+{
+    *text = NULL;
+    *len = 0;
+    if (!path) return nn_error_set(err, "nn_frame_read: no path given");
+    return read_file(path, text, len, err);
+}

@@ -62,6 +62,10 @@ typedef struct nn_frame {
  * "<path>: node 3 'wing': <field>: <what>" for content. */
 nn_frame *nn_frame_load(const char *path, nn_error *err);
 
+/* A frame file's text, read with the loader's checks (size cap, not a
+ * folder), NUL-terminated and malloc'd. 0, or -1 with err set. */
+int nn_frame_read(const char *path, char **text, size_t *len, nn_error *err);
+
 /* The same from memory; `path` is used in messages only. */
 nn_frame *nn_frame_parse(const char *text, size_t len, const char *path, nn_error *err);
 
