@@ -32,7 +32,8 @@ static void draw(nn_progress *p, double done, const char *detail, double elapsed
     memset(bar + k, '-', (size_t)(BAR - k));
     bar[BAR] = 0;
     char eta[32] = "";
-    if (done > 0.02 && done < 1) snprintf(eta, sizeof eta, ", about %.0f s left", elapsed * (1 - done) / done);
+    double left = done > 0.02 && done < 1 ? elapsed * (1 - done) / done : -1;
+    if (left >= 0) snprintf(eta, sizeof eta, left < 10 ? ", about %.1f s left" : ", about %.0f s left", left);
     fprintf(stderr, "\r\033[K%s [%s] %3d%% %.1f s%s%s%s", p->label, bar, (int)(done * 100), elapsed, eta,
             detail ? "  " : "", detail ? detail : "");
     fflush(stderr);

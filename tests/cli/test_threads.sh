@@ -50,6 +50,18 @@ for t in 1 2 7; do
 done
 ls "$WORK" | grep -q '\.tmp' && fail "a temporary file was left behind"
 
+# The progress bar: on a terminal only, and not with -q. `script` gives the
+# run a terminal; the frame is run with cell=2 so that it lasts past the
+# half second before which no bar is drawn.
+grep -q "$(printf '\r')" "$WORK/err" && fail "progress drawn on a stderr that is not a terminal"
+if command -v script >/dev/null 2>&1; then
+  script -qec "'$NURNIE' run imperial '$WORK/many.json' -o '$WORK/tty.obj' --set cell=2 --threads 1" /dev/null > "$WORK/tty" 2>&1
+  grep -q "nurnie \[#*-*\] *[0-9]*% .* jobs, [0-9]* sub-panels" "$WORK/tty" && pass "a progress bar on a terminal" ||
+    fail "no progress bar on a terminal: $(tr '\r' '\n' < "$WORK/tty" | tail -n 3)"
+  script -qec "'$NURNIE' run imperial '$WORK/many.json' -o '$WORK/tty.obj' --set cell=2 --threads 1 -q" /dev/null > "$WORK/tty" 2>&1
+  [ -s "$WORK/tty" ] && fail "-q still printed: $(head -c 200 "$WORK/tty")" || pass "-q: silent on a terminal too"
+fi
+
 expect_exit 2 "--threads 0" -- "$NURNIE" run imperial "$WORK/many.json" -o "$WORK/x.obj" --threads 0 &&
   stderr_has "--threads: '0' is not an integer from 1 to 1024" "--threads 0" && pass "--threads 0 refused"
 finish
