@@ -13,7 +13,7 @@
 #include "nn_frame.h"
 #include "nn_job.h"
 #include "nn_layout.h"
-#include "nn_obj.h"
+#include "nn_out.h"
 #include "nn_paths.h"
 #include "nn_pool.h"
 #include "nn_progress.h"
@@ -34,7 +34,7 @@ enum { EXIT_BAD_INPUT = 2, EXIT_INTERNAL = 1 };
 #define MAX_PACK_DIRS 32
 
 static const char USAGE[] =
-    "usage: nurnie run STYLE FRAME.json [options]   grow detail on a frame, write an OBJ\n"
+    "usage: nurnie run STYLE FRAME.json [options]   grow detail on a frame, write a mesh\n"
     "       nurnie test SCRIPT.lua ...             run Lua test scripts in the sandbox\n"
     "       nurnie render MESH.obj -o OUT.png [--size WxH] [--view iso|top|front|side|closeup]\n"
     "                     [--samples N]          an ambient-occlusion preview of a mesh\n"
@@ -46,8 +46,11 @@ static const char USAGE[] =
     "(plates). FRAME.json is a frame file (see docs/frames.md).\n"
     "\n"
     "options of run:\n"
-    "  -o, --output OUT.obj   where to write (default: the frame's name with .obj,\n"
-    "                         in the current folder); OUT.mtl is written beside it\n"
+    "  -o, --output OUT.obj   where to write: OUT.obj (with OUT.mtl beside it), OUT.glb\n"
+    "                         or OUT.ply, by the extension (default: the frame's name\n"
+    "                         with that of --format, in the current folder)\n"
+    "  --format obj|glb|ply   the format when there is no -o (default obj); with -o it\n"
+    "                         must agree with the extension. Every format has UVs\n"
     "  --seed N               random seed, a non-negative integer (default 1)\n"
     "  --set KEY=VALUE        override a style parameter (repeatable); lists as 1,2\n"
     "  --precision N          decimals of the coordinates written, 0 to 9 (default 4)\n"
@@ -81,6 +84,7 @@ typedef struct options {
     const char *sets[MAX_SETS];
     const char *kitbash[MAX_KITBASH];
     const char *packs[MAX_PACK_DIRS];
+    const char *format; /* --format, or NULL: by the output's extension */
     int nsets, nkitbash, npacks, precision, quiet, stats;
     unsigned long long seed, max_steps, max_memory_mb, max_faces, threads, tile;
 } options;
@@ -163,6 +167,9 @@ static int parse_flag(int argc, char **argv, int *i, options *o)
     } else if ((v = flag_value(argc, argv, i, arg, "--seeds"))) {
         if (!*v) return usage_error("%s needs seeds, such as 1-16", arg);
         o->seeds = v;
+    } else if ((v = flag_value(argc, argv, i, arg, "--format"))) {
+        if (nn_out_format_by_name(v) < 0) return usage_error("--format: '%s' is not obj, glb or ply", v);
+        o->format = v;
     } else if ((v = flag_value(argc, argv, i, arg, "--preview"))) {
         if (!*v) return usage_error("%s needs a file name", arg);
         o->preview = v;
@@ -254,14 +261,40 @@ static int ends_with(const char *s, const char *suffix)
     return a >= b && strcmp(s + a - b, suffix) == 0;
 }
 
-/* Without -o: the frame's base name with .obj, in the current folder. */
-static void default_output(const char *frame, char *out, size_t n)
+/* Without -o: the frame's base name with the format's extension, in the
+ * current folder. */
+static void default_output(const char *frame, const char *ext, char *out, size_t n)
 {
     const char *base = strrchr(frame, '/');
     base = base ? base + 1 : frame;
     size_t len = strlen(base);
     if (ends_with(base, ".json")) len -= 5;
-    snprintf(out, n, "%.*s.obj", (int)len, base);
+    snprintf(out, n, "%.*s%s", (int)len, base, ext);
+}
+
+/* The output's name, which says its format from then on: -o as given (an
+ * explicit --format must agree with its extension: a .obj name holding glb
+ * bytes would fool every tool), else the frame's name with --format's
+ * extension, .obj by default. */
+static int resolve_output(const options *o, char *out, size_t n)
+{
+    int want = o->format ? nn_out_format_by_name(o->format) : -1;
+    if (!o->output) {
+        default_output(o->frame, nn_out_format_ext(want >= 0 ? want : NN_FORMAT_OBJ), out, n);
+        return 0;
+    }
+    snprintf(out, n, "%s", o->output);
+    int got = nn_out_format_by_path(out);
+    if (got < 0) {
+        fprintf(stderr, "nurnie: %s: the output must be a .obj, .glb or .ply file\n", out);
+        return EXIT_BAD_INPUT;
+    }
+    if (want >= 0 && want != got) {
+        fprintf(stderr, "nurnie: %s: --format %s writes a %s file (name the output so, or drop --format)\n", out,
+                o->format, nn_out_format_ext(want));
+        return EXIT_BAD_INPUT;
+    }
+    return 0;
 }
 
 static int same_file(const char *a, const char *b)
@@ -286,7 +319,7 @@ static int check_one_output(const options *o, const char *path, const char *ext,
 
 static int check_output(const options *o, const char *output, const char *style)
 {
-    int rc = check_one_output(o, output, ".obj", style);
+    int rc = check_one_output(o, output, nn_out_format_ext(nn_out_format_by_path(output)), style);
     if (!rc) rc = check_one_output(o, o->layout_svg, ".svg", style);
     if (!rc) rc = check_one_output(o, o->layout_json, ".json", style);
     if (!rc) rc = check_one_output(o, o->stats_json, ".json", style);
@@ -304,7 +337,7 @@ static void report(const nn_error *err, const char *trace)
     if (trace && *trace && (positioned || strstr(err->msg, "(raise it with"))) fprintf(stderr, "%s\n", trace);
 }
 
-static int write_result(const nn_frame *f, int node, nn_obj_writer *w, nn_job_result *r, nn_stats *st,
+static int write_result(const nn_frame *f, int node, nn_out_writer *w, nn_job_result *r, nn_stats *st,
                         nn_error *err)
 {
     int nodes[2] = {node, f->nodes[node].partner};
@@ -312,7 +345,7 @@ static int write_result(const nn_frame *f, int node, nn_obj_writer *w, nn_job_re
         const nn_mesh *m = r->mesh[k];
         if (!m) continue;
         double t0 = nn_progress_now();
-        if (nn_obj_write_mesh(w, m, err) != 0) return -1;
+        if (nn_out_write_mesh(w, m, err) != 0) return -1;
         st->write_seconds += nn_progress_now() - t0;
         if (nn_stats_add(st, nodes[k], m, r->layout[k]) != 0) return nn_error_set(err, "out of memory");
     }
@@ -344,7 +377,7 @@ static int keep_layouts(const nn_frame *f, int node, nn_job_result *r, nn_layout
 typedef struct run_state {
     const nn_run_config *cfg;
     const nn_frame *f;
-    nn_obj_writer *w;
+    nn_out_writer *w;
     nn_layout **layouts;
     nn_stats *st;
     int *primary;
@@ -401,7 +434,7 @@ static void discard_job(void *ctx, int job, void *out)
     free(o->trace);
 }
 
-static int run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_obj_writer *w, nn_layout **layouts,
+static int run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_out_writer *w, nn_layout **layouts,
                     nn_stats *st, int threads, int quiet)
 {
     run_state s = {cfg, f, w, layouts, st, malloc(sizeof(int) * (size_t)f->nnodes), 0, 0, {0}};
@@ -474,7 +507,7 @@ static void report_done(const options *o, const char *output, const nn_stats *st
 }
 
 /* Runs every job into the open writer, then commits it, or aborts on failure. */
-static int generate_into(const options *o, const nn_run_config *cfg, const nn_frame *f, nn_obj_writer *w,
+static int generate_into(const options *o, const nn_run_config *cfg, const nn_frame *f, nn_out_writer *w,
                          const char *output)
 {
     nn_error err;
@@ -484,16 +517,16 @@ static int generate_into(const options *o, const nn_run_config *cfg, const nn_fr
     if (nn_stats_init(&st, f->nnodes) != 0 ||
         (want_layouts && !(layouts = calloc((size_t)f->nnodes, sizeof *layouts)))) {
         nn_stats_free(&st);
-        nn_obj_abort(w);
+        nn_out_abort(w);
         fprintf(stderr, "nurnie: out of memory\n");
         return EXIT_INTERNAL;
     }
     int rc = run_jobs(cfg, f, w, layouts, &st, o->threads ? (int)o->threads : nn_pool_cores(), o->quiet);
     if (rc == 0 && write_extras(o, f, layouts, &st, &err) != 0) rc = EXIT_INTERNAL;
-    else if (rc == 0 && nn_obj_commit(w, &err) != 0) rc = EXIT_INTERNAL, w = NULL;
+    else if (rc == 0 && nn_out_commit(w, &err) != 0) rc = EXIT_INTERNAL, w = NULL;
     else if (rc == 0) report_done(o, output, &st), w = NULL;
     if (rc == EXIT_INTERNAL && err.msg[0]) fprintf(stderr, "nurnie: %s\n", err.msg);
-    if (w) nn_obj_abort(w);
+    if (w) nn_out_abort(w);
     free_layouts(layouts, f->nnodes);
     nn_stats_free(&st);
     return rc;
@@ -504,7 +537,7 @@ static int preview(const options *o, const char *output)
 {
     nn_render_opts ro = {1200, 800, 16, "iso", 0, o->quiet};
     nn_error err;
-    if (nn_render_obj(output, o->preview, &ro, &err) == 0) {
+    if (nn_out_render(output, nn_out_format_by_path(output), o->preview, &ro, &err) == 0) {
         if (!o->quiet) fprintf(stderr, "nurnie: wrote %s\n", o->preview);
         return 0;
     }
@@ -520,7 +553,7 @@ static int generate(const options *o, const nn_run_config *cfg, const char *outp
         fprintf(stderr, "nurnie: %s\n", err.msg);
         return EXIT_BAD_INPUT;
     }
-    nn_obj_writer *w = nn_obj_open(output, o->precision, &err);
+    nn_out_writer *w = nn_out_open(output, nn_out_format_by_path(output), o->precision, &err);
     int rc = w ? generate_into(o, cfg, f, w, output) : EXIT_BAD_INPUT;
     if (!w) fprintf(stderr, "nurnie: %s\n", err.msg);
     nn_frame_free(f);
@@ -604,9 +637,7 @@ static int cmd_run(int argc, char **argv)
     int rc = parse_run(argc, argv, &o);
     if (rc || (rc = find_data(data, sizeof data)) || (rc = resolve_style(data, o.style, style, sizeof style)))
         return rc;
-    if (o.output) snprintf(output, sizeof output, "%s", o.output);
-    else default_output(o.frame, output, sizeof output);
-    if ((rc = check_output(&o, output, style))) return rc;
+    if ((rc = resolve_output(&o, output, sizeof output)) || (rc = check_output(&o, output, style))) return rc;
     snprintf(scripts, sizeof scripts, "%s/scripts", data);
     snprintf(rules, sizeof rules, "%s/rules", data);
     char path_copy[4096];

@@ -10,12 +10,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "nn_out.h"
 #include "nn_render.h"
 
 enum { EXIT_BAD_INPUT = 2 };
 
 static const char RENDER_USAGE[] =
-    "usage: nurnie render MESH.obj -o OUT.png [--size WxH] [--view NAME] [--samples N]\n"
+    "usage: nurnie render MESH -o OUT.png [--size WxH] [--view NAME] [--samples N]\n"
+    "  MESH                   a .obj, or a .glb or .ply that nurnie wrote\n"
     "  -o, --output OUT.png   where to write the preview (required)\n"
     "  --size WxH             image size in pixels (default 1200x800)\n"
     "  --view NAME            iso (default), top, front, side or closeup\n"
@@ -123,7 +125,8 @@ int nn_cmd_render(int argc, char **argv)
     int rc = parse_args(argc, argv, &a);
     if (rc) return rc == 1 ? 0 : rc;
     nn_error err = {{0}};
-    if (nn_render_obj(a.obj, a.png, &a.o, &err)) {
+    int format = nn_out_format_by_path(a.obj);
+    if (nn_out_render(a.obj, format < 0 ? NN_FORMAT_OBJ : format, a.png, &a.o, &err)) {
         fprintf(stderr, "nurnie: %s\n", err.msg);
         return EXIT_BAD_INPUT;
     }

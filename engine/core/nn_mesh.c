@@ -115,6 +115,7 @@ void nn_mesh_free(nn_mesh *m)
     for (int i = 0; i < m->nmaterials; i++) free(m->materials[i]);
     free(m->materials);
     free(m->shapes);
+    free(m->colors);
     free(m->faces);
     free(m->index);
     free(m->pos);
@@ -213,24 +214,52 @@ long nn_mesh_vertex(nn_mesh *m, double s, double t, double h)
     return (long)m->nverts++;
 }
 
-int nn_mesh_face(nn_mesh *m, int material, int count, const long *idx)
+/* Box projection: the local axis the outward normal (Newell's, from the
+ * stored corners) leans on most, ties going to h, then s. The normal is taken
+ * in world space and read in the transform's axes, so a mirrored chunk gets
+ * the projections (and UVs) of the chunk it mirrors. */
+static uint8_t box_projection(const nn_mesh *m, const uint32_t *corner, int count)
+{
+    double w[3] = {0, 0, 0};
+    for (int k = 0; k < count; k++) {
+        const float *a = m->pos + 3 * corner[k], *b = m->pos + 3 * corner[(k + 1) % count];
+        w[0] += ((double)a[1] - b[1]) * ((double)a[2] + b[2]);
+        w[1] += ((double)a[2] - b[2]) * ((double)a[0] + b[0]);
+        w[2] += ((double)a[0] - b[0]) * ((double)a[1] + b[1]);
+    }
+    nn_vec3 n = nn_v3(w[0], w[1], w[2]);
+    double c[3] = {nn_v3_dot(n, m->xf.u), nn_v3_dot(n, m->xf.v), nn_v3_dot(n, m->xf.n)};
+    int axis = 2;
+    if (fabs(c[0]) > fabs(c[2]) && fabs(c[0]) >= fabs(c[1])) axis = 0;
+    else if (fabs(c[1]) > fabs(c[2]) && fabs(c[1]) > fabs(c[0])) axis = 1;
+    return (uint8_t)(2 * axis + (c[axis] < 0));
+}
+
+int nn_mesh_face_uv(nn_mesh *m, int material, int count, const long *idx, int uv)
 {
     if (count != 3 && count != 4) return -1;
     if (material < 0 || material >= m->nmaterials) return -1;
+    if (uv != NN_UV_AUTO && (uv < 0 || uv >= NN_UV_PROJS)) return -1;
     for (int i = 0; i < count; i++)
         if (idx[i] < 0 || (unsigned long)idx[i] >= m->nverts) return -1;
     if (m->nindex > UINT32_MAX - (size_t)count) return -1; /* nn_face.first is 32 bits */
     if (reserve_index(m, m->nindex + (size_t)count) || reserve_faces(m, m->nfaces + 1)) return -1;
     nn_face *f = &m->faces[m->nfaces++];
     f->first = (uint32_t)m->nindex;
-    f->count = (uint16_t)count;
+    f->count = (uint8_t)count;
     f->material = (uint16_t)material;
     for (int i = 0; i < count; i++) {
         /* A mirrored basis turns counter-clockwise into clockwise: read backwards. */
         long k = m->xf.flip ? idx[count - 1 - i] : idx[i];
         m->index[m->nindex++] = (uint32_t)k;
     }
+    f->uv = uv == NN_UV_AUTO ? box_projection(m, m->index + f->first, count) : (uint8_t)uv;
     return 0;
+}
+
+int nn_mesh_face(nn_mesh *m, int material, int count, const long *idx)
+{
+    return nn_mesh_face_uv(m, material, count, idx, NN_UV_AUTO);
 }
 
 /* ---- primitives ---------------------------------------------------------- */
@@ -242,12 +271,13 @@ typedef struct build {
     const char *what;
     size_t nverts, nindex, nfaces;
     int material;
+    int uv; /* the projection of its faces: NN_UV_AUTO but for plates */
     int failed;
 } build;
 
 static build build_start(nn_mesh *m, const char *what, int material)
 {
-    build b = {m, what, m->nverts, m->nindex, m->nfaces, material, 0};
+    build b = {m, what, m->nverts, m->nindex, m->nfaces, material, NN_UV_AUTO, 0};
     return b;
 }
 
@@ -261,7 +291,7 @@ static long bvert(build *b, double s, double t, double h)
 static void bface(build *b, long i0, long i1, long i2, long i3)
 {
     long idx[4] = {i0, i1, i2, i3};
-    if (!b->failed && nn_mesh_face(b->m, b->material, i3 < 0 ? 3 : 4, idx)) b->failed = 1;
+    if (!b->failed && nn_mesh_face_uv(b->m, b->material, i3 < 0 ? 3 : 4, idx, b->uv)) b->failed = 1;
 }
 
 static void btri(build *b, long i0, long i1, long i2) { bface(b, i0, i1, i2, -1); }
@@ -340,6 +370,7 @@ int nn_mesh_plate(nn_mesh *m, nn_rect r, double inset, double depth, int materia
     double s[4], t[4];
     rect_corners(r, s, t);
     build b = build_start(m, what, material);
+    b.uv = NN_UV_POS_H; /* one planar map over the whole plate, bevels too */
     if (reserve_all(m, 8, 20, 5)) return nn_error_set(err, "%s: out of memory", what);
     long foot[4], top[4];
     if (depth == 0) {
@@ -481,4 +512,33 @@ int nn_mesh_pyramid(nn_mesh *m, nn_rect r, double base, double height, int mater
     long apex = bvert(&b, 0.5 * (r.u0 + r.u1), 0.5 * (r.v0 + r.v1), base + height);
     for (int k = 0; k < 4; k++) btri(&b, c[k], c[(k + 1) % 4], apex);
     return build_finish(&b, err);
+}
+
+/* ---- colours of the style's own ------------------------------------------ */
+
+int nn_mesh_set_color(nn_mesh *m, const char *material, const float rgb[3])
+{
+    for (int k = 0; k < 3; k++)
+        if (!(rgb[k] >= 0.0f && rgb[k] <= 1.0f)) return -1; /* NaN fails too */
+    int id = nn_mesh_material(m, material);
+    if (id < 0) return -1;
+    if (id >= m->ncolors) {
+        float(*c)[4] = realloc(m->colors, (size_t)(id + 1) * sizeof *c);
+        if (!c) return -1;
+        memset(c + m->ncolors, 0, (size_t)(id + 1 - m->ncolors) * sizeof *c);
+        m->colors = c;
+        m->ncolors = id + 1;
+    }
+    memcpy(m->colors[id], rgb, 3 * sizeof(float));
+    m->colors[id][3] = 1.0f;
+    return 0;
+}
+
+void nn_mesh_color(const nn_mesh *m, int material, float rgb[3])
+{
+    if (material >= 0 && material < m->ncolors && m->colors[material][3] != 0.0f) {
+        memcpy(rgb, m->colors[material], 3 * sizeof(float));
+        return;
+    }
+    nn_material_color(material >= 0 && material < m->nmaterials ? m->materials[material] : "", rgb);
 }

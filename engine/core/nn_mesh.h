@@ -7,7 +7,13 @@
  *
  * Node-local coordinates: s along the node's u, t along v, h along n = u x v
  * (the detail side). Faces are triangles or quads wound counter-clockwise seen
- * from outside. Primitives are open at the bottom: they stand on the hull. */
+ * from outside. Primitives are open at the bottom: they stand on the hull.
+ *
+ * Texture coordinates cost no storage but a byte per face: each face keeps a
+ * projection (nn_uv_proj), chosen as it is added, and the writers compute the
+ * UVs from the positions (nn_uv.h). Plates are projected onto the node's plane
+ * (s, t); every other face by box projection, onto the local plane across the
+ * dominant axis of its normal. */
 #ifndef NN_MESH_H
 #define NN_MESH_H
 
@@ -32,9 +38,19 @@ nn_xform nn_xform_node(const nn_node *node, int mirror_axis);
 
 enum nn_side { NN_SIDE_U0 = 0, NN_SIDE_U1 = 1, NN_SIDE_V0 = 2, NN_SIDE_V1 = 3 };
 
+/* How a face's texture coordinates are projected from node-local coordinates:
+ * across the axis its outward normal is closest to, with that axis's sign, so
+ * that seen from outside the texture is never mirrored (nn_uv.h has the maps).
+ * NN_UV_AUTO, when adding a face, picks by the face's normal. */
+enum nn_uv_proj {
+    NN_UV_POS_S = 0, NN_UV_NEG_S = 1, NN_UV_POS_T = 2, NN_UV_NEG_T = 3,
+    NN_UV_POS_H = 4, NN_UV_NEG_H = 5, NN_UV_PROJS = 6, NN_UV_AUTO = 255
+};
+
 typedef struct nn_face {
     uint32_t first;    /* into nn_mesh.index */
-    uint16_t count;    /* 3 or 4 */
+    uint8_t count;     /* 3 or 4 */
+    uint8_t uv;        /* enum nn_uv_proj, never NN_UV_AUTO */
     uint16_t material; /* into nn_mesh.materials */
 } nn_face;
 
@@ -50,6 +66,8 @@ typedef struct nn_mesh {
     char **materials;
     size_t *shapes;    /* per material: how many shapes were made of it */
     int nmaterials;
+    float (*colors)[4]; /* per material: a colour of the style's own (rgb, and 1 when set), or NULL */
+    int ncolors;        /* entries in colors (they trail nmaterials until a colour is set) */
 } nn_mesh;
 
 /* NULL when out of memory. The transform starts as the identity. */
@@ -75,12 +93,17 @@ long nn_mesh_vertex(nn_mesh *m, double s, double t, double h);
  * 0 or -1 (bad count, index out of range, out of memory). */
 int nn_mesh_face(nn_mesh *m, int material, int count, const long *idx);
 
+/* The same with the face's UV projection given (an nn_uv_proj, or NN_UV_AUTO:
+ * box projection by the normal, what nn_mesh_face does); -1 for another value. */
+int nn_mesh_face_uv(nn_mesh *m, int material, int count, const long *idx, int uv);
+
 /* The primitives. Each returns 0, or -1 with err set (a footprint that is empty
  * or non-finite, a negative height, out of memory); on -1 nothing was added. */
 
 /* A hull plate over footprint r: a flat top at height `depth` inset by `inset`
  * from every side, bevelled down to the footprint's edge at height 0, so that a
- * groove (a panel line) shows between neighbouring plates. */
+ * groove (a panel line) shows between neighbouring plates. Its UVs, bevels
+ * included, are the node's planar coordinates (NN_UV_POS_H). */
 int nn_mesh_plate(nn_mesh *m, nn_rect r, double inset, double depth, int material, nn_error *err);
 
 /* A box over r from height `base` to base + height. */
@@ -107,5 +130,14 @@ int nn_mesh_pyramid(nn_mesh *m, nn_rect r, double base, double height, int mater
  * (plate, cuboid, wedge, cylinder, cone, pyramid, kitbash, pattern, pipe,
  * connector), a stable tint derived from the name otherwise. */
 void nn_material_color(const char *name, float rgb[3]);
+
+/* A colour of the style's own for a material of this chunk (interning the
+ * name), written as the MTL's Kd in place of nn_material_color. 0, or -1 for a
+ * bad name, a component outside [0, 1] (or not finite), or out of memory. */
+int nn_mesh_set_color(nn_mesh *m, const char *material, const float rgb[3]);
+
+/* The colour of material `material` of this chunk: the one set for it, else
+ * nn_material_color of its name. */
+void nn_mesh_color(const nn_mesh *m, int material, float rgb[3]);
 
 #endif

@@ -8,6 +8,7 @@
 
 #include "nn_file.h"
 #include "nn_fmt.h"
+#include "nn_uv.h"
 
 struct nn_obj_writer {
     char *path, *mtl_path; /* the outputs */
@@ -15,7 +16,9 @@ struct nn_obj_writer {
     nn_file *obj, *mtl;    /* being written or waiting to be installed, or NULL */
     int prec;
     uint64_t nverts;       /* vertices written: the offset of the next chunk's indices */
+    uint64_t nuvs;         /* vt lines written, likewise */
     char **mats;           /* materials in first-seen order, for the MTL */
+    float (*rgb)[3];       /* their colours, from the chunk that first used each */
     int nmats, cap_mats;
 };
 
@@ -47,14 +50,26 @@ static char *mtl_path_for(const char *path)
     return s;
 }
 
+/* Face lines are mostly indices: two digits per division halves the work. */
 static int fmt_u64(char *p, uint64_t v)
 {
+    static const char pairs[] = "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+                                "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+                                "8081828384858687888990919293949596979899";
     char tmp[24];
-    int n = 0;
-    do tmp[n++] = (char)('0' + v % 10), v /= 10;
-    while (v);
-    for (int i = 0; i < n; i++) p[i] = tmp[n - 1 - i];
-    return n;
+    int at = 24;
+    while (v >= 100) {
+        unsigned d = (unsigned)(v % 100);
+        v /= 100;
+        tmp[--at] = pairs[2 * d + 1];
+        tmp[--at] = pairs[2 * d];
+    }
+    if (v >= 10) {
+        tmp[--at] = pairs[2 * v + 1];
+        tmp[--at] = pairs[2 * v];
+    } else tmp[--at] = (char)('0' + v);
+    memcpy(p, tmp + at, (size_t)(24 - at));
+    return 24 - at;
 }
 
 /* ---- the writer ---------------------------------------------------------- */
@@ -65,6 +80,7 @@ static void writer_free(nn_obj_writer *w)
     nn_file_abort(w->mtl);
     for (int i = 0; i < w->nmats; i++) free(w->mats[i]);
     free(w->mats);
+    free(w->rgb);
     free(w->path);
     free(w->mtl_path);
     free(w);
@@ -102,9 +118,11 @@ nn_obj_writer *nn_obj_open(const char *path, int precision, nn_error *err)
     return w;
 }
 
-/* Records a material for the MTL; -1 when out of memory. */
-static int note_material(nn_obj_writer *w, const char *name)
+/* Records material `id` of chunk m, with its colour, for the MTL; -1 when out
+ * of memory. */
+static int note_material(nn_obj_writer *w, const nn_mesh *m, int id)
 {
+    const char *name = m->materials[id];
     for (int i = 0; i < w->nmats; i++)
         if (strcmp(w->mats[i], name) == 0) return 0;
     if (w->nmats == w->cap_mats) {
@@ -112,8 +130,12 @@ static int note_material(nn_obj_writer *w, const char *name)
         char **p = realloc(w->mats, (size_t)cap * sizeof *p);
         if (!p) return -1;
         w->mats = p;
+        float(*c)[3] = realloc(w->rgb, (size_t)cap * sizeof *c);
+        if (!c) return -1;
+        w->rgb = c;
         w->cap_mats = cap;
     }
+    nn_mesh_color(m, id, w->rgb[w->nmats]);
     w->mats[w->nmats] = str_dup(name);
     if (!w->mats[w->nmats]) return -1;
     w->nmats++;
@@ -150,15 +172,42 @@ static void put_vertices(nn_obj_writer *w, const nn_mesh *m)
     }
 }
 
-static int put_faces(nn_obj_writer *w, const nn_mesh *m, nn_error *err)
+/* One vt per (vertex, projection) pair the faces use, in nn_uv_table order:
+ * a plate's corners share theirs, a box corner gets one per side. With the
+ * positions' decimals: at 4, a tenth of a texel of a 1024-texel texture over
+ * one UV unit, and one more decimal would cost 7% more OBJ. */
+static void put_texcoords(nn_obj_writer *w, const nn_mesh *m, const nn_uv_table *t)
 {
     char line[128];
+    int prec = w->prec;
+    for (size_t v = 0; v < m->nverts; v++) {
+        double sth[3];
+        if (t->used[v]) nn_uv_local(m, (uint32_t)v, sth);
+        for (int proj = 0; proj < NN_UV_PROJS; proj++) {
+            if (!(t->used[v] >> proj & 1)) continue;
+            float uv[2];
+            nn_uv_map(sth, proj, uv);
+            int n = 0;
+            line[n++] = 'v', line[n++] = 't';
+            for (int k = 0; k < 2; k++) {
+                line[n++] = ' ';
+                n += nn_fmt_fixed(line + n, uv[k], prec);
+            }
+            line[n++] = '\n';
+            nn_file_put(w->obj, line, (size_t)n);
+        }
+    }
+}
+
+static int put_faces(nn_obj_writer *w, const nn_mesh *m, const nn_uv_table *t, nn_error *err)
+{
+    char line[160];
     int cur = -1; /* every object starts with its own usemtl */
     for (size_t i = 0; i < m->nfaces; i++) {
         const nn_face *f = &m->faces[i];
         if (f->material != cur) {
             cur = f->material;
-            if (note_material(w, m->materials[cur])) return nn_error_set(err, "%s: out of memory", w->path);
+            if (note_material(w, m, cur)) return nn_error_set(err, "%s: out of memory", w->path);
             nn_file_puts(w->obj, "usemtl ");
             nn_file_puts(w->obj, m->materials[cur]);
             nn_file_putc(w->obj, '\n');
@@ -166,8 +215,11 @@ static int put_faces(nn_obj_writer *w, const nn_mesh *m, nn_error *err)
         int n = 0;
         line[n++] = 'f';
         for (int k = 0; k < f->count; k++) {
+            uint32_t v = m->index[f->first + k];
             line[n++] = ' ';
-            n += fmt_u64(line + n, w->nverts + m->index[f->first + k] + 1);
+            n += fmt_u64(line + n, w->nverts + v + 1);
+            line[n++] = '/';
+            n += fmt_u64(line + n, w->nuvs + nn_uv_table_index(t, v, f->uv) + 1);
         }
         line[n++] = '\n';
         nn_file_put(w->obj, line, (size_t)n);
@@ -179,11 +231,16 @@ int nn_obj_write_mesh(nn_obj_writer *w, const nn_mesh *m, nn_error *err)
 {
     if (nn_file_check(w->obj, err)) return -1;
     if (m->nfaces == 0) return 0;
+    nn_uv_table t;
+    if (nn_uv_table_build(&t, m)) return nn_error_set(err, "%s: out of memory", w->path);
     put_object(w->obj, m->name);
     put_vertices(w, m);
-    if (put_faces(w, m, err)) return -1;
+    put_texcoords(w, m, &t);
+    int rc = put_faces(w, m, &t, err);
     w->nverts += m->nverts;
-    return nn_file_check(w->obj, err);
+    w->nuvs += t.count;
+    nn_uv_table_free(&t);
+    return rc ? rc : nn_file_check(w->obj, err);
 }
 
 static void put_rgb(nn_file *out, const char *key, const float rgb[3])
@@ -205,8 +262,7 @@ static int write_mtl(nn_obj_writer *w, nn_error *err)
     if (!out) return -1;
     nn_file_puts(out, "# nurnie\n");
     for (int i = 0; i < w->nmats; i++) {
-        float rgb[3];
-        nn_material_color(w->mats[i], rgb);
+        const float *rgb = w->rgb[i];
         nn_file_puts(out, "\nnewmtl ");
         nn_file_puts(out, w->mats[i]);
         nn_file_putc(out, '\n');

@@ -1,7 +1,9 @@
 /* nn_obj: the OBJ + MTL writer.
  *
  * Owns: streaming mesh chunks to a temporary file beside the output, one `o`
- * per chunk, `usemtl` where the material changes, quads kept as quads, and the
+ * per chunk, `usemtl` where the material changes, quads kept as quads, a `vt`
+ * per (vertex, UV projection) pair the faces use with `f v/vt` corners
+ * (nn_uv.h), and the
  * commit that writes the MTL and renames both into place, so that a failed run
  * never leaves a partial file nor touches an existing one. */
 #ifndef NN_OBJ_H

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "nn_mesh.h"
+#include "nn_uv.h"
 
 #include "hand_node.h"
 
@@ -619,6 +620,216 @@ START_TEST(palette_is_distinct_and_light)
 }
 END_TEST
 
+/* ---- texture coordinates ------------------------------------------------- */
+
+/* Twice the signed area of a face in UV space (the shoelace formula). */
+static double uv_area2(const nn_mesh *m, const nn_face *f)
+{
+    double a = 0;
+    for (int k = 0; k < f->count; k++) {
+        float p[2], q[2];
+        nn_uv_of(m, m->index[f->first + k], f->uv, p);
+        nn_uv_of(m, m->index[f->first + (k + 1) % f->count], f->uv, q);
+        a += (double)p[0] * q[1] - (double)q[0] * p[1];
+    }
+    return a;
+}
+
+/* The projection's axis and sign against the face's local normal: the axis
+ * the normal leans on most, with its sign; for every face, UVs finite and at
+ * one scale, a face's UV area its world area times the cosine to that axis
+ * over NN_UV_UNIT^2 (so between 1/sqrt(3) and 1 of it for box projection),
+ * and never mirrored seen from outside unless the chunk mirrors. */
+static void check_uvs(const nn_mesh *m, int plate, const char *what)
+{
+    for (size_t i = 0; i < m->nfaces; i++) {
+        const nn_face *f = &m->faces[i];
+        ck_assert_msg(f->uv < NN_UV_PROJS, "%s: face %zu has projection %d", what, i, f->uv);
+        nn_vec3 ln = local_normal(m->xf, m, f);
+        double c[3] = {ln.x, ln.y, ln.z}, len = nn_v3_len(ln);
+        int axis = f->uv / 2;
+        double sign = f->uv % 2 ? -1 : 1;
+        if (plate) ck_assert_msg(f->uv == NN_UV_POS_H, "%s: plate face %zu not planar", what, i);
+        else
+            for (int k = 0; k < 3; k++)
+                ck_assert_msg(fabs(c[axis]) >= fabs(c[k]) - 1e-9 * len && sign * c[axis] > 0,
+                              "%s: face %zu projects across axis %d, normal (%g, %g, %g)", what, i, axis,
+                              c[0], c[1], c[2]);
+        for (int k = 0; k < f->count; k++) {
+            float uv[2];
+            nn_uv_of(m, m->index[f->first + k], f->uv, uv);
+            ck_assert_msg(isfinite(uv[0]) && isfinite(uv[1]), "%s: face %zu corner %d UV not finite", what, i, k);
+        }
+        double ratio = uv_area2(m, f) * NN_UV_UNIT * NN_UV_UNIT / len; /* |newell| = 2 area */
+        double cosine = sign * c[axis] / len;
+        ck_assert_msg(fabs(fabs(ratio) - cosine) < 1e-4, "%s: face %zu UV area ratio %g, cosine %g", what, i,
+                      ratio, cosine);
+        if (!plate) ck_assert_msg(cosine > 1 / sqrt(3) - 1e-9, "%s: face %zu cosine %g", what, i, cosine);
+        ck_assert_msg(m->xf.flip ? ratio < 0 : ratio > 0, "%s: face %zu UVs mirrored (%g)", what, i, ratio);
+    }
+}
+
+START_TEST(uv_projections_follow_normals)
+{
+    nn_xform xf = transform_variant(_i);
+    char what[64];
+    for (int k = 0; k < K_COUNT; k++)
+        for (int variant = 0; variant < (k == K_WEDGE ? 4 : 1); variant++) {
+            nn_mesh *m = build((enum kind)k, xf, variant);
+            snprintf(what, sizeof what, "%s/%d in transform %d", kind_name[k], variant, _i);
+            check_uvs(m, k == K_PLATE, what);
+            nn_mesh_free(m);
+        }
+}
+END_TEST
+
+/* A plate's UVs are its node-local (s, t) over NN_UV_UNIT, bevels too: one
+ * texel density over the whole hull. */
+START_TEST(plate_uvs_are_planar_coordinates)
+{
+    nn_xform xf = transform_variant(_i);
+    nn_mesh *m = build(K_PLATE, xf, 0);
+    for (size_t v = 0; v < m->nverts; v++) {
+        nn_vec3 l = to_local(xf, vert(m, v));
+        float uv[2];
+        nn_uv_of(m, (uint32_t)v, NN_UV_POS_H, uv);
+        ck_assert_double_eq_tol(uv[0], l.x / NN_UV_UNIT, 1e-5);
+        ck_assert_double_eq_tol(uv[1], l.y / NN_UV_UNIT, 1e-5);
+    }
+    nn_mesh_free(m);
+}
+END_TEST
+
+/* A mirrored chunk's faces come in the same order with their corners reversed;
+ * each corner keeps the projection and the UV of the one it mirrors. */
+START_TEST(mirrored_uvs_match)
+{
+    nn_node r = rotated_node();
+    nn_xform plain = nn_xform_node(&r, -1), mirrored = nn_xform_node(&r, _i);
+    for (int k = 0; k < K_COUNT; k++) {
+        nn_mesh *a = build((enum kind)k, plain, 1), *b = build((enum kind)k, mirrored, 1);
+        ck_assert_uint_eq(a->nfaces, b->nfaces);
+        for (size_t i = 0; i < a->nfaces; i++) {
+            const nn_face *fa = &a->faces[i], *fb = &b->faces[i];
+            ck_assert_int_eq(fa->uv, fb->uv);
+            for (int c = 0; c < fa->count; c++) {
+                float ua[2], ub[2];
+                nn_uv_of(a, a->index[fa->first + c], fa->uv, ua);
+                nn_uv_of(b, b->index[fb->first + fb->count - 1 - c], fb->uv, ub);
+                ck_assert_msg(fabsf(ua[0] - ub[0]) < 1e-5f && fabsf(ua[1] - ub[1]) < 1e-5f,
+                              "%s face %zu corner %d: (%g, %g) mirrored to (%g, %g)", kind_name[k], i, c, ua[0],
+                              ua[1], ub[0], ub[1]);
+            }
+        }
+        nn_mesh_free(a);
+        nn_mesh_free(b);
+    }
+}
+END_TEST
+
+START_TEST(face_uv_validation)
+{
+    nn_mesh *m = nn_mesh_new("m");
+    int mat = nn_mesh_material(m, "cuboid");
+    for (int i = 0; i < 4; i++) nn_mesh_vertex(m, i, i * i, 0);
+    long idx[4] = {0, 1, 2, 3};
+    const int bad[] = {-1, NN_UV_PROJS, 7, 100, 254, 256};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+        ck_assert_int_eq(nn_mesh_face_uv(m, mat, 3, idx, bad[i]), -1);
+    ck_assert_uint_eq(m->nfaces, 0);
+    ck_assert_uint_eq(m->nindex, 0);
+    for (int p = 0; p < NN_UV_PROJS; p++) {
+        ck_assert_int_eq(nn_mesh_face_uv(m, mat, 3, idx, p), 0);
+        ck_assert_int_eq(m->faces[p].uv, p); /* kept as given, whatever the normal */
+    }
+    nn_mesh_free(m);
+}
+END_TEST
+
+/* Random faces in random transforms: every projection the normal's, every UV
+ * finite, over many seeds. */
+START_TEST(random_faces_get_box_uvs)
+{
+    uint64_t st = 0x9e3779b97f4a7c15ull * (uint64_t)(_i + 1);
+    for (int round = 0; round < 40; round++) {
+        nn_node nd = make_node(nn_v3(0, 0, 0), nn_v3(1, 0, 0), nn_v3(0, 1, 0));
+        double r[9];
+        for (int k = 0; k < 9; k++) {
+            st = st * 6364136223846793005ull + 1442695040888963407ull;
+            r[k] = (double)(st >> 11) / 9007199254740992.0 * 20 - 10;
+        }
+        nd = make_node(nn_v3(r[0], r[1], r[2]), nn_v3(r[3], r[4], r[5] + 0.1), nn_v3(r[6], r[7], r[8]));
+        nn_mesh *m = nn_mesh_new("random");
+        nn_mesh_set_xform(m, nn_xform_node(&nd, round % 4 - 1));
+        int mat = nn_mesh_material(m, "greeble");
+        for (int f = 0; f < 50; f++) {
+            long idx[3];
+            for (int c = 0; c < 3; c++) {
+                double p[3];
+                for (int k = 0; k < 3; k++) {
+                    st = st * 6364136223846793005ull + 1442695040888963407ull;
+                    p[k] = (double)(st >> 11) / 9007199254740992.0 * 8 - 4;
+                }
+                idx[c] = nn_mesh_vertex(m, p[0], p[1], p[2]);
+            }
+            ck_assert_int_eq(nn_mesh_face(m, mat, 3, idx), 0);
+        }
+        /* Not wound like primitives, so only the projections and finiteness
+         * hold (check_uvs' mirroring test is about outward winding). */
+        for (size_t i = 0; i < m->nfaces; i++) {
+            const nn_face *f = &m->faces[i];
+            nn_vec3 ln = local_normal(m->xf, m, f);
+            double c[3] = {ln.x, ln.y, ln.z};
+            int axis = f->uv / 2;
+            ck_assert(f->uv < NN_UV_PROJS);
+            for (int k = 0; k < 3; k++) ck_assert(fabs(c[axis]) >= fabs(c[k]) - 1e-6 * nn_v3_len(ln));
+            ck_assert((f->uv % 2 ? -1 : 1) * c[axis] >= 0);
+            for (int k = 0; k < 3; k++) {
+                float uv[2];
+                nn_uv_of(m, m->index[f->first + k], f->uv, uv);
+                ck_assert(isfinite(uv[0]) && isfinite(uv[1]));
+            }
+        }
+        nn_mesh_free(m);
+    }
+}
+END_TEST
+
+/* The (vertex, projection) table: one entry per pair a face uses, numbered by
+ * vertex then projection. */
+START_TEST(uv_table_pairs)
+{
+    nn_xform xf = transform_variant(1);
+    static const size_t want[K_COUNT] = {8, 20, 14, 4 * SEGS + 1 + 0, 0, 0}; /* checked where known */
+    for (int k = 0; k < K_COUNT; k++) {
+        nn_mesh *m = build((enum kind)k, xf, 0);
+        nn_uv_table t;
+        ck_assert_int_eq(nn_uv_table_build(&t, m), 0);
+        size_t corners = 0;
+        char *seen = calloc(t.count, 1);
+        for (size_t v = 0; v < m->nverts; v++)
+            for (int p = 0; p < NN_UV_PROJS; p++)
+                if (t.used[v] >> p & 1) {
+                    uint32_t i = nn_uv_table_index(&t, (uint32_t)v, p);
+                    ck_assert_uint_lt(i, t.count);
+                    ck_assert_msg(!seen[i], "%s: pair index %u twice", kind_name[k], i);
+                    seen[i] = 1;
+                }
+        for (size_t i = 0; i < t.count; i++) ck_assert(seen[i]);
+        for (size_t i = 0; i < m->nfaces; i++) {
+            const nn_face *f = &m->faces[i];
+            for (int c = 0; c < f->count; c++) ck_assert(t.used[m->index[f->first + c]] >> f->uv & 1);
+            corners += f->count;
+        }
+        ck_assert_uint_le(t.count, corners);
+        if (k == K_PLATE || k == K_CUBOID) ck_assert_uint_eq(t.count, want[k]);
+        free(seen);
+        nn_uv_table_free(&t);
+        nn_mesh_free(m);
+    }
+}
+END_TEST
+
 static Suite *mesh_suite(void)
 {
     Suite *s = suite_create("mesh");
@@ -646,6 +857,14 @@ static Suite *mesh_suite(void)
     tc = tcase_create("materials");
     tcase_add_test(tc, material_interning);
     tcase_add_test(tc, palette_is_distinct_and_light);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("uvs");
+    tcase_add_loop_test(tc, uv_projections_follow_normals, 0, 5);
+    tcase_add_loop_test(tc, plate_uvs_are_planar_coordinates, 0, 5);
+    tcase_add_loop_test(tc, mirrored_uvs_match, 0, 3);
+    tcase_add_test(tc, face_uv_validation);
+    tcase_add_loop_test(tc, random_faces_get_box_uvs, 0, 20);
+    tcase_add_test(tc, uv_table_pairs);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "nn_obj.h"
+#include "nn_uv.h"
 
 #define PREC 4
 
@@ -69,7 +70,10 @@ typedef struct parsed {
     int nobjects;
     double *v; /* xyz */
     size_t nv;
+    double *vt; /* uv */
+    size_t nvt, cap_vt;
     long (*f)[4];
+    long (*ft)[4];      /* each corner's vt, 0 when it has none */
     int *fcount;
     char (*fmat)[64];   /* the usemtl in force */
     int *fobj;          /* the object it belongs to */
@@ -96,6 +100,7 @@ static void make_room(parsed *p)
     if (p->nf >= p->cap_f) {
         size_t c = p->cap_f = p->cap_f ? 2 * p->cap_f : 1024;
         p->f = grow(p->f, c, sizeof *p->f);
+        p->ft = grow(p->ft, c, sizeof *p->ft);
         p->fcount = grow(p->fcount, c, sizeof *p->fcount);
         p->fmat = grow(p->fmat, c, sizeof *p->fmat);
         p->fobj = grow(p->fobj, c, sizeof *p->fobj);
@@ -111,9 +116,14 @@ static void parse_face(parsed *p, const char *line, const char *mat, int fresh)
     const char *s = line + 1;
     for (;;) {
         char *end;
-        long x = strtol(s, &end, 10);
+        long x = strtol(s, &end, 10), t = 0;
         if (end == s) break;
-        if (n < 4) p->f[i][n] = x;
+        if (*end == '/') {
+            const char *at = end + 1;
+            t = strtol(at, &end, 10);
+            if (end == at) p->bad_lines++;
+        }
+        if (n < 4) p->f[i][n] = x, p->ft[i][n] = t;
         n++;
         s = end;
     }
@@ -137,6 +147,22 @@ static void parse_vertex(parsed *p, const char *line)
     p->nv++;
 }
 
+static void parse_texcoord(parsed *p, const char *line)
+{
+    if (p->nvt >= p->cap_vt) {
+        p->cap_vt = p->cap_vt ? 2 * p->cap_vt : 1024;
+        p->vt = grow(p->vt, 2 * p->cap_vt, sizeof *p->vt);
+    }
+    char *end;
+    const char *s = line + 2;
+    for (int k = 0; k < 2; k++, s = end) {
+        p->vt[2 * p->nvt + k] = strtod(s, &end);
+        if (end == s) p->bad_lines++;
+    }
+    if (*end != '\0') p->bad_lines++;
+    p->nvt++;
+}
+
 static void parse_obj(const char *path, parsed *p)
 {
     memset(p, 0, sizeof *p);
@@ -152,6 +178,7 @@ static void parse_obj(const char *path, parsed *p)
             snprintf(p->objects[p->nobjects++], 64, "%s", line + 2);
             mat[0] = '\0';
         } else if (!strncmp(line, "v ", 2)) parse_vertex(p, line);
+        else if (!strncmp(line, "vt ", 3)) parse_texcoord(p, line);
         else if (!strncmp(line, "usemtl ", 7)) {
             snprintf(mat, sizeof mat, "%s", line + 7);
             fresh = 1;
@@ -167,6 +194,8 @@ static void parsed_free(parsed *p)
 {
     free(p->v);
     free(p->f);
+    free(p->ft);
+    free(p->vt);
     free(p->fcount);
     free(p->fmat);
     free(p->fobj);
@@ -190,9 +219,18 @@ static void compare_mesh(const parsed *p, const nn_mesh *m, size_t v0, size_t f0
         size_t j = f0 + i;
         if (p->fcount[j] != f->count || p->fobj[j] != obj)
             ck_abort_msg("face %zu: %d corners in object %d", j, p->fcount[j], p->fobj[j]);
-        for (int k = 0; k < f->count; k++)
+        for (int k = 0; k < f->count; k++) {
             if (p->f[j][k] != (long)(v0 + m->index[f->first + k] + 1))
                 ck_abort_msg("face %zu corner %d: %ld", j, k, p->f[j][k]);
+            /* Every corner has its vt, the UV of its projection. */
+            long t = p->ft[j][k];
+            if (t < 1 || (size_t)t > p->nvt) ck_abort_msg("face %zu corner %d: vt %ld of %zu", j, k, t, p->nvt);
+            float uv[2];
+            nn_uv_of(m, m->index[f->first + k], f->uv, uv);
+            for (int c = 0; c < 2; c++)
+                if (!isfinite(p->vt[2 * (t - 1) + c]) || fabs(p->vt[2 * (t - 1) + c] - uv[c]) > tol)
+                    ck_abort_msg("face %zu corner %d: vt %g, want %g", j, k, p->vt[2 * (t - 1) + c], uv[c]);
+        }
         if (strcmp(p->fmat[j], m->materials[f->material]) != 0)
             ck_abort_msg("face %zu: material %s", j, p->fmat[j]);
         /* usemtl exactly where the material changes, and at each object's start. */
@@ -225,6 +263,12 @@ START_TEST(writes_and_reads_back)
     ck_assert_str_eq(p.objects[1], "hull-B+x");
     ck_assert_uint_eq(p.nv, a->nverts + b->nverts);
     ck_assert_uint_eq(p.nf, a->nfaces + b->nfaces);
+    nn_uv_table ta, tb; /* a vt per (vertex, projection) pair, chunk after chunk */
+    ck_assert_int_eq(nn_uv_table_build(&ta, a), 0);
+    ck_assert_int_eq(nn_uv_table_build(&tb, b), 0);
+    ck_assert_uint_eq(p.nvt, ta.count + tb.count);
+    nn_uv_table_free(&ta);
+    nn_uv_table_free(&tb);
     compare_mesh(&p, a, 0, 0, 0);
     compare_mesh(&p, b, a->nverts, a->nfaces, 1);
     parsed_free(&p);
@@ -254,6 +298,36 @@ START_TEST(writes_and_reads_back)
     nn_mesh_free(a);
     nn_mesh_free(b);
     nn_mesh_free(empty);
+}
+END_TEST
+
+/* A plate's corners share their vt (one planar map); a box corner has one per
+ * side it bounds: 8 for a plate, 20 for a cuboid's 8 corners. */
+START_TEST(texcoords_per_projection)
+{
+    nn_node nd = node_at(nn_v3(0, 0, 0));
+    for (int k = 0; k < 2; k++) {
+        nn_mesh *m = nn_mesh_new("one");
+        nn_mesh_set_xform(m, nn_xform_node(&nd, k ? 1 : -1));
+        nn_rect r = {0, 0, 2, 1.5};
+        ck_assert_int_eq(nn_mesh_plate(m, r, 0.1, 0.05, nn_mesh_material(m, "plate"), NULL), 0);
+        nn_mesh *c = nn_mesh_new("two");
+        nn_mesh_set_xform(c, nn_xform_node(&nd, k ? 1 : -1));
+        ck_assert_int_eq(nn_mesh_cuboid(c, r, 0, 1, nn_mesh_material(c, "cuboid"), NULL), 0);
+        nn_obj_writer *w = nn_obj_open(in_tmp("uv.obj"), PREC, NULL);
+        ck_assert_int_eq(nn_obj_write_mesh(w, m, NULL), 0);
+        ck_assert_int_eq(nn_obj_write_mesh(w, c, NULL), 0);
+        ck_assert_int_eq(nn_obj_commit(w, NULL), 0);
+        parsed p;
+        parse_obj(in_tmp("uv.obj"), &p);
+        ck_assert_int_eq(p.bad_lines, 0);
+        ck_assert_uint_eq(p.nvt, 8 + 20);
+        compare_mesh(&p, m, 0, 0, 0);
+        compare_mesh(&p, c, m->nverts, m->nfaces, 1);
+        parsed_free(&p);
+        nn_mesh_free(m);
+        nn_mesh_free(c);
+    }
 }
 END_TEST
 
@@ -505,6 +579,7 @@ static Suite *obj_suite(void)
     TCase *tc = tcase_create("writer");
     tcase_add_checked_fixture(tc, make_tmpdir, remove_tmpdir);
     tcase_add_test(tc, writes_and_reads_back);
+    tcase_add_test(tc, texcoords_per_projection);
     tcase_add_test(tc, header_and_mtl_name);
     tcase_add_test(tc, output_mode_follows_umask);
     tcase_add_test(tc, commit_replaces_existing);

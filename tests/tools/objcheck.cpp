@@ -3,9 +3,14 @@
 // materials or MTL, and faces that point into their own piece.
 //
 //   nn_objcheck FILE.obj [--expect-objects N] [--expect-faces N] [--allow-no-mtl]
+//                        [--require-uvs]
 //
-// Prints "objects=N faces=N vertices=N materials=N". Exit 0 when all is well,
-// 1 listing the first problems otherwise, 2 when the file cannot be loaded.
+// Prints "objects=N faces=N vertices=N materials=N texcoords=N". Exit 0 when
+// all is well, 1 listing the first problems otherwise, 2 when the file cannot
+// be loaded.
+//
+// Texture coordinates: when any face corner has one, every corner must, each
+// naming an existing, finite vt (with --require-uvs, a file without them fails).
 //
 // A piece is a set of faces connected through shared vertex indices. Each face
 // of a piece must face away from the piece's centroid (the mean of its
@@ -42,6 +47,7 @@ struct Face {
     size_t shape, index; // for messages
     int material;
     std::vector<int> v;  // vertex indices
+    std::vector<int> vt; // texcoord indices, -1 where a corner has none
 };
 
 struct Report {
@@ -56,6 +62,7 @@ struct Options {
     const char *path = nullptr;
     long objects = -1, faces = -1;
     bool allow_no_mtl = false;
+    bool require_uvs = false;
 };
 
 bool parse_count(const char *s, long *out)
@@ -77,6 +84,8 @@ bool parse_args(int argc, char **argv, Options *o)
             if (!parse_count(argv[++i], &o->faces)) return false;
         } else if (a == "--allow-no-mtl") {
             o->allow_no_mtl = true;
+        } else if (a == "--require-uvs") {
+            o->require_uvs = true;
         } else if (a.size() > 1 && a[0] == '-') {
             return false;
         } else if (o->path) {
@@ -138,8 +147,11 @@ std::vector<Face> collect_faces(const std::vector<tinyobj::shape_t> &shapes)
         const tinyobj::mesh_t &m = shapes[s].mesh;
         size_t at = 0;
         for (size_t f = 0; f < m.num_face_vertices.size(); f++) {
-            Face face{s, f, m.material_ids.empty() ? -1 : m.material_ids[f], {}};
-            for (unsigned k = 0; k < m.num_face_vertices[f]; k++) face.v.push_back(m.indices[at + k].vertex_index);
+            Face face{s, f, m.material_ids.empty() ? -1 : m.material_ids[f], {}, {}};
+            for (unsigned k = 0; k < m.num_face_vertices[f]; k++) {
+                face.v.push_back(m.indices[at + k].vertex_index);
+                face.vt.push_back(m.indices[at + k].texcoord_index);
+            }
             at += m.num_face_vertices[f];
             faces.push_back(face);
         }
@@ -284,6 +296,31 @@ void check_values(const tinyobj::attrib_t &a, const std::vector<tinyobj::shape_t
         }
 }
 
+// Every corner with a texcoord, or none at all; each one existing and finite.
+void check_uvs(const Options &o, const tinyobj::attrib_t &a, const std::vector<tinyobj::shape_t> &shapes,
+               const std::vector<Face> &faces, Report *r)
+{
+    size_t ntex = a.texcoords.size() / 2, with = 0, corners = 0;
+    for (size_t i = 0; i < a.texcoords.size(); i++)
+        if (!std::isfinite(a.texcoords[i])) {
+            r->fail("texcoord " + std::to_string(i / 2 + 1) + " is not finite");
+            break;
+        }
+    for (const Face &f : faces)
+        for (int t : f.vt) {
+            corners++;
+            if (t < 0) continue;
+            with++;
+            if ((size_t)t >= ntex) {
+                r->fail(face_name(shapes, f) + ": texcoord index out of range");
+                return;
+            }
+        }
+    if (with > 0 && with < corners)
+        r->fail(std::to_string(corners - with) + " of " + std::to_string(corners) + " face corners have no texcoord");
+    if (o.require_uvs && with == 0 && corners > 0) r->fail("no texture coordinates (vt) on the faces");
+}
+
 void check_counts(const Options &o, size_t objects, size_t faces, Report *r)
 {
     if (o.objects >= 0 && (size_t)o.objects != objects)
@@ -307,7 +344,8 @@ int main(int argc, char **argv)
 {
     Options o;
     if (!parse_args(argc, argv, &o)) {
-        std::fprintf(stderr, "usage: nn_objcheck FILE.obj [--expect-objects N] [--expect-faces N] [--allow-no-mtl]\n");
+        std::fprintf(stderr, "usage: nn_objcheck FILE.obj [--expect-objects N] [--expect-faces N] [--allow-no-mtl] "
+                             "[--require-uvs]\n");
         return 2;
     }
     tinyobj::ObjReaderConfig config;
@@ -323,12 +361,13 @@ int main(int argc, char **argv)
     const auto &mats = reader.GetMaterials();
     std::vector<Face> faces = collect_faces(shapes);
     size_t objects = count_objects(shapes);
-    std::printf("objects=%zu faces=%zu vertices=%zu materials=%zu\n", objects, faces.size(),
-                a.vertices.size() / 3, mats.size());
+    std::printf("objects=%zu faces=%zu vertices=%zu materials=%zu texcoords=%zu\n", objects, faces.size(),
+                a.vertices.size() / 3, mats.size(), a.texcoords.size() / 2);
     Report r;
     scan_text(o, mats, &r);
     check_values(a, shapes, faces, mats.size(), &r);
     check_counts(o, objects, faces.size(), &r);
+    check_uvs(o, a, shapes, faces, &r);
     check_outward(a, shapes, faces, &r);
     if (r.problems > kMaxReported)
         std::fprintf(stderr, "nn_objcheck: ... and %d more\n", r.problems - kMaxReported);

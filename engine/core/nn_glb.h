@@ -1,0 +1,46 @@
+/* nn_glb: the binary glTF 2.0 writer (and a reader of its own output).
+ *
+ * Owns: one glTF node and mesh per chunk, named after it; a primitive per
+ * material the chunk uses; a glTF material per material name, in first-seen
+ * order (baseColorFactor the chunk's colour for it, nn_mesh_color, turned from
+ * display values into glTF's linear ones; metallic 0, roughness 0.8). Per
+ * primitive an interleaved vertex view of 32 bytes a corner — POSITION (with
+ * min/max), NORMAL (the face's: faces are flat, so vertices are split per face
+ * corner), TEXCOORD_0 — and a view of uint32 triangle indices (quads split
+ * along their first diagonal), every offset 4-byte aligned, little-endian.
+ *
+ * Streamed: the binary chunk goes to a spool beside the output as chunks
+ * arrive (nn_spool.h); the JSON is assembled at commit and both are written to
+ * a temporary renamed into place, so a failed run leaves nothing and never
+ * touches an existing file. A glb cannot pass 4 GiB; past it the writer fails.
+ *
+ * Positions are world space, Y up as the frames are (and as glTF wants); no
+ * node transforms. TEXCOORD_0 is (u, 1 - v) of nn_uv.h: glTF's v runs down the
+ * image and OBJ's up, so one texture lands alike in both. */
+#ifndef NN_GLB_H
+#define NN_GLB_H
+
+#include "nn_error.h"
+#include "nn_mesh.h"
+#include "nn_tris.h"
+
+typedef struct nn_glb_writer nn_glb_writer;
+
+/* Starts writing `path`. NULL with err set on failure. */
+nn_glb_writer *nn_glb_open(const char *path, nn_error *err);
+
+/* Appends a chunk (one without faces is skipped). 0, or -1 with err set. */
+int nn_glb_write_mesh(nn_glb_writer *w, const nn_mesh *m, nn_error *err);
+
+/* Writes the file and renames it into place. Frees w whatever happens; on
+ * failure nothing is left. */
+int nn_glb_commit(nn_glb_writer *w, nn_error *err);
+
+/* Drops everything written and frees w. */
+void nn_glb_abort(nn_glb_writer *w);
+
+/* Reads a glb as nurnie writes it (triangles, float VEC3 POSITION, uint32
+ * indices, baseColorFactor) into t, for a preview. 0, or -1 with err set. */
+int nn_glb_read(const char *path, nn_tris *t, nn_error *err);
+
+#endif
