@@ -16,9 +16,9 @@
 #include "nn_out.h"
 #include "nn_paths.h"
 #include "nn_pool.h"
-#include "nn_progress.h"
 #include "nn_render.h"
 #include "nn_render_cmd.h"
+#include "nn_runner.h"
 #include "nn_sheet.h"
 #include "nn_stats.h"
 #include "nn_tiling.h"
@@ -337,119 +337,6 @@ static void report(const nn_error *err, const char *trace)
     if (trace && *trace && (positioned || strstr(err->msg, "(raise it with"))) fprintf(stderr, "%s\n", trace);
 }
 
-static int write_result(const nn_frame *f, int node, nn_out_writer *w, nn_job_result *r, nn_stats *st,
-                        nn_error *err)
-{
-    int nodes[2] = {node, f->nodes[node].partner};
-    for (int k = 0; k < 2; k++) {
-        const nn_mesh *m = r->mesh[k];
-        if (!m) continue;
-        double t0 = nn_progress_now();
-        if (nn_out_write_mesh(w, m, err) != 0) return -1;
-        st->write_seconds += nn_progress_now() - t0;
-        if (nn_stats_add(st, nodes[k], m, r->layout[k]) != 0) return nn_error_set(err, "out of memory");
-    }
-    for (int i = 0; i < r->nrules; i++)
-        if (nn_stats_add_rule(st, r->rules[i].name, r->rules[i].n) != 0) return nn_error_set(err, "out of memory");
-    for (int i = 0; i < r->nphases; i++)
-        if (nn_stats_add_phase(st, r->phases[i].name, r->phases[i].seconds) != 0)
-            return nn_error_set(err, "out of memory");
-    st->pipes += r->pipes;
-    st->pipe_length += r->pipe_length;
-    return 0;
-}
-
-/* Keeps a job's layouts, in each node's own coordinates, when they are wanted. */
-static int keep_layouts(const nn_frame *f, int node, nn_job_result *r, nn_layout **layouts, nn_error *err)
-{
-    if (!layouts) return 0;
-    layouts[node] = r->layout[0];
-    r->layout[0] = NULL;
-    int partner = f->nodes[node].partner;
-    if (partner >= 0 && r->layout[1]) {
-        layouts[partner] = nn_layout_mirror(r->layout[1], f, partner);
-        if (!layouts[partner]) return nn_error_set(err, "out of memory");
-    }
-    return 0;
-}
-
-/* The run's jobs, handed to the pool: job k is the k-th primary node. */
-typedef struct run_state {
-    const nn_run_config *cfg;
-    const nn_frame *f;
-    nn_out_writer *w;
-    nn_layout **layouts;
-    nn_stats *st;
-    int *primary;
-    int njobs;
-    size_t panels;
-    nn_progress progress;
-} run_state;
-
-typedef struct job_out {
-    nn_job_result r;
-    int rc;
-    nn_error err;
-    char *trace;
-} job_out;
-
-/* A failure is kept with the job and reported when its turn to be written
- * comes, so that the error shown is the one a single thread would meet. */
-static int work_job(void *ctx, int job, void *out)
-{
-    run_state *s = ctx;
-    job_out *o = out;
-    o->rc = nn_job_run(s->cfg, s->f, s->primary[job], &o->r, &o->err, &o->trace);
-    return 0;
-}
-
-static void show_progress(run_state *s, int job)
-{
-    char detail[64];
-    snprintf(detail, sizeof detail, "%d/%d jobs, %zu sub-panels", job + 1, s->njobs, s->panels);
-    nn_progress_update(&s->progress, (double)(job + 1) / s->njobs, detail);
-}
-
-static int deliver_job(void *ctx, int job, void *out)
-{
-    run_state *s = ctx;
-    job_out *o = out;
-    int node = s->primary[job], rc = o->rc;
-    for (int k = 0; k < 2; k++) s->panels += o->r.layout[k] ? o->r.layout[k]->npanels : 0;
-    if (rc == 0 && (write_result(s->f, node, s->w, &o->r, s->st, &o->err) != 0 ||
-                    keep_layouts(s->f, node, &o->r, s->layouts, &o->err) != 0))
-        rc = EXIT_INTERNAL;
-    nn_job_result_free(&o->r);
-    if (rc != 0) nn_progress_end(&s->progress), report(&o->err, o->trace);
-    free(o->trace);
-    if (rc == 0) show_progress(s, job);
-    return rc;
-}
-
-static void discard_job(void *ctx, int job, void *out)
-{
-    job_out *o = out;
-    (void)ctx, (void)job;
-    nn_job_result_free(&o->r);
-    free(o->trace);
-}
-
-static int run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_out_writer *w, nn_layout **layouts,
-                    nn_stats *st, int threads, int quiet)
-{
-    run_state s = {cfg, f, w, layouts, st, malloc(sizeof(int) * (size_t)f->nnodes), 0, 0, {0}};
-    if (!s.primary) return fprintf(stderr, "nurnie: out of memory\n"), EXIT_INTERNAL;
-    for (int i = 0; i < f->nnodes; i++)
-        if (f->nodes[i].primary) s.primary[s.njobs++] = i;
-    nn_progress_start(&s.progress, "nurnie", quiet);
-    nn_pool_spec spec = {s.njobs, threads, 0, sizeof(job_out), work_job, deliver_job, discard_job, &s};
-    int rc = nn_pool_run(&spec);
-    nn_progress_end(&s.progress);
-    free(s.primary);
-    if (rc < 0) return fprintf(stderr, "nurnie: cannot start %d threads\n", threads), EXIT_INTERNAL;
-    return rc;
-}
-
 static void fill_config(nn_run_config *cfg, const options *o, const char *style, const char *scripts,
                         const char *const *packs, int npacks)
 {
@@ -521,7 +408,8 @@ static int generate_into(const options *o, const nn_run_config *cfg, const nn_fr
         fprintf(stderr, "nurnie: out of memory\n");
         return EXIT_INTERNAL;
     }
-    int rc = run_jobs(cfg, f, w, layouts, &st, o->threads ? (int)o->threads : nn_pool_cores(), o->quiet);
+    nn_runner_opts ro = {o->threads ? (int)o->threads : nn_pool_cores(), o->quiet, o->precision, report};
+    int rc = nn_run_jobs(cfg, f, w, layouts, &st, &ro);
     if (rc == 0 && write_extras(o, f, layouts, &st, &err) != 0) rc = EXIT_INTERNAL;
     else if (rc == 0 && nn_out_commit(w, &err) != 0) rc = EXIT_INTERNAL, w = NULL;
     else if (rc == 0) report_done(o, output, &st), w = NULL;

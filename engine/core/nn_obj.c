@@ -142,22 +142,54 @@ static int note_material(nn_obj_writer *w, const nn_mesh *m, int id)
     return 0;
 }
 
-/* `o <name>`: whitespace would end the name early in most readers, and '#'
- * starts a comment in some. */
-static void put_object(nn_file *out, const char *name)
+/* ---- chunks, formatted ahead of their turn --------------------------------- */
+
+struct nn_obj_chunk {
+    const nn_mesh *m;
+    nn_uv_table uv;
+    char *text;
+    size_t len, cap;
+    int oom;
+    size_t points_len;     /* the o, v and vt lines; faces follow */
+    uint64_t vbase, tbase; /* the offsets the faces were formatted for */
+    int *mats;             /* material ids in first-use order */
+    int nmats;
+};
+
+static void put(nn_obj_chunk *c, const char *s, size_t n)
 {
-    nn_file_puts(out, "o ");
-    if (!*name) name = "mesh";
-    for (const char *p = name; *p; p++) {
-        char c = *p;
-        if ((unsigned char)c <= ' ' || c == 0x7f || c == '#') c = '_';
-        nn_file_putc(out, c);
+    if (c->len + n > c->cap) {
+        size_t cap = c->cap ? c->cap : 4096;
+        while (cap < c->len + n) cap *= 2;
+        char *t = realloc(c->text, cap);
+        if (!t) {
+            c->oom = 1;
+            return;
+        }
+        c->text = t, c->cap = cap;
     }
-    nn_file_putc(out, '\n');
+    memcpy(c->text + c->len, s, n);
+    c->len += n;
 }
 
-static void put_vertices(nn_obj_writer *w, const nn_mesh *m)
+static void puts_(nn_obj_chunk *c, const char *s) { put(c, s, strlen(s)); }
+
+/* `o <name>`: whitespace would end the name early in most readers, and '#'
+ * starts a comment in some. */
+static void put_object(nn_obj_chunk *c, const char *name)
 {
+    puts_(c, "o ");
+    if (!*name) name = "mesh";
+    for (const char *p = name; *p; p++) {
+        char ch = (unsigned char)*p <= ' ' || *p == 0x7f || *p == '#' ? '_' : *p;
+        put(c, &ch, 1);
+    }
+    put(c, "\n", 1);
+}
+
+static void put_vertices(nn_obj_chunk *c, int prec)
+{
+    const nn_mesh *m = c->m;
     char line[128];
     for (size_t i = 0; i < m->nverts; i++) {
         const float *p = m->pos + 3 * i;
@@ -165,10 +197,10 @@ static void put_vertices(nn_obj_writer *w, const nn_mesh *m)
         line[n++] = 'v';
         for (int k = 0; k < 3; k++) {
             line[n++] = ' ';
-            n += nn_fmt_fixed(line + n, p[k], w->prec);
+            n += nn_fmt_fixed(line + n, p[k], prec);
         }
         line[n++] = '\n';
-        nn_file_put(w->obj, line, (size_t)n);
+        put(c, line, (size_t)n);
     }
 }
 
@@ -176,15 +208,15 @@ static void put_vertices(nn_obj_writer *w, const nn_mesh *m)
  * a plate's corners share theirs, a box corner gets one per side. With the
  * positions' decimals: at 4, a tenth of a texel of a 1024-texel texture over
  * one UV unit, and one more decimal would cost 7% more OBJ. */
-static void put_texcoords(nn_obj_writer *w, const nn_mesh *m, const nn_uv_table *t)
+static void put_texcoords(nn_obj_chunk *c, int prec)
 {
+    const nn_mesh *m = c->m;
     char line[128];
-    int prec = w->prec;
     for (size_t v = 0; v < m->nverts; v++) {
         double sth[3];
-        if (t->used[v]) nn_uv_local(m, (uint32_t)v, sth);
+        if (c->uv.used[v]) nn_uv_local(m, (uint32_t)v, sth);
         for (int proj = 0; proj < NN_UV_PROJS; proj++) {
-            if (!(t->used[v] >> proj & 1)) continue;
+            if (!(c->uv.used[v] >> proj & 1)) continue;
             float uv[2];
             nn_uv_map(sth, proj, uv);
             int n = 0;
@@ -194,53 +226,115 @@ static void put_texcoords(nn_obj_writer *w, const nn_mesh *m, const nn_uv_table 
                 n += nn_fmt_fixed(line + n, uv[k], prec);
             }
             line[n++] = '\n';
-            nn_file_put(w->obj, line, (size_t)n);
+            put(c, line, (size_t)n);
         }
     }
 }
 
-static int put_faces(nn_obj_writer *w, const nn_mesh *m, const nn_uv_table *t, nn_error *err)
+static int note_chunk_material(nn_obj_chunk *c, int id)
 {
+    for (int i = 0; i < c->nmats; i++)
+        if (c->mats[i] == id) return 0;
+    int *grown = realloc(c->mats, sizeof *grown * (size_t)(c->nmats + 1));
+    if (!grown) return -1;
+    c->mats = grown;
+    c->mats[c->nmats++] = id;
+    return 0;
+}
+
+void nn_obj_chunk_free(nn_obj_chunk *c)
+{
+    if (!c) return;
+    nn_uv_table_free(&c->uv);
+    free(c->text);
+    free(c->mats);
+    free(c);
+}
+
+nn_obj_chunk *nn_obj_chunk_new(const nn_mesh *m, int precision, nn_error *err)
+{
+    nn_obj_chunk *c = calloc(1, sizeof *c);
+    if (!c) return nn_error_set(err, "out of memory formatting '%s'", m->name), NULL;
+    c->m = m;
+    if (m->nfaces && nn_uv_table_build(&c->uv, m)) {
+        free(c);
+        return nn_error_set(err, "out of memory formatting '%s'", m->name), NULL;
+    }
+    if (m->nfaces) {
+        put_object(c, m->name);
+        put_vertices(c, precision);
+        put_texcoords(c, precision);
+    }
+    c->points_len = c->len;
+    if (c->oom) return nn_obj_chunk_free(c), nn_error_set(err, "out of memory formatting '%s'", m->name), NULL;
+    return c;
+}
+
+void nn_obj_chunk_counts(const nn_obj_chunk *c, uint64_t *nverts, uint64_t *nuvs)
+{
+    *nverts = c->m->nfaces ? c->m->nverts : 0;
+    *nuvs = c->m->nfaces ? c->uv.count : 0;
+}
+
+int nn_obj_chunk_faces(nn_obj_chunk *c, uint64_t vbase, uint64_t tbase, nn_error *err)
+{
+    const nn_mesh *m = c->m;
     char line[160];
     int cur = -1; /* every object starts with its own usemtl */
+    c->len = c->points_len; /* faces may be formatted again, for other offsets */
+    c->nmats = 0;
     for (size_t i = 0; i < m->nfaces; i++) {
         const nn_face *f = &m->faces[i];
         if (f->material != cur) {
             cur = f->material;
-            if (note_material(w, m, cur)) return nn_error_set(err, "%s: out of memory", w->path);
-            nn_file_puts(w->obj, "usemtl ");
-            nn_file_puts(w->obj, m->materials[cur]);
-            nn_file_putc(w->obj, '\n');
+            if (note_chunk_material(c, cur)) c->oom = 1;
+            puts_(c, "usemtl ");
+            puts_(c, m->materials[cur]);
+            put(c, "\n", 1);
         }
         int n = 0;
         line[n++] = 'f';
         for (int k = 0; k < f->count; k++) {
             uint32_t v = m->index[f->first + k];
             line[n++] = ' ';
-            n += fmt_u64(line + n, w->nverts + v + 1);
+            n += fmt_u64(line + n, vbase + v + 1);
             line[n++] = '/';
-            n += fmt_u64(line + n, w->nuvs + nn_uv_table_index(t, v, f->uv) + 1);
+            n += fmt_u64(line + n, tbase + nn_uv_table_index(&c->uv, v, f->uv) + 1);
         }
         line[n++] = '\n';
-        nn_file_put(w->obj, line, (size_t)n);
+        put(c, line, (size_t)n);
     }
+    c->vbase = vbase, c->tbase = tbase;
+    if (c->oom) return nn_error_set(err, "out of memory formatting '%s'", m->name);
     return 0;
 }
+
+int nn_obj_write_chunk(nn_obj_writer *w, const nn_obj_chunk *c, nn_error *err)
+{
+    if (nn_file_check(w->obj, err)) return -1;
+    if (c->m->nfaces == 0) return 0;
+    if (c->vbase != w->nverts || c->tbase != w->nuvs)
+        return nn_error_set(err, "%s: chunk '%s' formatted for other offsets", w->path, c->m->name);
+    for (int i = 0; i < c->nmats; i++)
+        if (note_material(w, c->m, c->mats[i])) return nn_error_set(err, "%s: out of memory", w->path);
+    nn_file_put(w->obj, c->text, c->len);
+    uint64_t nv, nt;
+    nn_obj_chunk_counts(c, &nv, &nt);
+    w->nverts += nv;
+    w->nuvs += nt;
+    return nn_file_check(w->obj, err);
+}
+
 
 int nn_obj_write_mesh(nn_obj_writer *w, const nn_mesh *m, nn_error *err)
 {
     if (nn_file_check(w->obj, err)) return -1;
     if (m->nfaces == 0) return 0;
-    nn_uv_table t;
-    if (nn_uv_table_build(&t, m)) return nn_error_set(err, "%s: out of memory", w->path);
-    put_object(w->obj, m->name);
-    put_vertices(w, m);
-    put_texcoords(w, m, &t);
-    int rc = put_faces(w, m, &t, err);
-    w->nverts += m->nverts;
-    w->nuvs += t.count;
-    nn_uv_table_free(&t);
-    return rc ? rc : nn_file_check(w->obj, err);
+    nn_obj_chunk *c = nn_obj_chunk_new(m, w->prec, err);
+    int rc = c ? nn_obj_chunk_faces(c, w->nverts, w->nuvs, err) : -1;
+    if (rc == 0) rc = nn_obj_write_chunk(w, c, err);
+    nn_obj_chunk_free(c);
+    return rc;
 }
 
 static void put_rgb(nn_file *out, const char *key, const float rgb[3])

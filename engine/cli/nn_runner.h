@@ -1,0 +1,31 @@
+/* nn_runner: the jobs of a run, on the thread pool, into the writer.
+ *
+ * Owns: one job per primary node (a node, or a mirror pair), run on any
+ * thread; for OBJ, the text of each job's chunks formatted on the worker that
+ * made them, once the vertices of every earlier job are counted, so that the
+ * thread writing the file only copies bytes; the hand-over to the writer, the
+ * statistics and the kept layouts in frame order; the progress bar; and the
+ * failure reported, which is the first in frame order whatever the threads. */
+#ifndef NN_RUNNER_H
+#define NN_RUNNER_H
+
+#include "nn_frame.h"
+#include "nn_job.h"
+#include "nn_layout.h"
+#include "nn_out.h"
+#include "nn_stats.h"
+
+typedef struct nn_runner_opts {
+    int threads;
+    int quiet;
+    int precision;  /* of an OBJ's numbers */
+    void (*report)(const nn_error *err, const char *trace); /* how a failing job is shown */
+} nn_runner_opts;
+
+/* Runs every job into w; layouts (NULL, or one slot per frame node) receives
+ * each node's layout in its own coordinates. Returns 0, 2 (a job failed on
+ * bad input; reported), or 1 (internal; reported). */
+int nn_run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_out_writer *w, nn_layout **layouts, nn_stats *st,
+                const nn_runner_opts *o);
+
+#endif
