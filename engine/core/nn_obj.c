@@ -156,19 +156,29 @@ struct nn_obj_chunk {
     int nmats;
 };
 
-static void put(nn_obj_chunk *c, const char *s, size_t n)
+/* Room for n more bytes at the end of the text, which lines are formatted
+ * into in place; NULL when out of memory. */
+static char *room(nn_obj_chunk *c, size_t n)
 {
+    if (c->oom) return NULL;
     if (c->len + n > c->cap) {
         size_t cap = c->cap ? c->cap : 4096;
-        while (cap < c->len + n) cap *= 2;
+        while (cap < c->len + n) cap += cap / 2;
         char *t = realloc(c->text, cap);
         if (!t) {
             c->oom = 1;
-            return;
+            return NULL;
         }
         c->text = t, c->cap = cap;
     }
-    memcpy(c->text + c->len, s, n);
+    return c->text + c->len;
+}
+
+static void put(nn_obj_chunk *c, const char *s, size_t n)
+{
+    char *at = room(c, n);
+    if (!at) return;
+    memcpy(at, s, n);
     c->len += n;
 }
 
@@ -187,21 +197,26 @@ static void put_object(nn_obj_chunk *c, const char *name)
     put(c, "\n", 1);
 }
 
+/* A line of `n` numbers after `key`, into the text. Each number takes at most
+ * 32 bytes (nn_fmt_fixed). */
+static void put_numbers(nn_obj_chunk *c, const char *key, size_t klen, const float *x, int n, int prec)
+{
+    char *line = room(c, klen + 33 * (size_t)n + 1);
+    if (!line) return;
+    memcpy(line, key, klen);
+    size_t at = klen;
+    for (int k = 0; k < n; k++) {
+        line[at++] = ' ';
+        at += (size_t)nn_fmt_fixed(line + at, x[k], prec);
+    }
+    line[at++] = '\n';
+    c->len += at;
+}
+
 static void put_vertices(nn_obj_chunk *c, int prec)
 {
     const nn_mesh *m = c->m;
-    char line[128];
-    for (size_t i = 0; i < m->nverts; i++) {
-        const float *p = m->pos + 3 * i;
-        int n = 0;
-        line[n++] = 'v';
-        for (int k = 0; k < 3; k++) {
-            line[n++] = ' ';
-            n += nn_fmt_fixed(line + n, p[k], prec);
-        }
-        line[n++] = '\n';
-        put(c, line, (size_t)n);
-    }
+    for (size_t i = 0; i < m->nverts; i++) put_numbers(c, "v", 1, m->pos + 3 * i, 3, prec);
 }
 
 /* One vt per (vertex, projection) pair the faces use, in nn_uv_table order:
@@ -211,7 +226,6 @@ static void put_vertices(nn_obj_chunk *c, int prec)
 static void put_texcoords(nn_obj_chunk *c, int prec)
 {
     const nn_mesh *m = c->m;
-    char line[128];
     for (size_t v = 0; v < m->nverts; v++) {
         double sth[3];
         if (c->uv.used[v]) nn_uv_local(m, (uint32_t)v, sth);
@@ -219,14 +233,7 @@ static void put_texcoords(nn_obj_chunk *c, int prec)
             if (!(c->uv.used[v] >> proj & 1)) continue;
             float uv[2];
             nn_uv_map(sth, proj, uv);
-            int n = 0;
-            line[n++] = 'v', line[n++] = 't';
-            for (int k = 0; k < 2; k++) {
-                line[n++] = ' ';
-                n += nn_fmt_fixed(line + n, uv[k], prec);
-            }
-            line[n++] = '\n';
-            put(c, line, (size_t)n);
+            put_numbers(c, "vt", 2, uv, 2, prec);
         }
     }
 }
@@ -261,6 +268,9 @@ nn_obj_chunk *nn_obj_chunk_new(const nn_mesh *m, int precision, nn_error *err)
         return nn_error_set(err, "out of memory formatting '%s'", m->name), NULL;
     }
     if (m->nfaces) {
+        /* About what the lines take at 4 decimals, so that the text is rarely
+         * moved as it grows. */
+        room(c, m->nverts * 28 + c->uv.count * 18 + m->nfaces * 44 + 256);
         put_object(c, m->name);
         put_vertices(c, precision);
         put_texcoords(c, precision);
@@ -279,7 +289,6 @@ void nn_obj_chunk_counts(const nn_obj_chunk *c, uint64_t *nverts, uint64_t *nuvs
 int nn_obj_chunk_faces(nn_obj_chunk *c, uint64_t vbase, uint64_t tbase, nn_error *err)
 {
     const nn_mesh *m = c->m;
-    char line[160];
     int cur = -1; /* every object starts with its own usemtl */
     c->len = c->points_len; /* faces may be formatted again, for other offsets */
     c->nmats = 0;
@@ -292,6 +301,8 @@ int nn_obj_chunk_faces(nn_obj_chunk *c, uint64_t vbase, uint64_t tbase, nn_error
             puts_(c, m->materials[cur]);
             put(c, "\n", 1);
         }
+        char *line = room(c, 2 + 42 * (size_t)f->count); /* two 20-digit indices a corner */
+        if (!line) break;
         int n = 0;
         line[n++] = 'f';
         for (int k = 0; k < f->count; k++) {
@@ -302,7 +313,7 @@ int nn_obj_chunk_faces(nn_obj_chunk *c, uint64_t vbase, uint64_t tbase, nn_error
             n += fmt_u64(line + n, tbase + nn_uv_table_index(&c->uv, v, f->uv) + 1);
         }
         line[n++] = '\n';
-        put(c, line, (size_t)n);
+        c->len += (size_t)n;
     }
     c->vbase = vbase, c->tbase = tbase;
     if (c->oom) return nn_error_set(err, "out of memory formatting '%s'", m->name);
