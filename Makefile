@@ -9,8 +9,13 @@ DEPS      := cmake make gcc g++ pkg-config liblua5.4-dev libcjson-dev libtinyobj
              libembree-dev libstb-dev time
 DEMO_FRAME ?= trench
 BENCH_MAX ?= 6
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+# Only `make fuzz` and `make check-valgrind` need these; `make test` never does.
+FUZZ_DEPS := clang libclang-rt-dev
+VALGRIND_DEPS := valgrind
 
-.PHONY: all deps build san demo test test-fast bench kitbash install clean
+.PHONY: all deps build san demo test test-fast bench kitbash install clean fuzz check-valgrind
 
 all: build
 
@@ -65,5 +70,21 @@ bench: build
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
 
+# The libFuzzer harnesses (tests/fuzz): the engine built again with clang, in a
+# configuration of its own; each harness runs FUZZ_SECONDS from its corpus.
+# Crashes land in $(FUZZ_BUILD)/artifacts/, with the log beside them.
+fuzz:
+	$(MAKE) deps DEPS="$(DEPS) $(FUZZ_DEPS)"
+	CC=clang CXX=clang++ cmake -S tests/fuzz -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
+	cmake --build $(FUZZ_BUILD) -j $(JOBS)
+	sh tests/fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+# The example runs, and the error paths of hostile input, under valgrind in
+# the plain build: no leak, no invalid read or write (a minute or two).
+check-valgrind:
+	$(MAKE) deps DEPS="$(DEPS) $(VALGRIND_DEPS)"
+	$(MAKE) build
+	sh tests/valgrind/run.sh ./$(BUILD)/nurnie
+
 clean:
-	rm -rf $(BUILD) $(SAN_BUILD) out
+	rm -rf $(BUILD) $(SAN_BUILD) $(FUZZ_BUILD) out

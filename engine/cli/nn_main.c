@@ -10,11 +10,16 @@
 #include <sys/stat.h>
 
 #include "nn_bake.h"
+#include "nn_cmd_check.h"
+#include "nn_cmd_packs.h"
+#include "nn_cmd_styles.h"
 #include "nn_frame.h"
 #include "nn_job.h"
 #include "nn_layout.h"
 #include "nn_out.h"
+#include "nn_packdir.h"
 #include "nn_paths.h"
+#include "nn_plan.h"
 #include "nn_pool.h"
 #include "nn_render.h"
 #include "nn_render_cmd.h"
@@ -22,6 +27,7 @@
 #include "nn_sheet.h"
 #include "nn_stats.h"
 #include "nn_tiling.h"
+#include "nn_watch.h"
 
 #ifndef NN_VERSION
 #define NN_VERSION "0"
@@ -40,10 +46,15 @@ static const char USAGE[] =
     "                     [--samples N]          an ambient-occlusion preview of a mesh\n"
     "       nurnie bake SRC_DIR OUT_DIR            bake kitbash part scripts into OBJ parts\n"
     "                                              and OUT_DIR/manifest.json (make kitbash)\n"
+    "       nurnie styles [--pack DIR]             list the styles that run by name\n"
+    "       nurnie packs [--pack DIR]              list the rule packs on the search path\n"
+    "       nurnie check PACK_OR_STYLE [--pack DIR]\n"
+    "                                              report every problem of a pack or a style\n"
     "       nurnie --help | --version\n"
     "\n"
-    "STYLE is a style file (path/to/style.lua) or the name of a built-in style\n"
-    "(plates). FRAME.json is a frame file (see docs/frames.md).\n"
+    "STYLE is a style file (path/to/style.lua), the name of a built-in style (imperial,\n"
+    "plates, ...) or of a style a pack provides (PACK.STYLE, or STYLE when no other has\n"
+    "the name; see nurnie styles). FRAME.json is a frame file (see docs/frames.md).\n"
     "\n"
     "options of run:\n"
     "  -o, --output OUT.obj   where to write: OUT.obj (with OUT.mtl beside it), OUT.glb\n"
@@ -61,6 +72,8 @@ static const char USAGE[] =
     "  --kitbash DIR          also use the OBJ parts in DIR (repeatable; a DIR with a\n"
     "                         manifest.json lists its parts, else every *.obj is one)\n"
     "  --preview OUT.png      also render the result (as nurnie render, iso view)\n"
+    "  --watch                run again whenever the style, a pack it uses or the frame\n"
+    "                         changes (and re-render the preview), until Ctrl-C\n"
     "  --sheet OUT.png        instead of a mesh, a contact sheet: one labelled thumbnail\n"
     "                         per seed, to choose a seed by eye\n"
     "  --seeds LIST           the sheet's seeds, e.g. 1-16 (the default) or 3,7,20-23\n"
@@ -69,6 +82,9 @@ static const char USAGE[] =
     "  --max-steps N          Lua instructions a job may run (default 500000000)\n"
     "  --max-memory MB        memory a job's Lua state may use (default 512)\n"
     "  --max-faces N          faces one node's mesh may reach (default 20000000)\n"
+    "  --max-cells N          cells one node's grid may have (default 1000000)\n"
+    "  --max-panels N         sub-panels the whole run may make (default 10000000)\n"
+    "  --max-triangles N      triangles the whole run may write (default 500000000)\n"
     "  --threads N            jobs run at once (default: every core); the output is the\n"
     "                         same bytes whatever N is\n"
     "  --tile N               cut a node larger than N x N (frame units) into tiles of at\n"
@@ -85,8 +101,9 @@ typedef struct options {
     const char *kitbash[MAX_KITBASH];
     const char *packs[MAX_PACK_DIRS];
     const char *format; /* --format, or NULL: by the output's extension */
-    int nsets, nkitbash, npacks, precision, quiet, stats;
+    int nsets, nkitbash, npacks, precision, quiet, stats, watch;
     unsigned long long seed, max_steps, max_memory_mb, max_faces, threads, tile;
+    unsigned long long max_cells, max_panels, max_triangles;
 } options;
 
 static int usage_error(const char *fmt, const char *arg)
@@ -134,6 +151,9 @@ static int parse_numeric_flag(int argc, char **argv, int *i, options *o, int *ma
         {"--max-steps", 1, ~0ULL, offsetof(options, max_steps)},
         {"--max-memory", 1, 1u << 20, offsetof(options, max_memory_mb)},
         {"--max-faces", 1, 1ULL << 31, offsetof(options, max_faces)},
+        {"--max-cells", 1, 1ULL << 31, offsetof(options, max_cells)},
+        {"--max-panels", 1, 1ULL << 62, offsetof(options, max_panels)},
+        {"--max-triangles", 1, 1ULL << 62, offsetof(options, max_triangles)},
         {"--threads", 1, 1024, offsetof(options, threads)},
         {"--tile", 0, 1000000000, offsetof(options, tile)},
     };
@@ -153,6 +173,7 @@ static int parse_flag(int argc, char **argv, int *i, options *o)
     int matched = 0;
     if (!strcmp(arg, "-q") || !strcmp(arg, "--quiet")) o->quiet = 1;
     else if (!strcmp(arg, "--stats")) o->stats = 1;
+    else if (!strcmp(arg, "--watch")) o->watch = 1;
     else if ((v = flag_value(argc, argv, i, arg, "--pack"))) {
         if (!*v) return usage_error("%s needs a folder", arg);
         if (o->npacks == MAX_PACK_DIRS / 2) return usage_error("%s: too many --pack folders", arg);
@@ -226,32 +247,19 @@ static int parse_run(int argc, char **argv, options *o)
     return 0;
 }
 
-static int is_readable_file(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0 && S_ISREG(st.st_mode);
-}
-
 static int is_dir(const char *path)
 {
     struct stat st;
     return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
 }
 
-/* A style is a path, or the name of a built-in one. */
-static int resolve_style(const char *data_dir, const char *arg, char *out, size_t n)
+/* A style is a path, a built-in name, PACK.STYLE or a style a pack provides. */
+static int resolve_style(const char *data_dir, const char *const *packs, int npacks, const char *arg, char *out,
+                         size_t n)
 {
-    if (strchr(arg, '/') || strstr(arg, ".lua")) {
-        if (!is_readable_file(arg)) {
-            fprintf(stderr, "nurnie: %s: no such style file\n", arg);
-            return EXIT_BAD_INPUT;
-        }
-        snprintf(out, n, "%s", arg);
-        return 0;
-    }
-    if (nn_builtin_style(data_dir, arg, out, n)) return 0;
-    fprintf(stderr, "nurnie: %s: no such style (give a path to a .lua file, or a built-in name such as 'plates')\n",
-            arg);
+    nn_error err;
+    if (nn_find_style(data_dir, packs, npacks, arg, out, n, &err) == 0) return 0;
+    fprintf(stderr, "nurnie: %s\n", err.msg);
     return EXIT_BAD_INPUT;
 }
 
@@ -352,6 +360,9 @@ static void fill_config(nn_run_config *cfg, const options *o, const char *style,
     cfg->max_memory = (size_t)o->max_memory_mb << 20;
     cfg->max_faces = (long)o->max_faces;
     cfg->time_phases = o->stats;
+    cfg->max_cells = (long)o->max_cells;
+    cfg->max_panels = (long long)o->max_panels;
+    cfg->max_triangles = (long long)o->max_triangles;
 }
 
 /* The layouts of the nodes that have one, in frame order. */
@@ -494,23 +505,30 @@ static int pack_path(const options *o, const char *builtin, char *buf, size_t n,
     return count;
 }
 
-/* The run's kitbash library: the built-in parts, then each --kitbash folder. */
-static nn_kitbash *load_kitbash(const char *data, const char *const *extra, int nextra, int *rc)
+/* The run's kitbash library: the built-in parts, the parts of the packs the
+ * style uses, then each --kitbash folder (a later part replaces an earlier one). */
+static nn_kitbash *load_kitbash(const char *data, const nn_strs *pack_parts, const char *const *extra, int nextra,
+                                int *rc)
 {
     char builtin[PATH_MAX + 16];
-    const char *dirs[MAX_KITBASH + 1];
+    int nparts = pack_parts ? pack_parts->n : 0;
+    const char **dirs = malloc(sizeof *dirs * (size_t)(1 + nparts + nextra));
+    if (!dirs) return fprintf(stderr, "nurnie: out of memory\n"), *rc = EXIT_INTERNAL, NULL;
     snprintf(builtin, sizeof builtin, "%s/kitbash", data);
     dirs[0] = builtin;
+    for (int i = 0; i < nparts; i++) dirs[1 + i] = pack_parts->v[i];
     for (int i = 0; i < nextra; i++) {
         if (!is_dir(extra[i])) {
             fprintf(stderr, "nurnie: --kitbash %s: no such folder\n", extra[i]);
             *rc = EXIT_BAD_INPUT;
+            free(dirs);
             return NULL;
         }
-        dirs[i + 1] = extra[i];
+        dirs[1 + nparts + i] = extra[i];
     }
     nn_error err;
-    nn_kitbash *kb = nn_kitbash_load(dirs, nextra + 1, &err);
+    nn_kitbash *kb = nn_kitbash_load(dirs, 1 + nparts + nextra, &err);
+    free(dirs);
     if (!kb) {
         fprintf(stderr, "nurnie: %s\n", err.msg);
         *rc = EXIT_BAD_INPUT;
@@ -518,28 +536,59 @@ static nn_kitbash *load_kitbash(const char *data, const char *const *extra, int 
     return kb;
 }
 
+/* What one run needs, for run_once and --watch. */
+typedef struct run_args {
+    options *o;
+    const char *data, *style, *output, *scripts;
+    const char *const *packs;
+    int npacks;
+} run_args;
+
+/* One run: the style's plan (the parts of its packs), the kitbash library,
+ * the jobs. With files, also what the run read, for --watch. */
+static int run_once(const run_args *r, nn_strs *files)
+{
+    options *o = r->o;
+    nn_plan plan;
+    nn_error err;
+    char *trace = NULL;
+    int rc = nn_plan_style(r->data, r->style, r->packs, r->npacks, o->max_steps, (size_t)o->max_memory_mb << 20,
+                           &plan, &err, &trace);
+    if (files && (nn_strs_add(files, o->frame) || nn_strs_extend(files, &plan.files))) rc = EXIT_INTERNAL;
+    if (rc) report(&err, trace);
+    free(trace);
+    nn_kitbash *kb = rc ? NULL : load_kitbash(r->data, &plan.parts, o->kitbash, o->nkitbash, &rc);
+    if (kb) {
+        nn_run_config cfg;
+        fill_config(&cfg, o, r->style, r->scripts, r->packs, r->npacks);
+        cfg.kitbash = kb;
+        rc = o->sheet ? contact_sheet(o, &cfg) : generate(o, &cfg, r->output);
+        nn_kitbash_free(kb);
+    }
+    nn_plan_free(&plan);
+    return rc;
+}
+
+static int run_watched(void *arg, nn_strs *files)
+{
+    return run_once(arg, files);
+}
+
 static int cmd_run(int argc, char **argv)
 {
     options o;
     char data[PATH_MAX], style[PATH_MAX], output[PATH_MAX], scripts[PATH_MAX + 16], rules[PATH_MAX + 16];
     int rc = parse_run(argc, argv, &o);
-    if (rc || (rc = find_data(data, sizeof data)) || (rc = resolve_style(data, o.style, style, sizeof style)))
-        return rc;
-    if ((rc = resolve_output(&o, output, sizeof output)) || (rc = check_output(&o, output, style))) return rc;
+    if (rc || (rc = find_data(data, sizeof data))) return rc;
     snprintf(scripts, sizeof scripts, "%s/scripts", data);
     snprintf(rules, sizeof rules, "%s/rules", data);
     char path_copy[4096];
     const char *packs[MAX_PACK_DIRS + 1];
     int npacks = pack_path(&o, rules, path_copy, sizeof path_copy, packs, &rc);
-    if (rc) return rc;
-    nn_kitbash *kb = load_kitbash(data, o.kitbash, o.nkitbash, &rc);
-    if (!kb) return rc;
-    nn_run_config cfg;
-    fill_config(&cfg, &o, style, scripts, packs, npacks);
-    cfg.kitbash = kb;
-    rc = o.sheet ? contact_sheet(&o, &cfg) : generate(&o, &cfg, output);
-    nn_kitbash_free(kb);
-    return rc;
+    if (rc || (rc = resolve_style(data, packs, npacks, o.style, style, sizeof style))) return rc;
+    if ((rc = resolve_output(&o, output, sizeof output)) || (rc = check_output(&o, output, style))) return rc;
+    run_args r = {&o, data, style, output, scripts, packs, npacks};
+    return o.watch ? nn_watch(run_watched, &r, o.quiet) : run_once(&r, NULL);
 }
 
 static int cmd_test(int argc, char **argv)
@@ -551,7 +600,7 @@ static int cmd_test(int argc, char **argv)
     snprintf(scripts, sizeof scripts, "%s/scripts", data);
     snprintf(rules, sizeof rules, "%s/rules", data);
     const char *packs[] = {rules};
-    nn_kitbash *kb = load_kitbash(data, NULL, 0, &rc);
+    nn_kitbash *kb = load_kitbash(data, NULL, NULL, 0, &rc);
     if (!kb) return rc;
     nn_run_config cfg;
     memset(&cfg, 0, sizeof cfg);
@@ -612,5 +661,8 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "test")) return cmd_test(argc, argv);
     if (!strcmp(cmd, "bake")) return cmd_bake(argc, argv);
     if (!strcmp(cmd, "render")) return nn_cmd_render(argc, argv);
+    if (!strcmp(cmd, "styles")) return nn_cmd_styles(argc, argv);
+    if (!strcmp(cmd, "packs")) return nn_cmd_packs(argc, argv);
+    if (!strcmp(cmd, "check")) return nn_cmd_check(argc, argv);
     return usage_error("unknown command '%s'", cmd);
 }

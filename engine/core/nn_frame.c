@@ -9,6 +9,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "nn_text.h"
+
 #define FILE_LIMIT (16L * 1024 * 1024)
 #define MAX_NODES 100000
 #define MAX_DEPTH 5
@@ -481,10 +483,36 @@ static int read_geometry(ctx *c, const cJSON *j, nn_node *out)
     return 0;
 }
 
+/* A string a style will see (a tag, a params key or value) must be text: no
+ * stray bytes that would turn into garbage in a message or an output. Fills
+ * `why` ("byte 3 is 0xff") and returns 1 when it is not. */
+static int not_text(const char *s, char *why, size_t n)
+{
+    long at = nn_text_bad_byte(s, strlen(s));
+    if (at < 0) return 0;
+    snprintf(why, n, "byte %ld is 0x%02x", at, (unsigned char)s[at]);
+    return 1;
+}
+
+static int check_param_text(ctx *c, const cJSON *p, const char *key)
+{
+    char why[48];
+    if (not_text(p->string ? p->string : "", why, sizeof why))
+        return fail(c, "params: the key '%s' is not printable UTF-8 text (%s)", key, why);
+    if (cJSON_IsString(p) && not_text(p->valuestring, why, sizeof why))
+        return fail(c, "params: '%s' is not printable UTF-8 text (%s)", key, why);
+    int i = 0;
+    for (const cJSON *e = cJSON_IsArray(p) ? p->child : NULL; e; e = e->next, i++)
+        if (cJSON_IsString(e) && not_text(e->valuestring, why, sizeof why))
+            return fail(c, "params: '%s': item %d is not printable UTF-8 text (%s)", key, i, why);
+    return 0;
+}
+
 static int check_param(ctx *c, const cJSON *p)
 {
     char b[SHOW_BUF];
     const char *key = show(b, p->string ? p->string : "");
+    if (check_param_text(c, p, key)) return -1;
     if (cJSON_IsNumber(p) && !isfinite(p->valuedouble))
         return fail(c, "params: '%s' must be a finite number, got %g", key, p->valuedouble);
     if (cJSON_IsNumber(p) || cJSON_IsBool(p) || cJSON_IsString(p)) return 0;
@@ -521,9 +549,13 @@ static int read_tags(ctx *c, const cJSON *j, nn_node *out)
     if (!t) return 0;
     if (!cJSON_IsArray(t)) return fail(c, "tags: must be a list of strings, got %s", kind(t));
     int n = count_items(t), i = 0;
-    for (const cJSON *it = t->child; it; it = it->next, i++)
+    char why[48];
+    for (const cJSON *it = t->child; it; it = it->next, i++) {
         if (!cJSON_IsString(it) || !it->valuestring[0])
             return fail(c, "tags: item %d must be a non-empty string, got %s", i, kind(it));
+        if (not_text(it->valuestring, why, sizeof why))
+            return fail(c, "tags: item %d is not printable UTF-8 text (%s)", i, why);
+    }
     if (n == 0) return 0;
     if (!(out->tags = calloc((size_t)n, sizeof *out->tags))) return fail_oom(c);
     for (const cJSON *it = t->child; it; it = it->next, out->ntags++)

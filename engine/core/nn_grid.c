@@ -22,6 +22,14 @@ static double cells_along(double extent, double cell)
     return n < 1 ? 1 : n;
 }
 
+static int positive(double x) { return isfinite(x) && x > 0; }
+
+double nn_grid_count(double width, double height, double cell)
+{
+    if (!positive(width) || !positive(height) || !positive(cell)) return 0;
+    return cells_along(width, cell) * cells_along(height, cell);
+}
+
 nn_grid *nn_grid_new(double width, double height, double cell, nn_error *err)
 {
     if (check_size(width, "width", err) || check_size(height, "height", err) || check_size(cell, "cell", err))

@@ -34,6 +34,11 @@ typedef struct nn_grid {
 /* NULL with err set for a non-positive or non-finite size or cell, or more than
  * NN_GRID_MAX_CELLS cells (the message says how many and names `cell`). */
 nn_grid *nn_grid_new(double width, double height, double cell, nn_error *err);
+
+/* How many cells nn_grid_new would make, as a double so that an absurd ratio
+ * is counted rather than overflowed; 0 when a size or the cell is not a
+ * positive finite number. Lets a caller apply a lower limit of its own first. */
+double nn_grid_count(double width, double height, double cell);
 void nn_grid_free(nn_grid *g);
 
 nn_rect nn_grid_cell(const nn_grid *g, int i, int j);

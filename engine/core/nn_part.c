@@ -504,6 +504,11 @@ static cJSON *parse_manifest(ctx *c, const char *text, size_t len)
     int line, col;
     char near[72], snippet[13];
     if (pos > len) pos = len;
+    /* a file cut short fails where only blanks are left: say so */
+    size_t rest = pos;
+    while (rest < len && (text[rest] == ' ' || text[rest] == '\t' || text[rest] == '\n' || text[rest] == '\r'))
+        rest++;
+    if (rest == len) pos = len;
     line_col(text, pos, &line, &col);
     snprintf(snippet, sizeof snippet, "%s", text + pos);
     if (pos == len)

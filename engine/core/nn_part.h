@@ -46,7 +46,8 @@ typedef struct nn_kitbash nn_kitbash;
 /* Loads one OBJ as a part (tags, tops none, aspect measured). NULL with err set:
  * "<path>: cannot read" / "has no faces" / "has a non-finite coordinate" /
  * "is flat: it has no height" / "has a face of N corners (parts take triangles
- * and quads)" / "has more than N vertices". */
+ * and quads)" / "has more than N vertices" / "the file is N bytes (...), larger
+ * than the limit" (NN_PART_FILE_LIMIT, checked before reading). */
 nn_part *nn_part_load(const char *path, const char *name, nn_error *err);
 void nn_part_free(nn_part *p);
 

@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/stat.h>
+
 namespace {
 
 const size_t kShowMax = 24; // bytes of a bad token shown in a message
@@ -66,13 +68,34 @@ std::string show(const char *s, size_t n)
     return r;
 }
 
+int too_big(const Out &o, long long size)
+{
+    if (size < 0)
+        return fail_line(o, 0, "the file is larger than the limit of %ld bytes (%ld MiB) for a part",
+                         NN_PART_FILE_LIMIT, NN_PART_FILE_LIMIT >> 20);
+    return fail_line(o, 0, "the file is %lld bytes (%.1f MiB), larger than the limit of %ld bytes (%ld MiB) for a part",
+                     size, size / 1048576.0, NN_PART_FILE_LIMIT, NN_PART_FILE_LIMIT >> 20);
+}
+
+// A huge file is refused by its size before a byte of it is read; a pipe or a
+// device, whose size stat cannot tell, is refused once it passes the limit.
 int read_text(const Out &o, std::string *text)
 {
     std::FILE *f = std::fopen(o.path, "rb");
     if (!f) return fail_line(o, 0, "cannot read (%s)", std::strerror(errno));
+    struct stat st;
+    if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > NN_PART_FILE_LIMIT) {
+        std::fclose(f);
+        return too_big(o, static_cast<long long>(st.st_size));
+    }
     char buf[1 << 16];
     size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text->append(buf, n);
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0 && text->size() <= static_cast<size_t>(NN_PART_FILE_LIMIT))
+        text->append(buf, n);
+    if (text->size() > static_cast<size_t>(NN_PART_FILE_LIMIT)) {
+        std::fclose(f);
+        return too_big(o, -1);
+    }
     int bad = std::ferror(f), e = errno;
     std::fclose(f);
     // A directory opens but does not read (EISDIR).

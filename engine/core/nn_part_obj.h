@@ -24,6 +24,9 @@ typedef struct nn_part_obj {
     size_t nindex;
 } nn_part_obj;
 
+/* The largest part file read, in bytes: a part of MAX_VERTS vertices fits. */
+#define NN_PART_FILE_LIMIT (64L << 20)
+
 /* Reads `path` into *out. 0, or -1 with *out empty and `msg` holding a whole
  * one-line message that starts with the path ("<path>: cannot read (...)",
  * "<path>:12: has a face of 5 corners ..."). More than `max_verts` vertices is

@@ -2,12 +2,14 @@
 
 #include <libgen.h>
 #include <limits.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <lauxlib.h>
 
+#include "nn_lgrid.h"
 #include "nn_lpart.h"
 #include "nn_progress.h"
 #include "nn_lua.h"
@@ -80,6 +82,8 @@ static void set_limits(lua_State *L, const nn_run_config *cfg)
 {
     lua_pushinteger(L, cfg->max_faces > 0 ? cfg->max_faces : NN_DEFAULT_MAX_FACES);
     lua_setfield(L, LUA_REGISTRYINDEX, NN_FACE_BUDGET_KEY);
+    lua_pushinteger(L, cfg->max_cells > 0 ? cfg->max_cells : NN_DEFAULT_MAX_CELLS);
+    lua_setfield(L, LUA_REGISTRYINDEX, NN_CELL_BUDGET_KEY);
 }
 
 /* What a job hands back: the node's mesh and layout, and its partner's (or
@@ -249,6 +253,45 @@ static int take_counts(lua_State *L, int ctx, nn_job_result *out)
     return 0;
 }
 
+static long long triangles_of(const nn_mesh *m)
+{
+    long long n = 0;
+    for (size_t i = 0; m && i < m->nfaces; i++) n += m->faces[i].count - 2;
+    return n;
+}
+
+static long long panels_of(const nn_layout *l) { return l ? (long long)l->npanels : 0; }
+
+/* The limits per run: the job's sub-panels and triangles join the run's
+ * totals, and the job that takes a total over its limit fails. Whichever job
+ * that is, the run fails exactly when the whole ship would be over the limit. */
+static int check_run_limits(const nn_run_config *cfg, const nn_job_result *r, nn_error *err)
+{
+    long long panels = panels_of(r->layout[0]) + panels_of(r->layout[1]);
+    long long tris = triangles_of(r->mesh[0]) + triangles_of(r->mesh[1]);
+    long long max_panels = cfg->max_panels > 0 ? cfg->max_panels : NN_DEFAULT_MAX_PANELS;
+    long long max_tris = cfg->max_triangles > 0 ? cfg->max_triangles : NN_DEFAULT_MAX_TRIANGLES;
+    nn_run_tally *tally = (nn_run_tally *)&cfg->tally;
+    panels += atomic_fetch_add(&tally->panels, panels);
+    tris += atomic_fetch_add(&tally->triangles, tris);
+    if (panels > max_panels)
+        return nn_error_set(err, "sub-panel limit of %lld per run exceeded (raise it with --max-panels)",
+                            max_panels);
+    if (tris > max_tris)
+        return nn_error_set(err, "triangle limit of %lld per run exceeded (raise it with --max-triangles)",
+                            max_tris);
+    return 0;
+}
+
+/* A limit names the node it stopped, as the frame's own messages do. */
+static void name_node(const nn_frame *f, int idx, nn_error *err)
+{
+    char msg[NN_ERROR_MAX];
+    const nn_node *n = &f->nodes[idx];
+    snprintf(msg, sizeof msg, "%s", err->msg);
+    nn_error_set(err, "%s: node %d '%s': %s", f->path, n->src_index, n->name, msg);
+}
+
 int nn_job_run(const nn_run_config *cfg, const nn_frame *f, int idx, nn_job_result *out,
                nn_error *err, char **trace)
 {
@@ -268,8 +311,12 @@ int nn_job_run(const nn_run_config *cfg, const nn_frame *f, int idx, nn_job_resu
             status = LUA_ERRMEM;
         }
     }
+    /* a limit can surface as a failed allocation (LUA_ERRMEM): still the input's fault */
+    int limit = status != LUA_OK && nn_sandbox_limit_hit(L);
+    if (limit) name_node(f, idx, err);
     nn_sandbox_close(L);
-    if (status == LUA_ERRMEM && !strstr(err->msg, "--max-memory")) return 1;
+    if (status == LUA_ERRMEM && !limit) return 1;
+    if (status == LUA_OK && check_run_limits(cfg, out, err) != 0) return 2;
     return status == LUA_OK ? 0 : 2;
 }
 

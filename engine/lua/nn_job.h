@@ -12,6 +12,13 @@
 #include "nn_mesh.h"
 #include "nn_part.h"
 
+/* What a run's finished jobs have made so far, for the limits per run. The
+ * one part of a run's config that changes while it runs: jobs on any thread
+ * add to it through their const config (which must not be a const object). */
+typedef struct nn_run_tally {
+    _Atomic long long panels, triangles;
+} nn_run_tally;
+
 typedef struct nn_run_config {
     const char *style_path;
     const char *scripts_dir;        /* the engine's scripts/ */
@@ -25,9 +32,16 @@ typedef struct nn_run_config {
     long max_faces;                 /* per node; 0: the default */
     const nn_kitbash *kitbash;      /* the run's parts (read-only, shared); NULL: none */
     int time_phases;                /* 1: measure each phase's seconds (nn_job_result.phases) */
+    long max_cells;                 /* cells of one node's grid; 0: the default */
+    long long max_panels;           /* sub-panels of the whole run; 0: the default */
+    long long max_triangles;        /* triangles of the whole run; 0: the default */
+    nn_run_tally tally;             /* zero before each run (memset with the rest) */
 } nn_run_config;
 
 #define NN_DEFAULT_MAX_FACES 20000000L
+#define NN_DEFAULT_MAX_CELLS 1000000L
+#define NN_DEFAULT_MAX_PANELS 10000000LL
+#define NN_DEFAULT_MAX_TRIANGLES 500000000LL
 
 typedef struct nn_count {
     char *name;

@@ -6,6 +6,7 @@
 
 #include "nn_grid.h"
 #include "nn_lgrid.h"
+#include "nn_sandbox.h"
 
 #define MAX_SHAPE 64
 
@@ -47,10 +48,25 @@ static void push_rect(lua_State *L, nn_rect r)
     lua_rawseti(L, -2, 4);
 }
 
+/* The cell budget stops a huge grid before anything is allocated for it, and
+ * like every limit it cannot be caught: the next instruction raises again. */
+static void check_cell_budget(lua_State *L, double w, double h, double cell)
+{
+    lua_Integer budget = 0;
+    if (lua_getfield(L, LUA_REGISTRYINDEX, NN_CELL_BUDGET_KEY) == LUA_TNUMBER) budget = lua_tointeger(L, -1);
+    lua_pop(L, 1);
+    double n = nn_grid_count(w, h, cell);
+    if (budget > 0 && n > (double)budget)
+        nn_sandbox_limit_error(L, "cell %g makes %.15g cells on a %g x %g node, more than the limit of %lld "
+                               "per node (raise cell, or the limit with --max-cells)",
+                               cell, n, w, h, (long long)budget);
+}
+
 /* nurnie.grid(width, height, cell) -> Grid */
 static int nurnie_grid(lua_State *L)
 {
     double w = luaL_checknumber(L, 1), h = luaL_checknumber(L, 2), cell = luaL_checknumber(L, 3);
+    check_cell_budget(L, w, h, cell);
     /* The userdata exists (empty) before the grid does, so no failure below
      * can leave the grid without an owner. */
     lgrid *p = lua_newuserdatauv(L, sizeof *p, 0);

@@ -7,6 +7,9 @@
 
 #define NN_GRID_MT "nurnie.Grid"
 
+/* Registry key of the most cells one grid may have (an integer; --max-cells). */
+#define NN_CELL_BUDGET_KEY "nurnie.cell_budget"
+
 /* Registers the nurnie.Grid metatable. */
 void nn_open_grid(lua_State *L);
 

@@ -8,6 +8,7 @@
 #include <lauxlib.h>
 
 #include "nn_lua.h"
+#include "nn_sandbox.h"
 
 typedef struct lmesh {
     nn_mesh *m;
@@ -103,7 +104,7 @@ static void check_face_budget(lua_State *L, const nn_mesh *m)
     if (lua_getfield(L, LUA_REGISTRYINDEX, NN_FACE_BUDGET_KEY) == LUA_TNUMBER) budget = lua_tointeger(L, -1);
     lua_pop(L, 1);
     if (budget > 0 && ((lua_Integer)m->nfaces > budget || (lua_Integer)m->nverts > 4 * budget))
-        luaL_error(L, "face limit of %d per node exceeded (raise it with --max-faces)", (int)budget);
+        nn_sandbox_limit_error(L, "face limit of %d per node exceeded (raise it with --max-faces)", (int)budget);
 }
 
 /* For the bindings in other files that add to a mesh (mesh:part in nn_lpart.c). */
@@ -224,6 +225,27 @@ static int mesh_face(lua_State *L)
     return 0;
 }
 
+/* mesh:color(material, {r, g, b}): the material's colour in this chunk (its
+ * MTL Kd), each component in [0, 1]. */
+static int mesh_color(lua_State *L)
+{
+    nn_mesh *m = check_mesh(L, 1);
+    const char *name = luaL_checkstring(L, 2);
+    luaL_checktype(L, 3, LUA_TTABLE);
+    float rgb[3];
+    for (int k = 0; k < 3; k++) {
+        lua_rawgeti(L, 3, k + 1);
+        int ok;
+        lua_Number x = lua_tonumberx(L, -1, &ok);
+        lua_pop(L, 1);
+        luaL_argcheck(L, ok && x >= 0 && x <= 1, 3, "a colour is {r, g, b}: three numbers from 0 to 1");
+        rgb[k] = (float)x;
+    }
+    if (nn_mesh_set_color(m, name, rgb) != 0)
+        return luaL_argerror(L, 2, "material names are 1 to 63 of A-Z a-z 0-9 _ . -");
+    return 0;
+}
+
 /* mesh:counts() -> vertices, faces */
 static int mesh_counts(lua_State *L)
 {
@@ -260,7 +282,7 @@ static const luaL_Reg mesh_methods[] = {
     {"plate", mesh_plate},   {"cuboid", mesh_cuboid}, {"wedge", mesh_wedge},
     {"cylinder", mesh_cylinder}, {"cone", mesh_cone}, {"pyramid", mesh_pyramid},
     {"vertex", mesh_vertex}, {"face", mesh_face},     {"counts", mesh_counts},
-    {"name", mesh_name},     {NULL, NULL},
+    {"name", mesh_name},     {"color", mesh_color}, {NULL, NULL},
 };
 
 static const luaL_Reg mesh_meta[] = {

@@ -2,6 +2,7 @@
 
 #include <ctype.h>
 #include <limits.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,16 +12,24 @@
 #include <lauxlib.h>
 #include <lualib.h>
 
+#include "nn_lcost.h"
+#include "nn_text.h"
+
 /* How often the count hook fires; small enough that a runaway loop stops in
  * microseconds once over budget, large enough to cost nothing. */
 #define HOOK_PERIOD 10000
 
 #define LOADED_KEY "nurnie.loaded"
 
+/* Which limit was hit first: that one is the run's message, whatever the
+ * script did after it. */
+enum { HIT_NONE, HIT_STEPS, HIT_MEMORY, HIT_OTHER };
+
 typedef struct sandbox {
     size_t used, max_memory;
     uint64_t steps, max_steps;
-    int steps_hit, memory_hit;
+    int steps_hit, memory_hit, first_hit;
+    char limit_msg[NN_ERROR_MAX]; /* a limit of the bindings' (faces, cells), once hit */
     char **dirs; /* real paths */
     int ndirs;
 } sandbox;
@@ -30,8 +39,21 @@ static sandbox *get_sandbox(lua_State *L)
     return *(sandbox **)lua_getextraspace(L);
 }
 
+/* Adds steps to the budget; 1 when it is now spent (the first time, the step
+ * limit becomes the one that was hit). */
+static int add_steps(sandbox *sb, uint64_t steps)
+{
+    sb->steps = steps > UINT64_MAX - sb->steps ? UINT64_MAX : sb->steps + steps;
+    if (sb->steps <= sb->max_steps) return 0;
+    sb->steps_hit = 1;
+    if (!sb->first_hit) sb->first_hit = HIT_STEPS;
+    return 1;
+}
+
 /* The allocator enforces the memory cap; once it refuses, the state is
- * poisoned and the hook keeps raising, so a pcall in the script cannot carry on. */
+ * poisoned and the hook keeps raising, so a pcall in the script cannot carry on.
+ * Growing also costs steps (NN_SANDBOX_BYTES_PER_STEP): a C function that
+ * makes a big string in one call (string.rep, upper, ..) must not be free. */
 static void *sandbox_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
 {
     sandbox *sb = ud;
@@ -43,32 +65,70 @@ static void *sandbox_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
     }
     if (nsize > osize && (sb->memory_hit || nsize - osize > sb->max_memory - sb->used)) {
         sb->memory_hit = 1;
+        if (!sb->first_hit) sb->first_hit = HIT_MEMORY;
         return NULL;
     }
+    /* The growth that spends the budget fails; later ones may go on (the
+     * error's message and traceback need them), as the hook raises anyway. */
+    if (nsize > osize && !sb->steps_hit && add_steps(sb, (nsize - osize) / NN_SANDBOX_BYTES_PER_STEP))
+        return NULL;
     void *p = realloc(ptr, nsize);
     if (p) sb->used += nsize - osize;
     return p;
 }
 
+/* The message of the limit that was hit first, into buf. */
+static const char *limit_text(const sandbox *sb, char *buf, size_t n)
+{
+    if (sb->first_hit == HIT_OTHER) snprintf(buf, n, "%s", sb->limit_msg);
+    else if (sb->first_hit == HIT_MEMORY)
+        snprintf(buf, n, "memory limit of %d MB exceeded (raise it with --max-memory)", (int)(sb->max_memory >> 20));
+    else
+        snprintf(buf, n, "step limit of %llu exceeded: an endless loop? (raise it with --max-steps)",
+                 (unsigned long long)sb->max_steps);
+    return buf;
+}
+
 static int limit_message(lua_State *L, const sandbox *sb)
 {
-    if (sb->memory_hit)
-        return luaL_error(L, "memory limit of %d MB exceeded (raise it with --max-memory)",
-                          (int)(sb->max_memory >> 20));
-    return luaL_error(L, "step limit of %llu exceeded: an endless loop? (raise it with --max-steps)",
-                      (unsigned long long)sb->max_steps);
+    char buf[NN_ERROR_MAX];
+    return luaL_error(L, "%s", limit_text(sb, buf, sizeof buf));
 }
+
+static int any_hit(const sandbox *sb) { return sb->steps_hit || sb->memory_hit || sb->first_hit; }
 
 static void step_hook(lua_State *L, lua_Debug *ar)
 {
     (void)ar;
     sandbox *sb = get_sandbox(L);
-    sb->steps += HOOK_PERIOD;
-    if (sb->steps > sb->max_steps) sb->steps_hit = 1;
-    if (sb->steps_hit || sb->memory_hit) {
+    add_steps(sb, HOOK_PERIOD);
+    if (any_hit(sb)) {
         lua_sethook(L, step_hook, LUA_MASKCOUNT, 1); /* from now on, every instruction raises */
         limit_message(L, sb);
     }
+}
+
+void nn_sandbox_charge(lua_State *L, uint64_t steps)
+{
+    sandbox *sb = get_sandbox(L);
+    if (add_steps(sb, steps) || any_hit(sb)) {
+        lua_sethook(L, step_hook, LUA_MASKCOUNT, 1);
+        limit_message(L, sb);
+    }
+}
+
+int nn_sandbox_limit_error(lua_State *L, const char *fmt, ...)
+{
+    sandbox *sb = get_sandbox(L);
+    if (!sb->first_hit) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(sb->limit_msg, sizeof sb->limit_msg, fmt, ap);
+        va_end(ap);
+        sb->first_hit = HIT_OTHER;
+    }
+    lua_sethook(L, step_hook, LUA_MASKCOUNT, 1);
+    return limit_message(L, sb);
 }
 
 /* ---- the safe library ---------------------------------------------------- */
@@ -82,6 +142,7 @@ static int safe_load(lua_State *L)
     int has_env = !lua_isnone(L, 4);
     if (strcmp(mode, "t") != 0)
         return luaL_argerror(L, 3, "only text chunks may be loaded ('t')");
+    nn_sandbox_charge(L, len / NN_SANDBOX_BYTES_PER_STEP); /* the parser reads it all */
     if (luaL_loadbufferx(L, s, len, chunkname, "t") != LUA_OK) {
         luaL_pushfail(L);
         lua_insert(L, -2);
@@ -91,6 +152,21 @@ static int safe_load(lua_State *L)
         lua_pushvalue(L, 4);
         if (!lua_setupvalue(L, -2, 1)) lua_pop(L, 1);
     }
+    return 1;
+}
+
+/* A finalizer runs with the count hook off (Lua stops hooks during GC
+ * metamethods), so a loop in one would never meet the step limit: a script's
+ * tables may not have one. Only a __gc present when setmetatable is called
+ * marks a table for finalization, so this check is enough. */
+static int safe_setmetatable(lua_State *L)
+{
+    if (lua_type(L, 2) == LUA_TTABLE && lua_getfield(L, 2, "__gc") != LUA_TNIL)
+        return luaL_argerror(L, 2, "a __gc metamethod is not allowed (finalizers run where no limit can stop them)");
+    lua_settop(L, 2);
+    lua_pushvalue(L, lua_upvalueindex(1));
+    lua_insert(L, 1);
+    lua_call(L, 2, 1);
     return 1;
 }
 
@@ -107,6 +183,8 @@ static int safe_collectgarbage(lua_State *L)
         lua_pushboolean(L, lua_gc(L, LUA_GCISRUNNING));
         return 1;
     }
+    /* a collection walks the heap without running an instruction */
+    nn_sandbox_charge(L, get_sandbox(L)->used / NN_SANDBOX_BYTES_PER_STEP);
     lua_gc(L, o == 0 ? LUA_GCCOLLECT : LUA_GCSTEP, 0);
     lua_pushinteger(L, 0);
     return 1;
@@ -140,6 +218,9 @@ static void strip_base(lua_State *L)
     lua_setfield(L, g, "load");
     lua_pushcfunction(L, safe_collectgarbage);
     lua_setfield(L, g, "collectgarbage");
+    lua_getfield(L, g, "setmetatable");
+    lua_pushcclosure(L, safe_setmetatable, 1);
+    lua_setfield(L, g, "setmetatable");
     lua_newtable(L);
     lua_pushcfunction(L, os_clock);
     lua_setfield(L, -2, "clock");
@@ -232,9 +313,18 @@ void nn_sandbox_preload(lua_State *L, const char *name)
     lua_pop(L, 1);
 }
 
+/* Lua names the file in a syntax error, but not when it refuses a binary
+ * chunk: the message then gets the path in front. */
 int nn_sandbox_loadfile(lua_State *L, const char *path)
 {
-    return luaL_loadfilex(L, path, "t");
+    int status = luaL_loadfilex(L, path, "t");
+    const char *msg = status == LUA_OK || status == LUA_ERRMEM ? NULL : lua_tostring(L, -1);
+    const char *base = strrchr(path, '/');
+    if (msg && !strstr(msg, base ? base + 1 : path)) {
+        lua_pushfstring(L, "%s: %s", path, msg);
+        lua_remove(L, -2);
+    }
+    return status;
 }
 
 /* ---- the state ---------------------------------------------------------- */
@@ -273,6 +363,7 @@ static int open_safe_libs(lua_State *L)
     open_lib(L, LUA_UTF8LIBNAME, luaopen_utf8);
     open_lib(L, LUA_COLIBNAME, luaopen_coroutine);
     strip_base(L);
+    nn_lcost_install(L);
     lock_string_metatable(L);
     lua_newtable(L);
     lua_setfield(L, LUA_REGISTRYINDEX, LOADED_KEY);
@@ -311,8 +402,7 @@ void nn_sandbox_close(lua_State *L)
 
 int nn_sandbox_limit_hit(lua_State *L)
 {
-    const sandbox *sb = get_sandbox(L);
-    return sb->steps_hit || sb->memory_hit;
+    return any_hit(get_sandbox(L));
 }
 
 /* ---- protected calls ---------------------------------------------------- */
@@ -328,12 +418,19 @@ static int message_handler(lua_State *L)
     return 1;
 }
 
+/* The first line of a message into err; the rest (the traceback) returned,
+ * malloc'd. A script can put any bytes in an error: both are cleaned for the
+ * terminal (nn_text). */
 static char *split_first_line(const char *text, nn_error *err)
 {
     const char *nl = strchr(text, '\n');
     size_t n = nl ? (size_t)(nl - text) : strlen(text);
-    nn_error_set(err, "%.*s", (int)n, text);
-    return strdup(nl ? nl + 1 : "");
+    if (err) nn_text_clean(err->msg, sizeof err->msg, text, n, 0);
+    const char *rest = nl ? nl + 1 : "";
+    size_t rn = strlen(rest), cap = 4 * rn + 1;
+    char *out = malloc(cap);
+    if (out) nn_text_clean(out, cap, rest, rn, 1);
+    return out;
 }
 
 int nn_sandbox_pcall(lua_State *L, int nargs, int nresults, nn_error *err, char **trace)
@@ -348,14 +445,10 @@ int nn_sandbox_pcall(lua_State *L, int nargs, int nresults, nn_error *err, char 
     const char *text = lua_tostring(L, -1);
     if (!text || status == LUA_ERRMEM) text = "not enough memory";
     char *rest = split_first_line(text, err);
-    if (sb->memory_hit || sb->steps_hit) {
+    if (any_hit(sb)) {
         /* whatever the script did after the limit, the limit is the cause */
-        if (sb->memory_hit)
-            nn_error_set(err, "memory limit of %d MB exceeded (raise it with --max-memory)",
-                         (int)(sb->max_memory >> 20));
-        else
-            nn_error_set(err, "step limit of %llu exceeded: an endless loop? (raise it with --max-steps)",
-                         (unsigned long long)sb->max_steps);
+        char buf[NN_ERROR_MAX];
+        nn_error_set(err, "%s", limit_text(sb, buf, sizeof buf));
     }
     if (trace) *trace = rest;
     else free(rest);

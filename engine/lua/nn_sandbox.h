@@ -2,7 +2,7 @@
  *
  * Owns: a lua_State with only the safe parts of the standard library (no io,
  * no os but os.clock, no debug, no package, no dofile/loadfile, text-only load,
- * a locked string metatable), `require` over a fixed list of folders, a step
+ * a locked string metatable, no __gc on a script's tables), `require` over a fixed list of folders, a step
  * budget and a memory cap that a script's own pcall cannot swallow, and the
  * protected call that turns any failure into a message and a traceback. */
 #ifndef NN_SANDBOX_H
@@ -41,7 +41,23 @@ int nn_sandbox_pcall(lua_State *L, int nargs, int nresults, nn_error *err, char 
 /* Makes the value on top of the stack what `require(name)` returns; pops it. */
 void nn_sandbox_preload(lua_State *L, const char *name);
 
-/* 1 when the script hit the step budget or the memory cap. */
+/* 1 when the script hit the step budget, the memory cap, or a limit raised
+ * through nn_sandbox_limit_error. */
 int nn_sandbox_limit_hit(lua_State *L);
+
+/* C work the count hook cannot see, in steps: one per this many bytes a C
+ * function reads, writes or allocates (about what a Lua instruction costs). */
+#define NN_SANDBOX_BYTES_PER_STEP 64
+
+/* Charges C work to the step budget: a binding whose one call can do work in
+ * proportion to its input (a long string, a big table) pays for it, so that
+ * a loop over it still meets --max-steps. Raises the step limit when spent. */
+void nn_sandbox_charge(lua_State *L, uint64_t steps);
+
+/* Raises a limit of the bindings' (faces, cells, ...): the message (printf
+ * style; it should name the flag that raises the limit) becomes the job's
+ * error, and from here on every instruction raises it again, so that a
+ * script's own pcall cannot carry on past it. Does not return. */
+int nn_sandbox_limit_error(lua_State *L, const char *fmt, ...) NN_PRINTF(2, 3);
 
 #endif

@@ -9,6 +9,7 @@ return {
   name = "core",
   version = "1.0.0",
   description = "The paper's substitution rules: stepped, grille, row, rim, cap and subdivide for cuboids; tiered for cylinders",
+  engine = "0.1",
   rules = {
     require "core.stepped",
     require "core.grille",

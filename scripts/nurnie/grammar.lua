@@ -2,72 +2,34 @@
 -- packs, applied to shapes recursively, so the model shows detail at several
 -- scales.
 --
--- A rule pack is a folder on the pack search path holding pack.lua, which
--- returns { name, version, description, rules = { rule, ... } }. A rule is a
+-- A rule pack is a folder on the pack search path holding pack.lua (see
+-- nurnie.packs for the manifest). A rule is a
 -- table { name, kind, weight, condition = fn(shape, ctx), apply = fn(shape,
 -- ctx, rng) -> shapes }. A shape is rewritten by one of the rules that apply to
 -- it, picked by weight, and its replacements in turn, until none applies or
 -- rule_depth is reached; what remains is drawn.
 
 local nurnie = require "nurnie"
+local packs = require "nurnie.packs"
 local params = require "nurnie.params"
 local shape = require "nurnie.shape"
 
 local grammar = {}
 
-local PACK_KEYS = { description = true, engine = true, name = true, parts = true, rules = true, styles = true,
-                    version = true }
-
 local function fail(fmt, ...)
   error(string.format(fmt, ...), 0)
 end
 
-local function check_rule(pack, i, rule)
-  local where = string.format("pack '%s': rules[%d]", pack, i)
-  if type(rule) ~= "table" then fail("%s: must be a table, got %s", where, params.describe(rule)) end
-  if type(rule.name) ~= "string" or not rule.name:match("^[%w_]+$") then
-    fail("%s: name: must be a word of letters, digits and _", where)
-  end
-  where = string.format("pack '%s': rule '%s'", pack, rule.name)
-  if type(rule.kind) ~= "string" then fail("%s: kind: must be the kind of shape it rewrites", where) end
-  if type(rule.apply) ~= "function" then fail("%s: apply: must be a function(shape, ctx, rng)", where) end
-  if rule.condition ~= nil and type(rule.condition) ~= "function" then
-    fail("%s: condition: must be a function(shape, ctx)", where)
-  end
-  local w = rule.weight or 1
-  if type(w) ~= "number" or w <= 0 or w ~= w or w == math.huge then fail("%s: weight: must be a positive number", where) end
-end
-
-local function check_pack(name, pack)
-  if type(pack) ~= "table" then fail("pack '%s': pack.lua must return a table, got %s", name, params.describe(pack)) end
-  for k in pairs(pack) do
-    if not PACK_KEYS[k] then fail("pack '%s': unknown key '%s' in pack.lua", name, tostring(k)) end
-  end
-  for _, key in ipairs { "name", "version", "description" } do
-    if type(pack[key]) ~= "string" then fail("pack '%s': %s: must be a string", name, key) end
-  end
-  if pack.name ~= name then fail("pack '%s': name: says '%s'", name, pack.name) end
-  if type(pack.rules) ~= "table" then fail("pack '%s': rules: must be a list of rules", name) end
-  local seen = {}
-  for i, rule in ipairs(pack.rules) do
-    check_rule(name, i, rule)
-    if seen[rule.name] then fail("pack '%s': two rules are named '%s'", name, rule.name) end
-    seen[rule.name] = true
-  end
-end
-
 --- The rules of the packs a style lists, in order, each knowing its pack.
---- An entry "pack.rule" takes that one rule alone.
-function grammar.load(packs)
+--- An entry "pack.rule" takes that one rule alone. Manifests are checked by
+--- nurnie.packs (the same checks `nurnie check` reports in full).
+function grammar.load(list)
   local rules = {}
-  for _, entry in ipairs(packs or {}) do
-    local name, only = entry:match("^([%w_%-]+)%.([%w_]+)$")
-    name = name or entry
-    local ok, pack = pcall(require, name .. ".pack")
-    if not ok then fail("pack '%s': %s", name, pack) end
-    check_pack(name, pack)
+  for _, entry in ipairs(list or {}) do
+    local name, only = packs.entry(entry)
+    local pack = packs.load(name)
     local found = false
-    for _, rule in ipairs(pack.rules) do
+    for _, rule in ipairs(pack.rules or {}) do
       if not only or rule.name == only then
         rules[#rules + 1] = { pack = name, id = name .. "." .. rule.name, rule = rule }
         found = true

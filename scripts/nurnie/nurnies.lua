@@ -14,7 +14,7 @@ local pipes = require "nurnie.pipes"
 local nurnies = {}
 
 local EPS = 1e-7
-local PRIMITIVES = { "cylinder", "pyramid", "cone" }
+local PRIMITIVES = { cylinder = true, pyramid = true, cone = true }
 
 local function width(r) return r[3] - r[1] end
 local function depth(r) return r[4] - r[2] end
@@ -131,35 +131,111 @@ local function fill_part(ctx, panel, rect, rng, parts)
   place(panel, "kitbash", rect, height, { part = part, copies = copies })
 end
 
-local function fill_primitive(ctx, panel, rect, rng)
+local function fill_primitive(ctx, panel, rect, rng, kinds)
   local unit = math.min(width(rect), depth(rect))
   local height = math.min(unit * rng:range(ctx.params.fill_height), ctx.params.fill_max_height)
-  place(panel, rng:pick(PRIMITIVES), rect, height)
+  place(panel, rng:pick(kinds), rect, height)
 end
 
---- Phase: every remaining unblocked sub-panel gets a primitive (cylinder,
---- pyramid, cone) or, with probability kitbash_chance, a kitbash part; parts
---- on panels more than twice as long as wide go in a row of copies.
+--- The primitives of fill_primitives ("cylinder, pyramid, cone"; a name may
+--- repeat, to make it likelier).
+function nurnies.primitives(p)
+  local kinds = {}
+  for k in p.fill_primitives:gmatch("[^,%s]+") do
+    if not PRIMITIVES[k] then
+      error(string.format("fill_primitives: '%s' is not one of cylinder, pyramid, cone", k), 0)
+    end
+    kinds[#kinds + 1] = k
+  end
+  if #kinds == 0 then error("fill_primitives: names no primitive (cylinder, pyramid, cone)", 0) end
+  return kinds
+end
+
+--- Whether a part carries the tag.
+function nurnies.has_tag(part, tag)
+  for _, t in ipairs(part.tags) do
+    if t == tag then return true end
+  end
+  return false
+end
+
+--- The names of the parts a style fills with: those with kitbash_tag (any
+--- when ""), but none with a tag of kitbash_exclude (tags separated by commas).
+--- With `keep`, a tag of kitbash_exclude that is `keep` is not excluded.
+function nurnies.parts(p, keep)
+  local excluded = {}
+  for tag in p.kitbash_exclude:gmatch("[^,%s]+") do
+    if tag ~= keep then excluded[#excluded + 1] = tag end
+  end
+  local list = {}
+  for _, name in ipairs(nurnie.parts(p.kitbash_tag ~= "" and p.kitbash_tag or nil)) do
+    local part, ok = nurnie.part(name), true
+    for _, tag in ipairs(excluded) do ok = ok and not nurnies.has_tag(part, tag) end
+    if ok then list[#list + 1] = name end
+  end
+  return list
+end
+
+--- The room a filled nurnie takes on its plate: the plate's flat top, less a
+--- margin for the rivets when the plates are riveted.
+function nurnies.footprint(p, r)
+  local margin = p.rivet_spacing > 0 and 2.5 * p.rivet_size or 0
+  return inset(r, p.plate_inset + margin)
+end
+
+--- Phase: every remaining unblocked sub-panel gets a primitive (one of
+--- fill_primitives: cylinder, pyramid, cone) or, with probability
+--- kitbash_chance, a kitbash part; parts on panels more than twice as long as
+--- wide go in a row of copies.
 function nurnies.fill(ctx)
   local p, rng = ctx.params, ctx:stream("fill")
-  local parts = p.kitbash_chance > 0 and nurnie.parts(p.kitbash_tag ~= "" and p.kitbash_tag or nil) or {}
+  local parts = p.kitbash_chance > 0 and nurnies.parts(p) or {}
+  local kinds = nurnies.primitives(p)
   for _, side in ipairs(ctx.sides) do
     for _, panel in ipairs(side.panels) do
       if free(panel) then
-        local rect = inset(panel.rect, p.plate_inset)
+        local rect = nurnies.footprint(p, panel.rect)
         if #parts > 0 and rng:chance(p.kitbash_chance) then fill_part(ctx, panel, rect, rng, parts)
-        else fill_primitive(ctx, panel, rect, rng) end
+        else fill_primitive(ctx, panel, rect, rng, kinds) end
       end
     end
   end
 end
 
-local function emit(mesh, n, base)
-  if n.kind == "cuboid" then mesh:cuboid(n.rect, n.height)
-  elseif n.kind == "wedge" then mesh:wedge(n.rect, n.height - base, n.high, { base = base })
+-- Rows of windows across a panel, running along its level axis: each row a
+-- sill with mullions standing on it; the dark gaps between them are the
+-- windows, their glass in window_material.
+local function windows(mesh, n, base, frame, p)
+  local a = n.axis                       -- 1: rows run along u, 2: along v
+  local r = n.rect
+  local l0, l1, c0, c1 = r[a], r[a + 2], r[3 - a], r[5 - a]
+  local nrows = math.max(1, math.floor((c1 - c0) / p.window_rows))
+  local count = math.max(1, math.floor((l1 - l0) / p.window_pitch))
+  local mull = 0.3 * (l1 - l0) / count
+  local function box(la, lb, ca, cb, h0, h, mat)
+    local q = a == 1 and { la, ca, lb, cb } or { ca, la, cb, lb }
+    mesh:cuboid(q, h, { base = h0, material = mat })
+  end
+  for k = 0, nrows - 1 do
+    local pitch = (c1 - c0) / nrows
+    local ca, cb = c0 + (k + 0.3) * pitch, c0 + (k + 0.7) * pitch
+    box(l0, l1, ca, cb, base, 0.06, frame)
+    box(l0, l1, ca + 0.02 * pitch, cb - 0.02 * pitch, base + 0.06, 0.02, p.window_material)
+    for j = 0, count do
+      local x = l0 + j * ((l1 - l0 - mull) / count)
+      box(x, x + mull, ca, cb, base + 0.06, n.height, frame)
+    end
+  end
+end
+
+local function emit(mesh, n, base, panel, p)
+  local m = n.material
+  if n.kind == "cuboid" then mesh:cuboid(n.rect, n.height, { material = m })
+  elseif n.kind == "wedge" then mesh:wedge(n.rect, n.height - base, n.high, { base = base, material = m })
   elseif n.kind == "kitbash" then
-    for _, r in ipairs(n.copies) do mesh:part(n.part, r, n.height, { base = base }) end
-  else mesh[n.kind](mesh, n.rect, n.height, { base = base }) end
+    for _, r in ipairs(n.copies) do mesh:part(n.part, r, n.height, { base = base, material = m }) end
+  elseif n.kind == "windows" then windows(mesh, n, base, panel.material, p)
+  else mesh[n.kind](mesh, n.rect, n.height, { base = base, material = m }) end
 end
 
 --- Phase: the geometry of every nurnie — the shapes the rules made of it, if
@@ -167,12 +243,13 @@ end
 --- plate; a wedge rises from its plate to the cuboid's top; the rest stand on
 --- their plates.
 function nurnies.emit(ctx)
+  local p = ctx.params
   for _, side in ipairs(ctx.sides) do
     for _, panel in ipairs(side.panels) do
       if panel.shapes then
         for _, s in ipairs(panel.shapes) do shape.emit(side.mesh, s) end
       elseif panel.nurnie then
-        emit(side.mesh, panel.nurnie, ctx.params.plate_depth)
+        emit(side.mesh, panel.nurnie, p.plate_depth, panel, p)
       end
     end
   end

@@ -6,33 +6,43 @@ local connectors = require "nurnie.connectors"
 local grammar = require "nurnie.grammar"
 local layout = require "nurnie.layout"
 local nurnies = require "nurnie.nurnies"
+local paint = require "nurnie.paint"
 local pipes = require "nurnie.pipes"
 local surface = require "nurnie.surface"
+local tags = require "nurnie.tags"
 local tiles = require "nurnie.tiles"
 
 local pipeline = {}
 
+-- Node tags steer the phases: on a `quiet` node only the plates are drawn, so
+-- the phases that grow anything on it skip it (tags.busy); `engine` and
+-- `bridge` nodes get phases of their own.
+local busy = tags.busy
+
 pipeline.phases = {
   grid = layout.grid,            -- §3.1: regular grid of cells
-  pattern = layout.pattern,      -- §3.1: n-omino pattern cells
+  pattern = tags.unless_all_quiet(layout.pattern), -- §3.1: n-omino pattern cells
   subpanels = layout.subpanels,  -- §3.1: T-junction splits into sub-panels
   seams = layout.seams,          -- §3.3: one side of a concave seam only
+  engines = tags.engines,        -- `engine` nodes: an engine part over most cells
+  windows = tags.windows,        -- `bridge` nodes: rows of windows, for a sense of scale
   record = layout.record,        -- the layout, for --layout and --dump-layout
-  cuboids = nurnies.cuboids,     -- §3.3: cuboids on a share of the sub-panels
-  wedges = nurnies.wedges,       -- §3.3: complementary geometry beside cuboids
-  fill = nurnies.fill,           -- §3.3: primitives and kitbash parts everywhere else
+  cuboids = busy(nurnies.cuboids), -- §3.3: cuboids on a share of the sub-panels
+  wedges = busy(nurnies.wedges), -- §3.3: complementary geometry beside cuboids
+  fill = busy(nurnies.fill),     -- §3.3: primitives and kitbash parts everywhere else
   rules = grammar.phase,         -- §3.4: substitution rules, recursively
-  pipes = pipes.phase,           -- §3.5: planar map, spanning tree, room for the pipes
+  pipes = busy(pipes.phase),     -- §3.5: planar map, spanning tree, room for the pipes
   connectors = connectors.phase, -- §3.4: square pipes between kitbash parts
-  plates = surface.plates,       -- the hull plates
-  tiles = tiles.pattern,         -- §3.2: the six pattern-cell models
+  paint = paint.phase,           -- the materials of plates, nurnies and pipes
+  plates = surface.plates,       -- the hull plates (riveted, if the style says so)
+  tiles = busy(tiles.pattern),   -- §3.2: the six pattern-cell models
   emit = nurnies.emit,           -- the geometry of what was placed
 }
 
 local P = pipeline.phases
 pipeline.default = {
-  P.grid, P.pattern, P.subpanels, P.seams, P.record,
-  P.cuboids, P.wedges, P.fill, P.rules, P.pipes, P.connectors, P.plates, P.tiles, P.emit,
+  P.grid, P.pattern, P.subpanels, P.seams, P.engines, P.windows, P.record,
+  P.cuboids, P.wedges, P.fill, P.rules, P.pipes, P.connectors, P.paint, P.plates, P.tiles, P.emit,
 }
 
 --- The paper's parameter values (§3.1) and the hull's.
@@ -54,6 +64,7 @@ pipeline.params = {
   wedge_chance = 0.5,      -- chance of a wedge beside a fully shared cuboid edge ("50%")
   kitbash_chance = 0.5,    -- share of the filled sub-panels given a kitbash part
   kitbash_tag = "",        -- only parts with this tag ("" for any)
+  fill_primitives = "cylinder, pyramid, cone", -- the primitives that fill a sub-panel, picked alike
   fill_height = { 0.15, 0.5 }, -- primitive heights, in units of their footprint's shorter side
   fill_max_height = 2.5,   -- no filled nurnie taller than this
   tile_height = 2.4,       -- height of the pattern-cell models
@@ -66,6 +77,25 @@ pipeline.params = {
   pipe_bend_penalty = 6,   -- added to an edge's cost where the pipe turns, so pipes run straight
   pipe_radius = 0.22,      -- the pipes' radius
   pipe_collar_spacing = 3, -- about how far apart the collars are along a pipe
+  -- Not the paper's: what the styles vary beyond it.
+  kitbash_exclude = "steampunk", -- parts with any of these tags (commas between) are left out
+  rivet_spacing = 0,       -- rivets along the edges of every free plate, this far apart (0: none)
+  rivet_size = 0.09,       -- a rivet head's width
+  engine_tag = "engine",   -- `engine` nodes: the tag of the parts they carry
+  engine_chance = 0.9,     -- share of an engine node's cells given one engine part
+  window_pitch = 0.7,      -- `bridge` nodes: spacing of the windows along a row
+  window_rows = 1.6,       -- ... and of the rows
+  -- Materials (names; several separated by commas: each grid cell, or pipe
+  -- run, takes one at random). A style colours them in its `materials`.
+  plate_material = "plate",
+  nurnie_material = "",    -- "": each primitive in its kind's name
+  kitbash_material = "kitbash",
+  engine_material = "engine",
+  pipe_material = "pipe",
+  collar_material = "pipe",
+  connector_material = "connector",
+  rivet_material = "rivet",
+  window_material = "window",
 }
 
 --- pipeline.params with some values replaced, for a style's own table.

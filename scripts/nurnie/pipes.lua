@@ -244,7 +244,8 @@ local function collars(ctx, mesh, run, rng, height)
     local x = p.pipe_collar_spacing * rng:range(0.5, 1)
     while x < l - 2 * p.pipe_radius do
       if rng:chance(0.6) then
-        mesh:collar(a[1] + ds * x, a[2] + dt * x, ds, dt, p.pipe_radius * 1.3, p.pipe_radius * 0.8, { height = height })
+        mesh:collar(a[1] + ds * x, a[2] + dt * x, ds, dt, p.pipe_radius * 1.3, p.pipe_radius * 0.8,
+          { height = height, material = p.collar_material })
       end
       x = x + p.pipe_collar_spacing * rng:range(0.6, 1.4)
     end
@@ -259,7 +260,7 @@ function pipes.emit(ctx)
   local height = p.plate_depth + p.pipe_radius
   for _, side in ipairs(ctx.sides) do
     for _, run in ipairs(side.pipes or {}) do
-      side.mesh:tube(run, p.pipe_radius, { height = height })
+      side.mesh:tube(run, p.pipe_radius, { height = height, material = run.material })
       collars(ctx, side.mesh, run, rng, height)
       if side.record.pipe then side.record:pipe(run) end
     end

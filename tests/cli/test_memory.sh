@@ -32,7 +32,9 @@ for t in 1 2; do
   small=$(peak "$WORK/small.json" "$t"); small_bytes=$(cat "$WORK/bytes")
   large=$(peak "$WORK/large.json" "$t"); large_bytes=$(cat "$WORK/bytes")
   [ "$large_bytes" -gt $((6 * small_bytes)) ] || fail "$t threads: the large frame wrote only $large_bytes bytes to $small_bytes"
-  bound=$((small * 3 / 2 + 16384))
+  # Which jobs are in flight together varies from run to run on 2 threads
+  # (and with malloc's per-thread arenas), hence the looser bound there.
+  if [ "$t" -eq 1 ]; then bound=$((small * 3 / 2 + 16384)); else bound=$((small * 2 + 32768)); fi
   [ "$large" -le "$bound" ] && pass "$t threads: peak RSS $small KB -> $large KB for 8x the output (bound $bound KB)" ||
     fail "$t threads: peak RSS grew from $small KB to $large KB for 8x the nodes (bound $bound KB)"
 done

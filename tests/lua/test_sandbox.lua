@@ -40,4 +40,88 @@ local x = math.random()
 assert(x >= 0 and x < 1)
 assert(math.random(6) >= 1 and math.random(6) <= 6)
 assert(not pcall(math.randomseed, 1), "math.randomseed allowed")
+
+-- Finalizers run with hooks off, where no limit could stop a loop: refused.
+assert(not pcall(setmetatable, {}, { __gc = function() end }), "__gc accepted")
+assert(not pcall(setmetatable, {}, { __gc = true }), "__gc = true accepted (it marks the table)")
+local plain_mt = { __index = function(_, k) return k * 2 end }
+local obj = setmetatable({}, plain_mt)
+assert(getmetatable(obj) == plain_mt and obj[21] == 42, "setmetatable without __gc")
+assert(setmetatable(obj, nil) == obj and getmetatable(obj) == nil, "setmetatable(t, nil)")
+
+-- The library functions that loop in C are replaced (nn_lcost.c); they must
+-- still do exactly what the manual says.
+local function same(a, b)
+  if #a ~= #b then return false end
+  for i = 1, #a do if a[i] ~= b[i] then return false end end
+  return true
+end
+local t = { "a", "b", "c" }
+table.insert(t, "d")
+assert(same(t, { "a", "b", "c", "d" }), "insert at the end")
+table.insert(t, 1, "z")
+assert(same(t, { "z", "a", "b", "c", "d" }), "insert at the front")
+table.insert(t, 6, "e")
+assert(same(t, { "z", "a", "b", "c", "d", "e" }), "insert at #t + 1")
+assert(not pcall(table.insert, t, 8, "x"), "insert beyond #t + 1")
+assert(not pcall(table.insert, t, 0, "x"), "insert at 0")
+assert(not pcall(table.insert, t, 1, 2, 3), "insert with 4 arguments")
+assert(not pcall(table.insert, nil, 1), "insert into nil")
+assert(table.remove(t) == "e" and table.remove(t, 1) == "z", "remove last, first")
+assert(same(t, { "a", "b", "c", "d" }), "after remove")
+assert(table.remove(t, 5) == nil and #t == 4, "remove at #t + 1")
+assert(not pcall(table.remove, t, 7), "remove beyond #t + 1")
+local empty = {}
+assert(table.remove(empty) == nil and table.remove(empty, 0) == nil, "remove from an empty list")
+assert(same(table.move({ 1, 2, 3, 4, 5 }, 2, 4, 1), { 2, 3, 4, 4, 5 }), "move down, overlapping")
+assert(same(table.move({ 1, 2, 3, 4, 5 }, 1, 3, 3), { 1, 2, 1, 2, 3 }), "move up, overlapping")
+local dst = table.move({ 1, 2, 3 }, 1, 3, 2, { 9 })
+assert(same(dst, { 9, 1, 2, 3 }), "move into another table")
+assert(same(table.move({ 1, 2 }, 3, 2, 1), { 1, 2 }), "move of an empty range")
+assert(not pcall(table.move, {}, -1, math.maxinteger, 1), "move of too many elements")
+local seen = {}
+local proxy = setmetatable({}, { __index = function(_, k) return k * 10 end,
+  __newindex = function(_, k, v) seen[k] = v end })
+table.move(proxy, 1, 3, 5)
+assert(seen[5] == 10 and seen[7] == 30, "move honours __index and __newindex")
+assert(table.concat({ 1, 2, 3 }, "-") == "1-2-3" and table.concat({ "a", "b", "c" }, "", 2, 3) == "bc", "concat")
+assert(select("#", table.unpack({ 1, 2, 3 })) == 3 and select(2, table.unpack({ 1, 2, 3 }, 2)) == 3, "unpack")
+local sorted = { 5, 2, 9, 1 }
+table.sort(sorted)
+assert(same(sorted, { 1, 2, 5, 9 }), "sort")
+table.sort(sorted, function(a, b) return a > b end)
+assert(same(sorted, { 9, 5, 2, 1 }), "sort with a comparator")
+
+assert(("key=value"):match("^([^=]+)=(.*)$") == "key", "match")
+assert(select(2, ("a,b,,c"):gsub(",", ";")) == 3, "gsub count")
+assert(("hello world"):find("o w", 1, true) == 5, "plain find")
+assert(("hello"):find("l+") == 3, "pattern find")
+local words = {}
+for w in ("one two  three"):gmatch("%a+") do words[#words + 1] = w end
+assert(same(words, { "one", "two", "three" }), "gmatch")
+assert(("^x"):gmatch("^x")() == "^x", "gmatch: a leading ^ is a literal")
+assert(("  trim me  "):match("^%s*(.-)%s*$") == "trim me", "trim")
+assert(("(a(b)c)"):match("%b()") == "(a(b)c)" and ("THE (quick) fox"):find("%f[%a]%a+%f[%A]") == 1, "%b and %f")
+assert(("abab"):match("(ab)%1") == "ab", "back-reference")
+assert(("x"):rep(3, ",") == "x,x,x" and (""):rep(5) == "", "rep")
+assert(string.byte("ABC", 1, -1) == 65 and select("#", string.byte("ABC", 1, -1)) == 3, "byte")
+assert(string.format("%5.2f|%s", 3.14159, "x") == " 3.14|x", "format")
+assert(string.unpack("<i4", string.pack("<i4", 7)) == 7 and string.packsize("i4") == 4, "pack")
+assert(utf8.len("h\xc3\xa9") == 2 and utf8.codepoint("\xc3\xa9") == 233 and utf8.offset("h\xc3\xa9", 3) == 4, "utf8")
+assert(tonumber("0x10") == 16 and tonumber("z", 36) == 35 and tonumber("nope") == nil, "tonumber")
+assert(not pcall(string.find), "find without arguments still raises")
+assert(not pcall(string.match, "x", "[a"), "a malformed pattern still raises")
+
+-- Work that one call would do beyond any budget is refused, with a message
+-- that says what to change; honest work on long text is not.
+local aaa = string.rep("a", 40)
+local ok4, e4 = pcall(string.find, aaa, string.rep("a*", 8) .. "b")
+assert(not ok4 and e4:find("this pattern could take more than") and e4:find("simplify the pattern"), tostring(e4))
+local ok5, e5 = pcall(string.match, string.rep("a", 3000), string.rep("a-", 5) .. "$")
+assert(not ok5 and e5:find("string.match"), "a quadratic-to-the-fifth pattern on 3000 bytes: " .. tostring(e5))
+local text = string.rep("a line of text, about forty bytes long\n", 2500) -- 100 kB
+local lines = 0
+for _ in text:gmatch("[^\n]+") do lines = lines + 1 end
+assert(lines == 2500, "gmatch over 100 kB of lines")
+assert(#text:gsub("%s+", " ") > 0 and text:match("^%s*(.-)%s*$"):sub(1, 6) == "a line", "gsub and trim on 100 kB")
 print("sandbox: ok")

@@ -8,3 +8,6 @@ return {
   description = "a rule that raises an error",
   rules = { { name = "boom", kind = "cuboid", apply = function(s) return boom(s) end } },
 }
+-- check: rule 'boom': fails on a test cuboid
+-- check: broken/pack.lua:3: attempt to index a nil value
+-- problems: 1

@@ -1,0 +1,2 @@
+-- expect: nosuchpack
+return { params = {}, packs = { "nosuchpack" }, phases = { function() end } }
