@@ -12,6 +12,7 @@
 #include "nn_lplanar.h"
 #include "nn_lua.h"
 #include "nn_planar.h"
+#include "nn_sandbox.h"
 
 #define PLANAR_BOX_MT "nurnie.PlanarBox"
 
@@ -82,6 +83,7 @@ static int nurnie_planar_map(lua_State *L)
 {
     planar_box *box = push_box(L);
     int n = check_rects(L, 1, box);
+    nn_sandbox_charge(L, 64 * (uint64_t)n); /* an O(n log n) build, so that a loop of them meets --max-steps */
     /* The userdata exists (empty) before the map does, so no failure below
      * can leave the map without an owner. */
     lplanar *p = lua_newuserdatauv(L, sizeof *p, 0);
@@ -193,6 +195,7 @@ static int map_pipe_tree(lua_State *L)
     lua_Number penalty = luaL_optnumber(L, 4, 0);
     planar_box *dests = push_box(L);
     int nd = check_dests(L, 3, m, dests);
+    nn_sandbox_charge(L, 64 * (uint64_t)m->nedges * (1 + (uint64_t)nd / 8)); /* Dijkstra over every edge */
     planar_box *tree = push_box(L);
     tree->free = free_tree;
     nn_error err;

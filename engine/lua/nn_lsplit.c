@@ -11,6 +11,7 @@
 
 #include "nn_lgrid.h"
 #include "nn_lua.h"
+#include "nn_sandbox.h"
 #include "nn_split.h"
 
 #define PANELS_BOX_MT "nurnie.PanelsBox"
@@ -105,6 +106,14 @@ static void push_panels(lua_State *L, const nn_panels *ps)
     }
 }
 
+/* A split's work grows with the square of its splits (each picks among the
+ * panels so far); charged up front, so a loop of splits meets --max-steps. */
+static void charge_split(lua_State *L, const nn_split_params *p)
+{
+    uint64_t n = (uint64_t)p->splits + 1;
+    nn_sandbox_charge(L, 16 * n + n * n);
+}
+
 /* nurnie.split(rect, params, rng) -> { rect, ... }
  * params: split_scale, split_aspect, split_k, splits, min_panel */
 static int nurnie_split(lua_State *L)
@@ -112,6 +121,7 @@ static int nurnie_split(lua_State *L)
     nn_rect cell = nn_check_rect(L, 1);
     nn_split_params p = check_params(L, 2, 0);
     nn_rng *rng = luaL_checkudata(L, 3, NN_RNG_MT);
+    charge_split(L, &p);
     panels_box *box = push_box(L);
     nn_error err;
     if (nn_split_cell(cell, &p, rng, &box->a, &err)) return luaL_error(L, "%s", err.msg);
@@ -128,6 +138,7 @@ static int nurnie_split_pair(lua_State *L)
     nn_rect cell = nn_check_rect(L, 1);
     nn_split_params p = check_params(L, 2, 1);
     nn_rng *rng = luaL_checkudata(L, 3, NN_RNG_MT);
+    charge_split(L, &p);
     panels_box *box = push_box(L);
     nn_error err;
     if (nn_split_pair(cell, &p, rng, &box->a, &box->b, &err)) return luaL_error(L, "%s", err.msg);

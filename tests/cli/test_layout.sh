@@ -4,11 +4,26 @@
 . "$(dirname "$0")/lib.sh"
 : "${LAYOUTCHECK:?}"
 
+# The many-seed checks run the layout phases alone, which make the very
+# layout imperial makes (checked below) without the time of its geometry.
+cat > "$WORK/layout.lua" <<'LUA'
+local pipeline = require "nurnie.pipeline"
+local P = pipeline.phases
+return { name = "layout", params = pipeline.with {}, phases = { P.grid, P.pattern, P.subpanels, P.seams, P.record } }
+LUA
+for frame in plate trench cube; do
+  "$NURNIE" run imperial "$FRAMES/$frame.json" -o "$WORK/i.obj" -q --seed 3 --dump-layout "$WORK/i.json" &&
+    "$NURNIE" run "$WORK/layout.lua" "$FRAMES/$frame.json" -o "$WORK/o.obj" -q --seed 3 --dump-layout "$WORK/o.json" ||
+    fail "$frame: a run for the layout comparison failed"
+  cmp -s "$WORK/i.json" "$WORK/o.json" && pass "$frame: imperial's layout is that of the layout phases alone" ||
+    fail "$frame: imperial's layout differs from the layout phases'"
+done
+
 check() { # frame seed extra-checker-args... -- extra-run-args...
   frame=$1; seed=$2; shift 2
   cargs=""; while [ $# -gt 0 ] && [ "$1" != "--" ]; do cargs="$cargs $1"; shift; done
   [ $# -gt 0 ] && shift
-  "$NURNIE" run imperial "$FRAMES/$frame.json" -o "$WORK/l.obj" -q --seed "$seed" --dump-layout "$WORK/l.json" "$@" ||
+  "$NURNIE" run "$WORK/layout.lua" "$FRAMES/$frame.json" -o "$WORK/l.obj" -q --seed "$seed" --dump-layout "$WORK/l.json" "$@" ||
     { fail "$frame seed $seed: run failed"; return 1; }
   # shellcheck disable=SC2086
   "$LAYOUTCHECK" "$WORK/l.json" "$FRAMES/$frame.json" $cargs > "$WORK/check" 2>&1 ||
