@@ -419,7 +419,7 @@ static int generate_into(const options *o, const nn_run_config *cfg, const nn_fr
         fprintf(stderr, "nurnie: out of memory\n");
         return EXIT_INTERNAL;
     }
-    nn_runner_opts ro = {o->threads ? (int)o->threads : nn_pool_cores(), o->quiet, o->precision, report};
+    nn_runner_opts ro = {o->threads ? (int)o->threads : nn_pool_cores(), o->quiet, report};
     int rc = nn_run_jobs(cfg, f, w, layouts, &st, &ro);
     if (rc == 0 && write_extras(o, f, layouts, &st, &err) != 0) rc = EXIT_INTERNAL;
     else if (rc == 0 && nn_out_commit(w, &err) != 0) rc = EXIT_INTERNAL, w = NULL;

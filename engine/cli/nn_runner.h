@@ -1,11 +1,12 @@
 /* nn_runner: the jobs of a run, on the thread pool, into the writer.
  *
  * Owns: one job per primary node (a node, or a mirror pair), run on any
- * thread; for OBJ, the text of each job's chunks formatted on the worker that
- * made them, once the vertices of every earlier job are counted, so that the
- * thread writing the file only copies bytes; the hand-over to the writer, the
- * statistics and the kept layouts in frame order; the progress bar; and the
- * failure reported, which is the first in frame order whatever the threads. */
+ * thread; the hand-over to the writer, the statistics and the kept layouts in
+ * frame order, the text streaming through the writer's buffer (formatting a
+ * job's text ahead on its worker was tried: holding the text doubled the
+ * memory traffic and made 2 threads slower, not faster); the progress bar;
+ * and the failure reported, which is the first in frame order whatever the
+ * threads. */
 #ifndef NN_RUNNER_H
 #define NN_RUNNER_H
 
@@ -18,7 +19,6 @@
 typedef struct nn_runner_opts {
     int threads;
     int quiet;
-    int precision;  /* of an OBJ's numbers */
     void (*report)(const nn_error *err, const char *trace); /* how a failing job is shown */
 } nn_runner_opts;
 

@@ -194,6 +194,19 @@ void nn_file_put(nn_file *f, const char *s, size_t n)
 
 void nn_file_puts(nn_file *f, const char *s) { nn_file_put(f, s, strlen(s)); }
 
+char *nn_file_room(nn_file *f, size_t n)
+{
+    if (f->werr || n > NN_FILE_BUF) return NULL;
+    if (f->fd < 0) {
+        f->werr = EBADF;
+        return NULL;
+    }
+    if (f->len + n > NN_FILE_BUF) flush(f);
+    return f->werr ? NULL : f->buf + f->len;
+}
+
+void nn_file_wrote(nn_file *f, size_t n) { f->len += n; }
+
 /* The common case without the call: most output is single characters and
  * short numbers. */
 void nn_file_putc(nn_file *f, char c)

@@ -25,6 +25,10 @@ nn_file *nn_file_open(const char *path, nn_error *err);
  * error is reported, so callers check once per chunk, not once per line. */
 void nn_file_put(nn_file *f, const char *s, size_t n);
 void nn_file_puts(nn_file *f, const char *s);
+/* Room for n bytes (at most 1 MiB) in the buffer, for a caller formatting in
+ * place, followed by nn_file_wrote with what it used. NULL after an error. */
+char *nn_file_room(nn_file *f, size_t n);
+void nn_file_wrote(nn_file *f, size_t n);
 void nn_file_putc(nn_file *f, char c);
 /* x with up to `prec` decimals (nn_fmt_fixed). */
 void nn_file_fixed(nn_file *f, double x, int prec);

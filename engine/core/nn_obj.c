@@ -142,51 +142,35 @@ static int note_material(nn_obj_writer *w, const nn_mesh *m, int id)
     return 0;
 }
 
-/* ---- chunks, formatted ahead of their turn --------------------------------- */
+/* ---- a chunk's lines, formatted in place in the file's buffer ------------ */
 
-struct nn_obj_chunk {
+typedef struct chunk {
+    nn_obj_writer *w;
     const nn_mesh *m;
     nn_uv_table uv;
-    char *text;
-    size_t len, cap;
-    int oom;
-    size_t points_len;     /* the o, v and vt lines; faces follow */
-    uint64_t vbase, tbase; /* the offsets the faces were formatted for */
-    int *mats;             /* material ids in first-use order */
-    int nmats;
-};
+    int failed;        /* the file's buffer refused room: an I/O error it keeps */
+} chunk;
 
-/* Room for n more bytes at the end of the text, which lines are formatted
- * into in place; NULL when out of memory. */
-static char *room(nn_obj_chunk *c, size_t n)
+static char *room(chunk *c, size_t n)
 {
-    if (c->oom) return NULL;
-    if (c->len + n > c->cap) {
-        size_t cap = c->cap ? c->cap : 4096;
-        while (cap < c->len + n) cap += cap / 2;
-        char *t = realloc(c->text, cap);
-        if (!t) {
-            c->oom = 1;
-            return NULL;
-        }
-        c->text = t, c->cap = cap;
-    }
-    return c->text + c->len;
+    char *at = c->failed ? NULL : nn_file_room(c->w->obj, n);
+    if (!at) c->failed = 1;
+    return at;
 }
 
-static void put(nn_obj_chunk *c, const char *s, size_t n)
+static void put(chunk *c, const char *s, size_t n)
 {
     char *at = room(c, n);
     if (!at) return;
     memcpy(at, s, n);
-    c->len += n;
+    nn_file_wrote(c->w->obj, n);
 }
 
-static void puts_(nn_obj_chunk *c, const char *s) { put(c, s, strlen(s)); }
+static void puts_(chunk *c, const char *s) { put(c, s, strlen(s)); }
 
 /* `o <name>`: whitespace would end the name early in most readers, and '#'
  * starts a comment in some. */
-static void put_object(nn_obj_chunk *c, const char *name)
+static void put_object(chunk *c, const char *name)
 {
     puts_(c, "o ");
     if (!*name) name = "mesh";
@@ -197,9 +181,9 @@ static void put_object(nn_obj_chunk *c, const char *name)
     put(c, "\n", 1);
 }
 
-/* A line of `n` numbers after `key`, into the text. Each number takes at most
- * 32 bytes (nn_fmt_fixed). */
-static void put_numbers(nn_obj_chunk *c, const char *key, size_t klen, const float *x, int n, int prec)
+/* A line of `n` numbers after `key`. Each number takes at most 32 bytes
+ * (nn_fmt_fixed). */
+static void put_numbers(chunk *c, const char *key, size_t klen, const float *x, int n, int prec)
 {
     char *line = room(c, klen + 33 * (size_t)n + 1);
     if (!line) return;
@@ -210,20 +194,20 @@ static void put_numbers(nn_obj_chunk *c, const char *key, size_t klen, const flo
         at += (size_t)nn_fmt_fixed(line + at, x[k], prec);
     }
     line[at++] = '\n';
-    c->len += at;
+    nn_file_wrote(c->w->obj, at);
 }
 
-static void put_vertices(nn_obj_chunk *c, int prec)
+static void put_vertices(chunk *c)
 {
     const nn_mesh *m = c->m;
-    for (size_t i = 0; i < m->nverts; i++) put_numbers(c, "v", 1, m->pos + 3 * i, 3, prec);
+    for (size_t i = 0; i < m->nverts; i++) put_numbers(c, "v", 1, m->pos + 3 * i, 3, c->w->prec);
 }
 
 /* One vt per (vertex, projection) pair the faces use, in nn_uv_table order:
  * a plate's corners share theirs, a box corner gets one per side. With the
  * positions' decimals: at 4, a tenth of a texel of a 1024-texel texture over
  * one UV unit, and one more decimal would cost 7% more OBJ. */
-static void put_texcoords(nn_obj_chunk *c, int prec)
+static void put_texcoords(chunk *c)
 {
     const nn_mesh *m = c->m;
     for (size_t v = 0; v < m->nverts; v++) {
@@ -233,119 +217,62 @@ static void put_texcoords(nn_obj_chunk *c, int prec)
             if (!(c->uv.used[v] >> proj & 1)) continue;
             float uv[2];
             nn_uv_map(sth, proj, uv);
-            put_numbers(c, "vt", 2, uv, 2, prec);
+            put_numbers(c, "vt", 2, uv, 2, c->w->prec);
         }
     }
 }
 
-static int note_chunk_material(nn_obj_chunk *c, int id)
+static void put_face(chunk *c, const nn_face *f)
 {
-    for (int i = 0; i < c->nmats; i++)
-        if (c->mats[i] == id) return 0;
-    int *grown = realloc(c->mats, sizeof *grown * (size_t)(c->nmats + 1));
-    if (!grown) return -1;
-    c->mats = grown;
-    c->mats[c->nmats++] = id;
-    return 0;
-}
-
-void nn_obj_chunk_free(nn_obj_chunk *c)
-{
-    if (!c) return;
-    nn_uv_table_free(&c->uv);
-    free(c->text);
-    free(c->mats);
-    free(c);
-}
-
-nn_obj_chunk *nn_obj_chunk_new(const nn_mesh *m, int precision, nn_error *err)
-{
-    nn_obj_chunk *c = calloc(1, sizeof *c);
-    if (!c) return nn_error_set(err, "out of memory formatting '%s'", m->name), NULL;
-    c->m = m;
-    if (m->nfaces && nn_uv_table_build(&c->uv, m)) {
-        free(c);
-        return nn_error_set(err, "out of memory formatting '%s'", m->name), NULL;
+    char *line = room(c, 2 + 42 * (size_t)f->count); /* two 20-digit indices a corner */
+    if (!line) return;
+    int n = 0;
+    line[n++] = 'f';
+    for (int k = 0; k < f->count; k++) {
+        uint32_t v = c->m->index[f->first + k];
+        line[n++] = ' ';
+        n += fmt_u64(line + n, c->w->nverts + v + 1);
+        line[n++] = '/';
+        n += fmt_u64(line + n, c->w->nuvs + nn_uv_table_index(&c->uv, v, f->uv) + 1);
     }
-    if (m->nfaces) {
-        /* About what the lines take at 4 decimals, so that the text is rarely
-         * moved as it grows. */
-        room(c, m->nverts * 28 + c->uv.count * 18 + m->nfaces * 44 + 256);
-        put_object(c, m->name);
-        put_vertices(c, precision);
-        put_texcoords(c, precision);
-    }
-    c->points_len = c->len;
-    if (c->oom) return nn_obj_chunk_free(c), nn_error_set(err, "out of memory formatting '%s'", m->name), NULL;
-    return c;
+    line[n++] = '\n';
+    nn_file_wrote(c->w->obj, (size_t)n);
 }
 
-void nn_obj_chunk_counts(const nn_obj_chunk *c, uint64_t *nverts, uint64_t *nuvs)
-{
-    *nverts = c->m->nfaces ? c->m->nverts : 0;
-    *nuvs = c->m->nfaces ? c->uv.count : 0;
-}
-
-int nn_obj_chunk_faces(nn_obj_chunk *c, uint64_t vbase, uint64_t tbase, nn_error *err)
+static int put_faces(chunk *c, nn_error *err)
 {
     const nn_mesh *m = c->m;
     int cur = -1; /* every object starts with its own usemtl */
-    c->len = c->points_len; /* faces may be formatted again, for other offsets */
-    c->nmats = 0;
-    for (size_t i = 0; i < m->nfaces; i++) {
+    for (size_t i = 0; i < m->nfaces && !c->failed; i++) {
         const nn_face *f = &m->faces[i];
         if (f->material != cur) {
             cur = f->material;
-            if (note_chunk_material(c, cur)) c->oom = 1;
+            if (note_material(c->w, m, cur)) return nn_error_set(err, "%s: out of memory", c->w->path);
             puts_(c, "usemtl ");
             puts_(c, m->materials[cur]);
             put(c, "\n", 1);
         }
-        char *line = room(c, 2 + 42 * (size_t)f->count); /* two 20-digit indices a corner */
-        if (!line) break;
-        int n = 0;
-        line[n++] = 'f';
-        for (int k = 0; k < f->count; k++) {
-            uint32_t v = m->index[f->first + k];
-            line[n++] = ' ';
-            n += fmt_u64(line + n, vbase + v + 1);
-            line[n++] = '/';
-            n += fmt_u64(line + n, tbase + nn_uv_table_index(&c->uv, v, f->uv) + 1);
-        }
-        line[n++] = '\n';
-        c->len += (size_t)n;
+        put_face(c, f);
     }
-    c->vbase = vbase, c->tbase = tbase;
-    if (c->oom) return nn_error_set(err, "out of memory formatting '%s'", m->name);
     return 0;
 }
 
-int nn_obj_write_chunk(nn_obj_writer *w, const nn_obj_chunk *c, nn_error *err)
-{
-    if (nn_file_check(w->obj, err)) return -1;
-    if (c->m->nfaces == 0) return 0;
-    if (c->vbase != w->nverts || c->tbase != w->nuvs)
-        return nn_error_set(err, "%s: chunk '%s' formatted for other offsets", w->path, c->m->name);
-    for (int i = 0; i < c->nmats; i++)
-        if (note_material(w, c->m, c->mats[i])) return nn_error_set(err, "%s: out of memory", w->path);
-    nn_file_put(w->obj, c->text, c->len);
-    uint64_t nv, nt;
-    nn_obj_chunk_counts(c, &nv, &nt);
-    w->nverts += nv;
-    w->nuvs += nt;
-    return nn_file_check(w->obj, err);
-}
-
-
+/* Formatted straight into the file's buffer, so memory stays what the mesh
+ * takes whatever its size. */
 int nn_obj_write_mesh(nn_obj_writer *w, const nn_mesh *m, nn_error *err)
 {
     if (nn_file_check(w->obj, err)) return -1;
     if (m->nfaces == 0) return 0;
-    nn_obj_chunk *c = nn_obj_chunk_new(m, w->prec, err);
-    int rc = c ? nn_obj_chunk_faces(c, w->nverts, w->nuvs, err) : -1;
-    if (rc == 0) rc = nn_obj_write_chunk(w, c, err);
-    nn_obj_chunk_free(c);
-    return rc;
+    chunk c = {w, m, {0}, 0};
+    if (nn_uv_table_build(&c.uv, m)) return nn_error_set(err, "%s: out of memory", w->path);
+    put_object(&c, m->name);
+    put_vertices(&c);
+    put_texcoords(&c);
+    int rc = put_faces(&c, err);
+    w->nverts += m->nverts;
+    w->nuvs += c.uv.count;
+    nn_uv_table_free(&c.uv);
+    return rc ? rc : nn_file_check(w->obj, err);
 }
 
 static void put_rgb(nn_file *out, const char *key, const float rgb[3])

@@ -23,27 +23,6 @@ nn_obj_writer *nn_obj_open(const char *path, int precision, nn_error *err);
 /* Appends a chunk. 0, or -1 with err set (I/O error). */
 int nn_obj_write_mesh(nn_obj_writer *w, const nn_mesh *m, nn_error *err);
 
-/* A chunk formatted ahead of its turn, on any thread: its v and vt lines need
- * no offsets; its f lines need the vertices and texture coordinates written
- * before it, so they are formatted once those are known. The mesh must
- * outlive the chunk. Writing a chunk gives the same bytes as writing its mesh. */
-typedef struct nn_obj_chunk nn_obj_chunk;
-
-/* The o, v and vt lines of m. NULL with err set when out of memory. */
-nn_obj_chunk *nn_obj_chunk_new(const nn_mesh *m, int precision, nn_error *err);
-
-/* The vertices and texture coordinates the chunk adds to the file. */
-void nn_obj_chunk_counts(const nn_obj_chunk *c, uint64_t *nverts, uint64_t *nuvs);
-
-/* The usemtl and f lines, for a chunk written after vbase vertices and tbase
- * texture coordinates. 0, or -1 with err set. */
-int nn_obj_chunk_faces(nn_obj_chunk *c, uint64_t vbase, uint64_t tbase, nn_error *err);
-
-/* Appends a chunk whose faces were formatted for this writer's counts so far. */
-int nn_obj_write_chunk(nn_obj_writer *w, const nn_obj_chunk *c, nn_error *err);
-
-void nn_obj_chunk_free(nn_obj_chunk *c);
-
 /* Writes the MTL for every material seen, flushes, and renames both temporary
  * files into place. Frees w whatever happens; on failure nothing is left. */
 int nn_obj_commit(nn_obj_writer *w, nn_error *err);

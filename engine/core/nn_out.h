@@ -43,10 +43,6 @@ int nn_out_commit(nn_out_writer *w, nn_error *err);
 /* Drops everything written and frees w; NULL is allowed. */
 void nn_out_abort(nn_out_writer *w);
 
-/* The OBJ writer behind w, or NULL for the other formats: for callers that
- * format OBJ chunks ahead of their turn (nn_obj_chunk). */
-struct nn_obj_writer *nn_out_obj(nn_out_writer *w);
-
 /* Renders the file `path` written in `format` (as nurnie render does an OBJ).
  * 0, or -1 with err set. */
 int nn_out_render(const char *path, int format, const char *png, const nn_render_opts *o, nn_error *err);

@@ -25,8 +25,7 @@ for t in 2 7; do
     cmp -s "$WORK/t1/$f" "$WORK/t$t/$f" && pass "--threads $t: $f identical to 1 thread" || fail "--threads $t: $f differs from 1 thread"
   done
 done
-# glb and ply are written whole by the thread that writes the file; OBJ text
-# is formatted on the workers: every format is the same bytes on any count.
+# Every format is the same bytes on any thread count.
 for ext in glb ply; do
   "$NURNIE" run imperial "$WORK/many.json" -o "$WORK/t1/ship.$ext" --seed 5 --threads 1 -q || fail "$ext, 1 thread"
   "$NURNIE" run imperial "$WORK/many.json" -o "$WORK/t7/ship.$ext" --seed 5 --threads 7 -q || fail "$ext, 7 threads"

@@ -543,47 +543,6 @@ START_TEST(large_output_round_trips)
 }
 END_TEST
 
-/* Chunks formatted ahead, in any order, for the offsets of the chunks before
- * them, write the same bytes as the meshes written one after another; a chunk
- * formatted for other offsets is refused. */
-START_TEST(chunks_write_the_same_bytes)
-{
-    nn_mesh *m[3] = {mesh_a(), big_mesh(), mesh_b()};
-    nn_error err = {{0}};
-    nn_obj_writer *w = nn_obj_open(in_tmp("one.obj"), PREC, &err);
-    for (int i = 0; i < 3; i++) ck_assert_int_eq(nn_obj_write_mesh(w, m[i], &err), 0);
-    ck_assert_msg(nn_obj_commit(w, &err) == 0, "%s", err.msg);
-
-    nn_obj_chunk *c[3];
-    uint64_t nv[3], nt[3];
-    for (int i = 2; i >= 0; i--) { /* made in reverse, as workers may */
-        c[i] = nn_obj_chunk_new(m[i], PREC, &err);
-        ck_assert_ptr_nonnull(c[i]);
-        nn_obj_chunk_counts(c[i], &nv[i], &nt[i]);
-    }
-    uint64_t v = 0, t = 0;
-    for (int i = 0; i < 3; i++) {
-        ck_assert_int_eq(nn_obj_chunk_faces(c[i], v, t, &err), 0);
-        v += nv[i], t += nt[i];
-    }
-    w = nn_obj_open(in_tmp("two.obj"), PREC, &err);
-    ck_assert_int_eq(nn_obj_write_chunk(w, c[0], &err), 0);
-    ck_assert_int_eq(nn_obj_write_chunk(w, c[2], &err), -1); /* out of turn */
-    ck_assert_ptr_nonnull(strstr(err.msg, "formatted for other offsets"));
-    ck_assert_int_eq(nn_obj_write_chunk(w, c[1], &err), 0);
-    ck_assert_int_eq(nn_obj_write_chunk(w, c[2], &err), 0);
-    ck_assert_msg(nn_obj_commit(w, &err) == 0, "%s", err.msg);
-    char *a = slurp(in_tmp("one.obj"), NULL), *b = slurp(in_tmp("two.obj"), NULL);
-    ck_assert_ptr_nonnull(a);
-    ck_assert_ptr_nonnull(b);
-    char *la = strchr(a, '\n'), *lb = strchr(b, '\n'); /* the headers name their own MTL */
-    la = strchr(la + 1, '\n'), lb = strchr(lb + 1, '\n');
-    ck_assert_str_eq(la, lb);
-    free(a), free(b);
-    for (int i = 0; i < 3; i++) nn_obj_chunk_free(c[i]), nn_mesh_free(m[i]);
-}
-END_TEST
-
 static int count_fds(void)
 {
     DIR *d = opendir("/proc/self/fd");
@@ -630,7 +589,6 @@ static Suite *obj_suite(void)
     tcase_add_test(tc, failed_flush_in_commit);
     tcase_add_test(tc, failed_rename_restores_mtl);
     tcase_add_test(tc, large_output_round_trips);
-    tcase_add_test(tc, chunks_write_the_same_bytes);
     tcase_add_test(tc, no_descriptor_leaks);
     tcase_set_timeout(tc, 60);
     suite_add_tcase(s, tc);
