@@ -83,6 +83,7 @@ static const char USAGE[] =
     "  --max-memory MB        memory a job's Lua state may use (default 512)\n"
     "  --max-faces N          faces one node's mesh may reach (default 20000000)\n"
     "  --max-cells N          cells one node's grid may have (default 1000000)\n"
+    "  --max-seconds N        wall-clock seconds a job's script may run (default 600)\n"
     "  --max-panels N         sub-panels the whole run may make (default 10000000)\n"
     "  --max-triangles N      triangles the whole run may write (default 500000000)\n"
     "  --threads N            jobs run at once (default: every core); the output is the\n"
@@ -103,7 +104,7 @@ typedef struct options {
     const char *format; /* --format, or NULL: by the output's extension */
     int nsets, nkitbash, npacks, precision, quiet, stats, watch;
     unsigned long long seed, max_steps, max_memory_mb, max_faces, threads, tile;
-    unsigned long long max_cells, max_panels, max_triangles;
+    unsigned long long max_cells, max_panels, max_triangles, max_seconds;
 } options;
 
 static int usage_error(const char *fmt, const char *arg)
@@ -152,6 +153,7 @@ static int parse_numeric_flag(int argc, char **argv, int *i, options *o, int *ma
         {"--max-memory", 1, 1u << 20, offsetof(options, max_memory_mb)},
         {"--max-faces", 1, 1ULL << 31, offsetof(options, max_faces)},
         {"--max-cells", 1, 1ULL << 31, offsetof(options, max_cells)},
+        {"--max-seconds", 1, 1000000, offsetof(options, max_seconds)},
         {"--max-panels", 1, 1ULL << 62, offsetof(options, max_panels)},
         {"--max-triangles", 1, 1ULL << 62, offsetof(options, max_triangles)},
         {"--threads", 1, 1024, offsetof(options, threads)},
@@ -361,6 +363,7 @@ static void fill_config(nn_run_config *cfg, const options *o, const char *style,
     cfg->max_faces = (long)o->max_faces;
     cfg->time_phases = o->stats;
     cfg->max_cells = (long)o->max_cells;
+    cfg->max_seconds = (double)o->max_seconds;
     cfg->max_panels = (long long)o->max_panels;
     cfg->max_triangles = (long long)o->max_triangles;
 }

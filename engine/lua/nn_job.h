@@ -32,6 +32,7 @@ typedef struct nn_run_config {
     long max_faces;                 /* per node; 0: the default */
     const nn_kitbash *kitbash;      /* the run's parts (read-only, shared); NULL: none */
     int time_phases;                /* 1: measure each phase's seconds (nn_job_result.phases) */
+    double max_seconds;             /* wall clock a job's Lua state may run; 0: the default */
     long max_cells;                 /* cells of one node's grid; 0: the default */
     long long max_panels;           /* sub-panels of the whole run; 0: the default */
     long long max_triangles;        /* triangles of the whole run; 0: the default */

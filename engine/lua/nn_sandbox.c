@@ -13,22 +13,30 @@
 #include <lualib.h>
 
 #include "nn_lcost.h"
+#include "nn_progress.h"
 #include "nn_text.h"
 
 /* How often the count hook fires; small enough that a runaway loop stops in
  * microseconds once over budget, large enough to cost nothing. */
-#define HOOK_PERIOD 10000
+#define HOOK_PERIOD 1000
+/* A hook call this long after the last one means instructions are slow (a
+ * long string compared at each): the period drops to SLOW_PERIOD, so that
+ * the time limit is still seen soon after it passes. */
+#define SLOW_GAP 0.01
+#define SLOW_PERIOD 16
 
 #define LOADED_KEY "nurnie.loaded"
 
 /* Which limit was hit first: that one is the run's message, whatever the
  * script did after it. */
-enum { HIT_NONE, HIT_STEPS, HIT_MEMORY, HIT_OTHER };
+enum { HIT_NONE, HIT_STEPS, HIT_MEMORY, HIT_OTHER, HIT_TIME };
 
 typedef struct sandbox {
     size_t used, max_memory;
     uint64_t steps, max_steps;
-    int steps_hit, memory_hit, first_hit;
+    int steps_hit, memory_hit, time_hit, first_hit;
+    double max_seconds, deadline, last_hook; /* a deadline of 0: none */
+    int period;                              /* instructions between hook calls */
     char limit_msg[NN_ERROR_MAX]; /* a limit of the bindings' (faces, cells), once hit */
     char **dirs; /* real paths */
     int ndirs;
@@ -81,6 +89,8 @@ static void *sandbox_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
 static const char *limit_text(const sandbox *sb, char *buf, size_t n)
 {
     if (sb->first_hit == HIT_OTHER) snprintf(buf, n, "%s", sb->limit_msg);
+    else if (sb->first_hit == HIT_TIME)
+        snprintf(buf, n, "time limit of %g s exceeded (raise it with --max-seconds)", sb->max_seconds);
     else if (sb->first_hit == HIT_MEMORY)
         snprintf(buf, n, "memory limit of %d MB exceeded (raise it with --max-memory)", (int)(sb->max_memory >> 20));
     else
@@ -95,13 +105,36 @@ static int limit_message(lua_State *L, const sandbox *sb)
     return luaL_error(L, "%s", limit_text(sb, buf, sizeof buf));
 }
 
-static int any_hit(const sandbox *sb) { return sb->steps_hit || sb->memory_hit || sb->first_hit; }
+static int any_hit(const sandbox *sb) { return sb->steps_hit || sb->memory_hit || sb->time_hit || sb->first_hit; }
+
+static void step_hook(lua_State *L, lua_Debug *ar);
+
+/* The wall clock, checked at each hook call: steps bound the instructions,
+ * but not what one instruction costs. */
+static void check_time(lua_State *L, sandbox *sb)
+{
+    if (sb->deadline <= 0 || any_hit(sb)) return; /* a hit keeps the every-instruction hook */
+    double now = nn_progress_now();
+    if (now > sb->deadline) {
+        sb->time_hit = 1;
+        if (!sb->first_hit) sb->first_hit = HIT_TIME;
+    } else {
+        /* Slow instructions: a hook call every few; fast again: back to the
+         * usual period, so a one-off slow call costs nothing lasting. */
+        double gap = now - sb->last_hook;
+        int period = gap > SLOW_GAP ? SLOW_PERIOD : gap < SLOW_GAP / 100 && sb->period < HOOK_PERIOD ? sb->period * 10 : sb->period;
+        if (period > HOOK_PERIOD) period = HOOK_PERIOD;
+        if (period != sb->period) lua_sethook(L, step_hook, LUA_MASKCOUNT, sb->period = period);
+    }
+    sb->last_hook = now;
+}
 
 static void step_hook(lua_State *L, lua_Debug *ar)
 {
     (void)ar;
     sandbox *sb = get_sandbox(L);
-    add_steps(sb, HOOK_PERIOD);
+    add_steps(sb, (uint64_t)sb->period);
+    check_time(L, sb);
     if (any_hit(sb)) {
         lua_sethook(L, step_hook, LUA_MASKCOUNT, 1); /* from now on, every instruction raises */
         limit_message(L, sb);
@@ -343,6 +376,10 @@ static sandbox *new_sandbox(const nn_sandbox_config *cfg)
     if (!sb) return NULL;
     sb->max_memory = cfg->max_memory ? cfg->max_memory : NN_DEFAULT_MAX_MEMORY;
     sb->max_steps = cfg->max_steps ? cfg->max_steps : NN_DEFAULT_MAX_STEPS;
+    sb->max_seconds = cfg->max_seconds > 0 ? cfg->max_seconds : NN_DEFAULT_MAX_SECONDS;
+    sb->last_hook = nn_progress_now();
+    sb->deadline = sb->last_hook + sb->max_seconds;
+    sb->period = HOOK_PERIOD;
     sb->dirs = calloc((size_t)cfg->ndirs + 1, sizeof *sb->dirs);
     if (!sb->dirs) return free_sandbox(sb), NULL;
     for (int i = 0; i < cfg->ndirs; i++) {

@@ -17,12 +17,14 @@
 
 #define NN_DEFAULT_MAX_STEPS 500000000ULL       /* Lua VM instructions per job */
 #define NN_DEFAULT_MAX_MEMORY (512u << 20)      /* bytes per Lua state */
+#define NN_DEFAULT_MAX_SECONDS 600.0            /* wall clock per Lua state */
 
 typedef struct nn_sandbox_config {
     const char *const *dirs; /* where `require` looks, in order */
     int ndirs;
     uint64_t max_steps;
     size_t max_memory;
+    double max_seconds; /* wall clock a state may run; 0: the default */
 } nn_sandbox_config;
 
 /* A fresh sandboxed state; NULL with err set when out of memory. */

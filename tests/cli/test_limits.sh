@@ -70,4 +70,14 @@ for bad in "--max-cells 0" "--max-panels -5" "--max-triangles many" "--max-cells
     stderr_has "is not an integer from 1 to" "$bad" && pass "$bad is refused"
   fi
 done
+# Steps bound instructions, not what one costs: a loop comparing two long
+# strings takes few steps and much time. The wall clock stops it, soon after
+# --max-seconds passes (the hook period drops when instructions are slow).
+echo "earlier" > "$WORK/keep.obj"
+start=$(date +%s)
+expect_exit 2 "--max-seconds" -- "$NURNIE" run "$NN_TESTS/data/styles/limits/slow_compare.lua" "$PLATE" -o "$WORK/keep.obj" --max-seconds 2 &&
+  stderr_has "time limit of 2 s exceeded (raise it with --max-seconds)" "--max-seconds" && pass "a slow loop meets --max-seconds"
+took=$(( $(date +%s) - start ))
+[ "$took" -le 60 ] && pass "stopped after $took s" || fail "the time limit took $took s to stop the run"
+[ "$(cat "$WORK/keep.obj")" = "earlier" ] || fail "the timed-out run touched the output"
 finish
