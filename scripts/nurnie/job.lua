@@ -122,7 +122,9 @@ local function merge_params(j, style)
   local node = j.node
   local where = string.format("%s: node %d '%s'", j.frame, node.index - 1, node.name)
   local merged = params.merge(style.params or {}, node:params(), where)
-  return params.apply_sets(merged, style.params or {}, j.sets, style.name)
+  merged = params.apply_sets(merged, style.params or {}, j.sets, style.name)
+  params.check_ranges(merged, require("nurnie.pipeline").ranges, where)
+  return merged
 end
 
 -- The names the default pipeline gives its phases, for timings.

@@ -104,6 +104,21 @@ end
 
 --- defaults overlaid with overrides (a table from the frame); every override
 --- must name a known parameter and have the default's kind.
+--- Refuses a number outside its range: ranges = { name = {lo, hi} }, for
+--- the names merged has.
+function params.check_ranges(merged, ranges, where)
+  local names = {}
+  for name in pairs(ranges) do names[#names + 1] = name end
+  table.sort(names)
+  for _, name in ipairs(names) do
+    local v, r = merged[name], ranges[name]
+    if type(v) == "number" and (v < r[1] or v > r[2]) then
+      local hi = r[2] == math.huge and "" or string.format(" to %g", r[2])
+      error(string.format("%s: params.%s: %g is out of range (%g%s)", where, name, v, r[1], hi == "" and " or more" or hi), 0)
+    end
+  end
+end
+
 function params.merge(defaults, overrides, where)
   local merged = {}
   for k, v in pairs(defaults) do merged[k] = copy(v) end

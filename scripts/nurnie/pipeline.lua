@@ -45,6 +45,17 @@ pipeline.default = {
   P.cuboids, P.wedges, P.fill, P.rules, P.pipes, P.connectors, P.paint, P.plates, P.tiles, P.emit,
 }
 
+--- The values the pipeline's parameters may take: shares and chances lie in
+--- [0, 1], counts and sizes are not negative. A value outside is refused
+--- before anything runs, naming the parameter (job.lua checks it).
+--- (The split's own parameters, cell, nomino and the primitives' sizes are
+--- checked where they are used, by nn_split, the grid and the mesh.)
+pipeline.ranges = {
+  pattern_density = { 0, 1 }, cuboid_fraction = { 0, 1 }, wedge_chance = { 0, 1 }, kitbash_chance = { 0, 1 },
+  rule_chance = { 0, 1 }, connector_chance = { 0, 1 }, rule_depth = { 0, 16 }, pipe_destinations = { 0, 1000 },
+  pipe_bend_penalty = { 0, math.huge },
+}
+
 --- The paper's parameter values (§3.1) and the hull's.
 pipeline.params = {
   cell = 8,                -- grid cell size, in frame units
