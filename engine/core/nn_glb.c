@@ -10,6 +10,7 @@
 #include <cjson/cJSON.h>
 
 #include "nn_file.h"
+#include "nn_matlist.h"
 #include "nn_spool.h"
 #include "nn_uv.h"
 
@@ -47,9 +48,7 @@ struct nn_glb_writer {
     size_t nprims, cap_prims;
     mesh_rec *meshes;
     size_t nmeshes, cap_meshes;
-    char **mats;
-    float (*rgb)[3];
-    int nmats, cap_mats;
+    nn_matlist mats;       /* first-seen order, with their colours */
 };
 
 /* ---- small helpers ------------------------------------------------------- */
@@ -95,9 +94,7 @@ static void writer_free(nn_glb_writer *w)
     for (size_t i = 0; i < w->nmeshes; i++) free(w->meshes[i].name);
     free(w->meshes);
     free(w->prims);
-    for (int i = 0; i < w->nmats; i++) free(w->mats[i]);
-    free(w->mats);
-    free(w->rgb);
+    nn_matlist_free(&w->mats);
     free(w->path);
     free(w);
 }
@@ -121,22 +118,7 @@ nn_glb_writer *nn_glb_open(const char *path, nn_error *err)
  * first sight; -1 when out of memory. */
 static int note_material(nn_glb_writer *w, const nn_mesh *m, int id)
 {
-    const char *name = m->materials[id];
-    for (int i = 0; i < w->nmats; i++)
-        if (strcmp(w->mats[i], name) == 0) return i;
-    if (w->nmats == w->cap_mats) {
-        int cap = w->cap_mats ? 2 * w->cap_mats : 16;
-        char **p = realloc(w->mats, (size_t)cap * sizeof *p);
-        if (!p) return -1;
-        w->mats = p;
-        float(*c)[3] = realloc(w->rgb, (size_t)cap * sizeof *c);
-        if (!c) return -1;
-        w->rgb = c;
-        w->cap_mats = cap;
-    }
-    if (!(w->mats[w->nmats] = str_dup(name))) return -1;
-    nn_mesh_color(m, id, w->rgb[w->nmats]);
-    return w->nmats++;
+    return nn_matlist_note(&w->mats, m, id);
 }
 
 /* The unit outward normal of a face (Newell's); the node's normal for a face
@@ -365,11 +347,11 @@ static void json_meshes(jbuf *j, const nn_glb_writer *w)
 static void json_materials(jbuf *j, const nn_glb_writer *w)
 {
     jputs(j, ",\"materials\":[");
-    for (int i = 0; i < w->nmats; i++) {
+    for (int i = 0; i < w->mats.n; i++) {
         jputs(j, i ? ",{\"name\":" : "{\"name\":");
-        jstr(j, w->mats[i]);
+        jstr(j, w->mats.names[i]);
         jputs(j, ",\"pbrMetallicRoughness\":{\"baseColorFactor\":[");
-        for (int k = 0; k < 3; k++) jprintf(j, "%.6g,", srgb_to_linear(fmin(1, fmax(0, w->rgb[i][k]))));
+        for (int k = 0; k < 3; k++) jprintf(j, "%.6g,", srgb_to_linear(fmin(1, fmax(0, w->mats.rgb[i][k]))));
         jprintf(j, "1],\"metallicFactor\":0,\"roughnessFactor\":%g}}", ROUGHNESS);
     }
     jputs(j, "]");

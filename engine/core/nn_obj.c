@@ -8,6 +8,7 @@
 
 #include "nn_file.h"
 #include "nn_fmt.h"
+#include "nn_matlist.h"
 #include "nn_uv.h"
 
 struct nn_obj_writer {
@@ -17,9 +18,7 @@ struct nn_obj_writer {
     int prec;
     uint64_t nverts;       /* vertices written: the offset of the next chunk's indices */
     uint64_t nuvs;         /* vt lines written, likewise */
-    char **mats;           /* materials in first-seen order, for the MTL */
-    float (*rgb)[3];       /* their colours, from the chunk that first used each */
-    int nmats, cap_mats;
+    nn_matlist mats;       /* first-seen order, with their colours */
 };
 
 /* ---- names --------------------------------------------------------------- */
@@ -78,9 +77,7 @@ static void writer_free(nn_obj_writer *w)
 {
     nn_file_abort(w->obj); /* removes whatever temporaries were not renamed */
     nn_file_abort(w->mtl);
-    for (int i = 0; i < w->nmats; i++) free(w->mats[i]);
-    free(w->mats);
-    free(w->rgb);
+    nn_matlist_free(&w->mats);
     free(w->path);
     free(w->mtl_path);
     free(w);
@@ -122,24 +119,7 @@ nn_obj_writer *nn_obj_open(const char *path, int precision, nn_error *err)
  * of memory. */
 static int note_material(nn_obj_writer *w, const nn_mesh *m, int id)
 {
-    const char *name = m->materials[id];
-    for (int i = 0; i < w->nmats; i++)
-        if (strcmp(w->mats[i], name) == 0) return 0;
-    if (w->nmats == w->cap_mats) {
-        int cap = w->cap_mats ? 2 * w->cap_mats : 16;
-        char **p = realloc(w->mats, (size_t)cap * sizeof *p);
-        if (!p) return -1;
-        w->mats = p;
-        float(*c)[3] = realloc(w->rgb, (size_t)cap * sizeof *c);
-        if (!c) return -1;
-        w->rgb = c;
-        w->cap_mats = cap;
-    }
-    nn_mesh_color(m, id, w->rgb[w->nmats]);
-    w->mats[w->nmats] = str_dup(name);
-    if (!w->mats[w->nmats]) return -1;
-    w->nmats++;
-    return 0;
+    return nn_matlist_note(&w->mats, m, id) < 0 ? -1 : 0;
 }
 
 /* ---- a chunk's lines, formatted in place in the file's buffer ------------ */
@@ -293,10 +273,10 @@ static int write_mtl(nn_obj_writer *w, nn_error *err)
     nn_file *out = w->mtl = nn_file_open(w->mtl_path, err);
     if (!out) return -1;
     nn_file_puts(out, "# nurnie\n");
-    for (int i = 0; i < w->nmats; i++) {
-        const float *rgb = w->rgb[i];
+    for (int i = 0; i < w->mats.n; i++) {
+        const float *rgb = w->mats.rgb[i];
         nn_file_puts(out, "\nnewmtl ");
-        nn_file_puts(out, w->mats[i]);
+        nn_file_puts(out, w->mats.names[i]);
         nn_file_putc(out, '\n');
         put_rgb(out, "Kd", rgb);
         float ambient[3] = {rgb[0] * 0.2f, rgb[1] * 0.2f, rgb[2] * 0.2f}; /* a full Ka washes viewers out */

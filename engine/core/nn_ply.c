@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "nn_file.h"
+#include "nn_matlist.h"
 #include "nn_spool.h"
 #include "nn_uv.h"
 
@@ -17,9 +18,7 @@ struct nn_ply_writer {
     nn_file *out;            /* opened at once, so a bad path fails before any work */
     nn_spool *verts, *faces; /* the two elements, until the header can be written */
     uint64_t nverts, nfaces;
-    char **mats;             /* first-seen order: the material_index */
-    float (*rgb)[3];
-    int nmats, cap_mats;
+    nn_matlist mats;       /* first-seen order, with their colours */
 };
 
 static char *str_dup(const char *s)
@@ -35,9 +34,7 @@ static void writer_free(nn_ply_writer *w)
     nn_file_abort(w->out);
     nn_spool_free(w->verts);
     nn_spool_free(w->faces);
-    for (int i = 0; i < w->nmats; i++) free(w->mats[i]);
-    free(w->mats);
-    free(w->rgb);
+    nn_matlist_free(&w->mats);
     free(w->path);
     free(w);
 }
@@ -62,22 +59,7 @@ nn_ply_writer *nn_ply_open(const char *path, nn_error *err)
  * first sight; -1 when out of memory. */
 static int note_material(nn_ply_writer *w, const nn_mesh *m, int id)
 {
-    const char *name = m->materials[id];
-    for (int i = 0; i < w->nmats; i++)
-        if (strcmp(w->mats[i], name) == 0) return i;
-    if (w->nmats == w->cap_mats) {
-        int cap = w->cap_mats ? 2 * w->cap_mats : 16;
-        char **p = realloc(w->mats, (size_t)cap * sizeof *p);
-        if (!p) return -1;
-        w->mats = p;
-        float(*c)[3] = realloc(w->rgb, (size_t)cap * sizeof *c);
-        if (!c) return -1;
-        w->rgb = c;
-        w->cap_mats = cap;
-    }
-    if (!(w->mats[w->nmats] = str_dup(name))) return -1;
-    nn_mesh_color(m, id, w->rgb[w->nmats]);
-    return w->nmats++;
+    return nn_matlist_note(&w->mats, m, id);
 }
 
 static void put_vertices(nn_ply_writer *w, const nn_mesh *m, const nn_uv_table *t)
@@ -162,9 +144,9 @@ static void put_header(nn_ply_writer *w)
 {
     char line[256];
     nn_file_puts(w->out, "ply\nformat binary_little_endian 1.0\ncomment nurnie\n");
-    for (int i = 0; i < w->nmats; i++) {
-        snprintf(line, sizeof line, "comment material %d %s %.4g %.4g %.4g\n", i, w->mats[i], w->rgb[i][0],
-                 w->rgb[i][1], w->rgb[i][2]);
+    for (int i = 0; i < w->mats.n; i++) {
+        snprintf(line, sizeof line, "comment material %d %s %.4g %.4g %.4g\n", i, w->mats.names[i], w->mats.rgb[i][0],
+                 w->mats.rgb[i][1], w->mats.rgb[i][2]);
         nn_file_puts(w->out, line);
     }
     snprintf(line, sizeof line, "element vertex %llu\n", (unsigned long long)w->nverts);
