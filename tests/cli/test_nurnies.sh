@@ -7,8 +7,12 @@
 for frame in plate trench cube; do
   "$NURNIE" run imperial "$FRAMES/$frame.json" -o "$WORK/$frame.obj" -q --seed 5 \
     --stats-json "$WORK/$frame-stats.json" --dump-layout "$WORK/$frame-layout.json" || { fail "$frame: run"; continue; }
-  "$OBJCHECK" "$WORK/$frame.obj" > "$WORK/check" 2>&1 && pass "$frame: $(head -1 "$WORK/check")" ||
-    fail "$frame: objcheck: $(head -5 "$WORK/check")"
+  # Reading the trench's 376 MB back takes minutes under the sanitizers; the
+  # plain build does it.
+  if [ "$frame" != trench ] || [ "${NN_SANITIZED:-OFF}" != ON ]; then
+    "$OBJCHECK" "$WORK/$frame.obj" > "$WORK/check" 2>&1 && pass "$frame: $(head -1 "$WORK/check")" ||
+      fail "$frame: objcheck: $(head -5 "$WORK/check")"
+  fi
   for kind in plate cuboid wedge kitbash pattern; do
     grep -q "\"$kind\": [1-9]" "$WORK/$frame-stats.json" || fail "$frame: no $kind in the statistics"
   done

@@ -44,7 +44,9 @@ for style in $STYLES; do
   ok=1
   for seed in 1 2; do run "$style" "$FRAMES/plate.json" "$seed" "$style-plate-$seed" objcheck || ok=0; done
   big="trench cube destroyer"
-  [ "${NN_SANITIZED:-OFF}" = ON ] && big=destroyer # the others take minutes under the sanitizers
+  # Under the sanitizers the plate runs every style's code; the big frames
+  # take minutes there, and the plain build runs them all.
+  [ "${NN_SANITIZED:-OFF}" = ON ] && big=""
   for frame in $big; do
     check=""
     if [ -n "${NURNIE_TEST_FULL:-}" ] || [ "$style-$frame" = imperial-destroyer ]; then check=objcheck; fi
@@ -87,8 +89,10 @@ for style in steampunk borg; do
 done
 
 # Node tags. The destroyer's bridge has its windows and its stern its engines.
-grep -q '"window": [1-9]' "$WORK/imperial-destroyer-stats.json" && grep -q '"engine": [1-9]' "$WORK/imperial-destroyer-stats.json" &&
-  pass "the destroyer has windows and engines" || fail "the destroyer lacks windows or engines"
+if [ "${NN_SANITIZED:-OFF}" != ON ]; then
+  grep -q '"window": [1-9]' "$WORK/imperial-destroyer-stats.json" && grep -q '"engine": [1-9]' "$WORK/imperial-destroyer-stats.json" &&
+    pass "the destroyer has windows and engines" || fail "the destroyer lacks windows or engines"
+fi
 # A quiet node gets its plates and nothing else (10 triangles a
 # plate, no pattern cells); an engine node gets engine parts, which an
 # untagged one does not.
