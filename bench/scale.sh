@@ -10,10 +10,11 @@
 # "limit" is the bare write limit, measured in the same run: the OBJ's bytes
 # over the seconds spent writing the very same meshes (no generation in it).
 #
-# usage: bench/scale.sh NURNIE [MAX_EXPONENT (3..6, default 6)]
+# usage: bench/scale.sh NURNIE [MAX_EXPONENT (3..6, default 6) [MIN_EXPONENT (default 3)]]
 set -eu
 NURNIE=${1:?usage: bench/scale.sh NURNIE [MAX_EXPONENT]}
 MAX=${2:-6}
+MIN=${3:-3}
 CORES=$(nproc)
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/nurnie-bench.XXXXXX")
 trap 'rm -rf "$WORK"' EXIT
@@ -75,7 +76,7 @@ echo "imperial, end to end (OBJ written to a file and removed); phase seconds ar
 printf "%-6s %2s %9s %11s %8s %10s %11s %7s %7s %6s | %6s %6s %6s %6s %6s %6s | %7s %6s %9s\n" \
   size thr sub-panels triangles seconds panels/s tris/s MB MB/s RSS_MB \
   layout place rules pipes mesh write limit of_lim lay+pl/s
-exp=3
+exp=$MIN
 while [ "$exp" -le "$MAX" ]; do
   case $exp in
     3) count=2 ;;
