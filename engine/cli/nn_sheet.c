@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "nn_matlist.h"
 #include "nn_mesh.h"
 #include "nn_pool.h"
 #include "nn_progress.h"
@@ -53,15 +54,13 @@ typedef struct gather {
     uint32_t *tri;
     uint16_t *mat;
     size_t ntris, cap_tris;
-    char **names;
-    float (*rgb)[3];
-    int nmat, cap_mat;
+    nn_matlist mats;   /* with the styles' own colours, as the MTL has them */
 } gather;
 
 static void gather_free(gather *g)
 {
-    for (int i = 0; i < g->nmat; i++) free(g->names[i]);
-    free(g->names), free(g->rgb), free(g->pos), free(g->tri), free(g->mat);
+    nn_matlist_free(&g->mats);
+    free(g->pos), free(g->tri), free(g->mat);
     memset(g, 0, sizeof *g);
 }
 
@@ -77,25 +76,6 @@ static int grow(void **p, size_t *cap, size_t need, size_t elem)
     return 0;
 }
 
-/* The sheet-wide index of a chunk's material, by name. */
-static int material_of(gather *g, const char *name)
-{
-    for (int i = 0; i < g->nmat; i++)
-        if (!strcmp(g->names[i], name)) return i;
-    if (g->nmat == g->cap_mat) {
-        int c = g->cap_mat ? 2 * g->cap_mat : 16;
-        char **n = realloc(g->names, sizeof *n * (size_t)c);
-        if (n) g->names = n;
-        float(*r)[3] = realloc(g->rgb, sizeof *r * (size_t)c);
-        if (r) g->rgb = r;
-        if (!n || !r) return -1;
-        g->cap_mat = c;
-    }
-    if (!(g->names[g->nmat] = strdup(name))) return -1;
-    nn_material_color(name, g->rgb[g->nmat]);
-    return g->nmat++;
-}
-
 static int gather_mesh(gather *g, const nn_mesh *m)
 {
     size_t tris = 0, base = g->nverts;
@@ -105,12 +85,15 @@ static int gather_mesh(gather *g, const nn_mesh *m)
         grow((void **)&g->tri, &g->cap_tris, g->ntris + tris, 3 * sizeof(uint32_t)) ||
         grow((void **)&g->mat, &cap_t, g->ntris + tris, sizeof(uint16_t)))
         return -1;
+    int *ids = malloc(sizeof *ids * (size_t)(m->nmaterials + 1)); /* the chunk's materials in the sheet's list */
+    if (!ids) return -1;
+    for (int i = 0; i < m->nmaterials; i++)
+        if ((ids[i] = nn_matlist_note(&g->mats, m, i)) < 0) return free(ids), -1;
     memcpy(g->pos + 3 * base, m->pos, 3 * m->nverts * sizeof(float));
     g->nverts += m->nverts;
     for (size_t i = 0; i < m->nfaces; i++) {
         const nn_face *f = &m->faces[i];
-        int mat = material_of(g, m->materials[f->material]);
-        if (mat < 0) return -1;
+        int mat = ids[f->material];
         const uint32_t *ix = m->index + f->first;
         for (int k = 2; k < f->count; k++) {
             uint32_t *t = g->tri + 3 * g->ntris;
@@ -118,6 +101,7 @@ static int gather_mesh(gather *g, const nn_mesh *m)
             g->mat[g->ntris++] = (uint16_t)mat;
         }
     }
+    free(ids);
     return 0;
 }
 
@@ -165,8 +149,8 @@ static int work_seed(void *ctx, int job, void *result)
         nn_render_opts ro = {s->o->thumb_w, s->o->thumb_h, s->o->samples, "iso", 1, 1};
         out->thumb = malloc((size_t)s->o->thumb_w * (size_t)s->o->thumb_h * 3);
         if (!out->thumb) out->rc = 1, nn_error_set(&out->err, "out of memory");
-        else if (nn_render_rgb(g.pos, g.nverts, g.tri, g.mat, g.ntris, (const float(*)[3])g.rgb, g.nmat, out->thumb,
-                               &ro, &out->err) != 0)
+        else if (nn_render_rgb(g.pos, g.nverts, g.tri, g.mat, g.ntris, (const float(*)[3])g.mats.rgb, g.mats.n,
+                               out->thumb, &ro, &out->err) != 0)
             out->rc = 2;
     }
     gather_free(&g);
