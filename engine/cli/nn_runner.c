@@ -7,13 +7,21 @@
 
 #include "nn_pool.h"
 #include "nn_progress.h"
+#include "nn_relay.h"
 
 enum { EXIT_INTERNAL = 1 };
+
+/* The OBJ text held for jobs whose turn to be written has not come: enough
+ * for a worker to format most of a large job ahead (a 76 x 76 mirror pair of
+ * imperial makes about 70 MB), little beside the meshes in flight. */
+#define RELAY_BUDGET ((size_t)64 << 20)
 
 typedef struct run_state {
     const nn_run_config *cfg;
     const nn_frame *f;
     nn_out_writer *w;
+    nn_obj_writer *obj;    /* set when the jobs format their own OBJ text */
+    nn_relay *relay;       /* ... and hand it to the file through this */
     nn_layout **layouts;
     nn_stats *st;
     const nn_runner_opts *o;
@@ -28,19 +36,71 @@ typedef struct job_out {
     int rc;
     nn_error err;
     char *trace;
+    uint64_t counts[2][NN_OBJ_COUNTS]; /* per mesh, when formatted by the job */
+    double write_seconds;
 } job_out;
 
 /* ---- work, on any thread ------------------------------------------------- */
+
+/* The job's meshes as OBJ text, on its own thread, through the relay. */
+static int format_meshes(run_state *s, job_out *o, nn_relay_pen *pen)
+{
+    nn_obj_chunk *c[2] = {NULL, NULL};
+    uint64_t add[NN_OBJ_COUNTS] = {0}, before[NN_OBJ_COUNTS];
+    int rc = 0;
+    for (int k = 0; k < 2; k++) {
+        if (!o->r.mesh[k]) continue;
+        if (!(c[k] = nn_obj_chunk_new(o->r.mesh[k], nn_obj_precision(s->obj), o->counts[k]))) rc = -1;
+        for (int i = 0; i < NN_OBJ_COUNTS; i++) add[i] += o->counts[k][i];
+    }
+    nn_relay_count(pen, add, before);
+    for (int k = 0; k < 2; k++) {
+        if (!c[k]) continue;
+        if (rc == 0) rc = nn_obj_chunk_format(c[k], before, pen);
+        for (int i = 0; i < NN_OBJ_COUNTS; i++) before[i] += o->counts[k][i];
+        nn_obj_chunk_free(c[k]);
+    }
+    return rc;
+}
+
+/* A pen refused room: either a piece could not be had, or (when the pen was
+ * writing into the file, which is then safe to read) the file failed. */
+static void formatting_failed(run_state *s, job_out *o, const nn_relay_pen *pen)
+{
+    o->rc = EXIT_INTERNAL;
+    if (!pen->direct || nn_file_check(nn_obj_file(s->obj), &o->err) == 0) nn_error_set(&o->err, "out of memory");
+}
 
 static int work_job(void *ctx, int job, void *out)
 {
     run_state *s = ctx;
     job_out *o = out;
     o->rc = nn_job_run(s->cfg, s->f, s->primary[job], &o->r, &o->err, &o->trace);
+    if (!s->relay) return 0;
+    nn_relay_pen pen;
+    nn_relay_begin(s->relay, job, &pen);
+    double t0 = nn_progress_now();
+    if (o->rc == 0 && format_meshes(s, o, &pen) != 0) formatting_failed(s, o, &pen);
+    nn_relay_end(&pen);
+    o->write_seconds = nn_progress_now() - t0;
     return 0;
 }
 
 /* ---- delivery, in frame order -------------------------------------------- */
+
+/* A job's mesh into the writer; the text is already in the file when the
+ * job formatted it. */
+static int write_mesh(run_state *s, job_out *o, int k, nn_error *err)
+{
+    if (s->relay) {
+        s->st->write_seconds += k == 0 ? o->write_seconds : 0;
+        return nn_obj_account(s->obj, o->r.mesh[k], o->counts[k], err);
+    }
+    double t0 = nn_progress_now();
+    int rc = nn_out_write_mesh(s->w, o->r.mesh[k], err);
+    s->st->write_seconds += nn_progress_now() - t0;
+    return rc;
+}
 
 static int write_result(run_state *s, int node, job_out *o, nn_error *err)
 {
@@ -48,9 +108,7 @@ static int write_result(run_state *s, int node, job_out *o, nn_error *err)
     int nodes[2] = {node, s->f->nodes[node].partner};
     for (int k = 0; k < 2; k++) {
         if (!r->mesh[k]) continue;
-        double t0 = nn_progress_now();
-        if (nn_out_write_mesh(s->w, r->mesh[k], err) != 0) return -1;
-        s->st->write_seconds += nn_progress_now() - t0;
+        if (write_mesh(s, o, k, err) != 0) return -1;
         if (nn_stats_add(s->st, nodes[k], r->mesh[k], r->layout[k]) != 0) return nn_error_set(err, "out of memory");
     }
     for (int i = 0; i < r->nrules; i++)
@@ -122,10 +180,15 @@ int nn_run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_out_writer *w, n
     if (!s.primary) return fprintf(stderr, "nurnie: out of memory\n"), EXIT_INTERNAL;
     for (int i = 0; i < f->nnodes; i++)
         if (f->nodes[i].primary) s.primary[s.njobs++] = i;
+    if (o->threads > 1 && s.njobs > 1 && (s.obj = nn_out_obj(w))) {
+        if (!(s.relay = nn_relay_new(nn_obj_file(s.obj), s.njobs, RELAY_BUDGET)))
+            return free(s.primary), fprintf(stderr, "nurnie: out of memory\n"), EXIT_INTERNAL;
+    }
     nn_progress_start(&s.progress, "nurnie", o->quiet);
     nn_pool_spec spec = {s.njobs, o->threads, 0, sizeof(job_out), work_job, deliver_job, discard_job, &s};
     int rc = nn_pool_run(&spec);
     nn_progress_end(&s.progress);
+    nn_relay_free(s.relay);
     free(s.primary);
     if (rc < 0) return fprintf(stderr, "nurnie: cannot start %d threads\n", o->threads), EXIT_INTERNAL;
     return rc;

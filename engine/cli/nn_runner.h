@@ -2,11 +2,11 @@
  *
  * Owns: one job per primary node (a node, or a mirror pair), run on any
  * thread; the hand-over to the writer, the statistics and the kept layouts in
- * frame order, the text streaming through the writer's buffer (formatting a
- * job's text ahead on its worker was tried: holding the text doubled the
- * memory traffic and made 2 threads slower, not faster); the progress bar;
- * and the failure reported, which is the first in frame order whatever the
- * threads. */
+ * frame order; on more than one thread, an OBJ's text formatted by each job on
+ * its own thread and handed to the file in frame order through an nn_relay
+ * (formatting is most of a run, so leaving it to the one writer kept two
+ * threads from being much faster than one); the progress bar; and the failure
+ * reported, which is the first in frame order whatever the threads. */
 #ifndef NN_RUNNER_H
 #define NN_RUNNER_H
 

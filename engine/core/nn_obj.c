@@ -9,6 +9,7 @@
 #include "nn_file.h"
 #include "nn_fmt.h"
 #include "nn_matlist.h"
+#include "nn_relay.h"
 #include "nn_uv.h"
 
 struct nn_obj_writer {
@@ -124,18 +125,29 @@ static int note_material(nn_obj_writer *w, const nn_mesh *m, int id)
 
 /* ---- a chunk's lines, formatted in place in the file's buffer ------------ */
 
+/* Where a chunk's text goes: the writer's file on the writer's thread, or a
+ * relay pen on the job's own (nn_obj_chunk_format). */
 typedef struct chunk {
-    nn_obj_writer *w;
     const nn_mesh *m;
     nn_uv_table uv;
-    int failed;        /* the file's buffer refused room: an I/O error it keeps */
+    int prec;
+    uint64_t vbase, uvbase; /* vertices and vt lines before this chunk */
+    nn_file *file;
+    nn_relay_pen *pen;
+    int failed;        /* the output refused room: an I/O error it keeps, or no memory */
 } chunk;
 
 static char *room(chunk *c, size_t n)
 {
-    char *at = c->failed ? NULL : nn_file_room(c->w->obj, n);
+    char *at = c->failed ? NULL : c->pen ? nn_relay_room(c->pen, n) : nn_file_room(c->file, n);
     if (!at) c->failed = 1;
     return at;
+}
+
+static void wrote(chunk *c, size_t n)
+{
+    if (c->pen) nn_relay_wrote(c->pen, n);
+    else nn_file_wrote(c->file, n);
 }
 
 static void put(chunk *c, const char *s, size_t n)
@@ -143,7 +155,7 @@ static void put(chunk *c, const char *s, size_t n)
     char *at = room(c, n);
     if (!at) return;
     memcpy(at, s, n);
-    nn_file_wrote(c->w->obj, n);
+    wrote(c, n);
 }
 
 static void puts_(chunk *c, const char *s) { put(c, s, strlen(s)); }
@@ -174,13 +186,13 @@ static void put_numbers(chunk *c, const char *key, size_t klen, const float *x, 
         at += (size_t)nn_fmt_fixed(line + at, x[k], prec);
     }
     line[at++] = '\n';
-    nn_file_wrote(c->w->obj, at);
+    wrote(c, at);
 }
 
 static void put_vertices(chunk *c)
 {
     const nn_mesh *m = c->m;
-    for (size_t i = 0; i < m->nverts; i++) put_numbers(c, "v", 1, m->pos + 3 * i, 3, c->w->prec);
+    for (size_t i = 0; i < m->nverts; i++) put_numbers(c, "v", 1, m->pos + 3 * i, 3, c->prec);
 }
 
 /* One vt per (vertex, projection) pair the faces use, in nn_uv_table order:
@@ -197,7 +209,7 @@ static void put_texcoords(chunk *c)
             if (!(c->uv.used[v] >> proj & 1)) continue;
             float uv[2];
             nn_uv_map(sth, proj, uv);
-            put_numbers(c, "vt", 2, uv, 2, c->w->prec);
+            put_numbers(c, "vt", 2, uv, 2, c->prec);
         }
     }
 }
@@ -211,15 +223,15 @@ static void put_face(chunk *c, const nn_face *f)
     for (int k = 0; k < f->count; k++) {
         uint32_t v = c->m->index[f->first + k];
         line[n++] = ' ';
-        n += fmt_u64(line + n, c->w->nverts + v + 1);
+        n += fmt_u64(line + n, c->vbase + v + 1);
         line[n++] = '/';
-        n += fmt_u64(line + n, c->w->nuvs + nn_uv_table_index(&c->uv, v, f->uv) + 1);
+        n += fmt_u64(line + n, c->uvbase + nn_uv_table_index(&c->uv, v, f->uv) + 1);
     }
     line[n++] = '\n';
-    nn_file_wrote(c->w->obj, (size_t)n);
+    wrote(c, (size_t)n);
 }
 
-static int put_faces(chunk *c, nn_error *err)
+static void put_faces(chunk *c)
 {
     const nn_mesh *m = c->m;
     int cur = -1; /* every object starts with its own usemtl */
@@ -227,12 +239,30 @@ static int put_faces(chunk *c, nn_error *err)
         const nn_face *f = &m->faces[i];
         if (f->material != cur) {
             cur = f->material;
-            if (note_material(c->w, m, cur)) return nn_error_set(err, "%s: out of memory", c->w->path);
             puts_(c, "usemtl ");
             puts_(c, m->materials[cur]);
             put(c, "\n", 1);
         }
         put_face(c, f);
+    }
+}
+
+static void put_chunk(chunk *c)
+{
+    put_object(c, c->m->name);
+    put_vertices(c);
+    put_texcoords(c);
+    put_faces(c);
+}
+
+/* The MTL lists materials in the order the faces first use them. */
+static int note_materials(nn_obj_writer *w, const nn_mesh *m, nn_error *err)
+{
+    int cur = -1;
+    for (size_t i = 0; i < m->nfaces; i++) {
+        if (m->faces[i].material == cur) continue;
+        cur = m->faces[i].material;
+        if (note_material(w, m, cur)) return nn_error_set(err, "%s: out of memory", w->path);
     }
     return 0;
 }
@@ -243,17 +273,64 @@ int nn_obj_write_mesh(nn_obj_writer *w, const nn_mesh *m, nn_error *err)
 {
     if (nn_file_check(w->obj, err)) return -1;
     if (m->nfaces == 0) return 0;
-    chunk c = {w, m, {0}, 0};
+    chunk c = {m, {0}, w->prec, w->nverts, w->nuvs, w->obj, NULL, 0};
     if (nn_uv_table_build(&c.uv, m)) return nn_error_set(err, "%s: out of memory", w->path);
-    put_object(&c, m->name);
-    put_vertices(&c);
-    put_texcoords(&c);
-    int rc = put_faces(&c, err);
+    put_chunk(&c);
     w->nverts += m->nverts;
     w->nuvs += c.uv.count;
     nn_uv_table_free(&c.uv);
-    return rc ? rc : nn_file_check(w->obj, err);
+    if (note_materials(w, m, err)) return -1;
+    return nn_file_check(w->obj, err);
 }
+
+/* ---- chunks formatted on the jobs' threads ------------------------------- */
+
+struct nn_obj_chunk {
+    chunk c;
+};
+
+nn_obj_chunk *nn_obj_chunk_new(const nn_mesh *m, int precision, uint64_t counts[NN_OBJ_COUNTS])
+{
+    nn_obj_chunk *oc = calloc(1, sizeof *oc);
+    if (!oc) return NULL;
+    oc->c.m = m;
+    oc->c.prec = precision;
+    if (m->nfaces && nn_uv_table_build(&oc->c.uv, m)) {
+        free(oc);
+        return NULL;
+    }
+    counts[0] = m->nfaces ? m->nverts : 0;
+    counts[1] = m->nfaces ? oc->c.uv.count : 0;
+    return oc;
+}
+
+int nn_obj_chunk_format(nn_obj_chunk *oc, const uint64_t before[NN_OBJ_COUNTS], nn_relay_pen *pen)
+{
+    chunk *c = &oc->c;
+    if (!c->m->nfaces) return 0;
+    c->vbase = before[0], c->uvbase = before[1];
+    c->pen = pen;
+    put_chunk(c);
+    return c->failed ? -1 : 0;
+}
+
+void nn_obj_chunk_free(nn_obj_chunk *oc)
+{
+    if (!oc) return;
+    nn_uv_table_free(&oc->c.uv);
+    free(oc);
+}
+
+int nn_obj_account(nn_obj_writer *w, const nn_mesh *m, const uint64_t counts[NN_OBJ_COUNTS], nn_error *err)
+{
+    w->nverts += counts[0];
+    w->nuvs += counts[1];
+    return note_materials(w, m, err);
+}
+
+nn_file *nn_obj_file(nn_obj_writer *w) { return w->obj; }
+
+int nn_obj_precision(const nn_obj_writer *w) { return w->prec; }
 
 static void put_rgb(nn_file *out, const char *key, const float rgb[3])
 {

@@ -12,7 +12,9 @@
 #include <stdint.h>
 
 #include "nn_error.h"
+#include "nn_file.h"
 #include "nn_mesh.h"
+#include "nn_relay.h"
 
 typedef struct nn_obj_writer nn_obj_writer;
 
@@ -22,6 +24,30 @@ nn_obj_writer *nn_obj_open(const char *path, int precision, nn_error *err);
 
 /* Appends a chunk. 0, or -1 with err set (I/O error). */
 int nn_obj_write_mesh(nn_obj_writer *w, const nn_mesh *m, nn_error *err);
+
+/* ---- Chunks formatted on the jobs' own threads, through an nn_relay on
+ * nn_obj_file(w): the same bytes as nn_obj_write_mesh, made in parallel. ---- */
+
+enum { NN_OBJ_COUNTS = NN_RELAY_COUNTS }; /* vertices, vt lines */
+
+typedef struct nn_obj_chunk nn_obj_chunk;
+
+/* Gets chunk m (which must outlive it) ready to format, on any thread, and
+ * tells what it adds to the file's counts. NULL when out of memory. */
+nn_obj_chunk *nn_obj_chunk_new(const nn_mesh *m, int precision, uint64_t counts[NN_OBJ_COUNTS]);
+
+/* Its text, with indices after `before` (the counts of every chunk before it
+ * in the file). 0, or -1 when the pen refused room. */
+int nn_obj_chunk_format(nn_obj_chunk *c, const uint64_t before[NN_OBJ_COUNTS], nn_relay_pen *pen);
+void nn_obj_chunk_free(nn_obj_chunk *c);
+
+/* What nn_obj_write_mesh does besides the text, for a chunk formatted through
+ * a relay: its materials for the MTL, and its counts. In file order, on the
+ * writer's thread. 0, or -1 with err set (out of memory). */
+int nn_obj_account(nn_obj_writer *w, const nn_mesh *m, const uint64_t counts[NN_OBJ_COUNTS], nn_error *err);
+
+nn_file *nn_obj_file(nn_obj_writer *w);
+int nn_obj_precision(const nn_obj_writer *w);
 
 /* Writes the MTL for every material seen, flushes, and renames both temporary
  * files into place. Frees w whatever happens; on failure nothing is left. */

@@ -62,6 +62,8 @@ nn_out_writer *nn_out_open(const char *path, int format, int precision, nn_error
     return w;
 }
 
+nn_obj_writer *nn_out_obj(nn_out_writer *w) { return w->format == NN_FORMAT_OBJ ? w->w.obj : NULL; }
+
 int nn_out_write_mesh(nn_out_writer *w, const nn_mesh *m, nn_error *err)
 {
     switch (w->format) {

@@ -11,6 +11,7 @@
 
 #include "nn_error.h"
 #include "nn_mesh.h"
+#include "nn_obj.h"
 #include "nn_render.h"
 
 enum nn_format { NN_FORMAT_OBJ = 0, NN_FORMAT_GLB = 1, NN_FORMAT_PLY = 2, NN_FORMATS = 3 };
@@ -35,6 +36,10 @@ nn_out_writer *nn_out_open(const char *path, int format, int precision, nn_error
 
 /* Appends a chunk. 0, or -1 with err set. */
 int nn_out_write_mesh(nn_out_writer *w, const nn_mesh *m, nn_error *err);
+
+/* The OBJ writer inside, for formatting chunks on many threads (nn_obj.h), or
+ * NULL for the formats that are written on one. */
+nn_obj_writer *nn_out_obj(nn_out_writer *w);
 
 /* Finishes and renames into place. Frees w whatever happens; on failure
  * nothing is left. */
