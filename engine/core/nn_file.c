@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "nn_fmt.h"
@@ -21,6 +22,7 @@ struct nn_file {
     char *tmp;   /* the temporary, until renamed into place; then NULL */
     int fd;      /* open on tmp, or -1 once closed */
     int werr;    /* errno of the first failed write, 0 while all is well */
+    int in_place; /* a device or a pipe: written as it is, with nothing to rename */
     char *buf;
     size_t len;
 };
@@ -121,6 +123,18 @@ char *nn_file_backup(const char *path, int *none)
 
 /* ---- opening and closing ------------------------------------------------- */
 
+/* A device or a pipe (say /dev/stdout, or a FIFO another program reads) has
+ * no contents to keep, and renaming a temporary onto it would replace the
+ * device itself with a plain file. */
+static int open_in_place(nn_file *f, const struct stat *st, nn_error *err)
+{
+    if (S_ISDIR(st->st_mode)) return nn_error_set(err, "%s: is a directory", f->path);
+    f->fd = open(f->path, O_WRONLY | O_CLOEXEC);
+    if (f->fd < 0) return nn_file_error(err, f->path, errno);
+    f->in_place = 1;
+    return 0;
+}
+
 nn_file *nn_file_open(const char *path, nn_error *err)
 {
     if (!path || !*path) return nn_error_set(err, "output: the path is empty"), NULL;
@@ -134,7 +148,9 @@ nn_file *nn_file_open(const char *path, nn_error *err)
         nn_file_abort(f);
         return nn_error_set(err, "%s: out of memory", path), NULL;
     }
-    if (create_temp(f, err)) {
+    struct stat st;
+    int special = stat(path, &st) == 0 && !S_ISREG(st.st_mode);
+    if (special ? open_in_place(f, &st, err) : create_temp(f, err)) {
         nn_file_abort(f);
         return NULL;
     }
@@ -241,6 +257,7 @@ int nn_file_close(nn_file *f, nn_error *err)
 
 int nn_file_install(nn_file *f, nn_error *err)
 {
+    if (f->in_place && f->fd < 0) return 0;
     if (!f->tmp || f->fd >= 0) return nn_error_set(err, "%s: not ready to install", f->path);
     if (rename(f->tmp, f->path) != 0) return nn_file_error(err, f->path, errno);
     free(f->tmp);

@@ -4,7 +4,10 @@
  * name, so it is on the same file system and rename(2) is atomic), buffered
  * write(2) that keeps the first error and drops the rest, and the rename into
  * place. A failed or abandoned output leaves nothing behind and never touches
- * an existing file. Errors read "<path>: <strerror>", naming the target.
+ * an existing file. A target that exists and is not a regular file (a device
+ * such as /dev/stdout or /dev/null, a FIFO) is written in place instead: there
+ * is no file to replace, and a rename would replace the device itself. Errors
+ * read "<path>: <strerror>", naming the target.
  *
  * One nn_file per thread; there is no shared state between them. */
 #ifndef NN_FILE_H

@@ -47,4 +47,15 @@ for frame in plate trench cube; do
   if "$OBJCHECK" "$WORK/$frame.obj" >"$WORK/check" 2>&1; then pass "objcheck $frame: $(head -1 "$WORK/check")"
   else fail "objcheck $frame: $(head -5 "$WORK/check")"; fi
 done
+# An output that is a pipe (or a device) is written in place, and stays what it was.
+mkfifo "$WORK/stats.json"
+cat "$WORK/stats.json" >"$WORK/piped.json" &
+reader=$!
+"$NURNIE" run plates "$FRAMES/plate.json" -o "$WORK/p.obj" -q --stats-json "$WORK/stats.json" || fail "--stats-json into a FIFO"
+wait "$reader"
+[ -p "$WORK/stats.json" ] && pass "a FIFO output is still a FIFO" || fail "the FIFO was replaced by a file"
+grep -q '"triangles"' "$WORK/piped.json" && pass "the JSON came through the FIFO" || fail "nothing came through the FIFO"
+mkdir -p "$WORK/adir.json"
+expect_exit 1 "directory output" -- "$NURNIE" run plates "$FRAMES/plate.json" -o "$WORK/p.obj" --stats-json "$WORK/adir.json" &&
+  stderr_has "is a directory" "directory output" && pass "a directory as an output is named as such"
 finish
