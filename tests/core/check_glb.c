@@ -395,11 +395,14 @@ START_TEST(open_and_commit_failures)
     ck_assert_ptr_null(nn_glb_open(in_tmp("no/such/dir.glb"), &err));
     ck_assert_ptr_nonnull(strstr(err.msg, "dir.glb"));
     ck_assert_ptr_null(nn_glb_open("", &err));
-    /* The target is a directory: the rename fails, nothing is left. */
-    ck_assert_int_eq(mkdir(in_tmp("d.glb"), 0755), 0);
+    /* A directory appears where the target goes: the rename fails, nothing
+     * is left; one there from the start is refused at once. */
     nn_mesh *m = sample_a();
     nn_glb_writer *w = nn_glb_open(in_tmp("d.glb"), &err);
     ck_assert_ptr_nonnull(w);
+    ck_assert_int_eq(mkdir(in_tmp("d.glb"), 0755), 0);
+    ck_assert_ptr_null(nn_glb_open(in_tmp("d.glb"), &err));
+    ck_assert_ptr_nonnull(strstr(err.msg, "d.glb: is a directory"));
     ck_assert_int_eq(nn_glb_write_mesh(w, m, &err), 0);
     ck_assert_int_eq(nn_glb_commit(w, &err), -1);
     ck_assert_ptr_nonnull(strstr(err.msg, "d.glb"));

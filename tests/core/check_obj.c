@@ -496,16 +496,16 @@ START_TEST(failed_flush_in_commit)
 }
 END_TEST
 
-/* The OBJ cannot be renamed into place (a directory is in the way) after the
- * MTL was: the old MTL comes back. */
+/* The OBJ cannot be renamed into place (a directory appeared in the way while
+ * it was written) after the MTL was: the old MTL comes back. */
 START_TEST(failed_rename_restores_mtl)
 {
-    ck_assert_int_eq(mkdir(in_tmp("ship.obj"), 0755), 0);
     spit(in_tmp("ship.mtl"), "old mtl\n");
     nn_mesh *m = mesh_a();
     nn_error err = {{0}};
     nn_obj_writer *w = nn_obj_open(in_tmp("ship.obj"), 6, &err);
     ck_assert_ptr_nonnull(w);
+    ck_assert_int_eq(mkdir(in_tmp("ship.obj"), 0755), 0);
     ck_assert_int_eq(nn_obj_write_mesh(w, m, &err), 0);
     ck_assert_int_eq(nn_obj_commit(w, &err), -1);
     ck_assert_ptr_nonnull(strstr(err.msg, "ship.obj: "));
@@ -516,7 +516,9 @@ START_TEST(failed_rename_restores_mtl)
     ck_assert_int_eq(count_hidden(), 0);
     /* With no MTL before, none is left after. */
     ck_assert_int_eq(unlink(in_tmp("ship.mtl")), 0);
+    ck_assert_int_eq(rmdir(in_tmp("ship.obj")), 0);
     w = nn_obj_open(in_tmp("ship.obj"), 6, &err);
+    ck_assert_int_eq(mkdir(in_tmp("ship.obj"), 0755), 0);
     ck_assert_int_eq(nn_obj_write_mesh(w, m, &err), 0);
     ck_assert_int_eq(nn_obj_commit(w, &err), -1);
     ck_assert_int_eq(access(in_tmp("ship.mtl"), F_OK), -1);
@@ -563,8 +565,9 @@ START_TEST(no_descriptor_leaks)
     ck_assert_int_eq(nn_obj_write_mesh(w, m, NULL), 0);
     ck_assert_int_eq(nn_obj_commit(w, NULL), 0);
     ck_assert_ptr_null(nn_obj_open(in_tmp("no/c.obj"), 3, NULL));
-    ck_assert_int_eq(mkdir(in_tmp("d.obj"), 0755), 0);
     w = nn_obj_open(in_tmp("d.obj"), 3, NULL);
+    ck_assert_int_eq(mkdir(in_tmp("d.obj"), 0755), 0);
+    ck_assert_ptr_null(nn_obj_open(in_tmp("d.obj"), 3, NULL));
     ck_assert_int_eq(nn_obj_write_mesh(w, m, NULL), 0);
     ck_assert_int_eq(nn_obj_commit(w, NULL), -1);
     ck_assert_int_eq(count_fds(), before);

@@ -195,10 +195,10 @@ START_TEST(open_and_commit_failures)
     nn_error err = {{0}};
     ck_assert_ptr_null(nn_ply_open(in_tmp("no/such/dir.ply"), &err));
     ck_assert_ptr_nonnull(strstr(err.msg, "dir.ply"));
-    ck_assert_int_eq(mkdir(in_tmp("d.ply"), 0755), 0);
     nn_mesh *m = sample_b();
     nn_ply_writer *w = nn_ply_open(in_tmp("d.ply"), &err);
     ck_assert_ptr_nonnull(w);
+    ck_assert_int_eq(mkdir(in_tmp("d.ply"), 0755), 0); /* in the way of the rename */
     ck_assert_int_eq(nn_ply_write_mesh(w, m, &err), 0);
     ck_assert_int_eq(nn_ply_commit(w, &err), -1);
     ck_assert_ptr_nonnull(strstr(err.msg, "d.ply"));
