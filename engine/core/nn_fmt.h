@@ -8,7 +8,14 @@
 /* Writes x with `prec` decimals (0..9), trailing zeros trimmed (and the point
  * when nothing follows it), "-0" written as "0". `buf` needs 32 bytes; values
  * beyond 1e15 in magnitude or non-finite fall back to "%.*g". Returns the length
- * (no terminating NUL is counted, one is written). */
+ * (no terminating NUL is counted, one is written). Bytes of `buf` after the NUL
+ * may be overwritten too (never past the 32): the fast paths store whole words.
+ *
+ * Rounding is half away from zero of the fraction x - trunc(x) scaled by
+ * 10^prec in double arithmetic. For floats converted to double that product is
+ * exact, so the result is the exactly rounded decimal; for other doubles within
+ * an ulp of a tie it may land on the other side of it (0.33499999999999996 at
+ * 2 decimals gives 0.34), still within the round-trip bound plus float noise. */
 int nn_fmt_fixed(char *buf, double x, int prec);
 
 #endif
