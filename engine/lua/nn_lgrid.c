@@ -1,14 +1,21 @@
-/* nurnie.Grid: a node's grid of cells and its pattern cells, seen from Lua.
+/* nurnie.Grid: a node's grid of cells and its pattern cells, seen from Lua;
+ * and nurnie.shared_sides, which sub-panels of the grid meet along a whole side.
  * Indices are 1-based here and 0-based in the core; rects are {u0, v0, u1, v1}. */
 #include <limits.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include <lauxlib.h>
 
 #include "nn_grid.h"
 #include "nn_lgrid.h"
+#include "nn_lua.h"
 #include "nn_sandbox.h"
 
 #define MAX_SHAPE 64
+#define EDGES_BOX_MT "nurnie.EdgesBox"
 
 typedef struct lgrid {
     nn_grid *g;
@@ -225,6 +232,171 @@ static int grid_tostring(lua_State *L)
     return 1;
 }
 
+/* ---- sub-panels that share a whole side --------------------------------- */
+
+/* Two edges meet when their coordinates round to the same millionth of a unit
+ * (so that rounding in the split cannot part them); a rect shares a whole side
+ * of another when its span along that side covers the other's to SPAN_EPS. */
+#define EDGE_STEPS 1e6
+#define SPAN_EPS 1e-7
+#define MAX_COORD 1e12 /* keys stay integers that a double and an int64 hold exactly */
+
+/* The sides u0, u1, v0, v1 of a rect (slots 0..3 of {u0, v0, u1, v1}): the
+ * slot of the side's coordinate, the slot the edge of a rect across it has
+ * there, and the slots of the span along it. */
+static const int SIDE_AT[4] = {0, 2, 1, 3}, SIDE_FACING[4] = {2, 0, 3, 1};
+static const int SIDE_LO[4] = {1, 1, 0, 0}, SIDE_HI[4] = {3, 3, 2, 2};
+
+/* Every edge of every rect (edge e = slot * n + rect), chained by slot and
+ * key in a hash table, each chain in rect order. The arrays are one block,
+ * which a to-be-closed box owns while Lua reads the rects and takes the
+ * answers (either can raise). */
+typedef struct edge_table {
+    int n;
+    double *r;     /* r[4 * i + slot]: the rects' coordinates */
+    double *key;   /* key[e]: the edge's coordinate in millionths, rounded */
+    int *next;     /* next[e]: the chain's next edge + 1, or 0 */
+    int *head;     /* head[b]: the first edge + 1 of the chain in bucket b, or 0 */
+    uint32_t mask; /* buckets - 1 (a power of two, more than the edges) */
+} edge_table;
+
+static int edges_box_close(lua_State *L)
+{
+    void **box = luaL_checkudata(L, 1, EDGES_BOX_MT);
+    free(*box); /* idempotent: __close and then __gc both come here */
+    *box = NULL;
+    return 0;
+}
+
+static double edge_key(double x)
+{
+    return floor(x * EDGE_STEPS + 0.5);
+}
+
+/* The bucket of the chain of edges of `slot` with `key` (empty if none). */
+static uint32_t edge_bucket(const edge_table *t, int slot, double key)
+{
+    uint64_t h = ((uint64_t)(int64_t)key * 4 + (uint64_t)slot) * UINT64_C(0x9E3779B97F4A7C15);
+    uint32_t b = (uint32_t)(h >> 32) & t->mask;
+    int first = slot * t->n, end = first + t->n; /* the edges of `slot` */
+    while (t->head[b]) {
+        int e = t->head[b] - 1;
+        if (e >= first && e < end && t->key[e] == key) break;
+        b = (b + 1) & t->mask;
+    }
+    return b;
+}
+
+/* Rect k of the list at arg into q (as nn_check_rect, but read in one go:
+ * this runs for every sub-panel of a ship). */
+static void read_rect(lua_State *L, int arg, lua_Integer k, double q[4])
+{
+    int ok = lua_rawgeti(L, arg, k) == LUA_TTABLE;
+    for (int i = 0; i < 4 && ok; i++) {
+        lua_rawgeti(L, -1 - i, i + 1);
+        q[i] = lua_tonumberx(L, -1, &ok);
+        ok = ok && fabs(q[i]) <= MAX_COORD;
+    }
+    if (!ok || !(q[0] < q[2] && q[1] < q[3]))
+        luaL_argerror(L, arg, lua_pushfstring(L, "rect %I must be {u0, v0, u1, v1} with u0 < u1 and v0 < v1, "
+                                                 "four numbers within 1e12", k));
+    lua_pop(L, 5);
+}
+
+/* The rects of the list at arg, their edges chained; the box that owns the
+ * arrays is left on the stack, to be closed. */
+static void edge_table_build(lua_State *L, int arg, edge_table *t)
+{
+    luaL_checktype(L, arg, LUA_TTABLE);
+    lua_Unsigned n = lua_rawlen(L, arg);
+    luaL_argcheck(L, n <= INT_MAX / 16, arg, "too many rects");
+    size_t buckets = 16; /* more than the edges, so that a probe always ends */
+    while (buckets < 8 * n) buckets *= 2;
+    size_t edges = 4 * (size_t)n;
+    void **box = lua_newuserdatauv(L, sizeof *box, 0);
+    *box = NULL;
+    luaL_setmetatable(L, EDGES_BOX_MT);
+    lua_toclose(L, -1);
+    char *p = *box = malloc(edges * (2 * sizeof(double) + sizeof(int)) + buckets * sizeof(int));
+    if (!p) luaL_error(L, "not enough memory");
+    t->n = (int)n;
+    t->r = (double *)p;
+    t->key = t->r + edges;
+    t->next = (int *)(t->key + edges);
+    t->head = t->next + edges;
+    t->mask = (uint32_t)(buckets - 1);
+    memset(t->head, 0, buckets * sizeof(int));
+    for (int i = 0; i < t->n; i++) {
+        double *q = t->r + 4 * (size_t)i;
+        read_rect(L, arg, i + 1, q);
+        for (int slot = 0; slot < 4; slot++) t->key[(size_t)slot * n + (size_t)i] = edge_key(q[slot]);
+    }
+    /* Pushed at the front from the last rect down, each chain runs in rect order. */
+    for (int slot = 0; slot < 4; slot++)
+        for (int i = t->n - 1; i >= 0; i--) {
+            int e = slot * t->n + i;
+            uint32_t b = edge_bucket(t, slot, t->key[e]);
+            t->next[e] = t->head[b];
+            t->head[b] = e + 1;
+        }
+}
+
+/* The first rect (0-based) across side s of rect i that spans that whole side, or -1. */
+static int edge_across(const edge_table *t, int i, int s)
+{
+    int facing = SIDE_FACING[s], lo = SIDE_LO[s], hi = SIDE_HI[s];
+    const double *a = t->r + 4 * (size_t)i;
+    uint32_t b = edge_bucket(t, facing, t->key[SIDE_AT[s] * t->n + i]);
+    for (int c = t->head[b]; c; c = t->next[c - 1]) {
+        int j = c - 1 - facing * t->n;
+        const double *q = t->r + 4 * (size_t)j;
+        if (q[lo] <= a[lo] + SPAN_EPS && q[hi] >= a[hi] - SPAN_EPS) return j;
+    }
+    return -1;
+}
+
+/* Query m of the optional list of indices at arg (0-based), or m itself. */
+static int query_index(lua_State *L, int arg, int m, int n)
+{
+    if (lua_isnil(L, arg)) return m;
+    lua_rawgeti(L, arg, m + 1);
+    int ok;
+    lua_Integer i = lua_tointegerx(L, -1, &ok);
+    lua_pop(L, 1);
+    if (!ok || i < 1 || i > n)
+        luaL_argerror(L, arg, lua_pushfstring(L, "entry %d must be an index of rects, 1 to %d", m + 1, n));
+    return (int)(i - 1);
+}
+
+/* nurnie.shared_sides(rects [, which]) -> four lists, for the sides u0, u1, v0,
+ * v1: entry m of list s is the index of the first rect whose opposite edge lies
+ * along side s of rect which[m] (of rects[m] without `which`) and that spans
+ * all of it, or false. */
+static int nurnie_shared_sides(lua_State *L)
+{
+    lua_settop(L, 2); /* the box goes above the arguments */
+    if (!lua_isnil(L, 2)) luaL_checktype(L, 2, LUA_TTABLE);
+    edge_table t;
+    edge_table_build(L, 1, &t);
+    lua_Unsigned nq = lua_isnil(L, 2) ? (lua_Unsigned)t.n : lua_rawlen(L, 2);
+    luaL_argcheck(L, nq <= INT_MAX / 4, 2, "too many indices");
+    int queries = (int)nq;
+    nn_sandbox_charge(L, 16 * ((uint64_t)t.n + (uint64_t)queries));
+    lua_createtable(L, 4, 0);
+    for (int s = 0; s < 4; s++) lua_createtable(L, queries, 0);
+    for (int m = 0; m < queries; m++) {
+        int i = query_index(L, 2, m, t.n);
+        for (int s = 0; s < 4; s++) {
+            int j = edge_across(&t, i, s);
+            if (j >= 0) lua_pushinteger(L, j + 1);
+            else lua_pushboolean(L, 0);
+            lua_rawseti(L, -5 + s, m + 1);
+        }
+    }
+    for (int s = 3; s >= 0; s--) lua_rawseti(L, -2 - s, s + 1);
+    return 1;
+}
+
 static const luaL_Reg grid_methods[] = {
     {"size", grid_size},           {"cell_size", grid_cell_size}, {"cell", grid_cell},
     {"is_edge", grid_is_edge},     {"is_pattern", grid_is_pattern}, {"can_stamp", grid_can_stamp},
@@ -248,6 +420,14 @@ void nn_open_grid(lua_State *L)
 void nn_lgrid_register(lua_State *L, int module_index)
 {
     module_index = lua_absindex(L, module_index);
+    luaL_newmetatable(L, EDGES_BOX_MT);
+    lua_pushcfunction(L, edges_box_close);
+    lua_setfield(L, -2, "__close");
+    lua_pushcfunction(L, edges_box_close);
+    lua_setfield(L, -2, "__gc");
+    lua_pop(L, 1);
     lua_pushcfunction(L, nurnie_grid);
     lua_setfield(L, module_index, "grid");
+    lua_pushcfunction(L, nurnie_shared_sides);
+    lua_setfield(L, module_index, "shared_sides");
 }

@@ -77,6 +77,15 @@ function nurnie.split(rect, params, rng) end
 ---@return nurnie.Rect[] partner
 function nurnie.split_pair(rect, params, rng) end
 
+---Which rectangle shares each whole side of each rectangle (paper §3.3, for the wedges): four
+---lists, for the sides u0, u1, v0, v1; entry m of list s is the index in `rects` of the first
+---rectangle whose opposite edge lies along side s of `rects[which[m]]` (coordinates equal to a
+---millionth) and that spans all of it, or false. Without `which`, for every rectangle.
+---@param rects nurnie.Rect[]
+---@param which? integer[] indices into `rects`
+---@return (integer|false)[][]
+function nurnie.shared_sides(rects, which) end
+
 ---The planar map (doubly-connected edge list) of rectangles that tile a rectangle (paper §3.5).
 ---@param rects nurnie.Rect[]
 ---@return nurnie.PlanarMap

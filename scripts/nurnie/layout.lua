@@ -63,7 +63,9 @@ function layout.pattern(ctx)
 end
 
 local function add_panels(side, cell, rects)
-  for _, r in ipairs(rects) do side.panels[#side.panels + 1] = { rect = r, cell = cell, blocked = false } end
+  local panels = side.panels
+  local n = #panels
+  for k = 1, #rects do panels[n + k] = { rect = rects[k], cell = cell, blocked = false } end
 end
 
 --- Phase: every other cell split into sub-panels; a pair's cells together, each
@@ -135,12 +137,14 @@ end
 --- Phase: the layout handed to the engine, for --layout and --dump-layout.
 function layout.record(ctx)
   for _, side in ipairs(ctx.sides) do
-    local next_panel, panels = 1, side.panels
+    local record, panels, next_panel = side.record, side.panels, 1
     for _, cell in ipairs(ctx.cells) do
-      side.record:cell(cell.rect, cell.pattern, cell.edge, cell.mask or 0)
-      while panels[next_panel] and panels[next_panel].cell == cell do
-        side.record:panel(panels[next_panel].rect, panels[next_panel].blocked)
+      record:cell(cell.rect, cell.pattern, cell.edge, cell.mask or 0)
+      local panel = panels[next_panel]
+      while panel and panel.cell == cell do
+        record:panel(panel.rect, panel.blocked)
         next_panel = next_panel + 1
+        panel = panels[next_panel]
       end
     end
   end

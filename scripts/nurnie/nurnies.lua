@@ -13,17 +13,14 @@ local pipes = require "nurnie.pipes"
 
 local nurnies = {}
 
-local EPS = 1e-7
 local PRIMITIVES = { cylinder = true, pyramid = true, cone = true }
 
-local function width(r) return r[3] - r[1] end
-local function depth(r) return r[4] - r[2] end
+-- The phases run for every sub-panel of a ship, so the loops over panels
+-- count up rather than call ipairs, and rects {u0, v0, u1, v1} are measured
+-- in place (r[3] - r[1] is the width).
+local floor, min, sqrt = math.floor, math.min, math.sqrt
 
-local function place(panel, kind, rect, height, extra)
-  panel.nurnie = { kind = kind, rect = rect, height = height }
-  for k, v in pairs(extra or {}) do panel.nurnie[k] = v end
-end
-
+-- A panel that can still take a nurnie.
 local function free(panel)
   return not panel.blocked and not panel.nurnie
 end
@@ -32,51 +29,32 @@ end
 --- a draw from cuboid_height.
 function nurnies.cuboids(ctx)
   local p, rng = ctx.params, ctx:stream("cuboids")
+  local fraction, heights = p.cuboid_fraction, p.cuboid_height
   for _, side in ipairs(ctx.sides) do
-    for _, panel in ipairs(side.panels) do
-      if free(panel) and rng:chance(p.cuboid_fraction) then
-        place(panel, "cuboid", panel.rect, rng:range(p.cuboid_height))
+    local panels = side.panels
+    for i = 1, #panels do
+      local panel = panels[i]
+      if free(panel) and rng:chance(fraction) then
+        panel.nurnie = { kind = "cuboid", rect = panel.rect, height = rng:range(heights) }
       end
     end
   end
 end
 
--- Panels by the coordinate of each of their four edges, to find neighbours.
-local function edge_index(panels)
-  local index = { {}, {}, {}, {} }
-  for _, panel in ipairs(panels) do
-    for k = 1, 4 do
-      local key = string.format("%.6f", panel.rect[k])
-      local list = index[k][key] or {}
-      list[#list + 1] = panel
-      index[k][key] = list
-    end
-  end
-  return index
-end
-
--- The four sides of a rectangle: the edge coordinate's slot, the opposite slot
--- a neighbour has there, the span's slots, and the wedge's high side there.
+-- The four sides of a cuboid, in the order nurnie.shared_sides answers for
+-- them: the slots of the span along the side, and the high side of a wedge
+-- beyond it (the one against the cuboid).
 local SIDES = {
-  { at = 1, facing = 3, span = { 2, 4 }, high = "u1" }, -- the u0 side: a neighbour ends at u0
-  { at = 3, facing = 1, span = { 2, 4 }, high = "u0" }, -- the u1 side
-  { at = 2, facing = 4, span = { 1, 3 }, high = "v1" }, -- the v0 side
-  { at = 4, facing = 2, span = { 1, 3 }, high = "v0" }, -- the v1 side
+  { lo = 2, hi = 4, high = "u1" }, -- the u0 side: the wedge's u1 edge meets it
+  { lo = 2, hi = 4, high = "u0" }, -- the u1 side
+  { lo = 1, hi = 3, high = "v1" }, -- the v0 side
+  { lo = 1, hi = 3, high = "v0" }, -- the v1 side
 }
-
--- The neighbour that shares this whole side of r, if there is one.
-function nurnies.neighbour(index, r, side)
-  local key = string.format("%.6f", r[side.at])
-  local a, b = side.span[1], side.span[2]
-  for _, q in ipairs(index[side.facing][key] or {}) do
-    if q.rect[a] <= r[a] + EPS and q.rect[b] >= r[b] - EPS then return q end
-  end
-end
 
 -- The strip of q that lines up with side `side` of the cuboid's rect r.
 local function wedge_rect(q, r, side)
-  local w = { q.rect[1], q.rect[2], q.rect[3], q.rect[4] }
-  w[side.span[1]], w[side.span[2]] = r[side.span[1]], r[side.span[2]]
+  local w = { q[1], q[2], q[3], q[4] }
+  w[side.lo], w[side.hi] = r[side.lo], r[side.hi]
   return w
 end
 
@@ -84,17 +62,27 @@ end
 --- sub-panel, with probability wedge_chance a wedge in that neighbour that
 --- starts at the cuboid's height and drops to the surface, lined up with it.
 function nurnies.wedges(ctx)
-  local p, rng = ctx.params, ctx:stream("wedges")
+  local rng, chance = ctx:stream("wedges"), ctx.params.wedge_chance
   for _, side in ipairs(ctx.sides) do
-    local index = edge_index(side.panels)
-    for _, panel in ipairs(side.panels) do
-      local n = panel.nurnie
-      if n and n.kind == "cuboid" then
-        for _, s in ipairs(SIDES) do
-          local q = nurnies.neighbour(index, panel.rect, s)
-          if q and free(q) and rng:chance(p.wedge_chance) then
-            place(q, "wedge", wedge_rect(q, panel.rect, s), n.height, { high = s.high, against = panel })
-          end
+    local panels, rects, cuboids = side.panels, {}, {}
+    for i = 1, #panels do
+      local panel = panels[i]
+      rects[i] = panel.rect
+      if panel.nurnie and panel.nurnie.kind == "cuboid" then cuboids[#cuboids + 1] = i end
+    end
+    -- The panel that shares each whole side of each cuboid, found by the
+    -- engine for all of them at once: searching an index of edges in Lua, side
+    -- by side, took most of the phase.
+    local shared = nurnie.shared_sides(rects, cuboids)
+    for c, i in ipairs(cuboids) do
+      local panel = panels[i]
+      for k = 1, 4 do
+        local j = shared[k][c]
+        local q = j and panels[j]
+        if q and free(q) and rng:chance(chance) then
+          local s = SIDES[k]
+          q.nurnie = { kind = "wedge", rect = wedge_rect(q.rect, panel.rect, s), height = panel.nurnie.height,
+                       high = s.high, against = panel }
         end
       end
     end
@@ -102,39 +90,42 @@ function nurnies.wedges(ctx)
 end
 
 local function inset(r, d)
-  d = math.min(d, 0.45 * width(r), 0.45 * depth(r))
+  d = min(d, 0.45 * (r[3] - r[1]), 0.45 * (r[4] - r[2]))
   return { r[1] + d, r[2] + d, r[3] - d, r[4] - d }
 end
 
 -- Copies along the long side when the footprint is more than twice as long as
 -- it is wide, each roughly square.
 function nurnies.row(r)
-  local w, d = width(r), depth(r)
-  if math.max(w, d) <= 2 * math.min(w, d) then return { r } end
-  local n = math.floor(math.max(w, d) / math.min(w, d) + 0.5)
+  local w, d = r[3] - r[1], r[4] - r[2]
+  local long, short = w, d
+  if d > w then long, short = d, w end
+  if long <= 2 * short then return { r } end
+  local n = floor(long / short + 0.5)
   local rects = {}
   for i = 0, n - 1 do
     if w > d then
-      rects[#rects + 1] = { r[1] + w * i / n, r[2], r[1] + w * (i + 1) / n, r[4] }
+      rects[i + 1] = { r[1] + w * i / n, r[2], r[1] + w * (i + 1) / n, r[4] }
     else
-      rects[#rects + 1] = { r[1], r[2] + d * i / n, r[3], r[2] + d * (i + 1) / n }
+      rects[i + 1] = { r[1], r[2] + d * i / n, r[3], r[2] + d * (i + 1) / n }
     end
   end
   return rects
 end
 
-local function fill_part(ctx, panel, rect, rng, parts)
-  local part = nurnie.part(rng:pick(parts))
+local function fill_part(p, panel, rect, rng, parts)
+  local part = rng:pick(parts)
   local copies = nurnies.row(rect)
-  local unit = math.sqrt(width(copies[1]) * depth(copies[1]))
-  local height = math.min(part.aspect * unit * rng:range(0.8, 1.2), ctx.params.fill_max_height)
-  place(panel, "kitbash", rect, height, { part = part, copies = copies })
+  local c = copies[1]
+  local unit = sqrt((c[3] - c[1]) * (c[4] - c[2]))
+  local height = min(part.aspect * unit * rng:range(0.8, 1.2), p.fill_max_height)
+  panel.nurnie = { kind = "kitbash", rect = rect, height = height, part = part, copies = copies }
 end
 
-local function fill_primitive(ctx, panel, rect, rng, kinds)
-  local unit = math.min(width(rect), depth(rect))
-  local height = math.min(unit * rng:range(ctx.params.fill_height), ctx.params.fill_max_height)
-  place(panel, rng:pick(kinds), rect, height)
+local function fill_primitive(p, panel, rect, rng, kinds)
+  local unit = min(rect[3] - rect[1], rect[4] - rect[2])
+  local height = min(unit * rng:range(p.fill_height), p.fill_max_height)
+  panel.nurnie = { kind = rng:pick(kinds), rect = rect, height = height }
 end
 
 --- The primitives of fill_primitives ("cylinder, pyramid, cone"; a name may
@@ -163,24 +154,32 @@ end
 --- when ""), but none with a tag of kitbash_exclude (tags separated by commas).
 --- With `keep`, a tag of kitbash_exclude that is `keep` is not excluded.
 function nurnies.parts(p, keep)
+  -- Every job asks, so the engine lists the parts with each tag (reading
+  -- every part's own tags here was most of the cost).
   local excluded = {}
   for tag in p.kitbash_exclude:gmatch("[^,%s]+") do
-    if tag ~= keep then excluded[#excluded + 1] = tag end
+    if tag ~= keep then
+      for _, name in ipairs(nurnie.parts(tag)) do excluded[name] = true end
+    end
   end
   local list = {}
   for _, name in ipairs(nurnie.parts(p.kitbash_tag ~= "" and p.kitbash_tag or nil)) do
-    local part, ok = nurnie.part(name), true
-    for _, tag in ipairs(excluded) do ok = ok and not nurnies.has_tag(part, tag) end
-    if ok then list[#list + 1] = name end
+    if not excluded[name] then list[#list + 1] = name end
   end
   return list
+end
+
+-- How far a filled nurnie keeps from its plate's edges: the panel line, and a
+-- margin for the rivets when the plates are riveted.
+local function clearance(p)
+  local margin = p.rivet_spacing > 0 and 2.5 * p.rivet_size or 0
+  return p.plate_inset + margin
 end
 
 --- The room a filled nurnie takes on its plate: the plate's flat top, less a
 --- margin for the rivets when the plates are riveted.
 function nurnies.footprint(p, r)
-  local margin = p.rivet_spacing > 0 and 2.5 * p.rivet_size or 0
-  return inset(r, p.plate_inset + margin)
+  return inset(r, clearance(p))
 end
 
 --- Phase: every remaining unblocked sub-panel gets a primitive (one of
@@ -189,14 +188,20 @@ end
 --- wide go in a row of copies.
 function nurnies.fill(ctx)
   local p, rng = ctx.params, ctx:stream("fill")
-  local parts = p.kitbash_chance > 0 and nurnies.parts(p) or {}
-  local kinds = nurnies.primitives(p)
+  -- The parts themselves, looked up once for the job, not for every panel.
+  local parts = {}
+  if p.kitbash_chance > 0 then
+    for i, name in ipairs(nurnies.parts(p)) do parts[i] = nurnie.part(name) end
+  end
+  local kinds, room, kitbash = nurnies.primitives(p), clearance(p), #parts > 0
   for _, side in ipairs(ctx.sides) do
-    for _, panel in ipairs(side.panels) do
+    local panels = side.panels
+    for i = 1, #panels do
+      local panel = panels[i]
       if free(panel) then
-        local rect = nurnies.footprint(p, panel.rect)
-        if #parts > 0 and rng:chance(p.kitbash_chance) then fill_part(ctx, panel, rect, rng, parts)
-        else fill_primitive(ctx, panel, rect, rng, kinds) end
+        local rect = inset(panel.rect, room) -- its footprint (nurnies.footprint)
+        if kitbash and rng:chance(p.kitbash_chance) then fill_part(p, panel, rect, rng, parts)
+        else fill_primitive(p, panel, rect, rng, kinds) end
       end
     end
   end

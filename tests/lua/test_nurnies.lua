@@ -76,6 +76,76 @@ testing.each_panel(none, function(panel)
   assert(panel.nurnie.kind ~= "cuboid" and panel.nurnie.kind ~= "wedge" and panel.nurnie.kind ~= "kitbash")
 end)
 
+-- The neighbours that share a whole side (nurnie.shared_sides, which the wedges
+-- use): on hand-made rects, then against a search of every panel on layouts.
+local U0, U1, V0, V1 = 1, 2, 3, 4
+do
+  -- a | b under c, which spans both; d beside b, half as tall.
+  local a, b, c, d = { 0, 0, 1, 1 }, { 1, 0, 2, 1 }, { 0, 1, 2, 2 }, { 2, 0, 3, 0.5 }
+  local s = nurnie.shared_sides { a, b, c, d }
+  assert(s[U1][1] == 2 and s[U0][2] == 1, "a and b share a side")
+  assert(s[V1][1] == 3 and s[V1][2] == 3, "c spans the tops of a and of b")
+  assert(s[V0][3] == false, "neither a nor b spans the bottom of c")
+  assert(s[U1][4] == false and s[U0][4] == 2, "b spans d's side, d does not span b's")
+  assert(s[U1][2] == false, "d is shorter than b's side")
+  assert(s[U0][1] == false and s[V0][1] == false, "nothing beyond the edge")
+  -- Edges meet to a millionth; spans count to 1e-7.
+  s = nurnie.shared_sides { a, { 1 + 4e-7, 5e-8, 2, 1 - 5e-8 }, { 1 + 2e-6, 0, 2, 1 } }
+  assert(s[U1][1] == 2, "edges a fraction of a millionth apart meet")
+  assert(s[U0][3] == false, "edges two millionths apart do not")
+  -- `which` picks the rects asked about; the answers index all of them.
+  s = nurnie.shared_sides({ a, b, c, d }, { 4, 1 })
+  assert(#s[U0] == 2 and s[U0][1] == 2 and s[U1][2] == 2 and s[V1][2] == 3)
+  assert(#nurnie.shared_sides({})[1] == 0, "no rects, no answers")
+  assert(not pcall(nurnie.shared_sides, { a, { 1, 1, 0, 2 } }), "an inverted rect accepted")
+  assert(not pcall(nurnie.shared_sides, { a, "b" }), "a string accepted as a rect")
+  assert(not pcall(nurnie.shared_sides, { a }, { 2 }), "an index beyond the rects accepted")
+end
+
+-- The same as the wedges first found them, in Lua: edges indexed by their
+-- coordinate printed to six decimals, and the first panel there, in order,
+-- whose span covers the side to 1e-7.
+local AT, FACING, LO, HI = { 1, 3, 2, 4 }, { 3, 1, 4, 2 }, { 2, 2, 1, 1 }, { 4, 4, 3, 3 }
+local function edge_index(rects)
+  local index = { {}, {}, {}, {} }
+  for j, q in ipairs(rects) do
+    for k = 1, 4 do
+      local key = string.format("%.6f", q[k])
+      index[k][key] = index[k][key] or {}
+      table.insert(index[k][key], j)
+    end
+  end
+  return index
+end
+local function shared_in_lua(index, rects, i, s)
+  local r = rects[i]
+  for _, j in ipairs(index[FACING[s]][string.format("%.6f", r[AT[s]])] or {}) do
+    local q = rects[j]
+    if q[LO[s]] <= r[LO[s]] + 1e-7 and q[HI[s]] >= r[HI[s]] - 1e-7 then return j end
+  end
+  return false
+end
+local compared, found = 0, 0
+for seed = 1, 3 do
+  for _, ctx in ipairs(testing.run(imperial, TRENCH, seed, { "pipe_destinations=0" })) do
+    for _, side in ipairs(ctx.sides) do
+      local rects = {}
+      for i, panel in ipairs(side.panels) do rects[i] = panel.rect end
+      local shared, index = nurnie.shared_sides(rects), edge_index(rects)
+      for i = 1, #rects do
+        for s = 1, 4 do
+          local want = shared_in_lua(index, rects, i, s)
+          assert(shared[s][i] == want, string.format("panel %d side %d: %s, in Lua %s", i, s,
+            tostring(shared[s][i]), tostring(want)))
+          compared = compared + 1
+          if want then found = found + 1 end
+        end
+      end
+    end
+  end
+end
+assert(found > 0.3 * compared, "hardly any shared sides: " .. found .. " of " .. compared)
+
 -- Rows: exactly when one side is more than twice the other.
 assert(#nurnies.row { 0, 0, 2, 1 } == 1)
 assert(#nurnies.row { 0, 0, 2.01, 1 } == 2)
@@ -117,5 +187,5 @@ end
 for _, class in ipairs { "none", "one", "opposite", "adjacent", "three", "four" } do
   assert(classes_seen[class], "no hand-made grid has a '" .. class .. "' cell")
 end
-print(string.format("nurnies: ok (%d panels, %d cuboids, %d wedges, %d parts, %d rows)",
-  totals.free, totals.cuboids, totals.wedges, totals.parts, totals.rows))
+print(string.format("nurnies: ok (%d panels, %d cuboids, %d wedges, %d parts, %d rows; %d sides compared)",
+  totals.free, totals.cuboids, totals.wedges, totals.parts, totals.rows, compared))
