@@ -18,6 +18,9 @@ MIN=${3:-3}
 CORES=$(nproc)
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/nurnie-bench.XXXXXX")
 trap 'rm -rf "$WORK"' EXIT
+# Where the OBJ goes: BENCH_OUT=/dev/shm keeps a disk's writeback out of the
+# figures (while the OBJ fits in memory; 10^6 makes about 35 GB).
+OUT=${BENCH_OUT:-$WORK}
 TIME=/usr/bin/time
 [ -x "$TIME" ] || { echo "bench/scale.sh: needs GNU time (apt-get install time)" >&2; exit 1; }
 
@@ -36,14 +39,14 @@ frame() {
   }'
 }
 
-# One run; prints its row.
+# One run; prints its row, and keeps "size threads seconds sub-panels" in $WORK/walls.
 run() {
   label=$1 json=$2 threads=$3
-  obj="$WORK/ship.obj"
+  obj="$OUT/ship.obj"
   $TIME -f "%e %M" -o "$WORK/time" "$NURNIE" run imperial "$json" -o "$obj" --seed 1 --threads "$threads" \
     --stats 2>"$WORK/stats"
   bytes=$(stat -c %s "$obj")
-  rm -f "$obj" "$WORK/ship.mtl"
+  rm -f "$obj" "$OUT/ship.mtl"
   awk -v label="$label" -v threads="$threads" -v bytes="$bytes" '
     FILENAME ~ /time$/ { wall = $1; rss = $2 / 1024; next }
     /triangles \(/ { tri = $4; panels = $8 }
@@ -66,10 +69,11 @@ run() {
       limit = write > 0 ? mb / write : 0
       share = limit > 0 ? 100 * (mb / wall) / limit : 0
       lp = (layout + place) > 0 ? panels / (layout + place) : 0
+      printf "%s %d %.3f %d\n", label, threads, wall, panels >> walls
       printf "%-6s %2d %9d %11d %8.2f %10.0f %11.0f %7.0f %7.0f %6.0f | %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f | %7.0f %5.0f%% %9.0f\n",
         label, threads, panels, tri, wall, panels / wall, tri / wall, mb, mb / wall, rss,
         layout, place, rules, pipes, mesh, write, limit, share, lp
-    }' "$WORK/time" "$WORK/stats"
+    }' walls="$WORK/walls" "$WORK/time" "$WORK/stats"
 }
 
 echo "imperial, end to end (OBJ written to a file and removed); phase seconds are summed over jobs"
@@ -90,3 +94,20 @@ while [ "$exp" -le "$MAX" ]; do
   [ "$CORES" -gt 1 ] && run "1e$exp" "$WORK/frame.json" "$CORES"
   exp=$((exp + 1))
 done
+
+# Beside the table: the threads' speed-up at each size, and how the time grows
+# with ten times the sub-panels.
+awk -v cores="$CORES" '
+  { wall[$1 " " $2] = $3; panels[$1] = $4; if (!($1 in seen)) { seen[$1] = 1; order[n++] = $1 } }
+  END {
+    for (i = 0; i < n; i++) {
+      s = order[i]
+      if (cores > 1 && (s " " cores) in wall && wall[s " " cores] > 0)
+        printf "%s: %d threads %.2fx one\n", s, cores, wall[s " 1"] / wall[s " " cores]
+    }
+    for (i = 1; i < n; i++) {
+      a = order[i - 1]; b = order[i]
+      if (wall[a " 1"] > 0 && panels[a] > 0)
+        printf "%s -> %s: %.1fx the sub-panels in %.1fx the time (one thread)\n", a, b, panels[b] / panels[a], wall[b " 1"] / wall[a " 1"]
+    }
+  }' "$WORK/walls"
