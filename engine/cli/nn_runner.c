@@ -11,10 +11,11 @@
 
 enum { EXIT_INTERNAL = 1 };
 
-/* The OBJ text held for jobs whose turn to be written has not come: enough
- * for a worker to format most of a large job ahead (a 76 x 76 mirror pair of
- * imperial makes about 70 MB), little beside the meshes in flight. */
-#define RELAY_BUDGET ((size_t)64 << 20)
+/* The OBJ text held for jobs whose turn to be written has not come. Measured
+ * on 2 threads at 10^5 sub-panels (mirror pairs of about 70 MB of text each):
+ * 16, 32, 64 and 96 MiB ran in 4.32, 4.23, 4.30 and 5.01 s with peaks of 98,
+ * 115, 144 and 160 MB; past a point, holding more only costs memory. */
+#define RELAY_BUDGET ((size_t)32 << 20)
 
 typedef struct run_state {
     const nn_run_config *cfg;
