@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "nn_fmt.h"
+#include "nn_writeback.h"
 
 /* Big enough that an output of many megabytes costs a few hundred write(2)
  * calls, small enough to keep one per thread. */
@@ -23,6 +24,7 @@ struct nn_file {
     int fd;      /* open on tmp, or -1 once closed */
     int werr;    /* errno of the first failed write, 0 while all is well */
     int in_place; /* a device or a pipe: written as it is, with nothing to rename */
+    nn_writeback wb;
     char *buf;
     size_t len;
 };
@@ -185,10 +187,17 @@ static int write_all(int fd, const char *p, size_t n)
     return 0;
 }
 
+static int write_out(nn_file *f, const char *p, size_t n)
+{
+    int e = write_all(f->fd, p, n);
+    if (!e && !f->in_place) nn_writeback_wrote(&f->wb, f->fd, n);
+    return e;
+}
+
 /* The first failure sticks in werr; later output is dropped. */
 static void flush(nn_file *f)
 {
-    if (!f->werr && f->len) f->werr = write_all(f->fd, f->buf, f->len);
+    if (!f->werr && f->len) f->werr = write_out(f, f->buf, f->len);
     f->len = 0;
 }
 
@@ -201,7 +210,7 @@ void nn_file_put(nn_file *f, const char *s, size_t n)
     }
     if (f->len + n > NN_FILE_BUF) flush(f);
     if (n > NN_FILE_BUF) {
-        if (!f->werr) f->werr = write_all(f->fd, s, n);
+        if (!f->werr) f->werr = write_out(f, s, n);
         return;
     }
     memcpy(f->buf + f->len, s, n);
