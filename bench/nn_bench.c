@@ -9,9 +9,11 @@
 
 #include "nn_frame.h"
 #include "nn_job.h"
+#include "nn_part.h"
 #include "nn_planar.h"
 #include "nn_rng.h"
 #include "nn_split.h"
+#include "nn_tiling.h"
 
 #ifndef NN_SOURCE_DIR
 #define NN_SOURCE_DIR "."
@@ -94,7 +96,9 @@ static void layout_row(const nn_run_config *cfg, const char *label, int count, d
 {
     char *text = grid_frame(count, side);
     nn_error err;
-    nn_frame *f = text ? nn_frame_parse(text, strlen(text), label, &err) : NULL;
+    /* Cut into tiles as `nurnie run` does by default: a node in one piece
+     * (--tile 0) is bound by memory, its Lua heap far beyond the caches. */
+    nn_frame *f = text ? nn_frame_parse_tiled(text, strlen(text), label, NN_DEFAULT_TILE, &err) : NULL;
     free(text);
     if (!f) {
         fprintf(stderr, "nn_bench: %s: %s\n", label, text ? err.msg : "out of memory");
@@ -170,6 +174,36 @@ static void pipes_rows(int quick)
     printf("time ratio %.2f for 10x the sub-panels (n log n predicts %.2f, linear 10)\n", t2 / t1, nlogn);
 }
 
+static void print_header(void)
+{
+    printf("%-24s %6s %10s %9s %12s %12s %9s\n", "frame", "nodes", "sub-panels", "seconds", "panels/s",
+           "baseline/s", "ratio");
+}
+
+/* The same frames through layout and placement (cuboids, wedges, kitbash and
+ * primitive fill) with the built-in parts, each job's output discarded. */
+static void place_rows(nn_run_config *cfg, int quick)
+{
+    char style[4096], parts[4096];
+    snprintf(style, sizeof style, "%s/bench/place.lua", NN_SOURCE_DIR);
+    snprintf(parts, sizeof parts, "%s/kitbash", NN_SOURCE_DIR);
+    const char *dirs[] = {parts};
+    nn_error err;
+    nn_kitbash *kb = nn_kitbash_load(dirs, 1, &err);
+    if (!kb) {
+        fprintf(stderr, "nn_bench: %s\n", err.msg);
+        return;
+    }
+    nn_run_config c = *cfg;
+    c.style_path = style;
+    c.kitbash = kb;
+    printf("\nlayout and placement (the above, then cuboids, wedges, fill), 1 thread\n");
+    print_header();
+    layout_row(&c, "one large node, tiled", 1, quick ? 400 : 1600);
+    layout_row(&c, "many nodes (pairs)", quick ? 40 : 400, 96);
+    nn_kitbash_free(kb);
+}
+
 int main(int argc, char **argv)
 {
     int quick = argc > 1 && !strcmp(argv[1], "--quick");
@@ -180,10 +214,10 @@ int main(int argc, char **argv)
     const char *packs[] = {rules};
     nn_run_config cfg = {.style_path = style, .scripts_dir = scripts, .pack_dirs = packs, .npacks = 1, .seed = 1};
     printf("layout (grid, pattern cells, sub-panels, seams), 1 thread; baseline: allocating as many rectangles\n");
-    printf("%-24s %6s %10s %9s %12s %12s %9s\n", "frame", "nodes", "sub-panels", "seconds", "panels/s",
-           "baseline/s", "ratio");
-    layout_row(&cfg, "one large node", 1, quick ? 400 : 1600);
+    print_header();
+    layout_row(&cfg, "one large node, tiled", 1, quick ? 400 : 1600);
     layout_row(&cfg, "many nodes (pairs)", quick ? 40 : 400, 96);
+    place_rows(&cfg, quick);
     pipes_rows(quick);
     return 0;
 }
