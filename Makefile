@@ -65,7 +65,7 @@ kitbash: build
 bench: build
 	./$(BUILD)/nn_bench
 	@echo
-	sh bench/scale.sh ./$(BUILD)/nurnie $(BENCH_MAX)
+	BENCH_OUT=$(BENCH_OUT) sh bench/scale.sh ./$(BUILD)/nurnie $(BENCH_MAX)
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
