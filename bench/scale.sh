@@ -76,6 +76,26 @@ run() {
     }' walls="$WORK/walls" "$WORK/time" "$WORK/stats"
 }
 
+# Layout and placement alone (bench/place.lua: imperial's values, no mesh made
+# or written), one thread: sub-panels per second of the phases' own seconds,
+# and of the whole run with its Lua states and frame. Kept for the end.
+place() {
+  label=$1 json=$2
+  $TIME -f "%e" -o "$WORK/time" "$NURNIE" run "$(dirname "$0")/place.lua" "$json" -o "$OUT/place.obj" --seed 1 \
+    --threads 1 --stats 2>"$WORK/stats"
+  rm -f "$OUT/place.obj" "$OUT/place.mtl"
+  awk -v label="$label" '
+    FILENAME ~ /time$/ { wall = $1; next }
+    /triangles \(/ { panels = $8 }
+    /seconds by phase/ {
+      sub(/.*jobs\):/, "")
+      n = split($0, parts, ",")
+      for (i = 1; i <= n; i++) { split(parts[i], kv, " "); if (kv[1] != "write") phases += kv[2] }
+    }
+    END { printf "%-6s %9d sub-panels: phases %.3f s, %.0f/s; whole run %.2f s, %.0f/s\n", label, panels, phases, panels / phases, wall, panels / wall }
+  ' "$WORK/time" "$WORK/stats" >> "$WORK/place"
+}
+
 echo "imperial, end to end (OBJ written to a file and removed); phase seconds are summed over jobs"
 printf "%-6s %2s %9s %11s %8s %10s %11s %7s %7s %6s | %6s %6s %6s %6s %6s %6s | %7s %6s %9s\n" \
   size thr sub-panels triangles seconds panels/s tris/s MB MB/s RSS_MB \
@@ -92,8 +112,13 @@ while [ "$exp" -le "$MAX" ]; do
   frame "$count" "$side" > "$WORK/frame.json"
   run "1e$exp" "$WORK/frame.json" 1
   [ "$CORES" -gt 1 ] && run "1e$exp" "$WORK/frame.json" "$CORES"
+  place "1e$exp" "$WORK/frame.json"
   exp=$((exp + 1))
 done
+
+echo
+echo "layout and placement alone (bench/place.lua, one thread, no mesh)"
+cat "$WORK/place"
 
 # Beside the table: the threads' speed-up at each size, and how the time grows
 # with ten times the sub-panels.
