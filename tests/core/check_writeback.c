@@ -33,9 +33,11 @@ START_TEST(windows_and_the_kept_span)
     ck_assert_int_eq(close(fd), 0);
     FILE *f = fopen(in_tmp("out.bin"), "rb");
     ck_assert_ptr_nonnull(f);
+    char want[sizeof block];
     for (int i = 0; i < 100; i++) {
         ck_assert_uint_eq(fread(block, 1, sizeof block, f), sizeof block);
-        for (size_t k = 0; k < sizeof block; k++) ck_assert_int_eq(block[k], 'a' + i % 26);
+        memset(want, 'a' + i % 26, sizeof want);
+        ck_assert(memcmp(block, want, sizeof block) == 0);
     }
     fclose(f);
 }
