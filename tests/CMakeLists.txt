@@ -5,6 +5,10 @@ if(CHECK_FOUND)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE nn_core PkgConfig::CHECK)
+    # The one suite of an engine/lua module (it needs the sandbox and Lua).
+    if(name STREQUAL "check_chunks")
+      target_link_libraries(${name} PRIVATE nn_lua)
+    endif()
     target_compile_definitions(${name} PRIVATE NN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
     add_test(NAME core/${name} COMMAND ${name})
     # Check forks per test by default; keep it, so one crash does not hide the rest.

@@ -561,13 +561,22 @@ static int run_once(const run_args *r, nn_strs *files)
     if (rc) report(&err, trace);
     free(trace);
     nn_kitbash *kb = rc ? NULL : load_kitbash(r->data, &plan.parts, o->kitbash, o->nkitbash, &rc);
-    if (kb) {
+    /* New each run: a --watch re-run sees the edits; within a run every job
+     * runs the same code. */
+    nn_chunks *chunks = kb ? nn_chunks_new((size_t)o->max_memory_mb << 20) : NULL;
+    if (kb && !chunks) {
+        fprintf(stderr, "nurnie: out of memory\n");
+        rc = EXIT_INTERNAL;
+    }
+    if (chunks) {
         nn_run_config cfg;
         fill_config(&cfg, o, r->style, r->scripts, r->packs, r->npacks);
         cfg.kitbash = kb;
+        cfg.chunks = chunks;
         rc = o->sheet ? contact_sheet(o, &cfg) : generate(o, &cfg, r->output);
-        nn_kitbash_free(kb);
     }
+    nn_chunks_free(chunks);
+    nn_kitbash_free(kb);
     nn_plan_free(&plan);
     return rc;
 }
@@ -611,6 +620,7 @@ static int cmd_test(int argc, char **argv)
     cfg.pack_dirs = packs;
     cfg.npacks = 1;
     cfg.kitbash = kb;
+    cfg.chunks = nn_chunks_new(0); /* NULL (out of memory): each test compiles its own */
     for (int i = 2; i < argc; i++) {
         nn_error err;
         char *trace = NULL;
@@ -621,6 +631,7 @@ static int cmd_test(int argc, char **argv)
         } else printf("%s: ok\n", argv[i]);
         free(trace);
     }
+    nn_chunks_free(cfg.chunks);
     nn_kitbash_free(kb);
     return rc;
 }
@@ -635,11 +646,13 @@ static int cmd_bake(int argc, char **argv)
     nn_run_config cfg;
     memset(&cfg, 0, sizeof cfg);
     cfg.scripts_dir = scripts;
+    cfg.chunks = nn_chunks_new(0); /* NULL (out of memory): each part compiles its own */
     nn_error err;
     char *trace = NULL;
     rc = nn_bake_parts(&cfg, argv[2], argv[3], &err, &trace);
     if (rc) report(&err, trace);
     free(trace);
+    nn_chunks_free(cfg.chunks);
     return rc;
 }
 

@@ -38,7 +38,7 @@ static lua_State *new_state(const nn_run_config *cfg, const char *script, nn_err
     dirs[n++] = cfg->scripts_dir;
     dirs[n++] = script_dir;
     for (int i = 0; i < cfg->npacks && n < 64; i++) dirs[n++] = cfg->pack_dirs[i];
-    nn_sandbox_config sc = {dirs, n, cfg->max_steps, cfg->max_memory, cfg->max_seconds};
+    nn_sandbox_config sc = {dirs, n, cfg->max_steps, cfg->max_memory, cfg->max_seconds, cfg->chunks};
     return nn_sandbox_new(&sc, err);
 }
 

@@ -6,6 +6,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "nn_chunks.h"
 #include "nn_error.h"
 #include "nn_frame.h"
 #include "nn_layout.h"
@@ -31,6 +32,7 @@ typedef struct nn_run_config {
     size_t max_memory;              /* bytes; 0: the default */
     long max_faces;                 /* per node; 0: the default */
     const nn_kitbash *kitbash;      /* the run's parts (read-only, shared); NULL: none */
+    nn_chunks *chunks;              /* the run's Lua files, compiled once (shared); NULL: each job compiles */
     int time_phases;                /* 1: measure each phase's seconds (nn_job_result.phases) */
     double max_seconds;             /* wall clock a job's Lua state may run; 0: the default */
     long max_cells;                 /* cells of one node's grid; 0: the default */

@@ -12,6 +12,7 @@
 #include <lauxlib.h>
 #include <lualib.h>
 
+#include "nn_chunks.h"
 #include "nn_lcost.h"
 #include "nn_progress.h"
 #include "nn_text.h"
@@ -40,6 +41,7 @@ typedef struct sandbox {
     char limit_msg[NN_ERROR_MAX]; /* a limit of the bindings' (faces, cells), once hit */
     char **dirs; /* real paths */
     int ndirs;
+    nn_chunks *chunks; /* the run's compiled files (shared, not owned); NULL: none */
 } sandbox;
 
 static sandbox *get_sandbox(lua_State *L)
@@ -346,18 +348,10 @@ void nn_sandbox_preload(lua_State *L, const char *name)
     lua_pop(L, 1);
 }
 
-/* Lua names the file in a syntax error, but not when it refuses a binary
- * chunk: the message then gets the path in front. */
+/* Through the run's cache when it has one: the same chunk, compiled once. */
 int nn_sandbox_loadfile(lua_State *L, const char *path)
 {
-    int status = luaL_loadfilex(L, path, "t");
-    const char *msg = status == LUA_OK || status == LUA_ERRMEM ? NULL : lua_tostring(L, -1);
-    const char *base = strrchr(path, '/');
-    if (msg && !strstr(msg, base ? base + 1 : path)) {
-        lua_pushfstring(L, "%s: %s", path, msg);
-        lua_remove(L, -2);
-    }
-    return status;
+    return nn_chunks_load(get_sandbox(L)->chunks, L, path);
 }
 
 /* ---- the state ---------------------------------------------------------- */
@@ -380,6 +374,7 @@ static sandbox *new_sandbox(const nn_sandbox_config *cfg)
     sb->last_hook = nn_progress_now();
     sb->deadline = sb->last_hook + sb->max_seconds;
     sb->period = HOOK_PERIOD;
+    sb->chunks = cfg->chunks;
     sb->dirs = calloc((size_t)cfg->ndirs + 1, sizeof *sb->dirs);
     if (!sb->dirs) return free_sandbox(sb), NULL;
     for (int i = 0; i < cfg->ndirs; i++) {

@@ -13,6 +13,7 @@
 
 #include <lua.h>
 
+#include "nn_chunks.h"
 #include "nn_error.h"
 
 #define NN_DEFAULT_MAX_STEPS 500000000ULL       /* Lua VM instructions per job */
@@ -25,6 +26,7 @@ typedef struct nn_sandbox_config {
     uint64_t max_steps;
     size_t max_memory;
     double max_seconds; /* wall clock a state may run; 0: the default */
+    nn_chunks *chunks;  /* where loaded files are compiled once (shared); NULL: each load compiles */
 } nn_sandbox_config;
 
 /* A fresh sandboxed state; NULL with err set when out of memory. */
@@ -32,7 +34,8 @@ lua_State *nn_sandbox_new(const nn_sandbox_config *cfg, nn_error *err);
 void nn_sandbox_close(lua_State *L);
 
 /* Loads a Lua source file (text only) as a chunk onto the stack. LUA_OK, or an
- * error status with the message on the stack, like luaL_loadfilex. */
+ * error status with the message on the stack, like luaL_loadfilex. With the
+ * config's chunks, the file is compiled once for all the states that share them. */
 int nn_sandbox_loadfile(lua_State *L, const char *path);
 
 /* lua_pcall with a traceback handler. On failure returns the status, sets err
