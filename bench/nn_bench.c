@@ -7,6 +7,7 @@
 #include <math.h>
 #include <time.h>
 
+#include "nn_chunks.h"
 #include "nn_frame.h"
 #include "nn_job.h"
 #include "nn_part.h"
@@ -105,11 +106,14 @@ static void layout_row(const nn_run_config *cfg, const char *label, int count, d
         return;
     }
     figures fig;
-    if (run_frame(cfg, f, &fig) == 0) {
+    nn_run_config c = *cfg;
+    c.chunks = nn_chunks_new(0); /* as nurnie run: the scripts compiled once a run */
+    if (run_frame(&c, f, &fig) == 0) {
         double base = baseline(fig.panels);
         printf("%-24s %6zu %10zu %9.3f %12.0f %12.0f %8.0fx\n", label, fig.nodes, fig.panels, fig.seconds,
                fig.panels / fig.seconds, fig.panels / base, fig.seconds / base);
     }
+    nn_chunks_free(c.chunks);
     nn_frame_free(f);
 }
 
