@@ -86,7 +86,7 @@ static int call_check(checker *c, const char *fn, const char *chunk, const char 
     if (!dirs) return c->oom = 1, EXIT_INTERNAL;
     nn_strs none = {0};
     nn_packlua call = {c->scripts, dirs, n, kb, "nurnie.check", fn, chunk, args, nargs, c->args->max_steps,
-                       (size_t)c->args->max_memory_mb << 20};
+                       (size_t)c->args->max_memory_mb << 20, 0};
     nn_packlua_field fields[] = {
         {"problems", &c->problems}, {"warnings", &c->warnings}, {"styles", styles ? styles : &none},
         {"parts", parts ? parts : &none},
@@ -113,7 +113,7 @@ static void check_style(checker *c, const char *path)
         c->oom = 1;
         return;
     }
-    int rc = nn_plan_style(c->data, path, dirs, n, c->args->max_steps, (size_t)c->args->max_memory_mb << 20, &plan,
+    int rc = nn_plan_style(c->data, path, dirs, n, c->args->max_steps, (size_t)c->args->max_memory_mb << 20, 0, &plan,
                            &err, &trace);
     free(trace);
     free(dirs);

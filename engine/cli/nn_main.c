@@ -556,7 +556,7 @@ static int run_once(const run_args *r, nn_strs *files)
     nn_error err;
     char *trace = NULL;
     int rc = nn_plan_style(r->data, r->style, r->packs, r->npacks, o->max_steps, (size_t)o->max_memory_mb << 20,
-                           &plan, &err, &trace);
+                           (double)o->max_seconds, &plan, &err, &trace);
     if (files && (nn_strs_add(files, o->frame) || nn_strs_extend(files, &plan.files))) rc = EXIT_INTERNAL;
     if (rc) report(&err, trace);
     free(trace);

@@ -27,6 +27,7 @@ typedef struct nn_packlua {
     int nargs;
     uint64_t max_steps;            /* 0: the defaults */
     size_t max_memory;
+    double max_seconds;
 } nn_packlua;
 
 typedef struct nn_packlua_field {

@@ -25,7 +25,8 @@ typedef struct nn_plan {
  * (then *trace may hold a malloc'd traceback; the run would hit it too); or 1
  * out of memory. The plan is filled either way; free it. */
 int nn_plan_style(const char *data_dir, const char *style, const char *const *dirs, int ndirs,
-                  uint64_t max_steps, size_t max_memory, nn_plan *plan, nn_error *err, char **trace);
+                  uint64_t max_steps, size_t max_memory, double max_seconds, nn_plan *plan, nn_error *err,
+                  char **trace);
 void nn_plan_free(nn_plan *plan);
 
 #endif

@@ -80,4 +80,12 @@ expect_exit 2 "--max-seconds" -- "$NURNIE" run "$NN_TESTS/data/styles/limits/slo
 took=$(( $(date +%s) - start ))
 [ "$took" -le 60 ] && pass "stopped after $took s" || fail "the time limit took $took s to stop the run"
 [ "$(cat "$WORK/keep.obj")" = "earlier" ] || fail "the timed-out run touched the output"
+
+# The style's file also runs once before the jobs, to find its packs: the limit holds there too.
+start=$(date +%s)
+expect_exit 2 "--max-seconds while loading" -- "$NURNIE" run "$NN_TESTS/data/styles/limits/slow_load.lua" "$PLATE" -o "$WORK/keep.obj" --max-seconds 2 &&
+  stderr_has "time limit of 2 s exceeded (raise it with --max-seconds)" "--max-seconds while loading" && pass "a slow style file meets --max-seconds"
+took=$(( $(date +%s) - start ))
+[ "$took" -le 60 ] && pass "stopped after $took s" || fail "the time limit took $took s to stop the load"
+[ "$(cat "$WORK/keep.obj")" = "earlier" ] || fail "the timed-out load touched the output"
 finish
