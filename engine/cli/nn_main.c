@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "nn_bake.h"
 #include "nn_cmd_check.h"
@@ -313,6 +314,33 @@ static int same_file(const char *a, const char *b)
     return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
+/* Where an output goes must be there before the run, not found missing after
+ * minutes of work. */
+static int check_place(const char *path)
+{
+    struct stat st;
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+        fprintf(stderr, "nurnie: %s: is a directory\n", path);
+        return EXIT_BAD_INPUT;
+    }
+    char dir[PATH_MAX];
+    const char *slash = strrchr(path, '/');
+    size_t n = slash ? (size_t)(slash - path) : 0;
+    if (n >= sizeof dir) n = sizeof dir - 1;
+    if (slash && n == 0) n = 1; /* "/x.obj": the root */
+    memcpy(dir, slash ? path : ".", slash ? n : 1);
+    dir[slash ? n : 1] = '\0';
+    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
+        fprintf(stderr, "nurnie: %s: there is no folder %s\n", path, dir);
+        return EXIT_BAD_INPUT;
+    }
+    if (access(dir, W_OK | X_OK) != 0) {
+        fprintf(stderr, "nurnie: %s: cannot write in %s (%s)\n", path, dir, strerror(errno));
+        return EXIT_BAD_INPUT;
+    }
+    return 0;
+}
+
 static int check_one_output(const options *o, const char *path, const char *ext, const char *style)
 {
     if (!path) return 0;
@@ -324,7 +352,7 @@ static int check_one_output(const options *o, const char *path, const char *ext,
         fprintf(stderr, "nurnie: %s: refusing to overwrite an input file\n", path);
         return EXIT_BAD_INPUT;
     }
-    return 0;
+    return check_place(path);
 }
 
 static int check_output(const options *o, const char *output, const char *style)

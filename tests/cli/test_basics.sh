@@ -56,6 +56,11 @@ wait "$reader"
 [ -p "$WORK/stats.json" ] && pass "a FIFO output is still a FIFO" || fail "the FIFO was replaced by a file"
 grep -q '"triangles"' "$WORK/piped.json" && pass "the JSON came through the FIFO" || fail "nothing came through the FIFO"
 mkdir -p "$WORK/adir.json"
-expect_exit 1 "directory output" -- "$NURNIE" run plates "$FRAMES/plate.json" -o "$WORK/p.obj" --stats-json "$WORK/adir.json" &&
+rm -f "$WORK/q.obj"
+expect_exit 2 "directory output" -- "$NURNIE" run plates "$FRAMES/plate.json" -o "$WORK/q.obj" --stats-json "$WORK/adir.json" &&
   stderr_has "is a directory" "directory output" && pass "a directory as an output is named as such"
+# Every output's folder is checked before the run, not found missing at its end.
+expect_exit 2 "missing folder" -- "$NURNIE" run plates "$FRAMES/plate.json" -o "$WORK/q.obj" --stats-json "$WORK/nope/s.json" &&
+  stderr_has "there is no folder $WORK/nope" "missing folder" && pass "a missing folder for an output is refused first"
+[ -e "$WORK/q.obj" ] && fail "a refused run wrote $WORK/q.obj"
 finish
