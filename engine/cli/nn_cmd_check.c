@@ -16,6 +16,7 @@ enum { EXIT_BAD_INPUT = 2, EXIT_INTERNAL = 1 };
 
 static const char CHECK_USAGE[] =
     "usage: nurnie check PACK_OR_STYLE [--pack DIR]... [--kitbash DIR]... [--max-steps N] [--max-memory MB]\n"
+    "       [--max-seconds N]\n"
     "Loads a pack (a folder holding pack.lua, or a pack's name) or a style (a .lua file,\n"
     "or a style's name) in the sandbox and reports every problem it finds, one line each:\n"
     "the manifest's fields, missing rule files, rules that fail on test shapes, a style\n"
@@ -86,7 +87,7 @@ static int call_check(checker *c, const char *fn, const char *chunk, const char 
     if (!dirs) return c->oom = 1, EXIT_INTERNAL;
     nn_strs none = {0};
     nn_packlua call = {c->scripts, dirs, n, kb, "nurnie.check", fn, chunk, args, nargs, c->args->max_steps,
-                       (size_t)c->args->max_memory_mb << 20, 0};
+                       (size_t)c->args->max_memory_mb << 20, (double)c->args->max_seconds};
     nn_packlua_field fields[] = {
         {"problems", &c->problems}, {"warnings", &c->warnings}, {"styles", styles ? styles : &none},
         {"parts", parts ? parts : &none},
@@ -113,8 +114,8 @@ static void check_style(checker *c, const char *path)
         c->oom = 1;
         return;
     }
-    int rc = nn_plan_style(c->data, path, dirs, n, c->args->max_steps, (size_t)c->args->max_memory_mb << 20, 0, &plan,
-                           &err, &trace);
+    int rc = nn_plan_style(c->data, path, dirs, n, c->args->max_steps, (size_t)c->args->max_memory_mb << 20,
+                           (double)c->args->max_seconds, &plan, &err, &trace);
     free(trace);
     free(dirs);
     if (rc == 2 && strstr(err.msg, "(raise it with")) { /* the check would hit it again */

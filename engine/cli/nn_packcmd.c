@@ -49,12 +49,14 @@ int nn_packcmd_parse(int argc, char **argv, int with_kitbash, int maxpos, const 
             if (a->nkitbash == NN_PACKCMD_MAX_FLAGS) return bad("%s: too many folders", "--kitbash");
             a->kitbash[a->nkitbash++] = v;
         } else if (with_kitbash && ((v = flag_value(argc, argv, &i, "--max-steps")) ||
-                                    (v = flag_value(argc, argv, &i, "--max-memory")))) {
+                                    (v = flag_value(argc, argv, &i, "--max-memory")) ||
+                                    (v = flag_value(argc, argv, &i, "--max-seconds")))) {
             char *end;
             errno = 0;
             unsigned long long x = strtoull(v, &end, 10);
             if (!*v || *end || *v == '-' || errno || x == 0) return bad("'%s' is not a positive integer", v);
             if (!strncmp(arg, "--max-steps", 11)) a->max_steps = x;
+            else if (!strncmp(arg, "--max-seconds", 13)) a->max_seconds = x;
             else a->max_memory_mb = x;
         } else if (arg[0] == '-' && arg[1]) {
             return bad("unknown option '%s'", arg);

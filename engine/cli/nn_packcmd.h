@@ -16,10 +16,11 @@ typedef struct nn_packcmd_args {
     const char *pos[4];                        /* positional arguments */
     int npacks, nkitbash, npos;
     unsigned long long max_steps, max_memory_mb; /* --max-steps, --max-memory (check only; 0: default) */
+    unsigned long long max_seconds;              /* --max-seconds (check only; 0: default) */
 } nn_packcmd_args;
 
-/* Parses argv[2..]: --pack DIR (repeatable), --kitbash DIR, --max-steps N and
- * --max-memory MB when with_kitbash,
+/* Parses argv[2..]: --pack DIR (repeatable), --kitbash DIR, --max-steps N,
+ * --max-memory MB and --max-seconds N when with_kitbash,
  * -h (prints usage, exits 0), and up to maxpos positional arguments. 0, or 2
  * after printing a one-line error. */
 int nn_packcmd_parse(int argc, char **argv, int with_kitbash, int maxpos, const char *usage, nn_packcmd_args *a);

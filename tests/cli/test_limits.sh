@@ -88,4 +88,9 @@ expect_exit 2 "--max-seconds while loading" -- "$NURNIE" run "$NN_TESTS/data/sty
 took=$(( $(date +%s) - start ))
 [ "$took" -le 60 ] && pass "stopped after $took s" || fail "the time limit took $took s to stop the load"
 [ "$(cat "$WORK/keep.obj")" = "earlier" ] || fail "the timed-out load touched the output"
+start=$(date +%s)
+expect_exit 2 "check --max-seconds" -- "$NURNIE" check "$NN_TESTS/data/styles/limits/slow_load.lua" --max-seconds 2 &&
+  grep -qF "time limit of 2 s exceeded" "$WORK/out" "$WORK/err" && pass "nurnie check keeps --max-seconds"
+took=$(( $(date +%s) - start ))
+[ "$took" -le 60 ] && pass "check stopped after $took s" || fail "check took $took s to stop"
 finish
