@@ -93,10 +93,7 @@ static int work_job(void *ctx, int job, void *out)
  * job formatted it. */
 static int write_mesh(run_state *s, job_out *o, int k, nn_error *err)
 {
-    if (s->relay) {
-        s->st->write_seconds += k == 0 ? o->write_seconds : 0;
-        return nn_obj_account(s->obj, o->r.mesh[k], o->counts[k], err);
-    }
+    if (s->relay) return nn_obj_account(s->obj, o->r.mesh[k], o->counts[k], err);
     double t0 = nn_progress_now();
     int rc = nn_out_write_mesh(s->w, o->r.mesh[k], err);
     s->st->write_seconds += nn_progress_now() - t0;
@@ -107,6 +104,7 @@ static int write_result(run_state *s, int node, job_out *o, nn_error *err)
 {
     const nn_job_result *r = &o->r;
     int nodes[2] = {node, s->f->nodes[node].partner};
+    s->st->write_seconds += o->write_seconds; /* formatted by the job itself, when it did */
     for (int k = 0; k < 2; k++) {
         if (!r->mesh[k]) continue;
         if (write_mesh(s, o, k, err) != 0) return -1;

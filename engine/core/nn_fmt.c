@@ -196,3 +196,22 @@ int nn_fmt_fixed(char *buf, double x, int prec)
     }
     return fmt_general(buf, neg, ipart, frac, prec);
 }
+
+/* Two digits per division halves the work of one at a time. */
+int nn_fmt_uint(char *buf, uint64_t v)
+{
+    char tmp[24];
+    int at = 24;
+    while (v >= 100) {
+        unsigned d = (unsigned)(v % 100);
+        v /= 100;
+        at -= 2;
+        memcpy(tmp + at, nn_pairs + 2 * d, 2);
+    }
+    if (v >= 10) {
+        at -= 2;
+        memcpy(tmp + at, nn_pairs + 2 * v, 2);
+    } else tmp[--at] = (char)('0' + v);
+    memcpy(buf, tmp + at, (size_t)(24 - at));
+    return 24 - at;
+}

@@ -4,6 +4,7 @@
 #define NN_FMT_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 /* Writes x with `prec` decimals (0..9), trailing zeros trimmed (and the point
  * when nothing follows it), "-0" written as "0". `buf` needs 32 bytes; values
@@ -17,5 +18,9 @@
  * an ulp of a tie it may land on the other side of it (0.33499999999999996 at
  * 2 decimals gives 0.34), still within the round-trip bound plus float noise. */
 int nn_fmt_fixed(char *buf, double x, int prec);
+
+/* v in decimal, with no NUL: face lines are mostly indices. `buf` needs 20
+ * bytes. Returns the length. */
+int nn_fmt_uint(char *buf, uint64_t v);
 
 #endif

@@ -50,28 +50,6 @@ static char *mtl_path_for(const char *path)
     return s;
 }
 
-/* Face lines are mostly indices: two digits per division halves the work. */
-static int fmt_u64(char *p, uint64_t v)
-{
-    static const char pairs[] = "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-                                "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-                                "8081828384858687888990919293949596979899";
-    char tmp[24];
-    int at = 24;
-    while (v >= 100) {
-        unsigned d = (unsigned)(v % 100);
-        v /= 100;
-        tmp[--at] = pairs[2 * d + 1];
-        tmp[--at] = pairs[2 * d];
-    }
-    if (v >= 10) {
-        tmp[--at] = pairs[2 * v + 1];
-        tmp[--at] = pairs[2 * v];
-    } else tmp[--at] = (char)('0' + v);
-    memcpy(p, tmp + at, (size_t)(24 - at));
-    return 24 - at;
-}
-
 /* ---- the writer ---------------------------------------------------------- */
 
 static void writer_free(nn_obj_writer *w)
@@ -223,9 +201,9 @@ static void put_face(chunk *c, const nn_face *f)
     for (int k = 0; k < f->count; k++) {
         uint32_t v = c->m->index[f->first + k];
         line[n++] = ' ';
-        n += fmt_u64(line + n, c->vbase + v + 1);
+        n += nn_fmt_uint(line + n, c->vbase + v + 1);
         line[n++] = '/';
-        n += fmt_u64(line + n, c->uvbase + nn_uv_table_index(&c->uv, v, f->uv) + 1);
+        n += nn_fmt_uint(line + n, c->uvbase + nn_uv_table_index(&c->uv, v, f->uv) + 1);
     }
     line[n++] = '\n';
     wrote(c, (size_t)n);

@@ -164,22 +164,22 @@ static void advance(nn_relay *r)
 
 /* ---- writing ------------------------------------------------------------- */
 
+/* The piece the pen was filling joins its job's held ones (under the lock; an
+ * empty one goes back to the spares when they are written). */
+static void hold_pen(nn_relay_pen *p)
+{
+    if (!p->piece) return;
+    p->piece->len = p->len;
+    hold(p->r, p->job, p->piece);
+    p->piece = NULL;
+}
+
 /* Called with the lock held when the pen's job has the turn: what it held goes
  * out first, then it writes into the file itself. */
 static void go_direct(nn_relay_pen *p)
 {
-    nn_relay *r = p->r;
-    if (p->piece) {
-        if (p->len) {
-            p->piece->len = p->len;
-            hold(r, p->job, p->piece);
-        } else {
-            p->piece->next = r->spare;
-            r->spare = p->piece;
-        }
-        p->piece = NULL;
-    }
-    write_held(r, unhold(r, p->job));
+    hold_pen(p);
+    write_held(p->r, unhold(p->r, p->job));
     p->direct = 1;
 }
 
@@ -188,11 +188,7 @@ static char *room_slow(nn_relay_pen *p, size_t n)
     nn_relay *r = p->r;
     if (n > ROOM_MAX) return NULL;
     pthread_mutex_lock(&r->mu);
-    if (p->piece) {
-        p->piece->len = p->len;
-        hold(r, p->job, p->piece);
-        p->piece = NULL;
-    }
+    hold_pen(p);
     while (r->head != p->job && r->held + PIECE > r->budget) pthread_cond_wait(&r->turn, &r->mu);
     if (r->head == p->job) go_direct(p);
     else if ((p->piece = take_piece(r))) p->len = 0;
@@ -225,11 +221,7 @@ void nn_relay_end(nn_relay_pen *p)
     if (!p->direct && r->head == p->job) go_direct(p);
     if (p->direct) advance(r);
     else {
-        if (p->piece) {
-            p->piece->len = p->len;
-            hold(r, p->job, p->piece);
-            p->piece = NULL;
-        }
+        hold_pen(p);
         r->jobs[p->job].ended = 1;
     }
     pthread_mutex_unlock(&r->mu);
