@@ -23,7 +23,7 @@ file(GLOB NN_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.
 foreach(script ${NN_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli/${name} COMMAND sh ${script})
-  set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT 300
+  set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77
     ENVIRONMENT "NURNIE=$<TARGET_FILE:nurnie>;OBJCHECK=$<TARGET_FILE:nn_objcheck>;LAYOUTCHECK=$<TARGET_FILE:nn_layoutcheck>;NN_SRC=${CMAKE_SOURCE_DIR};NN_TESTS=${CMAKE_CURRENT_SOURCE_DIR};NN_SANITIZED=${NN_SANITIZE}")
 endforeach()
 

@@ -66,6 +66,9 @@ static const char USAGE[] =
     "  --seed N               random seed, a non-negative integer (default 1)\n"
     "  --set KEY=VALUE        override a style parameter (repeatable); lists as 1,2\n"
     "  --precision N          decimals of the coordinates written, 0 to 9 (default 4)\n"
+    "  --instances            glb only: keep every solid (box, wedge, cylinder, part) as an\n"
+    "                         instance of its shape (EXT_mesh_gpu_instancing), for ships\n"
+    "                         too big as plain meshes; scripts/blender imports them\n"
     "  --layout OUT.svg       also draw every node's cells and sub-panels\n"
     "  --dump-layout OUT.json also write the layout as data (node-local coordinates)\n"
     "  --pack DIR             look for rule packs in DIR too (repeatable), before\n"
@@ -103,7 +106,7 @@ typedef struct options {
     const char *kitbash[MAX_KITBASH];
     const char *packs[MAX_PACK_DIRS];
     const char *format; /* --format, or NULL: by the output's extension */
-    int nsets, nkitbash, npacks, precision, quiet, stats, watch;
+    int nsets, nkitbash, npacks, precision, quiet, stats, watch, instances;
     unsigned long long seed, max_steps, max_memory_mb, max_faces, threads, tile;
     unsigned long long max_cells, max_panels, max_triangles, max_seconds;
 } options;
@@ -176,6 +179,7 @@ static int parse_flag(int argc, char **argv, int *i, options *o)
     int matched = 0;
     if (!strcmp(arg, "-q") || !strcmp(arg, "--quiet")) o->quiet = 1;
     else if (!strcmp(arg, "--stats")) o->stats = 1;
+    else if (!strcmp(arg, "--instances")) o->instances = 1;
     else if (!strcmp(arg, "--watch")) o->watch = 1;
     else if ((v = flag_value(argc, argv, i, arg, "--pack"))) {
         if (!*v) return usage_error("%s needs a folder", arg);
@@ -484,6 +488,10 @@ static int generate(const options *o, const nn_run_config *cfg, const char *outp
         return EXIT_BAD_INPUT;
     }
     nn_out_writer *w = nn_out_open(output, nn_out_format_by_path(output), o->precision, &err);
+    if (w && o->instances && nn_out_instances(w, output, &err)) {
+        nn_out_abort(w);
+        w = NULL;
+    }
     int rc = w ? generate_into(o, cfg, f, w, output) : EXIT_BAD_INPUT;
     if (!w) fprintf(stderr, "nurnie: %s\n", err.msg);
     nn_frame_free(f);

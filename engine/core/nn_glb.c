@@ -11,6 +11,7 @@
 
 #include "nn_file.h"
 #include "nn_matlist.h"
+#include "nn_proto.h"
 #include "nn_spool.h"
 #include "nn_uv.h"
 
@@ -38,7 +39,41 @@ typedef struct prim {
 typedef struct mesh_rec {
     char *name;
     size_t first, nprims; /* into prims */
+    int material;         /* >= 0: a prototype's, one primitive of prims[first]'s geometry in it */
 } mesh_rec;
+
+/* A chunk's node, followed in the nodes by its nchildren instanced nodes. */
+typedef struct node_rec {
+    char *name;
+    long mesh;        /* -1: none */
+    long inst;        /* into insts, or -1 */
+    size_t nchildren;
+} node_rec;
+
+/* One instanced node's placements: count translations, then rotations, then
+ * scales, back to back in the BIN from `off`. */
+typedef struct inst_rec {
+    uint64_t off;
+    uint32_t count;
+} inst_rec;
+
+/* A unit shape whose geometry is in the BIN, and the meshes made of it. */
+typedef struct proto_rec {
+    nn_solid key;
+    size_t prim;
+} proto_rec;
+
+typedef struct shape_rec {
+    size_t proto;
+    int material; /* the writer's */
+    size_t mesh;
+} shape_rec;
+
+/* Open addressing over indices + 1 (0: empty), grown to stay half empty. */
+typedef struct table {
+    uint32_t *slot;
+    size_t cap, n;
+} table;
 
 struct nn_glb_writer {
     char *path;
@@ -48,7 +83,17 @@ struct nn_glb_writer {
     size_t nprims, cap_prims;
     mesh_rec *meshes;
     size_t nmeshes, cap_meshes;
+    node_rec *nodes;
+    size_t nnodes, cap_nodes;
     nn_matlist mats;       /* first-seen order, with their colours */
+    int instancing;        /* solids as instances of their shapes */
+    inst_rec *insts;
+    size_t ninsts, cap_insts;
+    proto_rec *protos;
+    size_t nprotos, cap_protos;
+    shape_rec *shapes;
+    size_t nshapes, cap_shapes;
+    table proto_at, shape_at;
 };
 
 /* ---- small helpers ------------------------------------------------------- */
@@ -93,6 +138,13 @@ static void writer_free(nn_glb_writer *w)
     nn_spool_free(w->bin);
     for (size_t i = 0; i < w->nmeshes; i++) free(w->meshes[i].name);
     free(w->meshes);
+    for (size_t i = 0; i < w->nnodes; i++) free(w->nodes[i].name);
+    free(w->nodes);
+    free(w->insts);
+    free(w->protos);
+    free(w->shapes);
+    free(w->proto_at.slot);
+    free(w->shape_at.slot);
     free(w->prims);
     nn_matlist_free(&w->mats);
     free(w->path);
@@ -164,9 +216,13 @@ static void put_prim(nn_glb_writer *w, const nn_mesh *m, const uint32_t *order, 
     }
     p->ioff = nn_spool_size(w->bin);
     uint32_t base = 0;
+    /* A mirrored chunk's quads are stored backwards (nn_mesh_face): split
+     * along the other diagonal, they are split as the mirror image of the
+     * original, and as an instance of their shape would be. */
     for (size_t i = 0; i < n; i++) {
         const nn_face *f = &m->faces[order[i]];
-        uint32_t t[6] = {base, base + 1, base + 2, base, base + 2, base + 3};
+        uint32_t d = f->count == 4 && m->xf.flip;
+        uint32_t t[6] = {base, base + 1, base + 2 + d, base + d, base + 2, base + 3};
         nn_spool_u32s(w->bin, t, f->count == 4 ? 6 : 3);
         base += f->count;
     }
@@ -174,19 +230,22 @@ static void put_prim(nn_glb_writer *w, const nn_mesh *m, const uint32_t *order, 
     p->nindex = (nn_spool_size(w->bin) - p->ioff) / 4;
 }
 
-/* Face numbers grouped by material, in face order within each: a counting
- * sort. start[k] .. start[k + 1] is material k's run. */
-static int group_faces(const nn_mesh *m, uint32_t **order, size_t **start)
+/* Face numbers grouped by material, in face order within each, leaving out
+ * the faces marked in skip (NULL: none): a counting sort. start[k] ..
+ * start[k + 1] is material k's run. */
+static int group_faces(const nn_mesh *m, const uint8_t *skip, uint32_t **order, size_t **start)
 {
-    *order = malloc(m->nfaces * sizeof **order);
+    *order = malloc((m->nfaces ? m->nfaces : 1) * sizeof **order);
     *start = calloc((size_t)m->nmaterials + 1, sizeof **start);
     if (!*order || !*start) return -1;
-    for (size_t i = 0; i < m->nfaces; i++) (*start)[m->faces[i].material + 1]++;
+    for (size_t i = 0; i < m->nfaces; i++)
+        if (!skip || !skip[i]) (*start)[m->faces[i].material + 1]++;
     for (int k = 0; k < m->nmaterials; k++) (*start)[k + 1] += (*start)[k];
     size_t *at = malloc(((size_t)m->nmaterials + 1) * sizeof *at);
     if (!at) return -1;
     memcpy(at, *start, ((size_t)m->nmaterials + 1) * sizeof *at);
-    for (size_t i = 0; i < m->nfaces; i++) (*order)[at[m->faces[i].material]++] = (uint32_t)i;
+    for (size_t i = 0; i < m->nfaces; i++)
+        if (!skip || !skip[i]) (*order)[at[m->faces[i].material]++] = (uint32_t)i;
     free(at);
     return 0;
 }
@@ -214,30 +273,243 @@ static int add_prims(nn_glb_writer *w, const nn_mesh *m, const uint32_t *order, 
     return nn_spool_check(w->bin, err);
 }
 
+void nn_glb_set_instancing(nn_glb_writer *w, int on) { w->instancing = on != 0; }
+
+static char *dup_printf(const char *a, const char *sep, const char *b)
+{
+    size_t n = strlen(a) + strlen(sep) + strlen(b) + 1;
+    char *d = malloc(n);
+    if (d) snprintf(d, n, "%s%s%s", a, sep, b);
+    return d;
+}
+
+/* A node, its index or -1 when out of memory. */
+static long add_node(nn_glb_writer *w, const char *name, long mesh, long inst)
+{
+    if (grow(&w->nodes, &w->cap_nodes, w->nnodes + 1, sizeof *w->nodes)) return -1;
+    node_rec *n = &w->nodes[w->nnodes];
+    if (!(n->name = str_dup(name))) return -1;
+    n->mesh = mesh, n->inst = inst, n->nchildren = 0;
+    return (long)w->nnodes++;
+}
+
+/* A mesh of the chunk's faces but those marked in skip; *mesh is -1 when no
+ * face is left. */
+static int add_faces_mesh(nn_glb_writer *w, const nn_mesh *m, const uint8_t *skip, long *mesh, nn_error *err)
+{
+    *mesh = -1;
+    uint32_t *order = NULL;
+    size_t *start = NULL;
+    int rc = group_faces(m, skip, &order, &start) ? nn_error_set(err, "%s: out of memory", w->path) : 0;
+    if (rc == 0 && start[m->nmaterials] > 0) {
+        mesh_rec *r = grow(&w->meshes, &w->cap_meshes, w->nmeshes + 1, sizeof *w->meshes) ? NULL : &w->meshes[w->nmeshes];
+        if (!r || !(r->name = str_dup(m->name))) rc = nn_error_set(err, "%s: out of memory", w->path);
+        else {
+            r->first = w->nprims;
+            r->material = -1;
+            /* On failure the writer is failed from here (the spool holds part of
+             * a chunk); what it keeps must still be whole for nn_glb_abort. */
+            if ((rc = add_prims(w, m, order, start, err)) != 0) free(r->name), w->nprims = r->first;
+            else r->nprims = w->nprims - r->first, *mesh = (long)w->nmeshes++;
+        }
+    }
+    free(order);
+    free(start);
+    return rc;
+}
+
+/* ---- prototypes and their instances -------------------------------------- */
+
+static unsigned shape_hash(const nn_solid *key, int material)
+{
+    return nn_proto_hash(key) * 31u + (unsigned)material;
+}
+
+static unsigned hash_of(const nn_glb_writer *w, const table *t, size_t i)
+{
+    if (t == &w->proto_at) return nn_proto_hash(&w->protos[i].key);
+    return shape_hash(&w->protos[w->shapes[i].proto].key, w->shapes[i].material);
+}
+
+/* Room for one more entry in t, rehashing its n entries when it is half full. */
+static int table_room(nn_glb_writer *w, table *t)
+{
+    if (2 * (t->n + 1) <= t->cap) return 0;
+    size_t cap = t->cap ? 2 * t->cap : 64;
+    uint32_t *slot = calloc(cap, sizeof *slot);
+    if (!slot) return -1;
+    for (size_t i = 0; i < t->n; i++) {
+        size_t at = hash_of(w, t, i) & (cap - 1);
+        while (slot[at]) at = (at + 1) & (cap - 1);
+        slot[at] = (uint32_t)i + 1;
+    }
+    free(t->slot);
+    t->slot = slot;
+    t->cap = cap;
+    return 0;
+}
+
+/* The slot of s's shape in proto_at: its entry, or the empty slot where it goes. */
+static uint32_t *proto_slot(nn_glb_writer *w, const nn_solid *s)
+{
+    size_t mask = w->proto_at.cap - 1;
+    for (size_t i = nn_proto_hash(s) & mask;; i = (i + 1) & mask) {
+        uint32_t *sl = &w->proto_at.slot[i];
+        if (!*sl || nn_proto_same(&w->protos[*sl - 1].key, s)) return sl;
+    }
+}
+
+static uint32_t *shape_slot(nn_glb_writer *w, const nn_solid *s, int material)
+{
+    size_t mask = w->shape_at.cap - 1;
+    for (size_t i = shape_hash(s, material) & mask;; i = (i + 1) & mask) {
+        uint32_t *sl = &w->shape_at.slot[i];
+        if (!*sl) return sl;
+        const shape_rec *r = &w->shapes[*sl - 1];
+        if (r->material == material && nn_proto_same(&w->protos[r->proto].key, s)) return sl;
+    }
+}
+
+/* s's unit shape written into the BIN once: its index in protos, or -1. */
+static long proto_of(nn_glb_writer *w, const nn_solid *s, nn_error *err)
+{
+    if (table_room(w, &w->proto_at)) return nn_error_set(err, "%s: out of memory", w->path);
+    uint32_t *sl = proto_slot(w, s);
+    if (*sl) return (long)*sl - 1;
+    char name[96];
+    nn_proto_name(s, name, sizeof name);
+    nn_mesh *u = nn_mesh_new(name);
+    int rc = !u || nn_mesh_material(u, "proto") != 0 || grow(&w->protos, &w->cap_protos, w->nprotos + 1, sizeof *w->protos) ||
+                     grow(&w->prims, &w->cap_prims, w->nprims + 1, sizeof *w->prims)
+                 ? nn_error_set(err, "%s: out of memory", w->path)
+                 : nn_proto_build(u, s, 0, err);
+    if (rc == 0) {
+        uint32_t *order = NULL;
+        size_t *start = NULL;
+        if (group_faces(u, NULL, &order, &start)) rc = nn_error_set(err, "%s: out of memory", w->path);
+        else {
+            prim *p = &w->prims[w->nprims];
+            put_prim(w, u, order, u->nfaces, p);
+            p->material = -1;
+            proto_rec *r = &w->protos[w->nprotos];
+            r->key = *s;
+            r->prim = w->nprims++;
+            *sl = (uint32_t)++w->nprotos;
+            w->proto_at.n++;
+        }
+        free(order);
+        free(start);
+    }
+    nn_mesh_free(u);
+    return rc ? -1 : (long)w->nprotos - 1;
+}
+
+/* The mesh of s's shape in s's material, made on first sight; -1 on failure. */
+static long shape_mesh(nn_glb_writer *w, const nn_mesh *m, const nn_solid *s, nn_error *err)
+{
+    int mat = note_material(w, m, s->material);
+    if (mat < 0 || table_room(w, &w->shape_at)) return nn_error_set(err, "%s: out of memory", w->path);
+    uint32_t *sl = shape_slot(w, s, mat);
+    if (*sl) return (long)w->shapes[*sl - 1].mesh;
+    long pr = proto_of(w, s, err);
+    if (pr < 0) return -1;
+    sl = shape_slot(w, s, mat); /* proto_of may have written the BIN, never this table */
+    char name[96];
+    nn_proto_name(s, name, sizeof name);
+    if (grow(&w->meshes, &w->cap_meshes, w->nmeshes + 1, sizeof *w->meshes) ||
+        grow(&w->shapes, &w->cap_shapes, w->nshapes + 1, sizeof *w->shapes))
+        return nn_error_set(err, "%s: out of memory", w->path);
+    mesh_rec *r = &w->meshes[w->nmeshes];
+    if (!(r->name = dup_printf(name, ":", w->mats.names[mat]))) return nn_error_set(err, "%s: out of memory", w->path);
+    r->first = w->protos[pr].prim, r->nprims = 1, r->material = mat;
+    shape_rec *sr = &w->shapes[w->nshapes];
+    sr->proto = (size_t)pr, sr->material = mat, sr->mesh = w->nmeshes++;
+    *sl = (uint32_t)++w->nshapes;
+    w->shape_at.n++;
+    return (long)sr->mesh;
+}
+
+/* A solid kept as an instance: its mesh, its place among the chunk's solids
+ * (the order within a mesh), and its translation, rotation and scale. */
+typedef struct placed {
+    long mesh;
+    size_t solid;
+    float trs[10];
+} placed;
+
+static int by_mesh(const void *a, const void *b)
+{
+    const placed *p = a, *q = b;
+    if (p->mesh != q->mesh) return p->mesh < q->mesh ? -1 : 1;
+    return p->solid < q->solid ? -1 : p->solid > q->solid;
+}
+
+/* The chunk's solids that can be instances, their faces marked in skip. */
+static long place_solids(nn_glb_writer *w, const nn_mesh *m, placed *pl, uint8_t *skip, nn_error *err)
+{
+    long n = 0;
+    for (size_t i = 0; i < m->nsolids; i++) {
+        const nn_solid *s = &m->solids[i];
+        placed *p = &pl[n];
+        if ((uint64_t)s->first_face + s->nfaces > m->nfaces || nn_proto_trs(m, s, p->trs, p->trs + 3, p->trs + 7))
+            continue;
+        if ((p->mesh = shape_mesh(w, m, s, err)) < 0) return -1;
+        p->solid = i;
+        memset(skip + s->first_face, 1, s->nfaces);
+        n++;
+    }
+    qsort(pl, (size_t)n, sizeof *pl, by_mesh);
+    return n;
+}
+
+/* One instanced node for the n placements from pl, all of one mesh. */
+static int add_instances(nn_glb_writer *w, const nn_mesh *m, const placed *pl, size_t n, nn_error *err)
+{
+    if (grow(&w->insts, &w->cap_insts, w->ninsts + 1, sizeof *w->insts))
+        return nn_error_set(err, "%s: out of memory", w->path);
+    inst_rec *r = &w->insts[w->ninsts];
+    r->off = nn_spool_size(w->bin);
+    r->count = (uint32_t)n;
+    static const int from[3] = {0, 3, 7}, width[3] = {3, 4, 3};
+    for (int a = 0; a < 3; a++)
+        for (size_t i = 0; i < n; i++) nn_spool_f32s(w->bin, pl[i].trs + from[a], (size_t)width[a]);
+    char *name = dup_printf(m->name, "/", w->meshes[pl[0].mesh].name);
+    long node = name ? add_node(w, name, pl[0].mesh, (long)w->ninsts) : -1;
+    free(name);
+    if (node < 0) return nn_error_set(err, "%s: out of memory", w->path);
+    w->ninsts++;
+    return 0;
+}
+
+static int write_instanced(nn_glb_writer *w, const nn_mesh *m, nn_error *err)
+{
+    uint8_t *skip = calloc(m->nfaces, 1);
+    placed *pl = malloc((m->nsolids ? m->nsolids : 1) * sizeof *pl);
+    long n = !skip || !pl ? nn_error_set(err, "%s: out of memory", w->path) : place_solids(w, m, pl, skip, err);
+    long mesh = -1, node = -1;
+    int rc = n < 0 ? -1 : add_faces_mesh(w, m, skip, &mesh, err);
+    if (rc == 0 && (mesh >= 0 || n > 0) && (node = add_node(w, m->name, mesh, -1)) < 0)
+        rc = nn_error_set(err, "%s: out of memory", w->path);
+    for (long a = 0, b; rc == 0 && a < n; a = b) {
+        for (b = a + 1; b < n && pl[b].mesh == pl[a].mesh && b - a < (long)UINT32_MAX; b++) continue;
+        rc = add_instances(w, m, pl + a, (size_t)(b - a), err);
+        w->nodes[node].nchildren++;
+    }
+    free(skip);
+    free(pl);
+    if (rc == 0 && nn_spool_size(w->bin) > GLB_MAX_BIN)
+        return nn_error_set(err, "%s: a glb file cannot pass 4 GiB; write .obj or .ply instead", w->path);
+    return rc ? -1 : nn_spool_check(w->bin, err);
+}
+
 int nn_glb_write_mesh(nn_glb_writer *w, const nn_mesh *m, nn_error *err)
 {
     if (nn_spool_check(w->bin, err)) return -1;
     if (m->nfaces == 0) return 0;
-    if (grow(&w->meshes, &w->cap_meshes, w->nmeshes + 1, sizeof *w->meshes))
-        return nn_error_set(err, "%s: out of memory", w->path);
-    mesh_rec *r = &w->meshes[w->nmeshes];
-    r->first = w->nprims;
-    if (!(r->name = str_dup(m->name))) return nn_error_set(err, "%s: out of memory", w->path);
-    uint32_t *order = NULL;
-    size_t *start = NULL;
-    int rc = group_faces(m, &order, &start) ? nn_error_set(err, "%s: out of memory", w->path)
-                                            : add_prims(w, m, order, start, err);
-    free(order);
-    free(start);
-    if (rc) {
-        /* The writer is failed from here (the spool holds part of a chunk);
-         * what it keeps must still be whole for nn_glb_abort. */
-        free(r->name);
-        w->nprims = r->first;
-        return rc;
-    }
-    r->nprims = w->nprims - r->first;
-    w->nmeshes++;
+    if (w->instancing) return write_instanced(w, m, err);
+    long mesh;
+    if (add_faces_mesh(w, m, NULL, &mesh, err)) return -1;
+    if (add_node(w, m->name, mesh, -1) < 0) return nn_error_set(err, "%s: out of memory", w->path);
     return 0;
 }
 
@@ -306,22 +578,47 @@ static void jfloats(jbuf *j, const float *v, int n)
     jputs(j, "]");
 }
 
+#define EXT_INSTANCING "EXT_mesh_gpu_instancing"
+
+/* The chunks' nodes are the scene's; their instanced nodes their children. */
 static void json_scene(jbuf *j, const nn_glb_writer *w)
 {
-    jputs(j, "{\"asset\":{\"generator\":\"nurnie\",\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{");
-    if (w->nmeshes) {
+    jputs(j, "{\"asset\":{\"generator\":\"nurnie\",\"version\":\"2.0\"},");
+    /* Required, not just used: a viewer without it would show each shape
+     * once at the origin, which is wrong rather than plain. */
+    if (w->ninsts) jputs(j, "\"extensionsUsed\":[\"" EXT_INSTANCING "\"],\"extensionsRequired\":[\"" EXT_INSTANCING "\"],");
+    jputs(j, "\"scene\":0,\"scenes\":[{");
+    if (w->nnodes) {
         jputs(j, "\"nodes\":[");
-        for (size_t i = 0; i < w->nmeshes; i++) jprintf(j, "%s%zu", i ? "," : "", i);
+        for (size_t i = 0, k = 0; i < w->nnodes; i += 1 + w->nodes[i].nchildren) jprintf(j, "%s%zu", k++ ? "," : "", i);
         jputs(j, "]");
     }
     jputs(j, "}]");
-    if (!w->nmeshes) return;
-    jputs(j, ",\"nodes\":[");
-    for (size_t i = 0; i < w->nmeshes; i++) {
-        jprintf(j, "%s{\"mesh\":%zu,\"name\":", i ? "," : "", i);
-        jstr(j, w->meshes[i].name);
-        jputs(j, "}");
+}
+
+static void json_node(jbuf *j, const nn_glb_writer *w, size_t i)
+{
+    const node_rec *n = &w->nodes[i];
+    jputs(j, i ? ",{\"name\":" : "{\"name\":");
+    jstr(j, n->name);
+    if (n->mesh >= 0) jprintf(j, ",\"mesh\":%ld", n->mesh);
+    if (n->nchildren) {
+        jputs(j, ",\"children\":[");
+        for (size_t k = 0; k < n->nchildren; k++) jprintf(j, "%s%zu", k ? "," : "", i + 1 + k);
+        jputs(j, "]");
     }
+    if (n->inst >= 0) {
+        size_t a = 4 * w->nprims + 3 * (size_t)n->inst;
+        jprintf(j, ",\"extensions\":{\"" EXT_INSTANCING "\":{\"attributes\":{\"TRANSLATION\":%zu,", a);
+        jprintf(j, "\"ROTATION\":%zu,\"SCALE\":%zu}}}", a + 1, a + 2);
+    }
+    jputs(j, "}");
+}
+
+static void json_nodes(jbuf *j, const nn_glb_writer *w)
+{
+    jputs(j, ",\"nodes\":[");
+    for (size_t i = 0; i < w->nnodes; i++) json_node(j, w, i);
     jputs(j, "]");
 }
 
@@ -335,9 +632,10 @@ static void json_meshes(jbuf *j, const nn_glb_writer *w)
         jputs(j, ",\"primitives\":[");
         for (size_t k = 0; k < r->nprims; k++) {
             size_t p = r->first + k, a = 4 * p;
+            int mat = r->material >= 0 ? r->material : w->prims[p].material;
             jprintf(j, "%s{\"attributes\":{\"POSITION\":%zu,\"NORMAL\":%zu,\"TEXCOORD_0\":%zu},", k ? "," : "", a,
                     a + 1, a + 2);
-            jprintf(j, "\"indices\":%zu,\"material\":%d,\"mode\":%d}", a + 3, w->prims[p].material, GL_TRIANGLES);
+            jprintf(j, "\"indices\":%zu,\"material\":%d,\"mode\":%d}", a + 3, mat, GL_TRIANGLES);
         }
         jputs(j, "]}");
     }
@@ -355,6 +653,31 @@ static void json_materials(jbuf *j, const nn_glb_writer *w)
         jprintf(j, "1],\"metallicFactor\":0,\"roughnessFactor\":%g}}", ROUGHNESS);
     }
     jputs(j, "]");
+}
+
+/* Three accessors and views per instanced node, after the primitives': a
+ * view each for the translations, rotations and scales. */
+static void json_inst_accessors(jbuf *j, const nn_glb_writer *w)
+{
+    static const char *const type[3] = {"VEC3", "VEC4", "VEC3"};
+    for (size_t i = 0; i < w->ninsts; i++)
+        for (int a = 0; a < 3; a++)
+            jprintf(j, "%s{\"bufferView\":%zu,\"componentType\":%d,\"count\":%u,\"type\":\"%s\"}",
+                    i || a || w->nprims ? "," : "", 2 * w->nprims + 3 * i + (size_t)a, GL_FLOAT, w->insts[i].count,
+                    type[a]);
+}
+
+static void json_inst_views(jbuf *j, const nn_glb_writer *w)
+{
+    for (size_t i = 0; i < w->ninsts; i++) {
+        uint64_t off = w->insts[i].off, n = w->insts[i].count;
+        const uint64_t len[3] = {12 * n, 16 * n, 12 * n};
+        for (int a = 0; a < 3; a++) {
+            jprintf(j, "%s{\"buffer\":0,\"byteOffset\":%llu,\"byteLength\":%llu}", i || a || w->nprims ? "," : "",
+                    (unsigned long long)off, (unsigned long long)len[a]);
+            off += len[a];
+        }
+    }
 }
 
 /* Four accessors and two views per primitive: 4p.. and 2p.. */
@@ -376,6 +699,7 @@ static void json_accessors(jbuf *j, const nn_glb_writer *w)
         jprintf(j, ",{\"bufferView\":%zu,\"componentType\":%d,\"count\":%llu,\"type\":\"SCALAR\"}", v + 1,
                 GL_UNSIGNED_INT, (unsigned long long)p->nindex);
     }
+    json_inst_accessors(j, w);
     jputs(j, "],\"bufferViews\":[");
     for (size_t i = 0; i < w->nprims; i++) {
         const prim *p = &w->prims[i];
@@ -385,6 +709,7 @@ static void json_accessors(jbuf *j, const nn_glb_writer *w)
         jprintf(j, ",{\"buffer\":0,\"byteOffset\":%llu,\"byteLength\":%llu,\"target\":%d}",
                 (unsigned long long)p->ioff, (unsigned long long)p->nindex * 4, GL_ELEMENT_ARRAY_BUFFER);
     }
+    json_inst_views(j, w);
     jprintf(j, "],\"buffers\":[{\"byteLength\":%llu}]", (unsigned long long)nn_spool_size(w->bin));
 }
 
@@ -392,7 +717,8 @@ static void json_accessors(jbuf *j, const nn_glb_writer *w)
 static int build_json(const nn_glb_writer *w, jbuf *j, nn_error *err)
 {
     json_scene(j, w);
-    if (w->nmeshes) {
+    if (w->nnodes) {
+        json_nodes(j, w);
         json_meshes(j, w);
         json_materials(j, w);
         json_accessors(j, w);
@@ -519,8 +845,31 @@ static float get_f32(const unsigned char *p)
     return f;
 }
 
-/* One primitive's triangles appended to t, its vertices at t->nverts. */
-static int read_prim(const glb_in *g, const cJSON *p, nn_tris *t, size_t *cap_v, size_t *cap_t, nn_error *err)
+/* A placement as a 3 x 4 matrix (rows; the last column the translation). */
+typedef struct placement {
+    double m[3][4];
+} placement;
+
+static const placement IDENTITY = {{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}}};
+
+static void place_point(const placement *x, const float *p, float *out)
+{
+    for (int r = 0; r < 3; r++)
+        out[r] = (float)(x->m[r][0] * p[0] + x->m[r][1] * p[1] + x->m[r][2] * p[2] + x->m[r][3]);
+}
+
+static int mirrors(const placement *x)
+{
+    const double(*m)[4] = x->m;
+    double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                 m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    return det < 0;
+}
+
+/* One primitive's triangles appended to t once per placement, each copy's
+ * vertices after the last; a mirroring placement re-winds them. */
+static int read_prim(const glb_in *g, const cJSON *p, const placement *at, size_t nat, nn_tris *t, size_t *cap_v,
+                     size_t *cap_t, nn_error *err)
 {
     const cJSON *attrs = cJSON_GetObjectItemCaseSensitive(p, "attributes");
     long long mat = int_of(p, "material", 0);
@@ -531,28 +880,83 @@ static int read_prim(const glb_in *g, const cJSON *p, nn_tris *t, size_t *cap_v,
     if (accessor_data(g, int_of(attrs, "POSITION", -1), "VEC3", GL_FLOAT, 12, &pos, &nv, &sv, err) ||
         accessor_data(g, int_of(p, "indices", -1), "SCALAR", GL_UNSIGNED_INT, 4, &idx, &ni, &si, err))
         return -1;
-    if (ni % 3 || t->nverts + nv > UINT32_MAX) return bad(g, "a primitive's index count is not triangles", err);
+    if (ni % 3) return bad(g, "a primitive's index count is not triangles", err);
+    if (nat && (nv > (UINT32_MAX - t->nverts) / nat || ni > SIZE_MAX / 8 / nat))
+        return bad(g, "too many instances to render", err);
     uint16_t *mat_of = NULL;
-    if (grow(&t->pos, cap_v, 3 * (t->nverts + nv), sizeof *t->pos) ||
-        grow(&t->tri, cap_t, t->ntris * 3 + ni, sizeof *t->tri) ||
-        !(mat_of = realloc(t->mat, (t->ntris + ni / 3 + 1) * sizeof *t->mat)))
+    if (grow(&t->pos, cap_v, 3 * (t->nverts + nv * nat), sizeof *t->pos) ||
+        grow(&t->tri, cap_t, t->ntris * 3 + ni * nat, sizeof *t->tri) ||
+        !(mat_of = realloc(t->mat, (t->ntris + ni / 3 * nat + 1) * sizeof *t->mat)))
         return bad(g, "out of memory", err);
     t->mat = mat_of;
-    for (size_t i = 0; i < nv; i++)
-        for (int k = 0; k < 3; k++) {
-            float x = get_f32(pos + i * sv + 4 * (size_t)k);
-            if (!isfinite(x)) return bad(g, "a position is not finite", err);
-            t->pos[3 * (t->nverts + i) + (size_t)k] = x;
+    for (size_t c = 0; c < nat; c++) {
+        for (size_t i = 0; i < nv; i++) {
+            float x[3];
+            for (int k = 0; k < 3; k++) x[k] = get_f32(pos + i * sv + 4 * (size_t)k);
+            if (!isfinite(x[0]) || !isfinite(x[1]) || !isfinite(x[2])) return bad(g, "a position is not finite", err);
+            place_point(&at[c], x, t->pos + 3 * (t->nverts + i));
         }
-    for (size_t i = 0; i < ni; i++) {
-        uint32_t v = get_u32(idx + i * si);
-        if (v >= nv) return bad(g, "an index is out of range", err);
-        t->tri[3 * t->ntris + i] = (uint32_t)t->nverts + v;
+        int flip = mirrors(&at[c]);
+        for (size_t i = 0; i < ni; i++) {
+            uint32_t v = get_u32(idx + (flip ? i - i % 3 + 2 - i % 3 : i) * si);
+            if (v >= nv) return bad(g, "an index is out of range", err);
+            t->tri[3 * t->ntris + i] = (uint32_t)t->nverts + v;
+        }
+        for (size_t i = 0; i < ni / 3; i++) t->mat[t->ntris + i] = (uint16_t)mat;
+        t->nverts += nv;
+        t->ntris += ni / 3;
     }
-    for (size_t i = 0; i < ni / 3; i++) t->mat[t->ntris + i] = (uint16_t)mat;
-    t->nverts += nv;
-    t->ntris += ni / 3;
     return 0;
+}
+
+/* An instanced node's placements (EXT_mesh_gpu_instancing's T * R * S), in a
+ * new array of *n; NULL with err set. */
+static placement *read_placements(const glb_in *g, const cJSON *ext, size_t *n, nn_error *err)
+{
+    const cJSON *attrs = cJSON_GetObjectItemCaseSensitive(ext, "attributes");
+    const unsigned char *d[3];
+    size_t cnt[3], st[3];
+    if (accessor_data(g, int_of(attrs, "TRANSLATION", -1), "VEC3", GL_FLOAT, 12, &d[0], &cnt[0], &st[0], err) ||
+        accessor_data(g, int_of(attrs, "ROTATION", -1), "VEC4", GL_FLOAT, 16, &d[1], &cnt[1], &st[1], err) ||
+        accessor_data(g, int_of(attrs, "SCALE", -1), "VEC3", GL_FLOAT, 12, &d[2], &cnt[2], &st[2], err))
+        return NULL;
+    if (cnt[1] != cnt[0] || cnt[2] != cnt[0]) return bad(g, "an instanced node's attributes differ in count", err), NULL;
+    placement *x = malloc((cnt[0] ? cnt[0] : 1) * sizeof *x);
+    if (!x) return bad(g, "out of memory", err), NULL;
+    for (size_t i = 0; i < cnt[0]; i++) {
+        double v[10]; /* translation, rotation, scale */
+        for (int a = 0, k = 0; a < 3; a++)
+            for (int c = 0; c < (a == 1 ? 4 : 3); c++) v[k++] = get_f32(d[a] + i * st[a] + 4 * (size_t)c);
+        double qx = v[3], qy = v[4], qz = v[5], qw = v[6];
+        double r[3][3] = {{1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw), 2 * (qx * qz + qy * qw)},
+                          {2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw)},
+                          {2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy)}};
+        for (int row = 0; row < 3; row++) {
+            for (int c = 0; c < 3; c++) x[i].m[row][c] = r[row][c] * v[7 + c];
+            x[i].m[row][3] = v[row];
+        }
+    }
+    *n = cnt[0];
+    return x;
+}
+
+/* A node's mesh, once or at each of its instances. */
+static int read_node(const glb_in *g, const cJSON *node, nn_tris *t, size_t *cap_v, size_t *cap_t, nn_error *err)
+{
+    long long mi = int_of(node, "mesh", -1);
+    if (mi < 0) return 0;
+    const cJSON *mesh = item(g->doc, "meshes", mi), *p;
+    if (!mesh) return bad(g, "a node's mesh is missing", err);
+    const cJSON *ext = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(node, "extensions"),
+                                                       EXT_INSTANCING);
+    size_t n = 1;
+    placement *at = ext ? read_placements(g, ext, &n, err) : (placement *)&IDENTITY;
+    if (!at) return -1;
+    int rc = 0;
+    cJSON_ArrayForEach(p, cJSON_GetObjectItemCaseSensitive(mesh, "primitives"))
+    if ((rc = read_prim(g, p, at, n, t, cap_v, cap_t, err)) != 0) break;
+    if (ext) free(at);
+    return rc;
 }
 
 /* Colours back in display values, as the renderer takes an MTL's Kd. */
@@ -581,12 +985,11 @@ static int read_meshes(const glb_in *g, nn_tris *t, nn_error *err)
 {
     if (read_materials(g, t, err)) return -1;
     size_t cap_v = 0, cap_t = 0;
-    const cJSON *meshes = cJSON_GetObjectItemCaseSensitive(g->doc, "meshes"), *m, *p;
-    cJSON_ArrayForEach(m, meshes)
-    {
-        cJSON_ArrayForEach(p, cJSON_GetObjectItemCaseSensitive(m, "primitives"))
-        if (read_prim(g, p, t, &cap_v, &cap_t, err)) return -1;
-    }
+    /* Every node, the scene's and their children alike: nurnie writes no node
+     * transforms, and a prototype's mesh is drawn only where it is placed. */
+    const cJSON *node;
+    cJSON_ArrayForEach(node, cJSON_GetObjectItemCaseSensitive(g->doc, "nodes"))
+    if (read_node(g, node, t, &cap_v, &cap_t, err)) return -1;
     if (t->ntris == 0) return bad(g, "no triangles to render", err);
     return 0;
 }

@@ -7,7 +7,8 @@
  * primitive an interleaved vertex view of 32 bytes a corner — POSITION (with
  * min/max), NORMAL (the face's: faces are flat, so vertices are split per face
  * corner), TEXCOORD_0 — and a view of uint32 triangle indices (quads split
- * along their first diagonal), every offset 4-byte aligned, little-endian.
+ * along their first diagonal, in a mirrored chunk along the mirror image of
+ * its original's), every offset 4-byte aligned, little-endian.
  *
  * Streamed: the binary chunk goes to a spool beside the output as chunks
  * arrive (nn_spool.h); the JSON is assembled at commit and both are written to
@@ -16,7 +17,17 @@
  *
  * Positions are world space, Y up as the frames are (and as glTF wants); no
  * node transforms. TEXCOORD_0 is (u, 1 - v) of nn_uv.h: glTF's v runs down the
- * image and OBJ's up, so one texture lands alike in both. */
+ * image and OBJ's up, so one texture lands alike in both.
+ *
+ * With instancing on, each solid of a chunk (nn_mesh.h) is written as an
+ * instance of its unit shape (nn_proto.h) through EXT_mesh_gpu_instancing:
+ * a shape's geometry once, a mesh per shape and material ("cuboid:hull"),
+ * and under each chunk's node a child node per mesh it uses, with the
+ * TRANSLATION, ROTATION and SCALE of its instances in the order they were
+ * placed. The chunk's node keeps a mesh of its other faces (plates, pipes,
+ * faces of a style's own). The extension is then required: a viewer that
+ * lacks it refuses the file instead of drawing each shape once at the origin.
+ * The shapes' UVs are their unit cube's, so a texture spans each solid once. */
 #ifndef NN_GLB_H
 #define NN_GLB_H
 
@@ -28,6 +39,9 @@ typedef struct nn_glb_writer nn_glb_writer;
 
 /* Starts writing `path`. NULL with err set on failure. */
 nn_glb_writer *nn_glb_open(const char *path, nn_error *err);
+
+/* Solids as instances (on) or as their faces (off, the default). */
+void nn_glb_set_instancing(nn_glb_writer *w, int on);
 
 /* Appends a chunk (one without faces is skipped). 0, or -1 with err set. */
 int nn_glb_write_mesh(nn_glb_writer *w, const nn_mesh *m, nn_error *err);

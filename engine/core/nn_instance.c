@@ -59,9 +59,15 @@ int nn_mesh_part(nn_mesh *m, const nn_part *p, nn_rect r, double base, double he
                  nn_error *err)
 {
     if (check_args(m, p, r, base, height, material, err)) return -1;
+    if (nn_mesh_reserve_solid(m)) return nn_error_set(err, "part '%s': out of memory", p->name);
     size_t nverts = m->nverts, nindex = m->nindex, nfaces = m->nfaces;
     long first = add_vertices(m, p, r, base, height);
-    if (first >= 0 && add_faces(m, p, first, material) == 0) return 0;
+    if (first >= 0 && add_faces(m, p, first, material) == 0) {
+        nn_solid s = {p, r, base, height, (uint32_t)nfaces, (uint32_t)(m->nfaces - nfaces), (uint16_t)material, 0,
+                      NN_SOLID_PART};
+        nn_mesh_note_solid(m, &s);
+        return 0;
+    }
     /* Rolled back whole: a chunk never holds part of a part. */
     m->nverts = nverts;
     m->nindex = nindex;

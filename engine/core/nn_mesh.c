@@ -88,6 +88,12 @@ static int reserve_all(nn_mesh *m, size_t verts, size_t index, size_t faces)
     return reserve_faces(m, m->nfaces + faces);
 }
 
+/* The same for a solid, which is also noted. */
+static int reserve_solid(nn_mesh *m, size_t verts, size_t index, size_t faces)
+{
+    return reserve_all(m, verts, index, faces) || nn_mesh_reserve_solid(m) ? -1 : 0;
+}
+
 static char *dup_str(const char *s)
 {
     size_t n = strlen(s) + 1;
@@ -115,6 +121,7 @@ void nn_mesh_free(nn_mesh *m)
     for (int i = 0; i < m->nmaterials; i++) free(m->materials[i]);
     free(m->materials);
     free(m->shapes);
+    free(m->solids);
     free(m->colors);
     free(m->faces);
     free(m->index);
@@ -124,6 +131,22 @@ void nn_mesh_free(nn_mesh *m)
 }
 
 void nn_mesh_set_xform(nn_mesh *m, nn_xform xf) { m->xf = xf; }
+
+int nn_mesh_reserve_solid(nn_mesh *m)
+{
+    if (m->nsolids < m->cap_solids) return 0;
+    size_t c = grown_cap(m->cap_solids, m->nsolids + 1, sizeof(nn_solid));
+    nn_solid *p = c ? realloc(m->solids, c * sizeof(nn_solid)) : NULL;
+    if (!p) return -1;
+    m->solids = p;
+    m->cap_solids = c;
+    return 0;
+}
+
+void nn_mesh_note_solid(nn_mesh *m, const nn_solid *s)
+{
+    if (m->nsolids < m->cap_solids) m->solids[m->nsolids++] = *s;
+}
 
 void nn_mesh_count_shape(nn_mesh *m, int material)
 {
@@ -273,11 +296,25 @@ typedef struct build {
     int material;
     int uv; /* the projection of its faces: NN_UV_AUTO but for plates */
     int failed;
+    nn_solid solid; /* what it notes when it is a solid (kind >= 0) */
+    int kind;
 } build;
 
 static build build_start(nn_mesh *m, const char *what, int material)
 {
-    build b = {m, what, m->nverts, m->nindex, m->nfaces, material, NN_UV_AUTO, 0};
+    build b = {m, what, m->nverts, m->nindex, m->nfaces, material, NN_UV_AUTO, 0, {0}, -1};
+    return b;
+}
+
+/* The same for a solid of `kind` on r from base to base + height. */
+static build solid_start(nn_mesh *m, const char *what, int material, int kind, int param, nn_rect r,
+                         double base, double height)
+{
+    build b = build_start(m, what, material);
+    nn_solid s = {NULL, r, base, height, (uint32_t)m->nfaces, 0, (uint16_t)material, (uint16_t)param,
+                  (uint8_t)kind};
+    b.solid = s;
+    b.kind = kind;
     return b;
 }
 
@@ -298,7 +335,13 @@ static void btri(build *b, long i0, long i1, long i2) { bface(b, i0, i1, i2, -1)
 
 static int build_finish(build *b, nn_error *err)
 {
-    if (!b->failed) return 0;
+    if (!b->failed) {
+        if (b->kind >= 0) {
+            b->solid.nfaces = (uint32_t)(b->m->nfaces - b->nfaces);
+            nn_mesh_note_solid(b->m, &b->solid);
+        }
+        return 0;
+    }
     b->m->nverts = b->nverts;
     b->m->nindex = b->nindex;
     b->m->nfaces = b->nfaces;
@@ -392,10 +435,10 @@ int nn_mesh_cuboid(nn_mesh *m, nn_rect r, double base, double height, int materi
 {
     const char *what = "cuboid";
     if (check_solid(m, what, r, base, height, material, err)) return -1;
-    if (reserve_all(m, 8, 20, 5)) return nn_error_set(err, "%s: out of memory", what);
+    if (reserve_solid(m, 8, 20, 5)) return nn_error_set(err, "%s: out of memory", what);
     double s[4], t[4];
     rect_corners(r, s, t);
-    build b = build_start(m, what, material);
+    build b = solid_start(m, what, material, NN_SOLID_CUBOID, 0, r, base, height);
     long bot[4], top[4];
     for (int k = 0; k < 4; k++) bot[k] = bvert(&b, s[k], t[k], base);
     for (int k = 0; k < 4; k++) top[k] = bvert(&b, s[k], t[k], base + height);
@@ -423,12 +466,12 @@ int nn_mesh_wedge(nn_mesh *m, nn_rect r, double base, double height, enum nn_sid
     if (check_solid(m, what, r, base, height, material, err)) return -1;
     if ((int)high < NN_SIDE_U0 || (int)high > NN_SIDE_V1)
         return nn_error_set(err, "%s: high side must be 0..3, got %d", what, (int)high);
-    if (reserve_all(m, 6, 14, 4)) return nn_error_set(err, "%s: out of memory", what);
+    if (reserve_solid(m, 6, 14, 4)) return nn_error_set(err, "%s: out of memory", what);
     double s[4], t[4];
     rect_corners(r, s, t);
     int k = side_first_corner(high);
     int a = k, c1 = (k + 1) % 4, c2 = (k + 2) % 4, d = (k + 3) % 4;
-    build b = build_start(m, what, material);
+    build b = solid_start(m, what, material, NN_SOLID_WEDGE, (int)high, r, base, height);
     /* A -> B is the high edge, C -> D the low edge opposite it. */
     long ab = bvert(&b, s[a], t[a], base), bb = bvert(&b, s[c1], t[c1], base);
     long at = bvert(&b, s[a], t[a], base + height), bt = bvert(&b, s[c1], t[c1], base + height);
@@ -470,8 +513,8 @@ int nn_mesh_cylinder(nn_mesh *m, nn_rect r, double base, double height, int segm
     if (check_solid(m, what, r, base, height, material, err)) return -1;
     if (check_segments(what, segments, err)) return -1;
     size_t n = (size_t)segments;
-    if (reserve_all(m, 2 * n + 1, 7 * n, 2 * n)) return nn_error_set(err, "%s: out of memory", what);
-    build b = build_start(m, what, material);
+    if (reserve_solid(m, 2 * n + 1, 7 * n, 2 * n)) return nn_error_set(err, "%s: out of memory", what);
+    build b = solid_start(m, what, material, NN_SOLID_CYLINDER, segments, r, base, height);
     long bot = ring(&b, r, segments, base);
     long top = ring(&b, r, segments, base + height);
     long centre = bvert(&b, 0.5 * (r.u0 + r.u1), 0.5 * (r.v0 + r.v1), base + height);
@@ -490,8 +533,8 @@ int nn_mesh_cone(nn_mesh *m, nn_rect r, double base, double height, int segments
     if (check_solid(m, what, r, base, height, material, err)) return -1;
     if (check_segments(what, segments, err)) return -1;
     size_t n = (size_t)segments;
-    if (reserve_all(m, n + 1, 3 * n, n)) return nn_error_set(err, "%s: out of memory", what);
-    build b = build_start(m, what, material);
+    if (reserve_solid(m, n + 1, 3 * n, n)) return nn_error_set(err, "%s: out of memory", what);
+    build b = solid_start(m, what, material, NN_SOLID_CONE, segments, r, base, height);
     long bot = ring(&b, r, segments, base);
     long apex = bvert(&b, 0.5 * (r.u0 + r.u1), 0.5 * (r.v0 + r.v1), base + height);
     for (long k = 0; k < segments; k++) btri(&b, bot + k, bot + (k + 1) % segments, apex);
@@ -503,10 +546,10 @@ int nn_mesh_pyramid(nn_mesh *m, nn_rect r, double base, double height, int mater
 {
     const char *what = "pyramid";
     if (check_solid(m, what, r, base, height, material, err)) return -1;
-    if (reserve_all(m, 5, 12, 4)) return nn_error_set(err, "%s: out of memory", what);
+    if (reserve_solid(m, 5, 12, 4)) return nn_error_set(err, "%s: out of memory", what);
     double s[4], t[4];
     rect_corners(r, s, t);
-    build b = build_start(m, what, material);
+    build b = solid_start(m, what, material, NN_SOLID_PYRAMID, 0, r, base, height);
     long c[4];
     for (int k = 0; k < 4; k++) c[k] = bvert(&b, s[k], t[k], base);
     long apex = bvert(&b, 0.5 * (r.u0 + r.u1), 0.5 * (r.v0 + r.v1), base + height);

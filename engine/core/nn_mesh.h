@@ -13,7 +13,12 @@
  * projection (nn_uv_proj), chosen as it is added, and the writers compute the
  * UVs from the positions (nn_uv.h). Plates are projected onto the node's plane
  * (s, t); every other face by box projection, onto the local plane across the
- * dominant axis of its normal. */
+ * dominant axis of its normal.
+ *
+ * Every solid (a primitive but the plate, or a kitbash part) is also noted as
+ * placed — its shape, footprint, height range, material and run of faces — so
+ * that a writer can keep it as an instance of one unit shape (nn_proto.h)
+ * instead of as its faces. */
 #ifndef NN_MESH_H
 #define NN_MESH_H
 
@@ -54,6 +59,23 @@ typedef struct nn_face {
     uint16_t material; /* into nn_mesh.materials */
 } nn_face;
 
+enum nn_solid_kind {
+    NN_SOLID_CUBOID = 0, NN_SOLID_WEDGE, NN_SOLID_CYLINDER, NN_SOLID_CONE, NN_SOLID_PYRAMID, NN_SOLID_PART
+};
+
+/* A solid as placed: its faces are first_face .. first_face + nfaces - 1, and
+ * they are its shape's unit faces (the shape built on the footprint [0, 1]^2
+ * from height 0 to 1) stretched onto r, from base to base + height. */
+typedef struct nn_solid {
+    const struct nn_part *part; /* NN_SOLID_PART's part, else NULL */
+    nn_rect r;
+    double base, height;
+    uint32_t first_face, nfaces;
+    uint16_t material;
+    uint16_t param; /* a wedge's high side, a cylinder's or cone's segments, else 0 */
+    uint8_t kind;   /* enum nn_solid_kind */
+} nn_solid;
+
 typedef struct nn_mesh {
     char *name;        /* the OBJ object name */
     nn_xform xf;
@@ -68,6 +90,8 @@ typedef struct nn_mesh {
     int nmaterials;
     float (*colors)[4]; /* per material: a colour of the style's own (rgb, and 1 when set), or NULL */
     int ncolors;        /* entries in colors (they trail nmaterials until a colour is set) */
+    nn_solid *solids;   /* in the order they were placed */
+    size_t nsolids, cap_solids;
 } nn_mesh;
 
 /* NULL when out of memory. The transform starts as the identity. */
@@ -83,6 +107,11 @@ int nn_mesh_material(nn_mesh *m, const char *name);
 /* Counts one more shape (a primitive, a part) made of `material`, for the
  * statistics of a run. */
 void nn_mesh_count_shape(nn_mesh *m, int material);
+
+/* Room for one more solid, so that noting it cannot fail; -1 when out of
+ * memory. Then nn_mesh_note_solid records it (its faces already added). */
+int nn_mesh_reserve_solid(nn_mesh *m);
+void nn_mesh_note_solid(nn_mesh *m, const nn_solid *s);
 
 /* A vertex at a node-local point; returns its index or -1 (non-finite, or out
  * of memory). */

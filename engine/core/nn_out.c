@@ -62,6 +62,15 @@ nn_out_writer *nn_out_open(const char *path, int format, int precision, nn_error
     return w;
 }
 
+int nn_out_instances(nn_out_writer *w, const char *path, nn_error *err)
+{
+    if (w->format != NN_FORMAT_GLB)
+        return nn_error_set(err, "%s: only glb output keeps instances (%s writes every face)", path,
+                            NAMES[w->format]);
+    nn_glb_set_instancing(w->w.glb, 1);
+    return 0;
+}
+
 nn_obj_writer *nn_out_obj(nn_out_writer *w) { return w->format == NN_FORMAT_OBJ ? w->w.obj : NULL; }
 
 int nn_out_write_mesh(nn_out_writer *w, const nn_mesh *m, nn_error *err)

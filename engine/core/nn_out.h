@@ -34,6 +34,10 @@ typedef struct nn_out_writer nn_out_writer;
  * beside it). precision: 0..9. NULL with err set on failure. */
 nn_out_writer *nn_out_open(const char *path, int format, int precision, nn_error *err);
 
+/* Keeps solids as instances of their shapes (nn_glb.h); -1 with err set for
+ * a format other than glb. */
+int nn_out_instances(nn_out_writer *w, const char *path, nn_error *err);
+
 /* Appends a chunk. 0, or -1 with err set. */
 int nn_out_write_mesh(nn_out_writer *w, const nn_mesh *m, nn_error *err);
 

@@ -93,6 +93,21 @@ for ext in glb ply; do
     pass "$ext --preview renders" || fail "$ext --preview"
 done
 
+# --instances: each solid kept once as a shape and placed, for ships too big
+# for plain meshes. The same run, far fewer bytes; the preview (read back and
+# expanded) works; the extension is required, so no viewer draws it half.
+"$NURNIE" run imperial "$FRAMES/destroyer.json" --seed 4 -o "$WORK/inst.glb" --instances \
+  --preview "$WORK/inst.png" 2>"$WORK/inst.err" || fail "--instances run: $(cat "$WORK/inst.err")"
+"$NURNIE" run imperial "$FRAMES/destroyer.json" --seed 4 -o "$WORK/flat.glb" 2>"$WORK/flat.err" || fail "plain glb run"
+isz=$(stat -c %s "$WORK/inst.glb"); fsz=$(stat -c %s "$WORK/flat.glb")
+[ $((isz * 8)) -lt "$fsz" ] && pass "--instances: $isz bytes against $fsz" || fail "--instances: $isz bytes against $fsz"
+[ "$(grep 'wrote .*glb' "$WORK/inst.err" | sed 's/.*glb//')" = "$(grep 'wrote .*glb' "$WORK/flat.err" | sed 's/.*glb//')" ] &&
+  pass "--instances: the same objects, vertices and faces reported" || fail "--instances: counts differ"
+glb_json "$WORK/inst.glb" | grep -q '"extensionsRequired":\["EXT_mesh_gpu_instancing"\]' &&
+  pass "--instances: EXT_mesh_gpu_instancing required" || fail "--instances: the extension is not required"
+head -c 8 "$WORK/inst.png" | od -An -c | grep -q 'P   N   G' && pass "--instances: --preview renders" ||
+  fail "--instances: no preview"
+
 expect_exit 0 "--help" -- "$NURNIE" --help && grep -qF -- "--format obj|glb|ply" "$WORK/out" &&
   pass "--help names --format" || fail "--help does not name --format obj|glb|ply"
 
@@ -110,6 +125,11 @@ expect_exit 2 "mismatch" -- "$NURNIE" run imperial "$FRAMES/plate.json" --format
   stderr_has "x.obj: --format glb writes a .glb file" "mismatch" && pass "--format against the extension: exit 2"
 expect_exit 2 "unknown extension" -- "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/empty/x.gltf" &&
   stderr_has ".obj, .glb or .ply" "unknown extension" && pass "an output of no known format: exit 2"
+for ext in obj ply; do
+  expect_exit 2 "--instances .$ext" -- "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/empty/x.$ext" --instances &&
+    stderr_has "x.$ext: only glb output keeps instances" "--instances .$ext" && [ "$(wc -l < "$WORK/err")" -eq 1 ] &&
+    pass "--instances with .$ext: exit 2, one line"
+done
 [ -z "$(ls -A "$WORK/empty")" ] && pass "refused runs wrote nothing" || fail "refused runs left: $(ls -A "$WORK/empty")"
 
 # A glb or ply output may not overwrite an input either.

@@ -31,6 +31,11 @@ for ext in glb ply; do
   "$NURNIE" run imperial "$WORK/many.json" -o "$WORK/t7/ship.$ext" --seed 5 --threads 7 -q || fail "$ext, 7 threads"
   cmp -s "$WORK/t1/ship.$ext" "$WORK/t7/ship.$ext" && pass "$ext: the same bytes on 1 and 7 threads" || fail "$ext differs across threads"
 done
+for t in 1 2 7; do
+  "$NURNIE" run imperial "$WORK/many.json" -o "$WORK/t$t/inst.glb" --instances --seed 5 --threads "$t" -q || fail "--instances, $t threads"
+done
+cmp -s "$WORK/t1/inst.glb" "$WORK/t2/inst.glb" && cmp -s "$WORK/t1/inst.glb" "$WORK/t7/inst.glb" &&
+  pass "glb with instances: the same bytes on 1, 2 and 7 threads" || fail "glb with instances differs across threads"
 objects=$(grep -c '^o ' "$WORK/t1/ship.obj")
 [ "$objects" -eq 24 ] && pass "every node written once" || fail "$objects objects for 24 nodes"
 grep '^o ' "$WORK/t1/ship.obj" | sed 's/^o //' > "$WORK/order"

@@ -147,7 +147,7 @@ static void check_min_max(const glb *g, long idx, view pos)
 }
 
 /* A primitive against the faces of one material of m, in face order: corner
- * positions, the face's unit normal, (u, 1 - v), and fan triangles. Returns
+ * positions, the face's unit normal, (u, 1 - v), and its triangles. Returns
  * the faces matched. Plain ck_abort_msg in loops: Check logs every passing
  * assertion. */
 static size_t check_prim(const glb *g, const cJSON *p, const nn_mesh *m, int material, size_t *tris)
@@ -182,9 +182,12 @@ static size_t check_prim(const glb *g, const cJSON *p, const nn_mesh *m, int mat
                 ck_abort_msg("corner %zu: uv (%g, %g), want (%g, 1 - %g)", corner, f32(t), f32(t + 4), want[0],
                              want[1]);
         }
-        size_t base = corner - f->count;
-        for (int k = 1; k + 1 < f->count; k++, tri++) {
-            uint32_t want[3] = {(uint32_t)base, (uint32_t)(base + k), (uint32_t)(base + k + 1)};
+        /* Fans from the first corner; a mirrored quad from the second, so that
+         * it is split as the mirror image of its original. */
+        uint32_t base = (uint32_t)(corner - f->count), d = f->count == 4 && m->xf.flip;
+        for (uint32_t k = 1; k + 1 < f->count; k++, tri++) {
+            uint32_t fan[3] = {base, base + k, base + k + 1}, turned[3] = {base + k - 1, base + k, base + 3};
+            const uint32_t *want = d ? turned : fan;
             for (int a = 0; a < 3; a++)
                 if (3 * tri + a >= idx.count || u32(idx.p + (3 * tri + a) * idx.stride) != want[a])
                     ck_abort_msg("triangle %zu corner %d", tri, a);
@@ -478,6 +481,209 @@ START_TEST(reader_refuses_broken_files)
 }
 END_TEST
 
+
+/* ---- instances ------------------------------------------------------------- */
+
+static void write_glb_instanced(const char *path, nn_mesh **ms, int n)
+{
+    nn_error err = {{0}};
+    nn_glb_writer *w = nn_glb_open(path, &err);
+    ck_assert_msg(w != NULL, "%s", err.msg);
+    nn_glb_set_instancing(w, 1);
+    for (int i = 0; i < n; i++) ck_assert_msg(nn_glb_write_mesh(w, ms[i], &err) == 0, "%s", err.msg);
+    ck_assert_msg(nn_glb_commit(w, &err) == 0, "%s", err.msg);
+}
+
+typedef struct tri_key {
+    float c[3], v[9], rgb[3];
+    int used;
+} tri_key;
+
+static int by_centre_x(const void *a, const void *b)
+{
+    float x = ((const tri_key *)a)->c[0], y = ((const tri_key *)b)->c[0];
+    return x < y ? -1 : x > y;
+}
+
+static tri_key *tri_keys(const nn_tris *t)
+{
+    tri_key *k = calloc(t->ntris ? t->ntris : 1, sizeof *k);
+    ck_assert_ptr_nonnull(k);
+    for (size_t i = 0; i < t->ntris; i++) {
+        for (int j = 0; j < 3; j++)
+            for (int c = 0; c < 3; c++) {
+                k[i].v[3 * j + c] = t->pos[3 * (size_t)t->tri[3 * i + j] + (size_t)c];
+                k[i].c[c] += k[i].v[3 * j + c] / 3;
+            }
+        memcpy(k[i].rgb, t->rgb[t->mat[i]], sizeof k[i].rgb);
+    }
+    return k;
+}
+
+/* The same triangle: corners equal within tol in the same cyclic order (so
+ * the same winding), and the same colour. */
+static int same_tri(const tri_key *a, const tri_key *b, double tol)
+{
+    for (int c = 0; c < 3; c++)
+        if (fabs(a->rgb[c] - b->rgb[c]) > 1e-6) return 0;
+    for (int rot = 0; rot < 3; rot++) {
+        int ok = 1;
+        for (int j = 0; j < 3 && ok; j++)
+            for (int c = 0; c < 3; c++) ok &= fabs(a->v[3 * j + c] - b->v[3 * ((j + rot) % 3) + c]) <= tol;
+        if (ok) return 1;
+    }
+    return 0;
+}
+
+/* a and b hold the same triangles, one for one, whatever their order. */
+static void check_same_triangles(const nn_tris *a, const nn_tris *b, double tol)
+{
+    ck_assert_uint_eq(a->ntris, b->ntris);
+    tri_key *ka = tri_keys(a), *kb = tri_keys(b);
+    qsort(kb, b->ntris, sizeof *kb, by_centre_x);
+    for (size_t i = 0; i < a->ntris; i++) {
+        size_t lo = 0, hi = b->ntris;
+        while (lo < hi) {
+            size_t mid = (lo + hi) / 2;
+            if (kb[mid].c[0] < ka[i].c[0] - tol) lo = mid + 1;
+            else hi = mid;
+        }
+        int found = 0;
+        for (size_t j = lo; j < b->ntris && kb[j].c[0] <= ka[i].c[0] + tol && !found; j++)
+            if (!kb[j].used && same_tri(&ka[i], &kb[j], tol)) kb[j].used = found = 1;
+        ck_assert_msg(found, "triangle %zu (centre %g %g %g) has no twin", i, ka[i].c[0], ka[i].c[1], ka[i].c[2]);
+    }
+    free(ka);
+    free(kb);
+}
+
+/* Instances in the file: the sum of the instanced nodes' counts. */
+static size_t count_instances(const glb *g)
+{
+    size_t n = 0;
+    const cJSON *node;
+    cJSON_ArrayForEach(node, get(g->doc, "nodes"))
+    {
+        const cJSON *ext = cJSON_GetObjectItemCaseSensitive(node, "extensions");
+        if (!ext) continue;
+        const cJSON *attrs = get(get(ext, "EXT_mesh_gpu_instancing"), "attributes");
+        view t = accessor(g, num(attrs, "TRANSLATION", -1), "VEC3", 5126, 12);
+        view r = accessor(g, num(attrs, "ROTATION", -1), "VEC4", 5126, 16);
+        view s = accessor(g, num(attrs, "SCALE", -1), "VEC3", 5126, 12);
+        ck_assert_uint_eq(r.count, t.count);
+        ck_assert_uint_eq(s.count, t.count);
+        for (size_t i = 0; i < r.count; i++) {
+            double len = 0;
+            for (int k = 0; k < 4; k++) len += pow(f32(r.p + i * r.stride + 4 * (size_t)k), 2);
+            ck_assert_double_eq_tol(len, 1, 1e-5);
+        }
+        n += t.count;
+    }
+    return n;
+}
+
+static int requires_instancing(const glb *g)
+{
+    const cJSON *req = cJSON_GetObjectItemCaseSensitive(g->doc, "extensionsRequired"), *e;
+    cJSON_ArrayForEach(e, req) if (cJSON_IsString(e) && !strcmp(e->valuestring, "EXT_mesh_gpu_instancing")) return 1;
+    return 0;
+}
+
+/* Written as instances, read back expanded: the very triangles of the plain
+ * file, every solid an instance, mirrored chunks included. */
+START_TEST(instances_match_plain)
+{
+    nn_mesh *ms[6] = {sample_a(), sample_b()};
+    for (int k = 2; k < 6; k++) ms[k] = sample_random((uint64_t)_i, k);
+    write_glb(in_tmp("p.glb"), ms, 6);
+    write_glb_instanced(in_tmp("i.glb"), ms, 6);
+    nn_tris p, q;
+    nn_error err = {{0}};
+    ck_assert_msg(nn_glb_read(in_tmp("p.glb"), &p, &err) == 0, "%s", err.msg);
+    ck_assert_msg(nn_glb_read(in_tmp("i.glb"), &q, &err) == 0, "%s", err.msg);
+    check_same_triangles(&q, &p, 1e-4);
+    glb g;
+    glb_load(in_tmp("i.glb"), &g);
+    size_t solids = 0;
+    for (int k = 0; k < 6; k++) solids += ms[k]->nsolids;
+    ck_assert_uint_eq(count_instances(&g), solids);
+    ck_assert(requires_instancing(&g));
+    glb_free(&g);
+    nn_tris_free(&p);
+    nn_tris_free(&q);
+    for (int k = 0; k < 6; k++) nn_mesh_free(ms[k]);
+}
+END_TEST
+
+START_TEST(instanced_same_bytes)
+{
+    nn_mesh *ms[3] = {sample_a(), sample_b(), sample_random(5, 3)};
+    write_glb_instanced(in_tmp("a.glb"), ms, 3);
+    write_glb_instanced(in_tmp("b.glb"), ms, 3);
+    size_t la = 0, lb = 0;
+    char *a = slurp(in_tmp("a.glb"), &la), *b = slurp(in_tmp("b.glb"), &lb);
+    ck_assert_uint_eq(la, lb);
+    ck_assert_int_eq(memcmp(a, b, la), 0);
+    free(a);
+    free(b);
+    for (int k = 0; k < 3; k++) nn_mesh_free(ms[k]);
+}
+END_TEST
+
+/* A chunk whose axes are no rotation keeps its solids as faces, and a file
+ * with no instance at all does not require the extension. */
+START_TEST(skewed_and_plain_chunks_stay_faces)
+{
+    nn_mesh *m = nn_mesh_new("skew");
+    nn_xform xf = {nn_v3(1, 2, 3), nn_v3(1, 0, 0), nn_v3(0.2, 1, 0), nn_v3(0, 0, 1), 0};
+    nn_mesh_set_xform(m, xf);
+    int mat = nn_mesh_material(m, "cuboid");
+    nn_rect r = {0, 0, 1, 2};
+    ck_assert_int_eq(nn_mesh_cuboid(m, r, 0, 1, mat, NULL), 0);
+    ck_assert_int_eq(nn_mesh_plate(m, r, 0.1, 0.1, mat, NULL), 0);
+    write_glb(in_tmp("p.glb"), &m, 1);
+    write_glb_instanced(in_tmp("i.glb"), &m, 1);
+    nn_tris p, q;
+    nn_error err = {{0}};
+    ck_assert_msg(nn_glb_read(in_tmp("p.glb"), &p, &err) == 0, "%s", err.msg);
+    ck_assert_msg(nn_glb_read(in_tmp("i.glb"), &q, &err) == 0, "%s", err.msg);
+    check_same_triangles(&q, &p, 1e-5);
+    glb g;
+    glb_load(in_tmp("i.glb"), &g);
+    ck_assert_uint_eq(count_instances(&g), 0);
+    ck_assert(!requires_instancing(&g));
+    ck_assert_ptr_null(cJSON_GetObjectItemCaseSensitive(g.doc, "extensionsUsed"));
+    glb_free(&g);
+    nn_tris_free(&p);
+    nn_tris_free(&q);
+    nn_mesh_free(m);
+}
+END_TEST
+
+/* Only solids: the chunk's node has no mesh of its own, only children. */
+START_TEST(all_solids_chunk)
+{
+    nn_node nd = sample_node(nn_v3(0, 0, 0));
+    nn_mesh *m = nn_mesh_new("solids");
+    nn_mesh_set_xform(m, nn_xform_node(&nd, 2));
+    int mat = nn_mesh_material(m, "cone");
+    for (int k = 0; k < 5; k++) {
+        nn_rect r = {k, 0, k + 0.5, 1};
+        ck_assert_int_eq(nn_mesh_cone(m, r, 0, 1 + k, 6, mat, NULL), 0);
+    }
+    write_glb_instanced(in_tmp("i.glb"), &m, 1);
+    glb g;
+    glb_load(in_tmp("i.glb"), &g);
+    const cJSON *chunk = at(g.doc, "nodes", 0);
+    ck_assert_ptr_null(cJSON_GetObjectItemCaseSensitive(chunk, "mesh"));
+    ck_assert_int_eq(cJSON_GetArraySize(get(chunk, "children")), 1);
+    ck_assert_uint_eq(count_instances(&g), 5);
+    ck_assert_int_eq(cJSON_GetArraySize(get(get(g.doc, "scenes")->child, "nodes")), 1);
+    glb_free(&g);
+    nn_mesh_free(m);
+}
+END_TEST
+
 static Suite *glb_suite(void)
 {
     Suite *s = suite_create("glb");
@@ -491,6 +697,10 @@ static Suite *glb_suite(void)
     tcase_add_test(tc, open_and_commit_failures);
     tcase_add_test(tc, reads_back_triangles);
     tcase_add_test(tc, reader_refuses_broken_files);
+    tcase_add_loop_test(tc, instances_match_plain, 0, 12);
+    tcase_add_test(tc, instanced_same_bytes);
+    tcase_add_test(tc, skewed_and_plain_chunks_stay_faces);
+    tcase_add_test(tc, all_solids_chunk);
     tcase_set_timeout(tc, 60);
     suite_add_tcase(s, tc);
     return s;
