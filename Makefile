@@ -14,8 +14,12 @@ FUZZ_SECONDS ?= 60
 # Only `make fuzz` and `make check-valgrind` need these; `make test` never does.
 FUZZ_DEPS := clang libclang-rt-dev
 VALGRIND_DEPS := valgrind
+# Blender and the numpy its Python needs (Debian's blender does not pull it in),
+# for the test of the Blender add-on (tests/cli/test_blender.sh),
+# which is skipped without it; CI installs it.
+BLENDER_DEPS := blender python3-numpy
 
-.PHONY: all deps build san demo test test-fast bench kitbash install clean fuzz check-valgrind
+.PHONY: all deps deps-blender build san demo test test-fast bench kitbash install clean fuzz check-valgrind
 
 all: build
 
@@ -29,6 +33,9 @@ deps:
 	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; \
 	fi
+
+deps-blender:
+	$(MAKE) deps DEPS="$(DEPS) $(BLENDER_DEPS)"
 
 $(BUILD)/Makefile: CMakeLists.txt
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_INSTALL_PREFIX=$(PREFIX)

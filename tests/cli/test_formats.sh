@@ -77,8 +77,9 @@ done
 validate() {
   node "$NN_TESTS/tools/gltf_validate.js" "$1" >"$WORK/valid" 2>&1
 }
+"$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/pair-inst.glb" --instances -q || fail "pair --instances"
 if command -v node >/dev/null 2>&1 && { validate "$WORK/pair.glb"; [ $? -ne 3 ]; }; then
-  for f in "$WORK/pair.glb" "$WORK/s1/x.glb" "$WORK/s9/x.glb"; do
+  for f in "$WORK/pair.glb" "$WORK/s1/x.glb" "$WORK/s9/x.glb" "$WORK/pair-inst.glb"; do
     if validate "$f"; then pass "gltf-validator $(basename "$(dirname "$f")")/$(basename "$f"): $(head -1 "$WORK/valid")"
     else fail "gltf-validator $f: $(head -5 "$WORK/valid")"; fi
   done

@@ -1,0 +1,61 @@
+# Blender import: scripts/blender/nurnie_import.py reads nurnie's glb, plain and
+# --instances, and what Blender's scene shows after an instanced import is the
+# plain file of the same run (tests/blender/check_import.py, run inside Blender).
+# Skipped (77) without a blender on PATH, or one whose Python lacks numpy.
+. "$(dirname "$0")/lib.sh"
+
+if ! command -v blender >/dev/null 2>&1; then
+  echo "skipped: blender is not installed"
+  exit 77
+fi
+ADDON="$NN_SRC/scripts/blender/nurnie_import.py"
+CHECK="$NN_TESTS/blender/check_import.py"
+# --factory-startup: no user add-ons or preferences; exit code 1 on a Python error.
+bl() { blender -b --factory-startup --python-exit-code 1 "$@"; }
+# Debian's blender package does not depend on python3-numpy.
+if ! bl --python-expr "import numpy" >/dev/null 2>&1; then
+  echo "skipped: blender's Python has no numpy (apt-get install python3-numpy)"
+  exit 77
+fi
+
+# check NAME INSTANCED PLAIN [--blend SAVED]: the check's closing line, or a failure.
+check() {
+  _name=$1; shift
+  if bl --python "$CHECK" -- "$ADDON" "$@" >"$WORK/check" 2>&1; then
+    pass "$_name: $(grep '^check_import: same' "$WORK/check" | cut -c15-)"
+  else
+    fail "$_name: $(grep -E 'FAIL|Error|rror:' "$WORK/check" | head -5)"
+  fi
+}
+
+# The instanced form against the plain one, seed for seed.
+for frame in destroyer cube; do
+  "$NURNIE" run imperial "$FRAMES/$frame.json" -o "$WORK/$frame-i.glb" --instances --seed 3 -q ||
+    fail "$frame: run --instances"
+  "$NURNIE" run imperial "$FRAMES/$frame.json" -o "$WORK/$frame-p.glb" --seed 3 -q || fail "$frame: run"
+  check "$frame instanced" "$WORK/$frame-i.glb" "$WORK/$frame-p.glb"
+done
+
+# A plain file imports as itself (the loose path alone).
+"$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/plate.glb" --seed 3 -q || fail "plate: run"
+check "plate plain" "$WORK/plate.glb" "$WORK/plate.glb"
+
+# The headless script: one summary line, and a .blend that keeps it all (into
+# an empty scene first, so that the check sees no default cube).
+empty="import bpy; bpy.ops.wm.read_factory_settings(use_empty=True)"
+if bl --python-expr "$empty" --python "$ADDON" -- "$WORK/cube-i.glb" --save "$WORK/cube.blend" >"$WORK/out" 2>&1 &&
+  [ -s "$WORK/cube.blend" ]; then
+  pass "script --save: $(grep '^nurnie_import:' "$WORK/out")"
+  check "cube.blend reopened" "$WORK/cube-i.glb" "$WORK/cube-p.glb" --blend "$WORK/cube.blend"
+else
+  fail "script --save: $(tail -3 "$WORK/out")"
+fi
+
+# A file that is not whole: exit 2, the file named, nothing saved.
+head -c 100000 "$WORK/plate.glb" >"$WORK/cut.glb"
+bl --python "$ADDON" -- "$WORK/cut.glb" --save "$WORK/cut.blend" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "cut.glb: .*header says" "$WORK/err" && [ ! -e "$WORK/cut.blend" ] &&
+  pass "a truncated glb: exit 2, '$(grep -o 'cut.glb:.*' "$WORK/err" | head -1)'" ||
+  fail "a truncated glb: exit $rc, stderr $(head -c 300 "$WORK/err")"
+finish
