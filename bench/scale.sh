@@ -10,6 +10,8 @@
 # "limit" is the bare write limit, measured in the same run: the OBJ's bytes
 # over the seconds spent writing the very same meshes (no generation in it).
 #
+# Last, the largest frame as a glb with --instances: seconds, MB, peak RSS.
+#
 # usage: bench/scale.sh NURNIE [MAX_EXPONENT (3..6, default 6) [MIN_EXPONENT (default 3)]]
 set -eu
 NURNIE=${1:?usage: bench/scale.sh NURNIE [MAX_EXPONENT]}
@@ -23,21 +25,6 @@ trap 'rm -rf "$WORK"' EXIT
 OUT=${BENCH_OUT:-$WORK}
 TIME=/usr/bin/time
 [ -x "$TIME" ] || { echo "bench/scale.sh: needs GNU time (apt-get install time)" >&2; exit 1; }
-
-# COUNT square nodes of side SIDE in mirror pairs across x = 0 (one node: no symmetry).
-frame() {
-  count=$1 side=$2
-  sym=x; [ "$count" -eq 1 ] && sym=none
-  awk -v n="$count" -v s="$side" -v sym="$sym" 'BEGIN {
-    printf "{\"nurnie_frame\": 1, \"name\": \"bench\", \"symmetry\": \"%s\", \"nodes\": [", sym
-    for (i = 0; i < n; i++) {
-      x = (i % 2) ? -0.5 - s : 0.5; z = int(i / 2) * (s + 2)
-      printf "%s{\"name\": \"n%d\", \"origin\": [%g, 0, %g], \"u\": [0, 0, 1], \"v\": [1, 0, 0], \"size\": [%d, %d]}",
-        (i ? ", " : ""), i, x, z, s, s
-    }
-    print "]}"
-  }'
-}
 
 # One run; prints its row, and keeps "size threads seconds sub-panels" in $WORK/walls.
 run() {
@@ -102,14 +89,7 @@ printf "%-6s %2s %9s %11s %8s %10s %11s %7s %7s %6s | %6s %6s %6s %6s %6s %6s | 
   layout place rules pipes mesh write limit of_lim lay+pl/s
 exp=$MIN
 while [ "$exp" -le "$MAX" ]; do
-  case $exp in
-    3) count=2 ;;
-    4) count=10 ;;
-    5) count=100 ;;
-    6) count=1000 ;;
-  esac
-  side=76; [ "$exp" -eq 3 ] && side=57
-  frame "$count" "$side" > "$WORK/frame.json"
+  sh "$(dirname "$0")/frame.sh" "$exp" > "$WORK/frame.json"
   run "1e$exp" "$WORK/frame.json" 1
   [ "$CORES" -gt 1 ] && run "1e$exp" "$WORK/frame.json" "$CORES"
   place "1e$exp" "$WORK/frame.json"
@@ -136,3 +116,12 @@ awk -v cores="$CORES" '
         printf "%s -> %s: %.1fx the sub-panels in %.1fx the time (one thread)\n", a, b, panels[b] / panels[a], wall[b " 1"] / wall[a " 1"]
     }
   }' "$WORK/walls"
+
+# The largest frame again as a glb with --instances (all threads): what a ship
+# too big for a plain mesh costs as shapes and placements.
+sh "$(dirname "$0")/frame.sh" "$MAX" > "$WORK/frame.json"
+$TIME -f "%e %M" -o "$WORK/time" "$NURNIE" run imperial "$WORK/frame.json" -o "$OUT/ship.glb" --instances \
+  --seed 1 --threads "$CORES" -q
+bytes=$(stat -c %s "$OUT/ship.glb")
+rm -f "$OUT/ship.glb"
+awk -v bytes="$bytes" -v max="$MAX" -v cores="$CORES" '{ printf "\n1e%s as glb --instances, %d threads: %.2f s, %.0f MB, peak RSS %.0f MB\n", max, cores, $1, bytes / 1e6, $2 / 1024 }' "$WORK/time"

@@ -338,17 +338,24 @@ START_TEST(random_scenes_match_obj)
 }
 END_TEST
 
+/* Files a and b of the scratch folder hold the same bytes. */
+static void check_same_bytes(const char *na, const char *nb)
+{
+    size_t la = 0, lb = 0;
+    char *a = slurp(in_tmp(na), &la);
+    char *b = slurp(in_tmp(nb), &lb);
+    ck_assert_uint_eq(la, lb);
+    ck_assert_int_eq(memcmp(a, b, la), 0);
+    free(a);
+    free(b);
+}
+
 START_TEST(same_meshes_same_bytes)
 {
     nn_mesh *ms[2] = {sample_a(), sample_b()};
     write_glb(in_tmp("a.glb"), ms, 2);
     write_glb(in_tmp("b.glb"), ms, 2);
-    size_t la = 0, lb = 0;
-    char *a = slurp(in_tmp("a.glb"), &la), *b = slurp(in_tmp("b.glb"), &lb);
-    ck_assert_uint_eq(la, lb);
-    ck_assert_int_eq(memcmp(a, b, la), 0);
-    free(a);
-    free(b);
+    check_same_bytes("a.glb", "b.glb");
     nn_mesh_free(ms[0]);
     nn_mesh_free(ms[1]);
 }
@@ -620,12 +627,7 @@ START_TEST(instanced_same_bytes)
     nn_mesh *ms[3] = {sample_a(), sample_b(), sample_random(5, 3)};
     write_glb_instanced(in_tmp("a.glb"), ms, 3);
     write_glb_instanced(in_tmp("b.glb"), ms, 3);
-    size_t la = 0, lb = 0;
-    char *a = slurp(in_tmp("a.glb"), &la), *b = slurp(in_tmp("b.glb"), &lb);
-    ck_assert_uint_eq(la, lb);
-    ck_assert_int_eq(memcmp(a, b, la), 0);
-    free(a);
-    free(b);
+    check_same_bytes("a.glb", "b.glb");
     for (int k = 0; k < 3; k++) nn_mesh_free(ms[k]);
 }
 END_TEST
