@@ -7,22 +7,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cjson/cJSON.h>
-
 #include "nn_file.h"
+#include "nn_glb_defs.h"
 #include "nn_matlist.h"
 #include "nn_proto.h"
 #include "nn_spool.h"
 #include "nn_uv.h"
 
-#define GLB_MAGIC 0x46546C67u /* "glTF" */
-#define GLB_JSON 0x4E4F534Au  /* "JSON" */
-#define GLB_BIN 0x004E4942u   /* "BIN\0" */
-#define GL_FLOAT 5126
-#define GL_UNSIGNED_INT 5125
-#define GL_ARRAY_BUFFER 34962
-#define GL_ELEMENT_ARRAY_BUFFER 34963
-#define GL_TRIANGLES 4
 #define CORNER_FLOATS 8 /* position, normal, uv */
 #define CORNER_BYTES (4 * CORNER_FLOATS)
 #define ROUGHNESS 0.8
@@ -104,30 +95,6 @@ static char *str_dup(const char *s)
     char *d = malloc(n);
     if (d) memcpy(d, s, n);
     return d;
-}
-
-/* Room for need items of size elem in *p; -1 when out of memory. */
-static int grow(void *p, size_t *cap, size_t need, size_t elem)
-{
-    if (need <= *cap) return 0;
-    size_t c = *cap ? *cap : 16;
-    while (c < need) c *= 2;
-    void *q = realloc(*(void **)p, c * elem);
-    if (!q) return -1;
-    *(void **)p = q;
-    *cap = c;
-    return 0;
-}
-
-/* An MTL's Kd is a display (sRGB) value; glTF's baseColorFactor is linear. */
-static double srgb_to_linear(double c)
-{
-    return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
-}
-
-static double linear_to_srgb(double c)
-{
-    return c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1 / 2.4) - 0.055;
 }
 
 /* ---- the writer ---------------------------------------------------------- */
@@ -261,7 +228,7 @@ static int add_prims(nn_glb_writer *w, const nn_mesh *m, const uint32_t *order, 
         if (n == 0) continue;
         if (n > UINT32_MAX / 4)
             return nn_error_set(err, "%s: chunk '%s' has too many faces for glb", w->path, m->name);
-        if (grow(&w->prims, &w->cap_prims, w->nprims + 1, sizeof *w->prims))
+        if (nn_glb_grow(&w->prims, &w->cap_prims, w->nprims + 1, sizeof *w->prims))
             return nn_error_set(err, "%s: out of memory", w->path);
         prim *p = &w->prims[w->nprims];
         if ((p->material = note_material(w, m, k)) < 0) return nn_error_set(err, "%s: out of memory", w->path);
@@ -286,7 +253,7 @@ static char *dup_printf(const char *a, const char *sep, const char *b)
 /* A node, its index or -1 when out of memory. */
 static long add_node(nn_glb_writer *w, const char *name, long mesh, long inst)
 {
-    if (grow(&w->nodes, &w->cap_nodes, w->nnodes + 1, sizeof *w->nodes)) return -1;
+    if (nn_glb_grow(&w->nodes, &w->cap_nodes, w->nnodes + 1, sizeof *w->nodes)) return -1;
     node_rec *n = &w->nodes[w->nnodes];
     if (!(n->name = str_dup(name))) return -1;
     n->mesh = mesh, n->inst = inst, n->nchildren = 0;
@@ -302,7 +269,8 @@ static int add_faces_mesh(nn_glb_writer *w, const nn_mesh *m, const uint8_t *ski
     size_t *start = NULL;
     int rc = group_faces(m, skip, &order, &start) ? nn_error_set(err, "%s: out of memory", w->path) : 0;
     if (rc == 0 && start[m->nmaterials] > 0) {
-        mesh_rec *r = grow(&w->meshes, &w->cap_meshes, w->nmeshes + 1, sizeof *w->meshes) ? NULL : &w->meshes[w->nmeshes];
+        int room = nn_glb_grow(&w->meshes, &w->cap_meshes, w->nmeshes + 1, sizeof *w->meshes) == 0;
+        mesh_rec *r = room ? &w->meshes[w->nmeshes] : NULL;
         if (!r || !(r->name = str_dup(m->name))) rc = nn_error_set(err, "%s: out of memory", w->path);
         else {
             r->first = w->nprims;
@@ -379,10 +347,10 @@ static long proto_of(nn_glb_writer *w, const nn_solid *s, nn_error *err)
     char name[96];
     nn_proto_name(s, name, sizeof name);
     nn_mesh *u = nn_mesh_new(name);
-    int rc = !u || nn_mesh_material(u, "proto") != 0 || grow(&w->protos, &w->cap_protos, w->nprotos + 1, sizeof *w->protos) ||
-                     grow(&w->prims, &w->cap_prims, w->nprims + 1, sizeof *w->prims)
-                 ? nn_error_set(err, "%s: out of memory", w->path)
-                 : nn_proto_build(u, s, 0, err);
+    int oom = !u || nn_mesh_material(u, "proto") != 0 ||
+              nn_glb_grow(&w->protos, &w->cap_protos, w->nprotos + 1, sizeof *w->protos) ||
+              nn_glb_grow(&w->prims, &w->cap_prims, w->nprims + 1, sizeof *w->prims);
+    int rc = oom ? nn_error_set(err, "%s: out of memory", w->path) : nn_proto_build(u, s, 0, err);
     if (rc == 0) {
         uint32_t *order = NULL;
         size_t *start = NULL;
@@ -416,8 +384,8 @@ static long shape_mesh(nn_glb_writer *w, const nn_mesh *m, const nn_solid *s, nn
     sl = shape_slot(w, s, mat); /* proto_of may have written the BIN, never this table */
     char name[96];
     nn_proto_name(s, name, sizeof name);
-    if (grow(&w->meshes, &w->cap_meshes, w->nmeshes + 1, sizeof *w->meshes) ||
-        grow(&w->shapes, &w->cap_shapes, w->nshapes + 1, sizeof *w->shapes))
+    if (nn_glb_grow(&w->meshes, &w->cap_meshes, w->nmeshes + 1, sizeof *w->meshes) ||
+        nn_glb_grow(&w->shapes, &w->cap_shapes, w->nshapes + 1, sizeof *w->shapes))
         return nn_error_set(err, "%s: out of memory", w->path);
     mesh_rec *r = &w->meshes[w->nmeshes];
     if (!(r->name = dup_printf(name, ":", w->mats.names[mat]))) return nn_error_set(err, "%s: out of memory", w->path);
@@ -465,7 +433,7 @@ static long place_solids(nn_glb_writer *w, const nn_mesh *m, placed *pl, uint8_t
 /* One instanced node for the n placements from pl, all of one mesh. */
 static int add_instances(nn_glb_writer *w, const nn_mesh *m, const placed *pl, size_t n, nn_error *err)
 {
-    if (grow(&w->insts, &w->cap_insts, w->ninsts + 1, sizeof *w->insts))
+    if (nn_glb_grow(&w->insts, &w->cap_insts, w->ninsts + 1, sizeof *w->insts))
         return nn_error_set(err, "%s: out of memory", w->path);
     inst_rec *r = &w->insts[w->ninsts];
     r->off = nn_spool_size(w->bin);
@@ -524,7 +492,7 @@ typedef struct jbuf {
 static void jput(jbuf *j, const char *s, size_t n)
 {
     if (j->oom) return;
-    if (grow(&j->p, &j->cap, j->n + n + 1, 1)) {
+    if (nn_glb_grow(&j->p, &j->cap, j->n + n + 1, 1)) {
         j->oom = 1;
         return;
     }
@@ -578,15 +546,14 @@ static void jfloats(jbuf *j, const float *v, int n)
     jputs(j, "]");
 }
 
-#define EXT_INSTANCING "EXT_mesh_gpu_instancing"
-
 /* The chunks' nodes are the scene's; their instanced nodes their children. */
 static void json_scene(jbuf *j, const nn_glb_writer *w)
 {
     jputs(j, "{\"asset\":{\"generator\":\"nurnie\",\"version\":\"2.0\"},");
     /* Required, not just used: a viewer without it would show each shape
      * once at the origin, which is wrong rather than plain. */
-    if (w->ninsts) jputs(j, "\"extensionsUsed\":[\"" EXT_INSTANCING "\"],\"extensionsRequired\":[\"" EXT_INSTANCING "\"],");
+    if (w->ninsts)
+        jputs(j, "\"extensionsUsed\":[\"" EXT_INSTANCING "\"],\"extensionsRequired\":[\"" EXT_INSTANCING "\"],");
     jputs(j, "\"scene\":0,\"scenes\":[{");
     if (w->nnodes) {
         jputs(j, "\"nodes\":[");
@@ -649,7 +616,7 @@ static void json_materials(jbuf *j, const nn_glb_writer *w)
         jputs(j, i ? ",{\"name\":" : "{\"name\":");
         jstr(j, w->mats.names[i]);
         jputs(j, ",\"pbrMetallicRoughness\":{\"baseColorFactor\":[");
-        for (int k = 0; k < 3; k++) jprintf(j, "%.6g,", srgb_to_linear(fmin(1, fmax(0, w->mats.rgb[i][k]))));
+        for (int k = 0; k < 3; k++) jprintf(j, "%.6g,", nn_srgb_to_linear(fmin(1, fmax(0, w->mats.rgb[i][k]))));
         jprintf(j, "1],\"metallicFactor\":0,\"roughnessFactor\":%g}}", ROUGHNESS);
     }
     jputs(j, "]");
@@ -775,253 +742,4 @@ int nn_glb_commit(nn_glb_writer *w, nn_error *err)
 void nn_glb_abort(nn_glb_writer *w)
 {
     if (w) writer_free(w);
-}
-
-/* ---- reading back ---------------------------------------------------------- */
-
-typedef struct glb_in {
-    const char *path;
-    const unsigned char *bin;
-    size_t nbin;
-    cJSON *doc;
-} glb_in;
-
-static uint32_t get_u32(const unsigned char *p)
-{
-    return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
-}
-
-static int bad(const glb_in *g, const char *what, nn_error *err)
-{
-    return nn_error_set(err, "%s: %s", g->path, what);
-}
-
-/* A non-negative integer member, or -1. */
-static long long int_of(const cJSON *o, const char *key, long long def)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(o, key);
-    if (!v) return def;
-    if (!cJSON_IsNumber(v) || v->valuedouble < 0 || v->valuedouble > 1e15 || v->valuedouble != floor(v->valuedouble))
-        return -1;
-    return (long long)v->valuedouble;
-}
-
-static const cJSON *item(const cJSON *doc, const char *array, long long i)
-{
-    const cJSON *a = cJSON_GetObjectItemCaseSensitive(doc, array);
-    if (!cJSON_IsArray(a) || i < 0 || i >= cJSON_GetArraySize(a)) return NULL;
-    return cJSON_GetArrayItem(a, (int)i);
-}
-
-/* The bytes of accessor `idx`: start, count and stride, checked against the
- * BIN chunk for elements of `size` bytes of `type`/`ctype`. */
-static int accessor_data(const glb_in *g, long long idx, const char *type, int ctype, size_t size,
-                         const unsigned char **start, size_t *count, size_t *stride, nn_error *err)
-{
-    const cJSON *a = item(g->doc, "accessors", idx);
-    const cJSON *t = a ? cJSON_GetObjectItemCaseSensitive(a, "type") : NULL;
-    if (!a || !cJSON_IsString(t) || strcmp(t->valuestring, type) || int_of(a, "componentType", -1) != ctype)
-        return bad(g, "an accessor is missing or not of a kind nurnie writes", err);
-    const cJSON *v = item(g->doc, "bufferViews", int_of(a, "bufferView", -1));
-    long long n = int_of(a, "count", -1), aoff = int_of(a, "byteOffset", 0);
-    long long voff = v ? int_of(v, "byteOffset", 0) : -1, vlen = v ? int_of(v, "byteLength", -1) : -1;
-    long long st = v ? int_of(v, "byteStride", (long long)size) : -1;
-    if (n < 0 || aoff < 0 || voff < 0 || vlen < 0 || st < (long long)size || (v && int_of(v, "buffer", 0) != 0))
-        return bad(g, "an accessor or buffer view is malformed", err);
-    /* Bounds in 64 bits: every term is below 1e15. */
-    if (voff + vlen > (long long)g->nbin || (n > 0 && aoff + st * (n - 1) + (long long)size > vlen))
-        return bad(g, "an accessor reaches past its data", err);
-    *start = g->bin + voff + aoff;
-    *count = (size_t)n;
-    *stride = (size_t)st;
-    return 0;
-}
-
-static float get_f32(const unsigned char *p)
-{
-    uint32_t u = get_u32(p);
-    float f;
-    memcpy(&f, &u, 4);
-    return f;
-}
-
-/* A placement as a 3 x 4 matrix (rows; the last column the translation). */
-typedef struct placement {
-    double m[3][4];
-} placement;
-
-static const placement IDENTITY = {{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}}};
-
-static void place_point(const placement *x, const float *p, float *out)
-{
-    for (int r = 0; r < 3; r++)
-        out[r] = (float)(x->m[r][0] * p[0] + x->m[r][1] * p[1] + x->m[r][2] * p[2] + x->m[r][3]);
-}
-
-static int mirrors(const placement *x)
-{
-    const double(*m)[4] = x->m;
-    double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-                 m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-    return det < 0;
-}
-
-/* One primitive's triangles appended to t once per placement, each copy's
- * vertices after the last; a mirroring placement re-winds them. */
-static int read_prim(const glb_in *g, const cJSON *p, const placement *at, size_t nat, nn_tris *t, size_t *cap_v,
-                     size_t *cap_t, nn_error *err)
-{
-    const cJSON *attrs = cJSON_GetObjectItemCaseSensitive(p, "attributes");
-    long long mat = int_of(p, "material", 0);
-    if (!cJSON_IsObject(attrs) || int_of(p, "mode", GL_TRIANGLES) != GL_TRIANGLES || mat < 0 || mat >= t->nmaterials)
-        return bad(g, "a primitive is not a list of triangles with a material", err);
-    const unsigned char *pos, *idx;
-    size_t nv, ni, sv, si;
-    if (accessor_data(g, int_of(attrs, "POSITION", -1), "VEC3", GL_FLOAT, 12, &pos, &nv, &sv, err) ||
-        accessor_data(g, int_of(p, "indices", -1), "SCALAR", GL_UNSIGNED_INT, 4, &idx, &ni, &si, err))
-        return -1;
-    if (ni % 3) return bad(g, "a primitive's index count is not triangles", err);
-    if (nat && (nv > (UINT32_MAX - t->nverts) / nat || ni > SIZE_MAX / 8 / nat))
-        return bad(g, "too many instances to render", err);
-    uint16_t *mat_of = NULL;
-    if (grow(&t->pos, cap_v, 3 * (t->nverts + nv * nat), sizeof *t->pos) ||
-        grow(&t->tri, cap_t, t->ntris * 3 + ni * nat, sizeof *t->tri) ||
-        !(mat_of = realloc(t->mat, (t->ntris + ni / 3 * nat + 1) * sizeof *t->mat)))
-        return bad(g, "out of memory", err);
-    t->mat = mat_of;
-    for (size_t c = 0; c < nat; c++) {
-        for (size_t i = 0; i < nv; i++) {
-            float x[3];
-            for (int k = 0; k < 3; k++) x[k] = get_f32(pos + i * sv + 4 * (size_t)k);
-            if (!isfinite(x[0]) || !isfinite(x[1]) || !isfinite(x[2])) return bad(g, "a position is not finite", err);
-            place_point(&at[c], x, t->pos + 3 * (t->nverts + i));
-        }
-        int flip = mirrors(&at[c]);
-        for (size_t i = 0; i < ni; i++) {
-            uint32_t v = get_u32(idx + (flip ? i - i % 3 + 2 - i % 3 : i) * si);
-            if (v >= nv) return bad(g, "an index is out of range", err);
-            t->tri[3 * t->ntris + i] = (uint32_t)t->nverts + v;
-        }
-        for (size_t i = 0; i < ni / 3; i++) t->mat[t->ntris + i] = (uint16_t)mat;
-        t->nverts += nv;
-        t->ntris += ni / 3;
-    }
-    return 0;
-}
-
-/* An instanced node's placements (EXT_mesh_gpu_instancing's T * R * S), in a
- * new array of *n; NULL with err set. */
-static placement *read_placements(const glb_in *g, const cJSON *ext, size_t *n, nn_error *err)
-{
-    const cJSON *attrs = cJSON_GetObjectItemCaseSensitive(ext, "attributes");
-    const unsigned char *d[3];
-    size_t cnt[3], st[3];
-    if (accessor_data(g, int_of(attrs, "TRANSLATION", -1), "VEC3", GL_FLOAT, 12, &d[0], &cnt[0], &st[0], err) ||
-        accessor_data(g, int_of(attrs, "ROTATION", -1), "VEC4", GL_FLOAT, 16, &d[1], &cnt[1], &st[1], err) ||
-        accessor_data(g, int_of(attrs, "SCALE", -1), "VEC3", GL_FLOAT, 12, &d[2], &cnt[2], &st[2], err))
-        return NULL;
-    if (cnt[1] != cnt[0] || cnt[2] != cnt[0]) return bad(g, "an instanced node's attributes differ in count", err), NULL;
-    placement *x = malloc((cnt[0] ? cnt[0] : 1) * sizeof *x);
-    if (!x) return bad(g, "out of memory", err), NULL;
-    for (size_t i = 0; i < cnt[0]; i++) {
-        double v[10]; /* translation, rotation, scale */
-        for (int a = 0, k = 0; a < 3; a++)
-            for (int c = 0; c < (a == 1 ? 4 : 3); c++) v[k++] = get_f32(d[a] + i * st[a] + 4 * (size_t)c);
-        double qx = v[3], qy = v[4], qz = v[5], qw = v[6];
-        double r[3][3] = {{1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw), 2 * (qx * qz + qy * qw)},
-                          {2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw)},
-                          {2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy)}};
-        for (int row = 0; row < 3; row++) {
-            for (int c = 0; c < 3; c++) x[i].m[row][c] = r[row][c] * v[7 + c];
-            x[i].m[row][3] = v[row];
-        }
-    }
-    *n = cnt[0];
-    return x;
-}
-
-/* A node's mesh, once or at each of its instances. */
-static int read_node(const glb_in *g, const cJSON *node, nn_tris *t, size_t *cap_v, size_t *cap_t, nn_error *err)
-{
-    long long mi = int_of(node, "mesh", -1);
-    if (mi < 0) return 0;
-    const cJSON *mesh = item(g->doc, "meshes", mi), *p;
-    if (!mesh) return bad(g, "a node's mesh is missing", err);
-    const cJSON *ext = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(node, "extensions"),
-                                                       EXT_INSTANCING);
-    size_t n = 1;
-    placement *at = ext ? read_placements(g, ext, &n, err) : (placement *)&IDENTITY;
-    if (!at) return -1;
-    int rc = 0;
-    cJSON_ArrayForEach(p, cJSON_GetObjectItemCaseSensitive(mesh, "primitives"))
-    if ((rc = read_prim(g, p, at, n, t, cap_v, cap_t, err)) != 0) break;
-    if (ext) free(at);
-    return rc;
-}
-
-/* Colours back in display values, as the renderer takes an MTL's Kd. */
-static int read_materials(const glb_in *g, nn_tris *t, nn_error *err)
-{
-    const cJSON *mats = cJSON_GetObjectItemCaseSensitive(g->doc, "materials");
-    int n = cJSON_IsArray(mats) ? cJSON_GetArraySize(mats) : 0;
-    if (n > UINT16_MAX) return bad(g, "too many materials", err);
-    t->rgb = malloc(sizeof *t->rgb * (size_t)(n ? n : 1));
-    if (!t->rgb) return bad(g, "out of memory", err);
-    t->nmaterials = n ? n : 1;
-    t->rgb[0][0] = t->rgb[0][1] = t->rgb[0][2] = 0.77f;
-    for (int i = 0; i < n; i++) {
-        const cJSON *pbr = cJSON_GetObjectItemCaseSensitive(cJSON_GetArrayItem(mats, i), "pbrMetallicRoughness");
-        const cJSON *c = cJSON_GetObjectItemCaseSensitive(pbr, "baseColorFactor");
-        for (int k = 0; k < 3; k++) {
-            const cJSON *x = cJSON_IsArray(c) ? cJSON_GetArrayItem(c, k) : NULL;
-            double lin = cJSON_IsNumber(x) ? fmin(1, fmax(0, x->valuedouble)) : 1;
-            t->rgb[i][k] = (float)linear_to_srgb(lin);
-        }
-    }
-    return 0;
-}
-
-static int read_meshes(const glb_in *g, nn_tris *t, nn_error *err)
-{
-    if (read_materials(g, t, err)) return -1;
-    size_t cap_v = 0, cap_t = 0;
-    /* Every node, the scene's and their children alike: nurnie writes no node
-     * transforms, and a prototype's mesh is drawn only where it is placed. */
-    const cJSON *node;
-    cJSON_ArrayForEach(node, cJSON_GetObjectItemCaseSensitive(g->doc, "nodes"))
-    if (read_node(g, node, t, &cap_v, &cap_t, err)) return -1;
-    if (t->ntris == 0) return bad(g, "no triangles to render", err);
-    return 0;
-}
-
-/* The header and the two chunks; g->bin is NULL without a BIN chunk. */
-static int split_chunks(glb_in *g, const unsigned char *p, size_t len, nn_error *err)
-{
-    if (len < 20 || get_u32(p) != GLB_MAGIC || get_u32(p + 4) != 2) return bad(g, "not a glTF 2.0 binary (glb)", err);
-    uint64_t total = get_u32(p + 8), jlen = get_u32(p + 12);
-    if (total > len || get_u32(p + 16) != GLB_JSON || 20 + jlen > total) return bad(g, "the glb is truncated", err);
-    if (!(g->doc = cJSON_ParseWithLength((const char *)p + 20, (size_t)jlen))) return bad(g, "its JSON does not parse", err);
-    uint64_t at = 20 + jlen;
-    if (at + 8 <= total && get_u32(p + at + 4) == GLB_BIN) {
-        uint64_t blen = get_u32(p + at);
-        if (at + 8 + blen > total) return bad(g, "the glb is truncated", err);
-        g->bin = p + at + 8;
-        g->nbin = (size_t)blen;
-    }
-    return 0;
-}
-
-int nn_glb_read(const char *path, nn_tris *t, nn_error *err)
-{
-    memset(t, 0, sizeof *t);
-    size_t len;
-    const unsigned char *p = nn_tris_map(path, &len, err);
-    if (!p) return -1;
-    glb_in g = {path, NULL, 0, NULL};
-    int rc = split_chunks(&g, p, len, err);
-    if (rc == 0) rc = read_meshes(&g, t, err);
-    cJSON_Delete(g.doc);
-    nn_tris_unmap(p, len);
-    if (rc) nn_tris_free(t);
-    return rc;
 }
