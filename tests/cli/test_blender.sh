@@ -45,10 +45,21 @@ check "plate plain" "$WORK/plate.glb" "$WORK/plate.glb"
 empty="import bpy; bpy.ops.wm.read_factory_settings(use_empty=True)"
 if bl --python-expr "$empty" --python "$ADDON" -- "$WORK/cube-i.glb" --save "$WORK/cube.blend" >"$WORK/out" 2>&1 &&
   [ -s "$WORK/cube.blend" ]; then
+  cp "$WORK/out" "$WORK/save.out"
   pass "script --save: $(grep '^nurnie_import:' "$WORK/out")"
   check "cube.blend reopened" "$WORK/cube-i.glb" "$WORK/cube-p.glb" --blend "$WORK/cube.blend"
 else
   fail "script --save: $(tail -3 "$WORK/out")"
+fi
+
+# The add-on as a user meets it: registered, then File > Import's operator.
+op="import bpy; r = bpy.ops.import_scene.nurnie_glb(filepath='$WORK/cube-i.glb'); print('operator:', r, len(bpy.data.objects))"
+want=$(grep -o '^nurnie_import: cube-i.glb: [0-9]* objects' "$WORK/save.out" | awk '{ print $3 }')
+if bl --python-expr "$empty" --python "$ADDON" --python-expr "$op" >"$WORK/out" 2>&1 &&
+  grep -q "operator: {'FINISHED'} ${want:-none}\$" "$WORK/out"; then
+  pass "the registered operator imports: $(grep -o "operator:.*" "$WORK/out")"
+else
+  fail "the registered operator: $(grep -E 'operator:|rror' "$WORK/out" | head -3)"
 fi
 
 # A file that is not whole: exit 2, the file named, nothing saved.
