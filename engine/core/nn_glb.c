@@ -460,8 +460,7 @@ static int write_instanced(nn_glb_writer *w, const nn_mesh *m, nn_error *err)
         rc = nn_error_set(err, "%s: out of memory", w->path);
     for (long a = 0, b; rc == 0 && a < n; a = b) {
         for (b = a + 1; b < n && pl[b].mesh == pl[a].mesh && b - a < (long)UINT32_MAX; b++) continue;
-        rc = add_instances(w, m, pl + a, (size_t)(b - a), err);
-        w->nodes[node].nchildren++;
+        if ((rc = add_instances(w, m, pl + a, (size_t)(b - a), err)) == 0) w->nodes[node].nchildren++;
     }
     free(skip);
     free(pl);
@@ -691,7 +690,7 @@ static int build_json(const nn_glb_writer *w, jbuf *j, nn_error *err)
         json_accessors(j, w);
     }
     jputs(j, "}");
-    while (j->n % 4) jputs(j, " ");
+    while (j->n % 4 && !j->oom) jputs(j, " ");
     return j->oom ? nn_error_set(err, "%s: out of memory", w->path) : 0;
 }
 

@@ -11,6 +11,11 @@
 
 #include "nn_glb_defs.h"
 
+/* The most a file may expand to when its instances are placed: about 6 GB of
+ * triangles, a plain ship of some 10^5 sub-panels. */
+#define READ_MAX_TRIS 150000000.0
+#define READ_MAX_VERTS 300000000.0
+
 /* ---- reading back ---------------------------------------------------------- */
 
 typedef struct glb_in {
@@ -128,7 +133,10 @@ static int read_prim(const glb_in *g, const cJSON *p, const placement *at, size_
             float x[3];
             for (int k = 0; k < 3; k++) x[k] = get_f32(pos + i * sv + 4 * (size_t)k);
             if (!isfinite(x[0]) || !isfinite(x[1]) || !isfinite(x[2])) return bad(g, "a position is not finite", err);
-            place_point(&at[c], x, t->pos + 3 * (t->nverts + i));
+            float *out = t->pos + 3 * (t->nverts + i);
+            place_point(&at[c], x, out);
+            if (!isfinite(out[0]) || !isfinite(out[1]) || !isfinite(out[2]))
+                return bad(g, "an instance places a position beyond float range", err);
         }
         int flip = mirrors(&at[c]);
         for (size_t i = 0; i < ni; i++) {
@@ -175,7 +183,30 @@ static placement *read_placements(const glb_in *g, const cJSON *ext, size_t *n, 
     return x;
 }
 
-/* A node's mesh, once or at each of its instances. */
+/* The count an accessor claims, 0 when it has none (its data is checked when
+ * it is read). */
+static double claimed_count(const glb_in *g, long long accessor)
+{
+    const cJSON *a = item(g->doc, "accessors", accessor);
+    long long n = a ? int_of(a, "count", -1) : -1;
+    return n > 0 ? (double)n : 0;
+}
+
+/* What a mesh claims to hold, summed over its primitives. */
+static void mesh_counts(const glb_in *g, const cJSON *mesh, double *verts, double *tris)
+{
+    const cJSON *p;
+    *verts = *tris = 0;
+    cJSON_ArrayForEach(p, cJSON_GetObjectItemCaseSensitive(mesh, "primitives"))
+    {
+        *verts += claimed_count(g, int_of(cJSON_GetObjectItemCaseSensitive(p, "attributes"), "POSITION", -1));
+        *tris += claimed_count(g, int_of(p, "indices", -1)) / 3;
+    }
+}
+
+/* A node's mesh, once or at each of its instances, within the budget: a small
+ * file may place one mesh a million times in each of a thousand nodes, and
+ * must be refused before the memory (or the time) is spent. */
 static int read_node(const glb_in *g, const cJSON *node, nn_tris *t, size_t *cap_v, size_t *cap_t, nn_error *err)
 {
     long long mi = int_of(node, "mesh", -1);
@@ -184,6 +215,14 @@ static int read_node(const glb_in *g, const cJSON *node, nn_tris *t, size_t *cap
     if (!mesh) return bad(g, "a node's mesh is missing", err);
     const cJSON *ext = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(node, "extensions"),
                                                        EXT_INSTANCING);
+    double verts, tris;
+    mesh_counts(g, mesh, &verts, &tris);
+    if (tris == 0) return 0;
+    const cJSON *attrs = ext ? cJSON_GetObjectItemCaseSensitive(ext, "attributes") : NULL;
+    double copies = ext ? claimed_count(g, int_of(attrs, "TRANSLATION", -1)) : 1;
+    if ((double)t->ntris + tris * copies > READ_MAX_TRIS || (double)t->nverts + verts * copies > READ_MAX_VERTS)
+        return nn_error_set(err, "%s: its instances expand to more than %.0f triangles or %.0f vertices, "
+                            "more than a preview takes", g->path, (double)READ_MAX_TRIS, (double)READ_MAX_VERTS);
     size_t n = 1;
     placement *at = ext ? read_placements(g, ext, &n, err) : (placement *)&IDENTITY;
     if (!at) return -1;

@@ -80,7 +80,8 @@ int nn_proto_trs(const nn_mesh *m, const nn_solid *s, float t[3], float q[4], fl
     const nn_xform *xf = &m->xf;
     nn_vec3 e1 = xf->u, e2 = xf->v, e3 = nn_v3_cross(e1, e2);
     if (fabs(nn_v3_len(e1) - 1) > ORTHO_TOL || fabs(nn_v3_len(e2) - 1) > ORTHO_TOL ||
-        fabs(nn_v3_dot(e1, e2)) > ORTHO_TOL || fabs(fabs(nn_v3_dot(e3, xf->n)) - 1) > ORTHO_TOL)
+        fabs(nn_v3_len(xf->n) - 1) > ORTHO_TOL || fabs(nn_v3_dot(e1, e2)) > ORTHO_TOL ||
+        fabs(nn_v3_dot(e1, xf->n)) > ORTHO_TOL || fabs(nn_v3_dot(e2, xf->n)) > ORTHO_TOL)
         return -1;
     /* A mirrored chunk's n is -(u x v): a proper rotation, and h scaled by -1. */
     double hs = nn_v3_dot(e3, xf->n) < 0 ? -1 : 1;

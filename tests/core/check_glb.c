@@ -686,6 +686,80 @@ START_TEST(all_solids_chunk)
 }
 END_TEST
 
+/* A glb of `json` (padded here) and `bin`, written to the scratch folder. */
+static void put_glb(const char *name, const char *json, const void *bin, uint32_t nbin)
+{
+    uint32_t jlen = (uint32_t)strlen(json), jpad = (jlen + 3) / 4 * 4;
+    uint32_t head[5] = {0x46546C67u, 2, 12 + 8 + jpad + 8 + nbin, jpad, 0x4E4F534Au};
+    uint32_t bhead[2] = {nbin, 0x004E4942u};
+    FILE *f = fopen(in_tmp(name), "wb");
+    ck_assert_ptr_nonnull(f);
+    fwrite(head, 4, 5, f);
+    fwrite(json, 1, jlen, f);
+    for (uint32_t k = jlen; k < jpad; k++) fputc(' ', f);
+    fwrite(bhead, 4, 2, f);
+    fwrite(bin, 1, nbin, f);
+    fclose(f);
+}
+
+/* One triangle's mesh, with `ntris` indices all naming it, placed at
+ * `ninst` instances whose first translation is `x`. */
+static void put_instanced(const char *name, uint32_t ntris, uint32_t ninst, float x)
+{
+    size_t nidx = 3 * (size_t)ntris, bytes = 36 + 4 * nidx + 40 * (size_t)ninst;
+    unsigned char *bin = calloc(1, bytes);
+    ck_assert_ptr_nonnull(bin);
+    float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    memcpy(bin, tri, sizeof tri);
+    uint32_t idx[3] = {0, 1, 2};
+    for (size_t i = 0; i < ntris; i++) memcpy(bin + 36 + 12 * i, idx, 12);
+    size_t toff = 36 + 4 * nidx, roff = toff + 12 * (size_t)ninst, soff = roff + 16 * (size_t)ninst;
+    for (size_t i = 0; i < ninst; i++) {
+        float r[4] = {0, 0, 0, 1}, sc[3] = {1, 1, 1};
+        memcpy(bin + roff + 16 * i, r, 16);
+        memcpy(bin + soff + 12 * i, sc, 12);
+    }
+    memcpy(bin + toff, &x, 4);
+    char json[2048];
+    snprintf(json, sizeof json,
+             "{\"asset\":{\"version\":\"2.0\"},\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0,\"extensions\":"
+             "{\"EXT_mesh_gpu_instancing\":{\"attributes\":{\"TRANSLATION\":2,\"ROTATION\":3,\"SCALE\":4}}}}],"
+             "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1,\"material\":0}]}],"
+             "\"materials\":[{}],\"accessors\":["
+             "{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"},"
+             "{\"bufferView\":1,\"componentType\":5125,\"count\":%zu,\"type\":\"SCALAR\"},"
+             "{\"bufferView\":2,\"componentType\":5126,\"count\":%u,\"type\":\"VEC3\"},"
+             "{\"bufferView\":3,\"componentType\":5126,\"count\":%u,\"type\":\"VEC4\"},"
+             "{\"bufferView\":4,\"componentType\":5126,\"count\":%u,\"type\":\"VEC3\"}],\"bufferViews\":["
+             "{\"buffer\":0,\"byteOffset\":0,\"byteLength\":36},{\"buffer\":0,\"byteOffset\":36,\"byteLength\":%zu},"
+             "{\"buffer\":0,\"byteOffset\":%zu,\"byteLength\":%zu},{\"buffer\":0,\"byteOffset\":%zu,\"byteLength\":%zu},"
+             "{\"buffer\":0,\"byteOffset\":%zu,\"byteLength\":%zu}],\"buffers\":[{\"byteLength\":%zu}]}",
+             nidx, ninst, ninst, ninst, 4 * nidx, toff, 12 * (size_t)ninst, roff, 16 * (size_t)ninst, soff,
+             12 * (size_t)ninst, bytes);
+    put_glb(name, json, bin, (uint32_t)bytes);
+    free(bin);
+}
+
+/* A small file that would expand to gigabytes is refused before the memory
+ * is spent; a placement beyond float range is named; a modest one reads. */
+START_TEST(reader_bounds_instances)
+{
+    nn_tris t;
+    nn_error err = {{0}};
+    put_instanced("ok.glb", 4, 5, 2.5f);
+    ck_assert_msg(nn_glb_read(in_tmp("ok.glb"), &t, &err) == 0, "%s", err.msg);
+    ck_assert_uint_eq(t.ntris, 20);
+    ck_assert_float_eq(t.pos[0], 2.5f);
+    nn_tris_free(&t);
+    put_instanced("amp.glb", 30000, 6000, 0); /* 0.6 MB: 180 million triangles */
+    ck_assert_int_eq(nn_glb_read(in_tmp("amp.glb"), &t, &err), -1);
+    ck_assert_msg(strstr(err.msg, "amp.glb: its instances expand to more than") != NULL, "%s", err.msg);
+    put_instanced("far.glb", 1, 2, INFINITY);
+    ck_assert_int_eq(nn_glb_read(in_tmp("far.glb"), &t, &err), -1);
+    ck_assert_msg(strstr(err.msg, "far.glb:") != NULL, "%s", err.msg);
+}
+END_TEST
+
 static Suite *glb_suite(void)
 {
     Suite *s = suite_create("glb");
@@ -703,6 +777,7 @@ static Suite *glb_suite(void)
     tcase_add_test(tc, instanced_same_bytes);
     tcase_add_test(tc, skewed_and_plain_chunks_stay_faces);
     tcase_add_test(tc, all_solids_chunk);
+    tcase_add_test(tc, reader_bounds_instances);
     tcase_set_timeout(tc, 60);
     suite_add_tcase(s, tc);
     return s;

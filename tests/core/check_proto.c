@@ -155,6 +155,14 @@ START_TEST(skewed_axes_refused)
     xf.u = nn_v3(2, 0, 0);
     nn_mesh_set_xform(m, xf);
     ck_assert_int_eq(nn_proto_trs(m, &m->solids[0], t, q, sc), -1);
+    xf.u = nn_v3(1, 0, 0);
+    xf.n = nn_v3(0.5, 0, 1); /* parallel enough to u x v, but leaning */
+    nn_mesh_set_xform(m, xf);
+    ck_assert_int_eq(nn_proto_trs(m, &m->solids[0], t, q, sc), -1);
+    xf.n = nn_v3(0, 0, -1); /* a mirror image is a rotation and a flip */
+    nn_mesh_set_xform(m, xf);
+    ck_assert_int_eq(nn_proto_trs(m, &m->solids[0], t, q, sc), 0);
+    ck_assert_float_lt(sc[2], 0);
     nn_mesh_free(m);
 }
 END_TEST
