@@ -60,9 +60,11 @@ typedef struct shape_rec {
     size_t mesh;
 } shape_rec;
 
-/* Open addressing over indices + 1 (0: empty), grown to stay half empty. */
+/* Open addressing, grown to stay half empty. A slot holds an entry's hash
+ * (high 32 bits) and its index + 1 (low; 0: empty), so that growing needs
+ * no entry and a probe compares hashes before keys. */
 typedef struct table {
-    uint32_t *slot;
+    uint64_t *slot;
     size_t cap, n;
 } table;
 
@@ -293,23 +295,18 @@ static unsigned shape_hash(const nn_solid *key, int material)
     return nn_proto_hash(key) * 31u + (unsigned)material;
 }
 
-static unsigned hash_of(const nn_glb_writer *w, const table *t, size_t i)
-{
-    if (t == &w->proto_at) return nn_proto_hash(&w->protos[i].key);
-    return shape_hash(&w->protos[w->shapes[i].proto].key, w->shapes[i].material);
-}
-
-/* Room for one more entry in t, rehashing its n entries when it is half full. */
-static int table_room(nn_glb_writer *w, table *t)
+/* Room for one more entry in t, rehashing it when it is half full. */
+static int table_room(table *t)
 {
     if (2 * (t->n + 1) <= t->cap) return 0;
     size_t cap = t->cap ? 2 * t->cap : 64;
-    uint32_t *slot = calloc(cap, sizeof *slot);
+    uint64_t *slot = calloc(cap, sizeof *slot);
     if (!slot) return -1;
-    for (size_t i = 0; i < t->n; i++) {
-        size_t at = hash_of(w, t, i) & (cap - 1);
+    for (size_t i = 0; i < t->cap; i++) {
+        if (!t->slot[i]) continue;
+        size_t at = (t->slot[i] >> 32) & (cap - 1);
         while (slot[at]) at = (at + 1) & (cap - 1);
-        slot[at] = (uint32_t)i + 1;
+        slot[at] = t->slot[i];
     }
     free(t->slot);
     t->slot = slot;
@@ -317,33 +314,44 @@ static int table_room(nn_glb_writer *w, table *t)
     return 0;
 }
 
-/* The slot of s's shape in proto_at: its entry, or the empty slot where it goes. */
-static uint32_t *proto_slot(nn_glb_writer *w, const nn_solid *s)
+static void table_set(table *t, uint64_t *slot, unsigned h, size_t index)
+{
+    *slot = (uint64_t)h << 32 | (uint32_t)(index + 1);
+    t->n++;
+}
+
+/* The entry in a slot (its index), -1 when empty. */
+static long slot_entry(const uint64_t *slot) { return *slot ? (long)(uint32_t)*slot - 1 : -1; }
+
+/* The slot of s's shape in proto_at (h its hash): its entry, or the empty slot
+ * where it goes. */
+static uint64_t *proto_slot(nn_glb_writer *w, const nn_solid *s, unsigned h)
 {
     size_t mask = w->proto_at.cap - 1;
-    for (size_t i = nn_proto_hash(s) & mask;; i = (i + 1) & mask) {
-        uint32_t *sl = &w->proto_at.slot[i];
-        if (!*sl || nn_proto_same(&w->protos[*sl - 1].key, s)) return sl;
+    for (size_t i = h & mask;; i = (i + 1) & mask) {
+        uint64_t *sl = &w->proto_at.slot[i];
+        if (!*sl || ((*sl >> 32) == h && nn_proto_same(&w->protos[slot_entry(sl)].key, s))) return sl;
     }
 }
 
-static uint32_t *shape_slot(nn_glb_writer *w, const nn_solid *s, int material)
+static uint64_t *shape_slot(nn_glb_writer *w, const nn_solid *s, int material, unsigned h)
 {
     size_t mask = w->shape_at.cap - 1;
-    for (size_t i = shape_hash(s, material) & mask;; i = (i + 1) & mask) {
-        uint32_t *sl = &w->shape_at.slot[i];
+    for (size_t i = h & mask;; i = (i + 1) & mask) {
+        uint64_t *sl = &w->shape_at.slot[i];
         if (!*sl) return sl;
-        const shape_rec *r = &w->shapes[*sl - 1];
-        if (r->material == material && nn_proto_same(&w->protos[r->proto].key, s)) return sl;
+        const shape_rec *r = &w->shapes[slot_entry(sl)];
+        if ((*sl >> 32) == h && r->material == material && nn_proto_same(&w->protos[r->proto].key, s)) return sl;
     }
 }
 
 /* s's unit shape written into the BIN once: its index in protos, or -1. */
 static long proto_of(nn_glb_writer *w, const nn_solid *s, nn_error *err)
 {
-    if (table_room(w, &w->proto_at)) return nn_error_set(err, "%s: out of memory", w->path);
-    uint32_t *sl = proto_slot(w, s);
-    if (*sl) return (long)*sl - 1;
+    unsigned h = nn_proto_hash(s);
+    if (table_room(&w->proto_at)) return nn_error_set(err, "%s: out of memory", w->path);
+    uint64_t *sl = proto_slot(w, s, h);
+    if (*sl) return slot_entry(sl);
     char name[96];
     nn_proto_name(s, name, sizeof name);
     nn_mesh *u = nn_mesh_new(name);
@@ -362,8 +370,7 @@ static long proto_of(nn_glb_writer *w, const nn_solid *s, nn_error *err)
             proto_rec *r = &w->protos[w->nprotos];
             r->key = *s;
             r->prim = w->nprims++;
-            *sl = (uint32_t)++w->nprotos;
-            w->proto_at.n++;
+            table_set(&w->proto_at, sl, h, w->nprotos++);
         }
         free(order);
         free(start);
@@ -376,12 +383,12 @@ static long proto_of(nn_glb_writer *w, const nn_solid *s, nn_error *err)
 static long shape_mesh(nn_glb_writer *w, const nn_mesh *m, const nn_solid *s, nn_error *err)
 {
     int mat = note_material(w, m, s->material);
-    if (mat < 0 || table_room(w, &w->shape_at)) return nn_error_set(err, "%s: out of memory", w->path);
-    uint32_t *sl = shape_slot(w, s, mat);
-    if (*sl) return (long)w->shapes[*sl - 1].mesh;
-    long pr = proto_of(w, s, err);
+    if (mat < 0 || table_room(&w->shape_at)) return nn_error_set(err, "%s: out of memory", w->path);
+    unsigned h = shape_hash(s, mat);
+    uint64_t *sl = shape_slot(w, s, mat, h);
+    if (*sl) return (long)w->shapes[slot_entry(sl)].mesh;
+    long pr = proto_of(w, s, err); /* which touches proto_at, never this table */
     if (pr < 0) return -1;
-    sl = shape_slot(w, s, mat); /* proto_of may have written the BIN, never this table */
     char name[96];
     nn_proto_name(s, name, sizeof name);
     if (nn_glb_grow(&w->meshes, &w->cap_meshes, w->nmeshes + 1, sizeof *w->meshes) ||
@@ -392,8 +399,7 @@ static long shape_mesh(nn_glb_writer *w, const nn_mesh *m, const nn_solid *s, nn
     r->first = w->protos[pr].prim, r->nprims = 1, r->material = mat;
     shape_rec *sr = &w->shapes[w->nshapes];
     sr->proto = (size_t)pr, sr->material = mat, sr->mesh = w->nmeshes++;
-    *sl = (uint32_t)++w->nshapes;
-    w->shape_at.n++;
+    table_set(&w->shape_at, sl, h, w->nshapes++);
     return (long)sr->mesh;
 }
 

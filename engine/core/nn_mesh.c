@@ -296,13 +296,13 @@ typedef struct build {
     int material;
     int uv; /* the projection of its faces: NN_UV_AUTO but for plates */
     int failed;
-    nn_solid solid; /* what it notes when it is a solid (kind >= 0) */
-    int kind;
+    nn_solid solid; /* what it notes, when it is a solid */
+    int is_solid;
 } build;
 
 static build build_start(nn_mesh *m, const char *what, int material)
 {
-    build b = {m, what, m->nverts, m->nindex, m->nfaces, material, NN_UV_AUTO, 0, {0}, -1};
+    build b = {m, what, m->nverts, m->nindex, m->nfaces, material, NN_UV_AUTO, 0, {0}, 0};
     return b;
 }
 
@@ -314,7 +314,7 @@ static build solid_start(nn_mesh *m, const char *what, int material, int kind, i
     nn_solid s = {NULL, r, base, height, (uint32_t)m->nfaces, 0, (uint16_t)material, (uint16_t)param,
                   (uint8_t)kind};
     b.solid = s;
-    b.kind = kind;
+    b.is_solid = 1;
     return b;
 }
 
@@ -336,7 +336,7 @@ static void btri(build *b, long i0, long i1, long i2) { bface(b, i0, i1, i2, -1)
 static int build_finish(build *b, nn_error *err)
 {
     if (!b->failed) {
-        if (b->kind >= 0) {
+        if (b->is_solid) {
             b->solid.nfaces = (uint32_t)(b->m->nfaces - b->nfaces);
             nn_mesh_note_solid(b->m, &b->solid);
         }
