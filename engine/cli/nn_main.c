@@ -58,15 +58,16 @@ static const char USAGE[] =
     "the name; see nurnie styles). FRAME.json is a frame file (see docs/frames.md).\n"
     "\n"
     "options of run:\n"
-    "  -o, --output OUT.obj   where to write: OUT.obj (with OUT.mtl beside it), OUT.glb\n"
-    "                         or OUT.ply, by the extension (default: the frame's name\n"
-    "                         with that of --format, in the current folder)\n"
-    "  --format obj|glb|ply   the format when there is no -o (default obj); with -o it\n"
-    "                         must agree with the extension. Every format has UVs\n"
+    "  -o, --output OUT       where to write, in the format of OUT's extension (default:\n"
+    "                         the frame's name with that of --format, in the current\n"
+    "                         folder); every format has UVs:\n"
+    "@FORMATS@"
+    "  @FORMATFLAG@ the format when there is no -o (default @FIRST@); with -o it\n"
+    "                         must agree with the extension\n"
     "  --seed N               random seed, a non-negative integer (default 1)\n"
     "  --set KEY=VALUE        override a style parameter (repeatable); lists as 1,2\n"
     "  --precision N          decimals of the coordinates written, 0 to 9 (default 4)\n"
-    "  --instances            glb only: keep every solid (box, wedge, cylinder, part) as an\n"
+    "  --instances            @INSTANCES@ only: keep every solid (box, wedge, cylinder, part) as an\n"
     "                         instance of its shape (EXT_mesh_gpu_instancing), for ships\n"
     "                         too big as plain meshes; scripts/blender imports them\n"
     "  --layout OUT.svg       also draw every node's cells and sub-panels\n"
@@ -99,6 +100,39 @@ static const char USAGE[] =
     "  -h, --help             this text\n"
     "\n"
     "exit status: 0 success, 2 bad input (frame, style, arguments), 1 internal failure\n";
+
+/* USAGE with the format table's words in place of its @MARKS@. */
+static void print_usage(FILE *out)
+{
+    char list[128];
+    for (const char *s = USAGE; *s;) {
+        const char *at = strchr(s, '@');
+        const char *end = at ? strchr(at + 1, '@') : NULL;
+        if (!end) {
+            fputs(s, out);
+            break;
+        }
+        fwrite(s, 1, (size_t)(at - s), out);
+        size_t n = (size_t)(end - at - 1);
+        if (n == 7 && strncmp(at + 1, "FORMATS", n) == 0) {
+            for (int i = 0; i < nn_format_count(); i++) {
+                const nn_format *f = nn_format_at(i);
+                fprintf(out, "%27s%-5s %s\n", "", f->ext, f->help);
+            }
+        } else if (n == 5 && strncmp(at + 1, "FIRST", n) == 0) {
+            fputs(nn_format_at(0)->name, out);
+        } else if (n == 10 && strncmp(at + 1, "FORMATFLAG", n) == 0) {
+            char flag[160];
+            snprintf(flag, sizeof flag, "--format %s", nn_format_list(list, sizeof list, NN_LIST_BAR, 0));
+            fprintf(out, "%-22s", flag);
+        } else if (n == 9 && strncmp(at + 1, "INSTANCES", n) == 0) {
+            fputs(nn_format_list(list, sizeof list, NN_LIST_OR, 1), out);
+        } else {
+            fwrite(at, 1, (size_t)(end - at + 1), out);
+        }
+        s = end + 1;
+    }
+}
 
 typedef struct options {
     const char *style, *frame, *output, *layout_svg, *layout_json, *stats_json, *preview, *sheet, *seeds;
@@ -196,7 +230,9 @@ static int parse_flag(int argc, char **argv, int *i, options *o)
         if (!*v) return usage_error("%s needs seeds, such as 1-16", arg);
         o->seeds = v;
     } else if ((v = flag_value(argc, argv, i, arg, "--format"))) {
-        if (nn_out_format_by_name(v) < 0) return usage_error("--format: '%s' is not obj, glb or ply", v);
+        char list[128], msg[192];
+        snprintf(msg, sizeof msg, "--format: '%%s' is not %s", nn_format_list(list, sizeof list, NN_LIST_OR, 0));
+        if (!nn_format_by_name(v)) return usage_error(msg, v);
         o->format = v;
     } else if ((v = flag_value(argc, argv, i, arg, "--preview"))) {
         if (!*v) return usage_error("%s needs a file name", arg);
@@ -237,7 +273,7 @@ static int parse_run(int argc, char **argv, options *o)
     for (int i = 2; i < argc; i++) {
         const char *arg = argv[i];
         if (!strcmp(arg, "-h") || !strcmp(arg, "--help")) {
-            fputs(USAGE, stdout);
+            print_usage(stdout);
             exit(0);
         }
         if (arg[0] == '-' && arg[1] != '\0') {
@@ -293,20 +329,22 @@ static void default_output(const char *frame, const char *ext, char *out, size_t
  * extension, .obj by default. */
 static int resolve_output(const options *o, char *out, size_t n)
 {
-    int want = o->format ? nn_out_format_by_name(o->format) : -1;
+    const nn_format *want = o->format ? nn_format_by_name(o->format) : NULL;
     if (!o->output) {
-        default_output(o->frame, nn_out_format_ext(want >= 0 ? want : NN_FORMAT_OBJ), out, n);
+        default_output(o->frame, (want ? want : nn_format_at(0))->ext, out, n);
         return 0;
     }
     snprintf(out, n, "%s", o->output);
-    int got = nn_out_format_by_path(out);
-    if (got < 0) {
-        fprintf(stderr, "nurnie: %s: the output must be a .obj, .glb or .ply file\n", out);
+    const nn_format *got = nn_format_by_path(out);
+    if (!got) {
+        char list[128];
+        fprintf(stderr, "nurnie: %s: the output must be a %s file\n", out,
+                nn_format_list(list, sizeof list, NN_LIST_EXTS, 0));
         return EXIT_BAD_INPUT;
     }
-    if (want >= 0 && want != got) {
+    if (want && want != got) {
         fprintf(stderr, "nurnie: %s: --format %s writes a %s file (name the output so, or drop --format)\n", out,
-                o->format, nn_out_format_ext(want));
+                o->format, want->ext);
         return EXIT_BAD_INPUT;
     }
     return 0;
@@ -361,7 +399,7 @@ static int check_one_output(const options *o, const char *path, const char *ext,
 
 static int check_output(const options *o, const char *output, const char *style)
 {
-    int rc = check_one_output(o, output, nn_out_format_ext(nn_out_format_by_path(output)), style);
+    int rc = check_one_output(o, output, nn_format_by_path(output)->ext, style);
     if (!rc) rc = check_one_output(o, o->layout_svg, ".svg", style);
     if (!rc) rc = check_one_output(o, o->layout_json, ".json", style);
     if (!rc) rc = check_one_output(o, o->stats_json, ".json", style);
@@ -471,7 +509,7 @@ static int preview(const options *o, const char *output)
 {
     nn_render_opts ro = {1200, 800, 16, "iso", 0, o->quiet};
     nn_error err;
-    if (nn_out_render(output, nn_out_format_by_path(output), o->preview, &ro, &err) == 0) {
+    if (nn_out_render(output, o->preview, &ro, &err) == 0) {
         if (!o->quiet) fprintf(stderr, "nurnie: wrote %s\n", o->preview);
         return 0;
     }
@@ -487,11 +525,8 @@ static int generate(const options *o, const nn_run_config *cfg, const char *outp
         fprintf(stderr, "nurnie: %s\n", err.msg);
         return EXIT_BAD_INPUT;
     }
-    nn_out_writer *w = nn_out_open(output, nn_out_format_by_path(output), o->precision, &err);
-    if (w && o->instances && nn_out_instances(w, output, &err)) {
-        nn_out_abort(w);
-        w = NULL;
-    }
+    nn_format_opts fo = {.precision = o->precision, .instances = o->instances};
+    nn_out_writer *w = nn_out_open(output, nn_format_by_path(output), &fo, &err);
     int rc = w ? generate_into(o, cfg, f, w, output) : EXIT_BAD_INPUT;
     if (!w) fprintf(stderr, "nurnie: %s\n", err.msg);
     nn_frame_free(f);
@@ -695,12 +730,12 @@ static int cmd_bake(int argc, char **argv)
 int main(int argc, char **argv)
 {
     if (argc < 2) {
-        fputs(USAGE, stderr);
+        print_usage(stderr);
         return EXIT_BAD_INPUT;
     }
     const char *cmd = argv[1];
     if (!strcmp(cmd, "-h") || !strcmp(cmd, "--help") || !strcmp(cmd, "help")) {
-        fputs(USAGE, stdout);
+        print_usage(stdout);
         return 0;
     }
     if (!strcmp(cmd, "--version") || !strcmp(cmd, "version")) {

@@ -125,8 +125,7 @@ int nn_cmd_render(int argc, char **argv)
     int rc = parse_args(argc, argv, &a);
     if (rc) return rc == 1 ? 0 : rc;
     nn_error err = {{0}};
-    int format = nn_out_format_by_path(a.obj);
-    if (nn_out_render(a.obj, format < 0 ? NN_FORMAT_OBJ : format, a.png, &a.o, &err)) {
+    if (nn_out_render(a.obj, a.png, &a.o, &err)) {
         fprintf(stderr, "nurnie: %s\n", err.msg);
         return EXIT_BAD_INPUT;
     }

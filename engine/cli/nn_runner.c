@@ -21,8 +21,9 @@ typedef struct run_state {
     const nn_run_config *cfg;
     const nn_frame *f;
     nn_out_writer *w;
-    nn_obj_writer *obj;    /* set when the jobs format their own OBJ text */
-    nn_relay *relay;       /* ... and hand it to the file through this */
+    const nn_format_chunks *chunks; /* set when the jobs format their own chunks */
+    void *cw;                       /* ... of this writer */
+    nn_relay *relay;                /* ... and hand them to the file through this */
     nn_layout **layouts;
     nn_stats *st;
     const nn_runner_opts *o;
@@ -37,29 +38,29 @@ typedef struct job_out {
     int rc;
     nn_error err;
     char *trace;
-    uint64_t counts[2][NN_OBJ_COUNTS]; /* per mesh, when formatted by the job */
+    uint64_t counts[2][NN_RELAY_COUNTS]; /* per mesh, when formatted by the job */
     double write_seconds;
 } job_out;
 
 /* ---- work, on any thread ------------------------------------------------- */
 
-/* The job's meshes as OBJ text, on its own thread, through the relay. */
+/* The job's meshes in the output's format, on its own thread, through the relay. */
 static int format_meshes(run_state *s, job_out *o, nn_relay_pen *pen)
 {
-    nn_obj_chunk *c[2] = {NULL, NULL};
-    uint64_t add[NN_OBJ_COUNTS] = {0}, before[NN_OBJ_COUNTS];
+    void *c[2] = {NULL, NULL};
+    uint64_t add[NN_RELAY_COUNTS] = {0}, before[NN_RELAY_COUNTS];
     int rc = 0;
     for (int k = 0; k < 2; k++) {
         if (!o->r.mesh[k]) continue;
-        if (!(c[k] = nn_obj_chunk_new(o->r.mesh[k], nn_obj_precision(s->obj), o->counts[k]))) rc = -1;
-        for (int i = 0; i < NN_OBJ_COUNTS; i++) add[i] += o->counts[k][i];
+        if (!(c[k] = s->chunks->chunk_new(s->cw, o->r.mesh[k], o->counts[k]))) rc = -1;
+        for (int i = 0; i < NN_RELAY_COUNTS; i++) add[i] += o->counts[k][i];
     }
     nn_relay_count(pen, add, before);
     for (int k = 0; k < 2; k++) {
         if (!c[k]) continue;
-        if (rc == 0) rc = nn_obj_chunk_format(c[k], before, pen);
-        for (int i = 0; i < NN_OBJ_COUNTS; i++) before[i] += o->counts[k][i];
-        nn_obj_chunk_free(c[k]);
+        if (rc == 0) rc = s->chunks->chunk_format(c[k], before, pen);
+        for (int i = 0; i < NN_RELAY_COUNTS; i++) before[i] += o->counts[k][i];
+        s->chunks->chunk_free(c[k]);
     }
     return rc;
 }
@@ -69,7 +70,7 @@ static int format_meshes(run_state *s, job_out *o, nn_relay_pen *pen)
 static void formatting_failed(run_state *s, job_out *o, const nn_relay_pen *pen)
 {
     o->rc = EXIT_INTERNAL;
-    if (!pen->direct || nn_file_check(nn_obj_file(s->obj), &o->err) == 0) nn_error_set(&o->err, "out of memory");
+    if (!pen->direct || nn_file_check(s->chunks->file(s->cw), &o->err) == 0) nn_error_set(&o->err, "out of memory");
 }
 
 static int work_job(void *ctx, int job, void *out)
@@ -93,7 +94,7 @@ static int work_job(void *ctx, int job, void *out)
  * job formatted it. */
 static int write_mesh(run_state *s, job_out *o, int k, nn_error *err)
 {
-    if (s->relay) return nn_obj_account(s->obj, o->r.mesh[k], o->counts[k], err);
+    if (s->relay) return s->chunks->account(s->cw, o->r.mesh[k], o->counts[k], err);
     double t0 = nn_progress_now();
     int rc = nn_out_write_mesh(s->w, o->r.mesh[k], err);
     s->st->write_seconds += nn_progress_now() - t0;
@@ -179,8 +180,8 @@ int nn_run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_out_writer *w, n
     if (!s.primary) return fprintf(stderr, "nurnie: out of memory\n"), EXIT_INTERNAL;
     for (int i = 0; i < f->nnodes; i++)
         if (f->nodes[i].primary) s.primary[s.njobs++] = i;
-    if (o->threads > 1 && s.njobs > 1 && (s.obj = nn_out_obj(w))) {
-        if (!(s.relay = nn_relay_new(nn_obj_file(s.obj), s.njobs, RELAY_BUDGET)))
+    if (o->threads > 1 && s.njobs > 1 && (s.chunks = nn_out_chunks(w, &s.cw))) {
+        if (!(s.relay = nn_relay_new(s.chunks->file(s.cw), s.njobs, RELAY_BUDGET)))
             return free(s.primary), fprintf(stderr, "nurnie: out of memory\n"), EXIT_INTERNAL;
     }
     nn_progress_start(&s.progress, "nurnie", o->quiet);

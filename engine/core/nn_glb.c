@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "nn_file.h"
+#include "nn_format.h"
 #include "nn_glb_defs.h"
 #include "nn_matlist.h"
 #include "nn_proto.h"
@@ -748,3 +749,27 @@ void nn_glb_abort(nn_glb_writer *w)
 {
     if (w) writer_free(w);
 }
+
+/* ---- the format's row (nn_format.h) ----------------------------------------- */
+
+static void *row_open(const char *path, const nn_format_opts *o, nn_error *err)
+{
+    nn_glb_writer *w = nn_glb_open(path, err);
+    if (w) nn_glb_set_instancing(w, o->instances);
+    return w;
+}
+static int row_write(void *w, const nn_mesh *m, nn_error *err) { return nn_glb_write_mesh(w, m, err); }
+static int row_commit(void *w, nn_error *err) { return nn_glb_commit(w, err); }
+static void row_abort(void *w) { nn_glb_abort(w); }
+
+const nn_format nn_format_glb = {
+    .name = "glb",
+    .ext = ".glb",
+    .help = "binary glTF 2.0, one node per chunk",
+    .open = row_open,
+    .write_mesh = row_write,
+    .commit = row_commit,
+    .abort = row_abort,
+    .read = nn_glb_read,
+    .instances = 1,
+};

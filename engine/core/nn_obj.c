@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "nn_file.h"
+#include "nn_format.h"
 #include "nn_fmt.h"
 #include "nn_matlist.h"
 #include "nn_relay.h"
@@ -379,3 +380,47 @@ void nn_obj_abort(nn_obj_writer *w)
 {
     if (w) writer_free(w);
 }
+
+/* ---- the format's row (nn_format.h) ----------------------------------------- */
+
+static void *row_open(const char *path, const nn_format_opts *o, nn_error *err)
+{
+    return nn_obj_open(path, o->precision, err);
+}
+static int row_write(void *w, const nn_mesh *m, nn_error *err) { return nn_obj_write_mesh(w, m, err); }
+static int row_commit(void *w, nn_error *err) { return nn_obj_commit(w, err); }
+static void row_abort(void *w) { nn_obj_abort(w); }
+static void *row_chunk_new(void *w, const nn_mesh *m, uint64_t counts[NN_RELAY_COUNTS])
+{
+    return nn_obj_chunk_new(m, nn_obj_precision(w), counts);
+}
+static int row_chunk_format(void *c, const uint64_t before[NN_RELAY_COUNTS], nn_relay_pen *pen)
+{
+    return nn_obj_chunk_format(c, before, pen);
+}
+static void row_chunk_free(void *c) { nn_obj_chunk_free(c); }
+static int row_account(void *w, const nn_mesh *m, const uint64_t counts[NN_RELAY_COUNTS], nn_error *err)
+{
+    return nn_obj_account(w, m, counts, err);
+}
+static nn_file *row_file(void *w) { return nn_obj_file(w); }
+
+static const nn_format_chunks OBJ_CHUNKS = {
+    .chunk_new = row_chunk_new,
+    .chunk_format = row_chunk_format,
+    .chunk_free = row_chunk_free,
+    .account = row_account,
+    .file = row_file,
+};
+
+const nn_format nn_format_obj = {
+    .name = "obj",
+    .ext = ".obj",
+    .help = "Wavefront OBJ text, with OUT.mtl beside it",
+    .open = row_open,
+    .write_mesh = row_write,
+    .commit = row_commit,
+    .abort = row_abort,
+    .read = nn_obj_read,
+    .chunks = &OBJ_CHUNKS,
+};

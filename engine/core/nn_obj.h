@@ -15,6 +15,7 @@
 #include "nn_file.h"
 #include "nn_mesh.h"
 #include "nn_relay.h"
+#include "nn_tris.h"
 
 typedef struct nn_obj_writer nn_obj_writer;
 
@@ -55,5 +56,10 @@ int nn_obj_commit(nn_obj_writer *w, nn_error *err);
 
 /* Drops everything written and frees w. */
 void nn_obj_abort(nn_obj_writer *w);
+
+/* Reads an OBJ back into triangles (nn_obj_read.c): v and f lines, polygons as
+ * fans, usemtl names matched to Kd in its mtllib, else light grey. Any OBJ, not
+ * only nurnie's. An OBJ without faces is an error. 0, or -1 with err set. */
+int nn_obj_read(const char *path, nn_tris *t, nn_error *err);
 
 #endif

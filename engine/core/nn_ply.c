@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "nn_file.h"
+#include "nn_format.h"
 #include "nn_matlist.h"
 #include "nn_spool.h"
 #include "nn_uv.h"
@@ -344,3 +345,25 @@ int nn_ply_read(const char *path, nn_tris *t, nn_error *err)
     if (rc) nn_tris_free(t);
     return rc;
 }
+
+/* ---- the format's row (nn_format.h) ----------------------------------------- */
+
+static void *row_open(const char *path, const nn_format_opts *o, nn_error *err)
+{
+    (void)o;
+    return nn_ply_open(path, err);
+}
+static int row_write(void *w, const nn_mesh *m, nn_error *err) { return nn_ply_write_mesh(w, m, err); }
+static int row_commit(void *w, nn_error *err) { return nn_ply_commit(w, err); }
+static void row_abort(void *w) { nn_ply_abort(w); }
+
+const nn_format nn_format_ply = {
+    .name = "ply",
+    .ext = ".ply",
+    .help = "binary little-endian PLY, a material index per face",
+    .open = row_open,
+    .write_mesh = row_write,
+    .commit = row_commit,
+    .abort = row_abort,
+    .read = nn_ply_read,
+};

@@ -34,10 +34,9 @@ const char *nn_render_views(void);
 /* 1 when `view` is NULL or one of the valid names. */
 int nn_render_view_ok(const char *view);
 
-/* Renders the OBJ (v and f lines, polygons as fans; usemtl names matched to Kd
- * in its mtllib, else light grey). 0, or -1 with err set. An OBJ without faces
- * is an error. */
-int nn_render_obj(const char *obj_path, const char *png_path, const nn_render_opts *o, nn_error *err);
+/* Checks the options alone (size, samples, view), before a big mesh is read.
+ * 0, or -1 with err set, naming png_path. */
+int nn_render_check(const nn_render_opts *o, const char *png_path, nn_error *err);
 
 /* Renders triangles `tri` (3 indices into `pos`, xyz per vertex). tri_material
  * (one per triangle, < nmaterials) and material_rgb (Kd, 0..1) may be NULL for
