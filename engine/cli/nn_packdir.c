@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 
 #include "nn_paths.h"
+#include "nn_text.h"
 
 static int is_file(const char *path)
 {
@@ -221,24 +222,6 @@ static void known_styles(const char *data_dir, const char *const *dirs, int ndir
     }
 }
 
-static size_t distance(const char *a, const char *b)
-{
-    size_t nb = strlen(b), row[128];
-    if (nb >= 128) return (size_t)-1;
-    for (size_t j = 0; j <= nb; j++) row[j] = j;
-    for (const char *p = a; *p; p++) {
-        size_t diag = row[0];
-        row[0]++;
-        for (size_t j = 1; j <= nb; j++) {
-            size_t up = row[j], best = diag + (*p != b[j - 1]);
-            if (up + 1 < best) best = up + 1;
-            if (row[j - 1] + 1 < best) best = row[j - 1] + 1;
-            diag = up;
-            row[j] = best;
-        }
-    }
-    return row[nb];
-}
 
 /* A style name near enough arg to be a typo of it ("pack.style" also matches
  * on its style part), as params.closest judges it for parameters. */
@@ -248,8 +231,8 @@ static const char *closest(const nn_strs *all, const char *arg)
     size_t limit = strlen(arg) / 3 > 2 ? strlen(arg) / 3 : 2, best_d = 0;
     for (int i = 0; i < all->n; i++) {
         const char *dot = strchr(all->v[i], '.');
-        size_t d = distance(arg, all->v[i]);
-        if (dot && distance(arg, dot + 1) < d) d = distance(arg, dot + 1);
+        size_t d = (size_t)nn_text_distance(arg, all->v[i]);
+        if (dot && (size_t)nn_text_distance(arg, dot + 1) < d) d = (size_t)nn_text_distance(arg, dot + 1);
         if (d <= limit && (!best || d < best_d)) best = all->v[i], best_d = d;
     }
     return best;

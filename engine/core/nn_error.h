@@ -22,4 +22,8 @@ typedef struct nn_error {
  * so that failing paths can `return nn_error_set(err, ...);`. */
 int nn_error_set(nn_error *err, const char *fmt, ...) NN_PRINTF(2, 3);
 
+/* "<path>: <where><message>": how a reader names the file and the place in it
+ * ("node 3 'wing': "; where may be ""). Returns -1. */
+int nn_error_at(nn_error *err, const char *path, const char *where, const char *fmt, ...) NN_PRINTF(4, 5);
+
 #endif

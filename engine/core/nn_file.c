@@ -174,8 +174,9 @@ void nn_file_abort(nn_file *f)
 
 /* ---- buffered output ----------------------------------------------------- */
 
-static int write_all(int fd, const char *p, size_t n)
+int nn_file_write_all(int fd, const void *data, size_t n)
 {
+    const char *p = data;
     while (n > 0) {
         ssize_t k = write(fd, p, n);
         if (k < 0 && errno == EINTR) continue;
@@ -189,7 +190,7 @@ static int write_all(int fd, const char *p, size_t n)
 
 static int write_out(nn_file *f, const char *p, size_t n)
 {
-    int e = write_all(f->fd, p, n);
+    int e = nn_file_write_all(f->fd, p, n);
     if (!e && !f->in_place) nn_writeback_wrote(&f->wb, f->fd, n);
     return e;
 }

@@ -61,6 +61,9 @@ const char *nn_file_path(const nn_file *f);
  * not be made, say on a file system without hard links). Free the name. */
 char *nn_file_backup(const char *path, int *none);
 
+/* write(2) until all n bytes are out, through EINTR: 0, or the errno. */
+int nn_file_write_all(int fd, const void *data, size_t n);
+
 /* Sets err to "<path>: <strerror(e)>"; returns -1. */
 int nn_file_error(nn_error *err, const char *path, int e);
 

@@ -9,23 +9,17 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "nn_frame_geom.h"
 #include "nn_text.h"
 
 #define FILE_LIMIT (16L * 1024 * 1024)
 #define MAX_NODES 100000
 #define MAX_DEPTH 5
-#define NAME_MAX_LEN 63
 #define COORD_LIMIT 1e6
 #define PERP_TOL 1e-6
-#define PARALLEL_TOL 1e-9
-#define REL_TOL 1e-6
 #define SHOW_MAX 40
 #define SHOW_BUF (4 * SHOW_MAX + 8)
 #define SNIPPET 12 /* bytes of text shown after a syntax error */
-#define PI 3.14159265358979323846
-/* A frame whose nodes make more seams than this per node has nodes piled on top
- * of each other; refusing it keeps memory bounded. */
-#define SEAMS_PER_NODE 64
 
 #define NAME_RULE "use 1 to 63 of the characters A-Z a-z 0-9 _ . -"
 
@@ -37,16 +31,7 @@ typedef struct ctx {
 
 /* ---- messages ---- */
 
-static int fail(ctx *c, const char *fmt, ...) NN_PRINTF(2, 3);
-static int fail(ctx *c, const char *fmt, ...)
-{
-    char what[NN_ERROR_MAX];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(what, sizeof what, fmt, ap);
-    va_end(ap);
-    return nn_error_set(c->err, "%s: %s%s", c->path, c->where, what);
-}
+#define fail(c, ...) nn_error_at((c)->err, (c)->path, (c)->where, __VA_ARGS__)
 
 static int fail_oom(ctx *c) { return nn_error_set(c->err, "%s: out of memory", c->path); }
 
@@ -137,7 +122,7 @@ static int valid_name(const char *s)
 {
     size_t i;
     for (i = 0; s[i]; i++)
-        if (i >= NAME_MAX_LEN || !name_char(s[i])) return 0;
+        if (i >= NN_FRAME_NAME_MAX || !name_char(s[i])) return 0;
     return i > 0;
 }
 
@@ -194,28 +179,6 @@ static int check_repeats(ctx *c, const cJSON *obj, const char *field)
     return r >= 0 ? -1 : 0;
 }
 
-/* Optimal string alignment distance, so that a swapped pair of letters counts
- * as one edit. Long strings are never near a key. */
-static int edit_distance(const char *a, const char *b)
-{
-    enum { MAXL = 32 };
-    size_t n = strlen(a), m = strlen(b);
-    int d[MAXL + 1][MAXL + 1];
-    if (n > MAXL || m > MAXL) return MAXL;
-    for (size_t i = 0; i <= n; i++) d[i][0] = (int)i;
-    for (size_t j = 0; j <= m; j++) d[0][j] = (int)j;
-    for (size_t i = 1; i <= n; i++)
-        for (size_t j = 1; j <= m; j++) {
-            int cost = a[i - 1] != b[j - 1];
-            int best = d[i - 1][j - 1] + cost;
-            if (d[i - 1][j] + 1 < best) best = d[i - 1][j] + 1;
-            if (d[i][j - 1] + 1 < best) best = d[i][j - 1] + 1;
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < best)
-                best = d[i - 2][j - 2] + 1;
-            d[i][j] = best;
-        }
-    return d[n][m];
-}
 
 typedef struct keyset {
     const char *const *keys;
@@ -234,7 +197,7 @@ static const char *closest_key(const char *key, const keyset *ks)
     int best_d = 3;
     size_t klen = strlen(key);
     for (const char *const *k = ks->keys; *k; k++) {
-        int d = edit_distance(key, *k);
+        int d = nn_text_distance(key, *k);
         size_t longer = klen > strlen(*k) ? klen : strlen(*k);
         if (d < best_d && (size_t)d < longer) {
             best_d = d;
@@ -356,7 +319,7 @@ static int check_name(ctx *c, const cJSON *j)
     size_t len = strlen(s);
     if (valid_name(s)) return 0;
     if (len == 0) return fail(c, "name: must not be empty (%s)", NAME_RULE);
-    if (len > NAME_MAX_LEN) return fail(c, "name: \"%s\" is %zu bytes long (%s)", show_q(b, s), len, NAME_RULE);
+    if (len > NN_FRAME_NAME_MAX) return fail(c, "name: \"%s\" is %zu bytes long (%s)", show_q(b, s), len, NAME_RULE);
     return fail(c, "name: \"%s\" has a character that is not allowed (%s)", show_q(b, s), NAME_RULE);
 }
 
@@ -366,7 +329,7 @@ static char *default_name(const char *path)
     const char *base = strrchr(path, '/') ? strrchr(path, '/') + 1 : path;
     const char *dot = strrchr(base, '.');
     size_t len = dot && dot != base ? (size_t)(dot - base) : strlen(base);
-    if (len > NAME_MAX_LEN) len = NAME_MAX_LEN;
+    if (len > NN_FRAME_NAME_MAX) len = NN_FRAME_NAME_MAX;
     if (len == 0) return dup_str("frame");
     char *s = malloc(len + 1);
     if (!s) return NULL;
@@ -405,7 +368,7 @@ static int read_symmetry(ctx *c, nn_frame *f, const cJSON *root)
 
 /* ---- nodes ---- */
 
-static void free_node(nn_node *n)
+void nn_frame_node_clear(nn_node *n)
 {
     free(n->name);
     for (int i = 0; i < n->ntags; i++) free(n->tags[i]);
@@ -628,483 +591,15 @@ static nn_frame *frame_from_json(ctx *c, cJSON *root)
     return f;
 }
 
-/* ---- geometry ---- */
-
-static void corners(const nn_node *n, nn_vec3 c[4])
-{
-    nn_vec3 su = nn_v3_scale(n->u, n->size[0]), sv = nn_v3_scale(n->v, n->size[1]);
-    c[0] = n->origin;
-    c[1] = nn_v3_add(n->origin, su);
-    c[2] = nn_v3_add(n->origin, sv);
-    c[3] = nn_v3_add(c[1], sv);
-}
-
-static nn_vec3 centre(const nn_node *n)
-{
-    return nn_v3_add(n->origin, nn_v3_add(nn_v3_scale(n->u, 0.5 * n->size[0]), nn_v3_scale(n->v, 0.5 * n->size[1])));
-}
-
-static void axis_range(const nn_node *n, int axis, double *lo, double *hi)
-{
-    nn_vec3 c[4];
-    corners(n, c);
-    *lo = *hi = nn_v3_get(c[0], axis);
-    for (int i = 1; i < 4; i++) {
-        *lo = fmin(*lo, nn_v3_get(c[i], axis));
-        *hi = fmax(*hi, nn_v3_get(c[i], axis));
-    }
-}
-
-static double tolerance(const nn_frame *f)
-{
-    double m = 0;
-    for (int i = 0; i < f->nnodes; i++) {
-        nn_vec3 c[4];
-        corners(&f->nodes[i], c);
-        for (int k = 0; k < 4; k++) m = fmax(m, fmax(fabs(c[k].x), fmax(fabs(c[k].y), fabs(c[k].z))));
-    }
-    return REL_TOL * (1 + m);
-}
-
-/* ---- bisection ---- */
-
-typedef struct cut {
-    int edge;  /* 0: across u, 1: across v, -1: not cut */
-    double at; /* distance along that edge */
-} cut;
-
-static cut find_cut(const nn_node *n, int axis, double tol)
-{
-    cut k = {-1, 0};
-    double lo, hi;
-    axis_range(n, axis, &lo, &hi);
-    if (!(lo < -tol && hi > tol)) return k;
-    nn_vec3 dirs[2] = {n->u, n->v};
-    for (int e = 0; e < 2; e++) {
-        double d = nn_v3_get(dirs[e], axis);
-        if (fabs(d) <= 1 - PARALLEL_TOL) continue;
-        nn_vec3 mid = nn_v3_add(n->origin, nn_v3_scale(dirs[1 - e], 0.5 * n->size[1 - e]));
-        double at = -nn_v3_get(mid, axis) / d;
-        if (at > 0 && at < n->size[e]) k = (cut){e, at};
-        break;
-    }
-    return k;
-}
-
-static int copy_extras(const nn_node *src, nn_node *out)
-{
-    if (src->params && !(out->params = cJSON_Duplicate(src->params, 1))) return -1;
-    if (!src->ntags) return 0;
-    if (!(out->tags = calloc((size_t)src->ntags, sizeof *out->tags))) return -1;
-    for (; out->ntags < src->ntags; out->ntags++)
-        if (!(out->tags[out->ntags] = dup_str(src->tags[out->ntags]))) return -1;
-    return 0;
-}
-
-/* The part of `src` beyond the cut (`upper`) or before it, with the same u, v, n. */
-static int make_half(const nn_node *src, cut k, int upper, int axis, nn_node *out)
-{
-    nn_vec3 dir = k.edge ? src->v : src->u;
-    *out = *src;
-    out->name = NULL;
-    out->tags = NULL;
-    out->ntags = 0;
-    out->params = NULL;
-    out->half = (nn_v3_get(dir, axis) > 0) == upper ? 1 : -1;
-    if (upper) {
-        out->origin = nn_v3_add(src->origin, nn_v3_scale(dir, k.at));
-        out->size[k.edge] = src->size[k.edge] - k.at;
-    } else {
-        out->size[k.edge] = k.at;
-    }
-    size_t len = strlen(src->name) + 3;
-    if (!(out->name = malloc(len))) return -1;
-    snprintf(out->name, len, "%s%c%c", src->name, out->half > 0 ? '+' : '-', "xyz"[axis]);
-    return copy_extras(src, out);
-}
-
-static int check_half_names(ctx *c, const nn_frame *f, int axis, double tol)
-{
-    for (int i = 0; i < f->nnodes; i++) {
-        const nn_node *n = &f->nodes[i];
-        size_t len = strlen(n->name) + 2;
-        if (len > NAME_MAX_LEN && find_cut(n, axis, tol).edge >= 0)
-            return nn_error_set(c->err, "%s: node %d '%s': name: too long for its halves ('%s+%c' would be "
-                                "%zu bytes; the limit is %d)", c->path, n->src_index, n->name, n->name,
-                                "xyz"[axis], len, NAME_MAX_LEN);
-    }
-    return 0;
-}
-
-/* Writes the halves (the positive one first) of a node, or the node itself. */
-static int split_into(const nn_node *n, int axis, double tol, nn_node *out, int *m)
-{
-    cut k = find_cut(n, axis, tol);
-    if (k.edge < 0) {
-        out[(*m)++] = *n;
-        return 0;
-    }
-    int upper_first = nn_v3_get(k.edge ? n->v : n->u, axis) > 0;
-    for (int h = 0; h < 2; h++) {
-        if (make_half(n, k, h ? !upper_first : upper_first, axis, &out[*m])) return -1;
-        ++*m;
-    }
-    return 0;
-}
-
-static int bisect(ctx *c, nn_frame *f, double tol)
-{
-    int axis = f->symmetry, extra = 0, m = 0;
-    for (int i = 0; i < f->nnodes; i++) extra += find_cut(&f->nodes[i], axis, tol).edge >= 0;
-    if (!extra) return 0;
-    if (check_half_names(c, f, axis, tol)) return -1;
-    nn_node *out = calloc((size_t)(f->nnodes + extra), sizeof *out);
-    if (!out) return fail_oom(c);
-    for (int i = 0; i < f->nnodes; i++) {
-        if (split_into(&f->nodes[i], axis, tol, out, &m)) {
-            /* Unsplit nodes in `out` still belong to f; only the halves are new. */
-            for (int j = 0; j <= m; j++)
-                if (out[j].half) free_node(&out[j]);
-            free(out);
-            return fail_oom(c);
-        }
-    }
-    for (int i = 0; i < f->nnodes; i++)
-        if (find_cut(&f->nodes[i], axis, tol).edge >= 0) free_node(&f->nodes[i]);
-    free(f->nodes);
-    f->nodes = out;
-    f->nnodes = m;
-    return 0;
-}
-
-/* ---- mirror pairing ---- */
-
-typedef struct keyed {
-    double key;
-    int index;
-} keyed;
-
-static int keyed_cmp(const void *pa, const void *pb)
-{
-    const keyed *a = pa, *b = pb;
-    if (a->key != b->key) return a->key < b->key ? -1 : 1;
-    return (a->index > b->index) - (a->index < b->index);
-}
-
-/* A direction no axis-aligned lattice of centres is perpendicular to, so that
- * sorting centres along it separates them. */
-static double sort_key(nn_vec3 p) { return 0.4472135955 * p.x + 0.5477225575 * p.y + 0.7071067812 * p.z; }
-
-static int lower_bound(const keyed *k, int n, double key)
-{
-    int lo = 0, hi = n;
-    while (lo < hi) {
-        int mid = lo + (hi - lo) / 2;
-        if (k[mid].key < key) lo = mid + 1;
-        else hi = mid;
-    }
-    return lo;
-}
-
-/* Not a node in the plane, nor one crossing it (halves end at the plane). */
-static int pairable(const nn_node *n, int axis, double tol)
-{
-    double lo, hi;
-    axis_range(n, axis, &lo, &hi);
-    if (lo >= -tol && hi <= tol) return 0;
-    return !(lo < -tol && hi > tol);
-}
-
-static int near(nn_vec3 a, nn_vec3 b, double tol)
-{
-    return fabs(a.x - b.x) <= tol && fabs(a.y - b.y) <= tol && fabs(a.z - b.z) <= tol;
-}
-
-static int is_mirror(const nn_node *a, const nn_node *b, int axis, double tol)
-{
-    nn_vec3 ca[4], cb[4];
-    unsigned used = 0;
-    if (nn_v3_dot(nn_v3_reflect(a->n, axis), b->n) <= 0) return 0;
-    corners(a, ca);
-    corners(b, cb);
-    for (int i = 0; i < 4; i++) {
-        nn_vec3 r = nn_v3_reflect(ca[i], axis);
-        int k = 0;
-        while (k < 4 && ((used >> k & 1u) || !near(r, cb[k], tol))) k++;
-        if (k == 4) return 0;
-        used |= 1u << k;
-    }
-    return 1;
-}
-
-static int find_mirror(const nn_frame *f, const keyed *k, int nk, int a, double tol)
-{
-    const nn_node *na = &f->nodes[a];
-    double target = sort_key(nn_v3_reflect(centre(na), f->symmetry));
-    int best = -1;
-    for (int i = lower_bound(k, nk, target - 2 * tol); i < nk && k[i].key <= target + 2 * tol; i++) {
-        int b = k[i].index;
-        if (b == a || f->nodes[b].partner >= 0 || (best >= 0 && b > best)) continue;
-        if (is_mirror(na, &f->nodes[b], f->symmetry, tol)) best = b;
-    }
-    return best;
-}
-
-static double snap_unit(double x) { return x > 0.5 ? 1 : x < -0.5 ? -1 : 0; }
-
-/* a-local -> b-local for a mirror pair: a signed permutation (the dot products
- * of the reflected axes, snapped) plus the offset that keeps the rectangle. */
-static void mirror_map(const nn_node *a, const nn_node *b, int axis, double m[6])
-{
-    nn_vec3 ru = nn_v3_reflect(a->u, axis), rv = nn_v3_reflect(a->v, axis);
-    m[0] = snap_unit(nn_v3_dot(ru, b->u));
-    m[1] = snap_unit(nn_v3_dot(rv, b->u));
-    m[3] = snap_unit(nn_v3_dot(ru, b->v));
-    m[4] = snap_unit(nn_v3_dot(rv, b->v));
-    m[2] = m[0] < 0 || m[1] < 0 ? b->size[0] : 0;
-    m[5] = m[3] < 0 || m[4] < 0 ? b->size[1] : 0;
-}
-
-/* Exact: the linear part is a signed permutation, its inverse its transpose. */
-static void invert_map(const double m[6], double r[6])
-{
-    r[0] = m[0];
-    r[1] = m[3];
-    r[3] = m[1];
-    r[4] = m[4];
-    r[2] = 0.0 - (m[0] * m[2] + m[3] * m[5]);
-    r[5] = 0.0 - (m[1] * m[2] + m[4] * m[5]);
-}
-
-static void link_pair(nn_frame *f, int a, int b)
-{
-    int lo = a < b ? a : b, hi = a < b ? b : a;
-    nn_node *p = &f->nodes[lo], *q = &f->nodes[hi];
-    p->partner = hi;
-    q->partner = lo;
-    p->primary = 1;
-    q->primary = 0;
-    mirror_map(p, q, f->symmetry, p->mirror_map);
-    invert_map(p->mirror_map, q->mirror_map);
-}
-
-static int pair_nodes(ctx *c, nn_frame *f, double tol)
-{
-    int nk = 0;
-    keyed *k = malloc((size_t)f->nnodes * sizeof *k);
-    if (!k) return fail_oom(c);
-    for (int i = 0; i < f->nnodes; i++)
-        if (pairable(&f->nodes[i], f->symmetry, tol)) k[nk++] = (keyed){sort_key(centre(&f->nodes[i])), i};
-    if (nk) qsort(k, (size_t)nk, sizeof *k, keyed_cmp);
-    for (int a = 0; a < f->nnodes; a++) {
-        if (f->nodes[a].partner >= 0 || !pairable(&f->nodes[a], f->symmetry, tol)) continue;
-        int b = find_mirror(f, k, nk, a, tol);
-        if (b >= 0) link_pair(f, a, b);
-    }
-    free(k);
-    return 0;
-}
-
-/* ---- seams ---- */
-
-typedef struct side {
-    nn_vec3 p0, dir, in; /* start, unit direction, into the node */
-    double len;
-} side;
-
-/* Sides: 0 is t = 0, 1 is s = size[0], 2 is t = size[1], 3 is s = 0; each runs
- * in the direction of increasing s or t. */
-static side node_side(const nn_node *n, int k)
-{
-    side e;
-    e.dir = k % 2 ? n->v : n->u;
-    e.len = n->size[k % 2];
-    e.p0 = k == 1 ? nn_v3_add(n->origin, nn_v3_scale(n->u, n->size[0]))
-         : k == 2 ? nn_v3_add(n->origin, nn_v3_scale(n->v, n->size[1]))
-                  : n->origin;
-    e.in = k == 0 ? n->v : k == 1 ? nn_v3_scale(n->u, -1) : k == 2 ? nn_v3_scale(n->v, -1) : n->u;
-    return e;
-}
-
-static void side_local(const nn_node *n, int k, double x, double st[2])
-{
-    double len = n->size[k % 2];
-    x = fmin(fmax(x, 0), len);
-    st[0] = k == 1 ? n->size[0] : k == 3 ? 0 : x;
-    st[1] = k == 2 ? n->size[1] : k == 0 ? 0 : x;
-}
-
-static double line_dist(nn_vec3 p, const side *e)
-{
-    nn_vec3 d = nn_v3_sub(p, e->p0);
-    return nn_v3_len(nn_v3_sub(d, nn_v3_scale(e->dir, nn_v3_dot(d, e->dir))));
-}
-
-/* The other side lies on the line of the longer one: a short side's own
- * direction is too uncertain to extend far. */
-static int collinear(const side *a, const side *b, double tol)
-{
-    const side *ref = a->len >= b->len ? a : b, *other = ref == a ? b : a;
-    nn_vec3 end = nn_v3_add(other->p0, nn_v3_scale(other->dir, other->len));
-    return line_dist(other->p0, ref) <= tol && line_dist(end, ref) <= tol;
-}
-
-static double dihedral(nn_vec3 a_in, nn_vec3 b_in, nn_vec3 a_n)
-{
-    double theta = atan2(nn_v3_len(nn_v3_cross(a_in, b_in)), nn_v3_dot(a_in, b_in)) * 180 / PI;
-    return nn_v3_dot(b_in, a_n) > 0 ? theta : 360 - theta;
-}
-
-static int side_seam(const nn_frame *f, int ia, int ka, const side *ea, int ib, int kb, const side *eb, double tol,
-                     nn_seam *s)
-{
-    const nn_node *a = &f->nodes[ia], *b = &f->nodes[ib];
-    if (!collinear(ea, eb, tol)) return 0;
-    double b0 = nn_v3_dot(nn_v3_sub(eb->p0, ea->p0), ea->dir);
-    double b1 = b0 + nn_v3_dot(eb->dir, ea->dir) * eb->len;
-    double lo = fmax(0, fmin(b0, b1)), hi = fmin(ea->len, fmax(b0, b1));
-    if (hi - lo <= tol) return 0;
-    s->a = ia;
-    s->b = ib;
-    s->p0 = nn_v3_add(ea->p0, nn_v3_scale(ea->dir, lo));
-    s->p1 = nn_v3_add(ea->p0, nn_v3_scale(ea->dir, hi));
-    side_local(a, ka, lo, s->a_seg);
-    side_local(a, ka, hi, s->a_seg + 2);
-    side_local(b, kb, nn_v3_dot(nn_v3_sub(s->p0, eb->p0), eb->dir), s->b_seg);
-    side_local(b, kb, nn_v3_dot(nn_v3_sub(s->p1, eb->p0), eb->dir), s->b_seg + 2);
-    s->angle = dihedral(ea->in, eb->in, a->n);
-    return 1;
-}
-
-typedef struct box {
-    double lo[3], hi[3];
-} box;
-
-static box node_box(const nn_node *n, double tol)
-{
-    box b;
-    for (int axis = 0; axis < 3; axis++) {
-        axis_range(n, axis, &b.lo[axis], &b.hi[axis]);
-        b.lo[axis] -= tol;
-        b.hi[axis] += tol;
-    }
-    return b;
-}
-
-static int boxes_meet(const box *a, const box *b)
-{
-    for (int axis = 0; axis < 3; axis++)
-        if (a->lo[axis] > b->hi[axis] || b->lo[axis] > a->hi[axis]) return 0;
-    return 1;
-}
-
-/* The axis along which the boxes spread most, for the sweep. */
-static int sweep_axis(const box *bx, int n)
-{
-    int best = 0;
-    double best_spread = -1;
-    for (int axis = 0; axis < 3; axis++) {
-        double lo = INFINITY, hi = -INFINITY;
-        for (int i = 0; i < n; i++) {
-            lo = fmin(lo, bx[i].lo[axis] + bx[i].hi[axis]);
-            hi = fmax(hi, bx[i].lo[axis] + bx[i].hi[axis]);
-        }
-        if (hi - lo > best_spread) {
-            best_spread = hi - lo;
-            best = axis;
-        }
-    }
-    return best;
-}
-
-typedef struct seams {
-    nn_seam *v;
-    int n, cap, limit;
-} seams;
-
-static int push_seams(const nn_frame *f, int a, int b, double tol, seams *out)
-{
-    side sa[4], sb[4];
-    if (a > b) {
-        int t = a;
-        a = b;
-        b = t;
-    }
-    for (int k = 0; k < 4; k++) {
-        sa[k] = node_side(&f->nodes[a], k);
-        sb[k] = node_side(&f->nodes[b], k);
-    }
-    for (int ka = 0; ka < 4; ka++)
-        for (int kb = 0; kb < 4; kb++) {
-            if (out->n == out->cap) {
-                if (out->n >= out->limit) return -2;
-                int cap = out->cap ? 2 * out->cap : 64;
-                nn_seam *v = realloc(out->v, (size_t)cap * sizeof *v);
-                if (!v) return -1;
-                out->v = v;
-                out->cap = cap;
-            }
-            out->n += side_seam(f, a, ka, &sa[ka], b, kb, &sb[kb], tol, &out->v[out->n]);
-        }
-    return 0;
-}
-
-static int seam_cmp(const void *pa, const void *pb)
-{
-    const nn_seam *a = pa, *b = pb;
-    if (a->a != b->a) return a->a < b->a ? -1 : 1;
-    if (a->b != b->b) return a->b < b->b ? -1 : 1;
-    for (int i = 0; i < 4; i++)
-        if (a->a_seg[i] != b->a_seg[i]) return a->a_seg[i] < b->a_seg[i] ? -1 : 1;
-    return 0;
-}
-
-/* Sweep and prune: sorted by the low end along one axis, a node meets only the
- * nodes that start before it ends. */
-static int sweep(const nn_frame *f, const box *bx, const keyed *order, int axis, double tol, seams *out)
-{
-    int n = f->nnodes, r = 0;
-    for (int i = 0; !r && i < n; i++) {
-        int a = order[i].index;
-        for (int j = i + 1; !r && j < n && order[j].key <= bx[a].hi[axis]; j++)
-            if (boxes_meet(&bx[a], &bx[order[j].index])) r = push_seams(f, a, order[j].index, tol, out);
-    }
-    return r;
-}
-
-static int find_seams(ctx *c, nn_frame *f, double tol)
-{
-    int n = f->nnodes, r = -1;
-    box *bx = malloc((size_t)n * sizeof *bx);
-    keyed *order = malloc((size_t)n * sizeof *order);
-    seams out = {NULL, 0, 0, SEAMS_PER_NODE * n + 1024};
-    if (bx && order) {
-        for (int i = 0; i < n; i++) bx[i] = node_box(&f->nodes[i], tol);
-        int axis = sweep_axis(bx, n);
-        for (int i = 0; i < n; i++) order[i] = (keyed){bx[i].lo[axis], i};
-        qsort(order, (size_t)n, sizeof *order, keyed_cmp);
-        r = sweep(f, bx, order, axis, tol, &out);
-    }
-    free(bx);
-    free(order);
-    if (r) {
-        free(out.v);
-        return r == -2 ? fail(c, "more than %d seams: are many nodes lying on top of each other?", out.limit)
-                       : fail_oom(c);
-    }
-    if (out.n) qsort(out.v, (size_t)out.n, sizeof *out.v, seam_cmp);
-    f->seams = out.v;
-    f->nseams = out.n;
-    return 0;
-}
-
+/* Bisection names the halves, so names are checked again before pairing. */
 static int finish(ctx *c, nn_frame *f)
 {
-    double tol = tolerance(f);
+    double tol = nn_frame_tolerance(f);
     if (f->symmetry != NN_SYM_NONE &&
-        (bisect(c, f, tol) || check_unique_names(c, f->nodes, f->nnodes) || pair_nodes(c, f, tol)))
+        (nn_frame_bisect(f, tol, c->path, c->err) || check_unique_names(c, f->nodes, f->nnodes) ||
+         nn_frame_pair(f, tol, c->path, c->err)))
         return -1;
-    return find_seams(c, f, tol);
+    return nn_frame_find_seams(f, tol, c->path, c->err);
 }
 
 /* ---- public ---- */
@@ -1231,7 +726,7 @@ nn_frame *nn_frame_load(const char *path, nn_error *err)
 void nn_frame_free(nn_frame *f)
 {
     if (!f) return;
-    for (int i = 0; i < f->nnodes; i++) free_node(&f->nodes[i]);
+    for (int i = 0; i < f->nnodes; i++) nn_frame_node_clear(&f->nodes[i]);
     free(f->nodes);
     free(f->seams);
     free(f->path);

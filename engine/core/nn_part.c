@@ -11,13 +11,13 @@
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
 #include "nn_part_obj.h"
+#include "nn_text.h"
 
 #define MAX_VERTS 2000000
 #define MANIFEST_NAME "manifest.json"
@@ -28,7 +28,6 @@
 /* A top's height may exceed the part's by this fraction of it: manifests
  * round both to a few decimals. */
 #define TOP_SLACK 1e-3
-#define CLOSEST_MAX 64 /* bytes of a name compared by nn_kitbash_closest */
 
 struct nn_kitbash {
     nn_part **parts; /* sorted by name, names unique */
@@ -281,32 +280,13 @@ const nn_part *nn_kitbash_find(const nn_kitbash *kb, const char *name)
     return found ? kb->parts[i] : NULL;
 }
 
-/* Optimal string alignment distance over the first CLOSEST_MAX bytes, so that
- * a swapped pair of letters counts as one edit. */
-static int edit_distance(const char *a, const char *b)
-{
-    size_t n = strnlen(a, CLOSEST_MAX), m = strnlen(b, CLOSEST_MAX);
-    int d[CLOSEST_MAX + 1][CLOSEST_MAX + 1];
-    for (size_t i = 0; i <= n; i++) d[i][0] = (int)i;
-    for (size_t j = 0; j <= m; j++) d[0][j] = (int)j;
-    for (size_t i = 1; i <= n; i++)
-        for (size_t j = 1; j <= m; j++) {
-            int best = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
-            if (d[i - 1][j] + 1 < best) best = d[i - 1][j] + 1;
-            if (d[i][j - 1] + 1 < best) best = d[i][j - 1] + 1;
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < best)
-                best = d[i - 2][j - 2] + 1;
-            d[i][j] = best;
-        }
-    return d[n][m];
-}
 
 const nn_part *nn_kitbash_closest(const nn_kitbash *kb, const char *name)
 {
     const nn_part *best = NULL;
     int best_d = INT_MAX;
     for (int i = 0; kb && name && i < kb->n; i++) {
-        int d = edit_distance(name, kb->parts[i]->name);
+        int d = nn_text_distance(name, kb->parts[i]->name);
         if (d < best_d) best_d = d, best = kb->parts[i];
     }
     return best;
@@ -400,16 +380,7 @@ typedef struct entry {
     int index;
 } entry;
 
-static int fail(ctx *c, const char *fmt, ...) NN_PRINTF(2, 3);
-static int fail(ctx *c, const char *fmt, ...)
-{
-    char what[NN_ERROR_MAX];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(what, sizeof what, fmt, ap);
-    va_end(ap);
-    return nn_error_set(c->err, "%s: %s%s", c->path, c->where, what);
-}
+#define fail(c, ...) nn_error_at((c)->err, (c)->path, (c)->where, __VA_ARGS__)
 
 static const char *kind(const cJSON *j)
 {

@@ -17,19 +17,6 @@ struct nn_spool {
     size_t len;
 };
 
-static int write_all(int fd, const unsigned char *p, size_t n)
-{
-    while (n > 0) {
-        ssize_t k = write(fd, p, n);
-        if (k < 0 && errno == EINTR) continue;
-        if (k < 0) return errno;
-        if (k == 0) return EIO;
-        p += k;
-        n -= (size_t)k;
-    }
-    return 0;
-}
-
 /* "<dir>/.<base>.spool.XXXXXX": hidden like the writers' temporaries. */
 static char *spool_template(const char *path)
 {
@@ -65,7 +52,7 @@ nn_spool *nn_spool_open(const char *path, nn_error *err)
 
 static void flush(nn_spool *s)
 {
-    if (!s->werr && s->len) s->werr = write_all(s->fd, s->buf, s->len);
+    if (!s->werr && s->len) s->werr = nn_file_write_all(s->fd, s->buf, s->len);
     s->len = 0;
 }
 
@@ -75,7 +62,7 @@ void nn_spool_put(nn_spool *s, const void *p, size_t n)
     if (s->werr) return;
     if (s->len + n > NN_SPOOL_BUF) flush(s);
     if (n > NN_SPOOL_BUF) {
-        if (!s->werr) s->werr = write_all(s->fd, p, n);
+        if (!s->werr) s->werr = nn_file_write_all(s->fd, p, n);
         return;
     }
     memcpy(s->buf + s->len, p, n);

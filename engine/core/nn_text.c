@@ -54,3 +54,24 @@ size_t nn_text_clean(char *out, size_t cap, const char *s, size_t n, int lines)
     out[o] = '\0';
     return o;
 }
+
+int nn_text_distance(const char *a, const char *b)
+{
+    enum { M = NN_TEXT_DISTANCE_MAX };
+    size_t n = strnlen(a, M), m = strnlen(b, M);
+    int rows[3][M + 1]; /* rows i-2, i-1 and i of the table, in turn */
+    for (size_t j = 0; j <= m; j++) rows[0][j] = (int)j;
+    for (size_t i = 1; i <= n; i++) {
+        int *two = rows[(i + 1) % 3], *up = rows[(i + 2) % 3], *cur = rows[i % 3];
+        cur[0] = (int)i;
+        for (size_t j = 1; j <= m; j++) {
+            int best = up[j - 1] + (a[i - 1] != b[j - 1]);
+            if (up[j] + 1 < best) best = up[j] + 1;
+            if (cur[j - 1] + 1 < best) best = cur[j - 1] + 1;
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && two[j - 2] + 1 < best)
+                best = two[j - 2] + 1;
+            cur[j] = best;
+        }
+    }
+    return rows[n % 3][m];
+}

@@ -1,8 +1,9 @@
 /* nn_text: bytes from files and scripts made safe to check and to show.
  *
  * Owns: UTF-8 well-formedness (no overlong forms, no surrogates, nothing above
- * U+10FFFF) and the cleaning of text for a terminal, so that whatever bytes a
- * frame or a script holds, a message stays readable and on its line. */
+ * U+10FFFF), the cleaning of text for a terminal, so that whatever bytes a
+ * frame or a script holds, a message stays readable and on its line, and the
+ * distance between two words by which a message suggests what was meant. */
 #ifndef NN_TEXT_H
 #define NN_TEXT_H
 
@@ -21,5 +22,11 @@ long nn_text_bad_byte(const char *s, size_t n);
  * UTF-8 is kept, control characters and stray bytes become \xNN; newlines and
  * tabs are kept only when `lines`. Returns the length written. */
 size_t nn_text_clean(char *out, size_t cap, const char *s, size_t n, int lines);
+
+/* The optimal string alignment distance between a and b (insertions,
+ * deletions, substitutions, and a swap of neighbours as one edit), over their
+ * first NN_TEXT_DISTANCE_MAX bytes: what "did you mean" judges typos by. */
+#define NN_TEXT_DISTANCE_MAX 128
+int nn_text_distance(const char *a, const char *b);
 
 #endif

@@ -42,19 +42,6 @@ static void check_cell(lua_State *L, const nn_grid *g, int arg, int *i, int *j)
     *j = check_index(L, arg + 1, g->nv, "j");
 }
 
-static void push_rect(lua_State *L, nn_rect r)
-{
-    lua_createtable(L, 4, 0);
-    lua_pushnumber(L, r.u0);
-    lua_rawseti(L, -2, 1);
-    lua_pushnumber(L, r.v0);
-    lua_rawseti(L, -2, 2);
-    lua_pushnumber(L, r.u1);
-    lua_rawseti(L, -2, 3);
-    lua_pushnumber(L, r.v1);
-    lua_rawseti(L, -2, 4);
-}
-
 /* The cell budget stops a huge grid before anything is allocated for it, and
  * like every limit it cannot be caught: the next instruction raises again. */
 static void check_cell_budget(lua_State *L, double w, double h, double cell)
@@ -109,7 +96,7 @@ static int grid_cell(lua_State *L)
     nn_grid *g = check_grid(L, 1);
     int i, j;
     check_cell(L, g, 2, &i, &j);
-    push_rect(L, nn_grid_cell(g, i, j));
+    nn_push_rect(L, nn_grid_cell(g, i, j));
     return 1;
 }
 

@@ -49,6 +49,19 @@ static lua_Number rect_field(lua_State *L, int arg, int i)
     return x;
 }
 
+void nn_push_rect(lua_State *L, nn_rect r)
+{
+    lua_createtable(L, 4, 0);
+    lua_pushnumber(L, r.u0);
+    lua_rawseti(L, -2, 1);
+    lua_pushnumber(L, r.v0);
+    lua_rawseti(L, -2, 2);
+    lua_pushnumber(L, r.u1);
+    lua_rawseti(L, -2, 3);
+    lua_pushnumber(L, r.v1);
+    lua_rawseti(L, -2, 4);
+}
+
 nn_rect nn_check_rect(lua_State *L, int arg)
 {
     luaL_checktype(L, arg, LUA_TTABLE);

@@ -84,24 +84,11 @@ static nn_split_params check_params(lua_State *L, int arg, int pair)
     return p;
 }
 
-static void push_rect(lua_State *L, nn_rect r)
-{
-    lua_createtable(L, 4, 0);
-    lua_pushnumber(L, r.u0);
-    lua_rawseti(L, -2, 1);
-    lua_pushnumber(L, r.v0);
-    lua_rawseti(L, -2, 2);
-    lua_pushnumber(L, r.u1);
-    lua_rawseti(L, -2, 3);
-    lua_pushnumber(L, r.v1);
-    lua_rawseti(L, -2, 4);
-}
-
 static void push_panels(lua_State *L, const nn_panels *ps)
 {
     lua_createtable(L, ps->n <= INT_MAX ? (int)ps->n : 0, 0);
     for (size_t i = 0; i < ps->n; i++) {
-        push_rect(L, ps->r[i]);
+        nn_push_rect(L, ps->r[i]);
         lua_rawseti(L, -2, (lua_Integer)i + 1);
     }
 }

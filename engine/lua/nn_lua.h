@@ -61,6 +61,8 @@ int nn_opt_material(lua_State *L, nn_mesh *m, int opts, const char *kind);
 
 /* Reads {u0, v0, u1, v1} at stack index arg, raising an argument error. */
 nn_rect nn_check_rect(lua_State *L, int arg);
+/* Pushes r as the table {u0, v0, u1, v1} that nn_check_rect reads. */
+void nn_push_rect(lua_State *L, nn_rect r);
 
 /* Pushes a cJSON value as a Lua value (objects as tables, integral numbers as
  * integers). */

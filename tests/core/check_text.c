@@ -94,6 +94,26 @@ START_TEST(clean_any_bytes)
 }
 END_TEST
 
+/* "did you mean": a swap of neighbours is one edit, like a substitution. */
+START_TEST(distance_between_words)
+{
+    ck_assert_int_eq(nn_text_distance("", ""), 0);
+    ck_assert_int_eq(nn_text_distance("cell", "cell"), 0);
+    ck_assert_int_eq(nn_text_distance("cel", "cell"), 1);
+    ck_assert_int_eq(nn_text_distance("cell", "cel"), 1);
+    ck_assert_int_eq(nn_text_distance("clel", "cell"), 1); /* a swap */
+    ck_assert_int_eq(nn_text_distance("kitten", "sitting"), 3);
+    ck_assert_int_eq(nn_text_distance("", "abc"), 3);
+    ck_assert_int_eq(nn_text_distance("ca", "abc"), 3); /* OSA, not Damerau: no edit inside a swap */
+    char a[300], b[300];
+    memset(a, 'x', sizeof a - 1), a[sizeof a - 1] = 0;
+    memset(b, 'x', sizeof b - 1), b[sizeof b - 1] = 0;
+    b[200] = 'y'; /* past the bytes compared */
+    ck_assert_int_eq(nn_text_distance(a, b), 0);
+    ck_assert_int_eq(nn_text_distance(a, "x"), NN_TEXT_DISTANCE_MAX - 1);
+}
+END_TEST
+
 START_TEST(grid_count)
 {
     ck_assert(nn_grid_count(64, 48, 8) == 48);
@@ -116,6 +136,7 @@ int main(void)
     tcase_add_test(t, bad_bytes);
     tcase_add_test(t, clean_escapes);
     tcase_add_test(t, clean_cuts_whole_characters);
+    tcase_add_test(t, distance_between_words);
     tcase_add_test(t, clean_any_bytes);
     tcase_add_test(t, grid_count);
     suite_add_tcase(s, t);
