@@ -26,11 +26,30 @@ if(NN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# engine/core: one module per concept, no Lua.
-file(GLOB NN_CORE_SOURCES CONFIGURE_DEPENDS engine/core/*.c engine/core/*.cpp)
-add_library(nn_core STATIC ${NN_CORE_SOURCES})
-target_include_directories(nn_core PUBLIC engine/core)
-target_link_libraries(nn_core PUBLIC PkgConfig::CJSON PkgConfig::TINYOBJ embree Threads::Threads m)
+# engine/core: one module per concept, no Lua, in rooms by concern. Each room
+# is a static library that links only what it uses; a room may use the rooms
+# above it in this list and no other (docs/architecture.md).
+#   base    errors, vectors, the RNG, text, number formatting, the thread pool,
+#           progress, atomic files
+#   model   the frame (parsing, geometry), node tiles, grids and pattern classes,
+#           splits, layouts, the planar map and its pipe tree
+#   geom    meshes, the paper's primitives, UVs, tubes, unit shapes, kitbash parts
+#   io      the format table and its writers and readers, relay, spool
+#   render  the ray tracer, PNG output, previews of mesh files
+function(nn_room name)
+  file(GLOB sources CONFIGURE_DEPENDS engine/core/${name}/*.c engine/core/${name}/*.cpp)
+  add_library(nn_${name} STATIC ${sources})
+  target_include_directories(nn_${name} PUBLIC engine/core/${name})
+  target_link_libraries(nn_${name} PUBLIC ${ARGN})
+endfunction()
+nn_room(base Threads::Threads m)
+nn_room(model nn_base PkgConfig::CJSON)
+nn_room(geom nn_model nn_base PkgConfig::CJSON PkgConfig::TINYOBJ)
+nn_room(io nn_geom nn_base PkgConfig::CJSON)
+nn_room(render nn_io nn_base embree)
+# The whole engine core, for the Lua bindings and the tools.
+add_library(nn_core INTERFACE)
+target_link_libraries(nn_core INTERFACE nn_render nn_io nn_geom nn_model nn_base)
 
 # engine/lua: the bindings and the sandboxed host.
 file(GLOB NN_LUA_SOURCES CONFIGURE_DEPENDS engine/lua/*.c)

@@ -14,7 +14,7 @@
 #include "nn_planar.h"
 #include "nn_rng.h"
 #include "nn_split.h"
-#include "nn_tiling.h"
+#include "nn_node_tiles.h"
 
 #ifndef NN_SOURCE_DIR
 #define NN_SOURCE_DIR "."

@@ -1,10 +1,28 @@
 # Check suites, one per core module: tests/core/check_<module>.c
 if(CHECK_FOUND)
+  # Suites that read back what their module wrote, through a later room.
+  set(NN_SUITE_ROOM_check_mesh_color io)
+  set(NN_SUITE_ROOM_check_out render)
   file(GLOB NN_CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/check_*.c)
   foreach(src ${NN_CHECK_SOURCES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE nn_core PkgConfig::CHECK)
+    # A suite links the room of its module (check_rng: nn_base, no Embree), or
+    # of the module its name begins with (check_mesh_color: nn_mesh's room);
+    # a suite of no one module links the whole core.
+    string(REGEX REPLACE "^check_" "" module ${name})
+    string(REGEX REPLACE "_.*" "" stem ${module})
+    file(GLOB homes ${CMAKE_SOURCE_DIR}/engine/core/*/nn_${module}.h ${CMAKE_SOURCE_DIR}/engine/core/*/nn_${stem}.h)
+    if(DEFINED NN_SUITE_ROOM_${name})
+      target_link_libraries(${name} PRIVATE nn_${NN_SUITE_ROOM_${name}} PkgConfig::CHECK)
+    elseif(homes)
+      list(GET homes 0 home)
+      get_filename_component(room ${home} DIRECTORY)
+      get_filename_component(room ${room} NAME)
+      target_link_libraries(${name} PRIVATE nn_${room} PkgConfig::CHECK)
+    else()
+      target_link_libraries(${name} PRIVATE nn_core PkgConfig::CHECK)
+    endif()
     # The one suite of an engine/lua module (it needs the sandbox and Lua).
     if(name STREQUAL "check_chunks")
       target_link_libraries(${name} PRIVATE nn_lua)

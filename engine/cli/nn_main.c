@@ -22,12 +22,13 @@
 #include "nn_paths.h"
 #include "nn_plan.h"
 #include "nn_pool.h"
+#include "nn_preview.h"
 #include "nn_render.h"
 #include "nn_render_cmd.h"
 #include "nn_runner.h"
 #include "nn_sheet.h"
 #include "nn_stats.h"
-#include "nn_tiling.h"
+#include "nn_node_tiles.h"
 #include "nn_watch.h"
 
 #ifndef NN_VERSION
@@ -509,7 +510,7 @@ static int preview(const options *o, const char *output)
 {
     nn_render_opts ro = {1200, 800, 16, "iso", 0, o->quiet};
     nn_error err;
-    if (nn_out_render(output, o->preview, &ro, &err) == 0) {
+    if (nn_preview_file(output, o->preview, &ro, &err) == 0) {
         if (!o->quiet) fprintf(stderr, "nurnie: wrote %s\n", o->preview);
         return 0;
     }

@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "nn_out.h"
+#include "nn_preview.h"
 #include "nn_render.h"
 
 enum { EXIT_BAD_INPUT = 2 };
@@ -125,7 +125,7 @@ int nn_cmd_render(int argc, char **argv)
     int rc = parse_args(argc, argv, &a);
     if (rc) return rc == 1 ? 0 : rc;
     nn_error err = {{0}};
-    if (nn_out_render(a.obj, a.png, &a.o, &err)) {
+    if (nn_preview_file(a.obj, a.png, &a.o, &err)) {
         fprintf(stderr, "nurnie: %s\n", err.msg);
         return EXIT_BAD_INPUT;
     }

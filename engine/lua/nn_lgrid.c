@@ -198,7 +198,7 @@ static int grid_class(lua_State *L)
         lua_pushnil(L);
         return 1;
     }
-    lua_pushstring(L, nn_tile_name(nn_tile_classify(nn_grid_mask(g, i, j), &rotation)));
+    lua_pushstring(L, nn_pattern_class_name(nn_pattern_classify(nn_grid_mask(g, i, j), &rotation)));
     lua_pushinteger(L, rotation);
     return 2;
 }

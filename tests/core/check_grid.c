@@ -283,7 +283,7 @@ START_TEST(masks_of_a_line_and_an_ell)
     ck_assert_int_eq(nn_grid_mask(g, 4, 3), 0x8);
     ck_assert_int_eq(nn_grid_mask(g, 2, 2), 0x1);
     int r;
-    ck_assert_int_eq(nn_tile_classify(nn_grid_mask(g, 4, 2), &r), NN_TILE_ADJACENT);
+    ck_assert_int_eq(nn_pattern_classify(nn_grid_mask(g, 4, 2), &r), NN_PCLASS_ADJACENT);
     ck_assert_int_eq(r, 1); /* +u,+v turned once: +v,-u */
     nn_grid_free(g);
 }
@@ -296,23 +296,38 @@ static int turn(int mask, int r)
 
 START_TEST(every_mask_has_its_class_and_rotation)
 {
-    static const enum nn_tile expect[16] = {
-        NN_TILE_NONE,     NN_TILE_ONE,      NN_TILE_ONE,      NN_TILE_ADJACENT, /* 0 1 2 3 */
-        NN_TILE_ONE,      NN_TILE_OPPOSITE, NN_TILE_ADJACENT, NN_TILE_THREE,    /* 4 5 6 7 */
-        NN_TILE_ONE,      NN_TILE_ADJACENT, NN_TILE_OPPOSITE, NN_TILE_THREE,    /* 8 9 10 11 */
-        NN_TILE_ADJACENT, NN_TILE_THREE,    NN_TILE_THREE,    NN_TILE_FOUR,     /* 12 13 14 15 */
+    static const enum nn_pattern_class expect[16] = {
+        NN_PCLASS_NONE,     NN_PCLASS_ONE,      NN_PCLASS_ONE,      NN_PCLASS_ADJACENT, /* 0 1 2 3 */
+        NN_PCLASS_ONE,      NN_PCLASS_OPPOSITE, NN_PCLASS_ADJACENT, NN_PCLASS_THREE,    /* 4 5 6 7 */
+        NN_PCLASS_ONE,      NN_PCLASS_ADJACENT, NN_PCLASS_OPPOSITE, NN_PCLASS_THREE,    /* 8 9 10 11 */
+        NN_PCLASS_ADJACENT, NN_PCLASS_THREE,    NN_PCLASS_THREE,    NN_PCLASS_FOUR,     /* 12 13 14 15 */
     };
     static const int canonical[6] = {0x0, 0x1, 0x5, 0x3, 0x7, 0xf};
     static const char *const names[6] = {"none", "one", "opposite", "adjacent", "three", "four"};
     for (int m = 0; m < 16; m++) {
         int r = -1;
-        enum nn_tile t = nn_tile_classify(m, &r);
+        enum nn_pattern_class t = nn_pattern_classify(m, &r);
         ck_assert_int_eq(t, expect[m]);
         ck_assert(r >= 0 && r < 4);
         ck_assert_int_eq(turn(canonical[t], r), m);
         for (int smaller = 0; smaller < r; smaller++) ck_assert_int_ne(turn(canonical[t], smaller), m);
-        ck_assert_str_eq(nn_tile_name(t), names[t]);
+        ck_assert_str_eq(nn_pattern_class_name(t), names[t]);
     }
+}
+END_TEST
+
+/* Counted before any cell is made (from check_text: it is the grid's). */
+START_TEST(grid_count)
+{
+    ck_assert(nn_grid_count(64, 48, 8) == 48);
+    ck_assert(nn_grid_count(1e6, 1e6, 8) == 15625000000.0); /* counted, not overflowed */
+    ck_assert(nn_grid_count(1, 1, 8) == 1);                 /* at least one cell */
+    ck_assert(nn_grid_count(0, 1, 1) == 0 && nn_grid_count(1, 1, -1) == 0 && nn_grid_count(1, 1, 1.0 / 0.0) == 0);
+    nn_error err;
+    nn_grid *g = nn_grid_new(400, 40, 6, &err);
+    ck_assert_ptr_nonnull(g);
+    ck_assert(nn_grid_count(400, 40, 6) == (double)g->nu * g->nv);
+    nn_grid_free(g);
 }
 END_TEST
 
@@ -325,6 +340,7 @@ int main(void)
     tcase_add_test(cells, bad_sizes_are_rejected);
     tcase_add_test(cells, cell_limit_names_cell);
     tcase_add_test(cells, edge_cells_touch_the_border);
+    tcase_add_test(cells, grid_count);
     suite_add_tcase(s, cells);
     TCase *stamps = tcase_create("stamps");
     tcase_add_test(stamps, stamp_marks_the_shape);

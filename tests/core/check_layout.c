@@ -347,9 +347,9 @@ static void assert_json_cell(const cJSON *j, const nn_layout *l, const nn_layout
     if (c->pattern) {
         static const char *const class_keys[] = {"type", "rotation", NULL};
         int rot;
-        enum nn_tile t = nn_tile_classify(c->mask, &rot);
+        enum nn_pattern_class t = nn_pattern_classify(c->mask, &rot);
         assert_keys(cls, class_keys);
-        ck_assert_str_eq(get(cls, "type")->valuestring, nn_tile_name(t));
+        ck_assert_str_eq(get(cls, "type")->valuestring, nn_pattern_class_name(t));
         ck_assert(cJSON_IsNumber(get(cls, "rotation")));
         ck_assert_int_eq(get(cls, "rotation")->valueint, rot);
     } else {

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "nn_out.h"
+#include "nn_preview.h"
 
 #include "sample_meshes.h"
 #include "scratch.h"
@@ -74,7 +75,7 @@ START_TEST(each_format_writes_and_renders)
     char full[512];
     snprintf(full, sizeof full, "%s", in_tmp(path));
     nn_render_opts ro = {.width = 64, .height = 48, .samples = 1, .view = "iso", .quiet = 1};
-    ck_assert_msg(nn_out_render(full, in_tmp(png), &ro, &err) == 0, "%s", err.msg);
+    ck_assert_msg(nn_preview_file(full, in_tmp(png), &ro, &err) == 0, "%s", err.msg);
     size_t len = 0;
     char *img = slurp(in_tmp(png), &len);
     ck_assert_ptr_nonnull(img);

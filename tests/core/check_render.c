@@ -8,7 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "nn_out.h"
+#include "nn_preview.h"
 #include "nn_render.h"
 
 #define STB_IMAGE_IMPLEMENTATION
@@ -244,7 +244,7 @@ START_TEST(obj_from_disk)
     write_text(in_dir(mtl, "t.mtl"), MTL);
     nn_render_opts o = {W, H, 8, "top", 0, 1};
     nn_error err = {{0}};
-    ck_assert_msg(nn_out_render(obj, in_dir(png, "t.png"), &o, &err) == 0, "%s", err.msg);
+    ck_assert_msg(nn_preview_file(obj, in_dir(png, "t.png"), &o, &err) == 0, "%s", err.msg);
     int w, h;
     unsigned char *img = load(png, &w, &h);
     ck_assert_int_eq(w, W);
@@ -263,7 +263,7 @@ static void expect_obj_fail(const char *obj_text, const char *want)
     in_dir(obj, "e.obj");
     if (obj_text) write_text(obj, obj_text);
     nn_error err = {{0}};
-    ck_assert_int_eq(nn_out_render(obj, in_dir(png, "e.png"), NULL, &err), -1);
+    ck_assert_int_eq(nn_preview_file(obj, in_dir(png, "e.png"), NULL, &err), -1);
     ck_assert_msg(strstr(err.msg, obj) != NULL, "'%s' names no OBJ", err.msg);
     ck_assert_msg(strstr(err.msg, want) != NULL, "'%s' lacks '%s'", err.msg, want);
     ck_assert_int_ne(access(png, F_OK), 0);
@@ -282,7 +282,7 @@ START_TEST(bad_obj)
     char obj[256], png[256];
     write_text(in_dir(obj, "g.obj"), "mtllib none.mtl\nusemtl x\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     nn_error err = {{0}};
-    ck_assert_msg(nn_out_render(obj, in_dir(png, "g.png"), &(nn_render_opts){64, 48, 2, NULL, 0, 1}, &err) == 0, "%s",
+    ck_assert_msg(nn_preview_file(obj, in_dir(png, "g.png"), &(nn_render_opts){64, 48, 2, NULL, 0, 1}, &err) == 0, "%s",
                   err.msg);
     remove_dir();
 }

@@ -6,7 +6,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "nn_grid.h"
 #include "nn_text.h"
 
 static size_t len_of(const char *s) { return nn_utf8_len((const unsigned char *)s, strlen(s)); }
@@ -114,20 +113,6 @@ START_TEST(distance_between_words)
 }
 END_TEST
 
-START_TEST(grid_count)
-{
-    ck_assert(nn_grid_count(64, 48, 8) == 48);
-    ck_assert(nn_grid_count(1e6, 1e6, 8) == 15625000000.0); /* counted, not overflowed */
-    ck_assert(nn_grid_count(1, 1, 8) == 1);                 /* at least one cell */
-    ck_assert(nn_grid_count(0, 1, 1) == 0 && nn_grid_count(1, 1, -1) == 0 && nn_grid_count(1, 1, 1.0 / 0.0) == 0);
-    nn_error err;
-    nn_grid *g = nn_grid_new(400, 40, 6, &err);
-    ck_assert_ptr_nonnull(g);
-    ck_assert(nn_grid_count(400, 40, 6) == (double)g->nu * g->nv);
-    nn_grid_free(g);
-}
-END_TEST
-
 int main(void)
 {
     Suite *s = suite_create("text");
@@ -138,7 +123,6 @@ int main(void)
     tcase_add_test(t, clean_cuts_whole_characters);
     tcase_add_test(t, distance_between_words);
     tcase_add_test(t, clean_any_bytes);
-    tcase_add_test(t, grid_count);
     suite_add_tcase(s, t);
     SRunner *sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);

@@ -32,9 +32,11 @@ set(NN_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -
 add_compile_options(-Wall -Wextra ${NN_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
 add_link_options(${NN_FUZZ_FLAGS})
 
-file(GLOB NN_CORE_SOURCES CONFIGURE_DEPENDS ${NN_ROOT}/engine/core/*.c ${NN_ROOT}/engine/core/*.cpp)
+# The engine's rooms (engine/core/*/), as one library here: the fuzzers link it all.
+file(GLOB NN_CORE_SOURCES CONFIGURE_DEPENDS ${NN_ROOT}/engine/core/*/*.c ${NN_ROOT}/engine/core/*/*.cpp)
+file(GLOB NN_CORE_ROOMS LIST_DIRECTORIES true ${NN_ROOT}/engine/core/*)
 add_library(nn_core STATIC ${NN_CORE_SOURCES})
-target_include_directories(nn_core PUBLIC ${NN_ROOT}/engine/core)
+target_include_directories(nn_core PUBLIC ${NN_CORE_ROOMS})
 target_link_libraries(nn_core PUBLIC PkgConfig::CJSON PkgConfig::TINYOBJ embree Threads::Threads m)
 
 file(GLOB NN_LUA_SOURCES CONFIGURE_DEPENDS ${NN_ROOT}/engine/lua/*.c)

@@ -8,7 +8,7 @@
 
 #include "fuzz_check.h"
 #include "nn_frame.h"
-#include "nn_tiling.h"
+#include "nn_node_tiles.h"
 
 static void check_node(const nn_frame *f, int i)
 {

@@ -307,7 +307,7 @@ static int read_class(checker *c, const cJSON *j, int *out, const char *where)
     const cJSON *t = key(j, "type"), *r = key(j, "rotation");
     int type = -1;
     for (int k = 0; cJSON_IsString(t) && k < 6 && type < 0; k++)
-        if (!strcmp(t->valuestring, nn_tile_name((enum nn_tile)k))) type = k;
+        if (!strcmp(t->valuestring, nn_pattern_class_name((enum nn_pattern_class)k))) type = k;
     if (type < 0) {
         bad(c, "%s: type is not one of none, one, opposite, adjacent, three, four", where);
         return -1;
@@ -631,7 +631,7 @@ static void check_clusters(checker *c, const dnode *d, const size_t *cell_of, si
 }
 
 /* Neighbours found from the rectangles themselves: each pattern cell's class
- * must be the one its pattern neighbours give (nn_tile_classify). */
+ * must be the one its pattern neighbours give (nn_pattern_classify). */
 static void check_pattern(checker *c, const dnode *d, long *npattern)
 {
     const nn_layout *l = d->l;
@@ -653,10 +653,10 @@ static void check_pattern(checker *c, const dnode *d, long *npattern)
     gidx_pairs(&g, on_neighbours, &x);
     for (size_t k = 0; k < n; k++) {
         int rot, cls = d->cls[cell_of[k]];
-        enum nn_tile t = nn_tile_classify(mask[k], &rot);
+        enum nn_pattern_class t = nn_pattern_classify(mask[k], &rot);
         if (cls >= 0 && cls != (int)t * 4 + rot)
             bad(c, "node '%s' cell %zu: class %s/%d, but its pattern neighbours make it %s/%d", node_name(c, d),
-                cell_of[k], nn_tile_name((enum nn_tile)(cls / 4)), cls % 4, nn_tile_name(t), rot);
+                cell_of[k], nn_pattern_class_name((enum nn_pattern_class)(cls / 4)), cls % 4, nn_pattern_class_name(t), rot);
     }
     if (c->o->nomino > 0) check_clusters(c, d, cell_of, n, parent);
     gidx_free(&g);

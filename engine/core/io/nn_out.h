@@ -1,5 +1,5 @@
 /* nn_out: the mesh output front — one writer over whichever format's row
- * (nn_format.h) the output names, and the preview of a written file.
+ * (nn_format.h) the output names.
  *
  * Owns: opening a row's writer with the run's options (refusing what the row
  * cannot do, such as instances), passing chunks on, the commit and abort, and
@@ -10,7 +10,6 @@
 #include "nn_error.h"
 #include "nn_format.h"
 #include "nn_mesh.h"
-#include "nn_render.h"
 
 typedef struct nn_out_writer nn_out_writer;
 
@@ -31,9 +30,5 @@ int nn_out_commit(nn_out_writer *w, nn_error *err);
 
 /* Drops everything written and frees w; NULL is allowed. */
 void nn_out_abort(nn_out_writer *w);
-
-/* Renders the mesh file `path` (read by the row of its extension; OBJ when it
- * has none) as nurnie render does. 0, or -1 with err set. */
-int nn_out_render(const char *path, const char *png, const nn_render_opts *o, nn_error *err);
 
 #endif

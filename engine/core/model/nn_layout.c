@@ -259,10 +259,10 @@ static void json_class(nn_file *o, const nn_layout_cell *c)
         return;
     }
     int rot;
-    enum nn_tile t = nn_tile_classify(c->mask, &rot);
+    enum nn_pattern_class t = nn_pattern_classify(c->mask, &rot);
     char r[2] = {(char)('0' + (rot & 3)), 0};
     nn_file_puts(o, "{\"type\": ");
-    json_str(o, nn_tile_name(t));
+    json_str(o, nn_pattern_class_name(t));
     nn_file_puts(o, ", \"rotation\": ");
     nn_file_puts(o, r);
     nn_file_putc(o, '}');

@@ -53,16 +53,3 @@ void nn_out_abort(nn_out_writer *w)
     w->f->abort(w->inner);
     free(w);
 }
-
-int nn_out_render(const char *path, const char *png, const nn_render_opts *o, nn_error *err)
-{
-    if (nn_render_check(o, png, err)) return -1; /* a bad option should not wait for a big file */
-    const nn_format *f = nn_format_by_path(path);
-    if (!f) f = &nn_format_obj;
-    if (!f->read) return nn_error_set(err, "%s: %s files cannot be read back", path, f->name);
-    nn_tris t;
-    if (f->read(path, &t, err)) return -1;
-    int rc = nn_render_mesh(t.pos, t.nverts, t.tri, t.mat, t.ntris, (const float(*)[3])t.rgb, t.nmaterials, png, o, err);
-    nn_tris_free(&t);
-    return rc;
-}

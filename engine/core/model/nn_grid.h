@@ -15,13 +15,13 @@
 
 #define NN_GRID_MAX_CELLS 50000000L
 
-enum nn_tile {
-    NN_TILE_NONE = 0,     /* no pattern neighbour */
-    NN_TILE_ONE = 1,      /* canonical: neighbour at +u */
-    NN_TILE_OPPOSITE = 2, /* canonical: +u and -u */
-    NN_TILE_ADJACENT = 3, /* canonical: +u and +v */
-    NN_TILE_THREE = 4,    /* canonical: +u, +v, -u (open at -v) */
-    NN_TILE_FOUR = 5,
+enum nn_pattern_class {
+    NN_PCLASS_NONE = 0,     /* no pattern neighbour */
+    NN_PCLASS_ONE = 1,      /* canonical: neighbour at +u */
+    NN_PCLASS_OPPOSITE = 2, /* canonical: +u and -u */
+    NN_PCLASS_ADJACENT = 3, /* canonical: +u and +v */
+    NN_PCLASS_THREE = 4,    /* canonical: +u, +v, -u (open at -v) */
+    NN_PCLASS_FOUR = 5,
 };
 
 typedef struct nn_grid {
@@ -59,7 +59,7 @@ int nn_grid_mask(const nn_grid *g, int i, int j);
 /* The class of a mask and the rotation r (0..3, the smallest) such that turning
  * the class's canonical arrangement by r quarter turns counter-clockwise
  * (direction d -> (d + r) mod 4) gives the mask. */
-enum nn_tile nn_tile_classify(int mask, int *rotation);
-const char *nn_tile_name(enum nn_tile t); /* "none", "one", "opposite", "adjacent", "three", "four" */
+enum nn_pattern_class nn_pattern_classify(int mask, int *rotation);
+const char *nn_pattern_class_name(enum nn_pattern_class t); /* "none", "one", "opposite", "adjacent", "three", "four" */
 
 #endif

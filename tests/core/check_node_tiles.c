@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "nn_tiling.h"
+#include "nn_node_tiles.h"
 
 static nn_frame *parse(const char *text, double tile)
 {

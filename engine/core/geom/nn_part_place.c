@@ -1,4 +1,4 @@
-/* nn_instance: a kitbash part placed in a mesh chunk (nn_mesh_part in
+/* nn_part_place: a kitbash part placed in a mesh chunk (nn_mesh_part in
  * nn_part.h). The part's unit cube is stretched onto a footprint rectangle and
  * a height range; scales are positive, so the part's outward winding holds,
  * and nn_mesh_face re-winds it under a mirroring transform like any face. */

@@ -1,4 +1,4 @@
-#include "nn_tiling.h"
+#include "nn_node_tiles.h"
 
 #include <cjson/cJSON.h>
 #include <math.h>

@@ -1,4 +1,4 @@
-/* nn_tiling: nodes too large for one job, cut into tiles.
+/* nn_node_tiles: nodes too large for one job, cut into tiles.
  *
  * Owns: the rule that a node whose area exceeds tile x tile is cut into a
  * grid of equal tiles, each at most `tile` on a side, named "<name>.<i>.<j>"
@@ -7,8 +7,8 @@
  * serialises a run nor holds its whole mesh in memory at once. Equal tiles
  * keep mirror pairs paired. The tiled frame is parsed like any other, so
  * pairing, bisection and seams (flat between tiles) come from nn_frame. */
-#ifndef NN_TILING_H
-#define NN_TILING_H
+#ifndef NN_NODE_TILES_H
+#define NN_NODE_TILES_H
 
 #include "nn_frame.h"
 
