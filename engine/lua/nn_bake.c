@@ -72,11 +72,7 @@ static int bake_main(lua_State *L)
     lua_settop(L, 0);
     nn_open_nurnie(L);
     lua_pop(L, 1);
-    nn_push_mesh(L, NULL);
-    nn_mesh *m = nn_mesh_new(a->name);
-    if (!m) return luaL_error(L, "out of memory");
-    nn_mesh_set_xform(m, y_up());
-    nn_push_mesh(L, m);
+    nn_mesh_set_xform(nn_push_new_mesh(L, a->name), y_up());
     lua_replace(L, 1);
     lua_getglobal(L, "require");
     lua_pushliteral(L, "nurnie.bake");

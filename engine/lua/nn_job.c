@@ -42,25 +42,9 @@ static lua_State *new_state(const nn_run_config *cfg, const char *script, nn_err
     return nn_sandbox_new(&sc, err);
 }
 
-/* A Mesh userdata exists before the chunk it owns, so that a failing
- * allocation leaves nothing that only this C frame could free. */
 static void push_new_mesh(lua_State *L, const nn_node *node, nn_xform xf)
 {
-    nn_push_mesh(L, NULL);
-    nn_mesh *m = nn_mesh_new(node->name);
-    if (!m) luaL_error(L, "out of memory");
-    nn_mesh_set_xform(m, xf);
-    nn_push_mesh(L, m);
-    lua_replace(L, -2);
-}
-
-static void push_new_layout(lua_State *L, int node)
-{
-    nn_push_layout(L, NULL);
-    nn_layout *l = nn_layout_new(node);
-    if (!l) luaL_error(L, "out of memory");
-    nn_push_layout(L, l);
-    lua_replace(L, -2);
+    nn_mesh_set_xform(nn_push_new_mesh(L, node->name), xf);
 }
 
 static void push_sets(lua_State *L, const nn_run_config *cfg)
@@ -100,8 +84,8 @@ static void push_results(lua_State *L, const job_args *a)
     push_new_mesh(L, node, nn_xform_node(node, -1));
     if (partner >= 0) push_new_mesh(L, &a->f->nodes[partner], nn_xform_node(node, a->f->symmetry));
     else lua_pushnil(L);
-    push_new_layout(L, a->idx);
-    if (partner >= 0) push_new_layout(L, a->idx);
+    nn_push_new_layout(L, a->idx);
+    if (partner >= 0) nn_push_new_layout(L, a->idx);
     else lua_pushnil(L);
 }
 

@@ -70,20 +70,14 @@ static int frame_gc(lua_State *L)
 static int nurnie_mesh(lua_State *L)
 {
     const char *name = luaL_checkstring(L, 1);
-    nn_push_mesh(L, NULL);
-    nn_mesh *m = nn_mesh_new(name);
-    if (!m) return luaL_error(L, "not enough memory");
-    nn_push_mesh(L, m);
+    nn_push_new_mesh(L, name);
     return 1;
 }
 
 /* nurnie.layout() -> a Layout record of its own */
 static int nurnie_layout(lua_State *L)
 {
-    nn_push_layout(L, NULL);
-    nn_layout *l = nn_layout_new(0);
-    if (!l) return luaL_error(L, "not enough memory");
-    nn_push_layout(L, l);
+    nn_push_new_layout(L, 0);
     return 1;
 }
 

@@ -16,11 +16,14 @@ static nn_layout *check_layout(lua_State *L, int i)
     return p->l;
 }
 
-void nn_push_layout(lua_State *L, nn_layout *l)
+/* The userdata first, then the layout it owns, as nn_push_new_mesh does. */
+nn_layout *nn_push_new_layout(lua_State *L, int node)
 {
     llayout *p = lua_newuserdatauv(L, sizeof *p, 0);
-    p->l = l;
+    p->l = NULL;
     luaL_setmetatable(L, NN_LAYOUT_MT);
+    if (!(p->l = nn_layout_new(node))) luaL_error(L, "not enough memory");
+    return p->l;
 }
 
 nn_layout *nn_take_layout(lua_State *L, int idx)

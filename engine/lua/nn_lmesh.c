@@ -23,11 +23,15 @@ static nn_mesh *check_mesh(lua_State *L, int i)
     return p->m;
 }
 
-void nn_push_mesh(lua_State *L, nn_mesh *m)
+/* The userdata first, then the mesh it owns (as liolib makes a file): when
+ * either allocation fails, nothing is left that only this C frame could free. */
+nn_mesh *nn_push_new_mesh(lua_State *L, const char *name)
 {
     lmesh *p = lua_newuserdatauv(L, sizeof *p, 0);
-    p->m = m;
+    p->m = NULL;
     luaL_setmetatable(L, NN_MESH_MT);
+    if (!(p->m = nn_mesh_new(name))) luaL_error(L, "not enough memory");
+    return p->m;
 }
 
 nn_mesh *nn_take_mesh(lua_State *L, int idx)

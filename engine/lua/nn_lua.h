@@ -35,8 +35,9 @@ nn_rng *nn_push_rng(lua_State *L, uint64_t seed, const char *node, const char *p
 /* Replaces math.random / math.randomseed with draws from the Rng at `idx`. */
 void nn_bind_math_random(lua_State *L, int idx);
 
-/* A Mesh userdata owning m (freed by __gc / __close). */
-void nn_push_mesh(lua_State *L, nn_mesh *m);
+/* Pushes a Mesh userdata owning a new mesh named `name` (freed by __gc /
+ * __close) and returns the mesh; raises when out of memory, leaking nothing. */
+nn_mesh *nn_push_new_mesh(lua_State *L, const char *name);
 /* Takes the mesh back from a Mesh userdata so it outlives the state; NULL if
  * it was freed. */
 nn_mesh *nn_take_mesh(lua_State *L, int idx);
@@ -45,8 +46,9 @@ nn_mesh *nn_take_mesh(lua_State *L, int idx);
 nn_mesh *nn_check_mesh(lua_State *L, int idx);
 void nn_check_face_budget(lua_State *L, const nn_mesh *m);
 
-/* A Layout userdata owning l; nn_take_layout takes it back (NULL if freed). */
-void nn_push_layout(lua_State *L, nn_layout *l);
+/* Pushes a Layout userdata owning a new layout of `node` and returns it (as
+ * nn_push_new_mesh does); nn_take_layout takes it back (NULL if freed). */
+nn_layout *nn_push_new_layout(lua_State *L, int node);
 nn_layout *nn_take_layout(lua_State *L, int idx);
 
 /* A Node userdata for node `idx` of f; f must outlive the state. */
