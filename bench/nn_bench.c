@@ -107,6 +107,8 @@ static void layout_row(const nn_run_config *cfg, const char *label, int count, d
     }
     figures fig;
     nn_run_config c = *cfg;
+    nn_run_tally tally = {0}; /* each frame a run of its own */
+    c.tally = &tally;
     c.chunks = nn_chunks_new(0); /* as nurnie run: the scripts compiled once a run */
     if (run_frame(&c, f, &fig) == 0) {
         double base = baseline(fig.panels);

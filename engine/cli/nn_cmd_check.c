@@ -86,8 +86,18 @@ static int call_check(checker *c, const char *fn, const char *chunk, const char 
     const char **dirs = nn_packcmd_path(&c->search, first_dir, &n);
     if (!dirs) return c->oom = 1, EXIT_INTERNAL;
     nn_strs none = {0};
-    nn_packlua call = {c->scripts, dirs, n, kb, "nurnie.check", fn, chunk, args, nargs, c->args->max_steps,
-                       (size_t)c->args->max_memory_mb << 20, (double)c->args->max_seconds};
+    nn_packlua call = {.scripts_dir = c->scripts,
+                       .dirs = dirs,
+                       .ndirs = n,
+                       .kitbash = kb,
+                       .module = "nurnie.check",
+                       .fn = fn,
+                       .chunk = chunk,
+                       .args = args,
+                       .nargs = nargs,
+                       .max_steps = c->args->max_steps,
+                       .max_memory = (size_t)c->args->max_memory_mb << 20,
+                       .max_seconds = (double)c->args->max_seconds};
     nn_packlua_field fields[] = {
         {"problems", &c->problems}, {"warnings", &c->warnings}, {"styles", styles ? styles : &none},
         {"parts", parts ? parts : &none},

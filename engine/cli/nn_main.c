@@ -493,7 +493,7 @@ static int generate_into(const options *o, const nn_run_config *cfg, const nn_fr
         fprintf(stderr, "nurnie: out of memory\n");
         return EXIT_INTERNAL;
     }
-    nn_runner_opts ro = {o->threads ? (int)o->threads : nn_pool_cores(), o->quiet, report};
+    nn_runner_opts ro = {.threads = o->threads ? (int)o->threads : nn_pool_cores(), .quiet = o->quiet, .report = report};
     int rc = nn_run_jobs(cfg, f, w, layouts, &st, &ro);
     if (rc == 0 && write_extras(o, f, layouts, &st, &err) != 0) rc = EXIT_INTERNAL;
     else if (rc == 0 && nn_out_commit(w, &err) != 0) rc = EXIT_INTERNAL, w = NULL;
@@ -508,7 +508,7 @@ static int generate_into(const options *o, const nn_run_config *cfg, const nn_fr
 /* --preview: the written mesh, rendered as `nurnie render` would. */
 static int preview(const options *o, const char *output)
 {
-    nn_render_opts ro = {1200, 800, 16, "iso", 0, o->quiet};
+    nn_render_opts ro = {.width = 1200, .height = 800, .samples = 16, .view = "iso", .quiet = o->quiet};
     nn_error err;
     if (nn_preview_file(output, o->preview, &ro, &err) == 0) {
         if (!o->quiet) fprintf(stderr, "nurnie: wrote %s\n", o->preview);
@@ -544,7 +544,12 @@ static int contact_sheet(const options *o, const nn_run_config *cfg)
     if (n < 0) return fprintf(stderr, "nurnie: %s (see nurnie --help)\n", err.msg), EXIT_BAD_INPUT;
     nn_frame *f = nn_frame_load_tiled(o->frame, (double)o->tile, &err);
     if (!f) return fprintf(stderr, "nurnie: %s\n", err.msg), EXIT_BAD_INPUT;
-    nn_sheet_opts so = {o->threads ? (int)o->threads : nn_pool_cores(), o->quiet, 320, 240, 8, report};
+    nn_sheet_opts so = {.threads = o->threads ? (int)o->threads : nn_pool_cores(),
+                        .quiet = o->quiet,
+                        .thumb_w = 320,
+                        .thumb_h = 240,
+                        .samples = 8,
+                        .report = report};
     int rc = nn_sheet_run(cfg, f, seeds, n, o->sheet, &so);
     nn_frame_free(f);
     if (rc == 0 && !o->quiet) fprintf(stderr, "nurnie: wrote %s: %d seeds\n", o->sheet, n);
@@ -642,9 +647,11 @@ static int run_once(const run_args *r, nn_strs *files)
     }
     if (chunks) {
         nn_run_config cfg;
+        nn_run_tally tally = {0};
         fill_config(&cfg, o, r->style, r->scripts, r->packs, r->npacks);
         cfg.kitbash = kb;
         cfg.chunks = chunks;
+        cfg.tally = &tally;
         rc = o->sheet ? contact_sheet(o, &cfg) : generate(o, &cfg, r->output);
     }
     nn_chunks_free(chunks);
@@ -671,7 +678,13 @@ static int cmd_run(int argc, char **argv)
     int npacks = pack_path(&o, rules, path_copy, sizeof path_copy, packs, &rc);
     if (rc || (rc = resolve_style(data, packs, npacks, o.style, style, sizeof style))) return rc;
     if ((rc = resolve_output(&o, output, sizeof output)) || (rc = check_output(&o, output, style))) return rc;
-    run_args r = {&o, data, style, output, scripts, packs, npacks};
+    run_args r = {.o = &o,
+                  .data = data,
+                  .style = style,
+                  .output = output,
+                  .scripts = scripts,
+                  .packs = packs,
+                  .npacks = npacks};
     return o.watch ? nn_watch(run_watched, &r, o.quiet) : run_once(&r, NULL);
 }
 

@@ -99,7 +99,8 @@ int nn_pack_info_load(const char *data_dir, const nn_search *s, const nn_pack_di
     const char **path = nn_packcmd_path(s, s->dirs[d->dir], &n);
     if (!path) return EXIT_INTERNAL;
     const char *args[] = {d->name};
-    nn_packlua c = {scripts, path, n, NULL, "nurnie.packs", "describe", NULL, args, 1, 0, 0, 0};
+    nn_packlua c = {.scripts_dir = scripts, .dirs = path, .ndirs = n, .module = "nurnie.packs", .fn = "describe",
+                    .args = args, .nargs = 1};
     nn_packlua_field fields[] = {
         {"name", &info->name},       {"version", &info->version}, {"description", &info->description},
         {"engine", &info->engine},   {"parts", &info->parts},     {"rules", &info->rules},
@@ -128,7 +129,8 @@ int nn_style_info_load(const char *data_dir, const nn_search *s, const char *fil
     int n;
     const char **path = nn_packcmd_path(s, dirname(tmp), &n);
     if (!path) return EXIT_INTERNAL;
-    nn_packlua c = {scripts, path, n, NULL, "nurnie.packs", "style_info", file, NULL, 0, 0, 0, 0};
+    nn_packlua c = {.scripts_dir = scripts, .dirs = path, .ndirs = n, .module = "nurnie.packs", .fn = "style_info",
+                    .chunk = file};
     nn_packlua_field fields[] = {
         {"name", &info->name}, {"description", &info->description}, {"packs", &info->packs}, {"error", &info->error},
     };

@@ -77,7 +77,8 @@ int nn_packlua_call(const nn_packlua *c, const nn_packlua_field *fields, int nfi
     int n = 0;
     dirs[n++] = c->scripts_dir;
     for (int i = 0; i < c->ndirs && n < MAX_DIRS; i++) dirs[n++] = c->dirs[i];
-    nn_sandbox_config sc = {dirs, n, c->max_steps, c->max_memory, c->max_seconds, NULL};
+    nn_sandbox_config sc = {.dirs = dirs, .ndirs = n, .max_steps = c->max_steps, .max_memory = c->max_memory,
+                            .max_seconds = c->max_seconds};
     lua_State *L = nn_sandbox_new(&sc, err);
     if (!L) return 1;
     call a = {c, fields, nfields, 0};

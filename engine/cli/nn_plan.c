@@ -69,7 +69,8 @@ int nn_plan_style(const char *data_dir, const char *style, const char *const *di
     const char **path = nn_packlua_dirs(dirname(tmp), dirs, ndirs, &n);
     if (!path || nn_strs_add(&plan->files, style)) return free(path), nn_error_set(err, "out of memory"), 1;
     nn_strs modules = {0}, used = {0}, parts = {0};
-    nn_packlua c = {scripts, path, n, NULL, "nurnie.packs", "plan", style, NULL, 0, max_steps, max_memory, max_seconds};
+    nn_packlua c = {.scripts_dir = scripts, .dirs = path, .ndirs = n, .module = "nurnie.packs", .fn = "plan",
+                    .chunk = style, .max_steps = max_steps, .max_memory = max_memory, .max_seconds = max_seconds};
     nn_packlua_field fields[] = {{"modules", &modules}, {"packs", &used}, {"parts", &parts}};
     nn_error lua_err;
     char *lua_trace = NULL;

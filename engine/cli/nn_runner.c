@@ -185,7 +185,8 @@ int nn_run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_out_writer *w, n
             return free(s.primary), fprintf(stderr, "nurnie: out of memory\n"), EXIT_INTERNAL;
     }
     nn_progress_start(&s.progress, "nurnie", o->quiet);
-    nn_pool_spec spec = {s.njobs, o->threads, 0, sizeof(job_out), work_job, deliver_job, discard_job, &s};
+    nn_pool_spec spec = {.njobs = s.njobs, .threads = o->threads, .result_size = sizeof(job_out), .work = work_job,
+                         .deliver = deliver_job, .discard = discard_job, .ctx = &s};
     int rc = nn_pool_run(&spec);
     nn_progress_end(&s.progress);
     nn_relay_free(s.relay);

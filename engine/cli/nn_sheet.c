@@ -143,10 +143,13 @@ static int work_seed(void *ctx, int job, void *result)
     const sheet *s = ctx;
     seed_out *out = result;
     nn_run_config cfg = *s->cfg;
+    nn_run_tally tally = {0}; /* each seed is a run of its own */
     cfg.seed = s->seeds[job];
+    cfg.tally = &tally;
     gather g = {0};
     if (run_nodes(s, &cfg, &g, out) == 0) {
-        nn_render_opts ro = {s->o->thumb_w, s->o->thumb_h, s->o->samples, "iso", 1, 1};
+        nn_render_opts ro = {.width = s->o->thumb_w, .height = s->o->thumb_h, .samples = s->o->samples, .view = "iso",
+                             .threads = 1, .quiet = 1};
         out->thumb = malloc((size_t)s->o->thumb_w * (size_t)s->o->thumb_h * 3);
         if (!out->thumb) out->rc = 1, nn_error_set(&out->err, "out of memory");
         else if (nn_render_rgb(g.pos, g.nverts, g.tri, g.mat, g.ntris, (const float(*)[3])g.mats.rgb, g.mats.n,
@@ -257,7 +260,8 @@ int nn_sheet_run(const nn_run_config *cfg, const nn_frame *f, const uint64_t *se
     sheet s = {cfg, f, seeds, o, nseeds, 0, 0, 0, 0, 0, 0, NULL, {0}};
     if (layout_sheet(&s, nseeds) != 0) return fprintf(stderr, "nurnie: out of memory\n"), 1;
     nn_progress_start(&s.progress, "sheet", o->quiet);
-    nn_pool_spec spec = {nseeds, o->threads, 0, sizeof(seed_out), work_seed, deliver_seed, discard_seed, &s};
+    nn_pool_spec spec = {.njobs = nseeds, .threads = o->threads, .result_size = sizeof(seed_out), .work = work_seed,
+                         .deliver = deliver_seed, .discard = discard_seed, .ctx = &s};
     int rc = nn_pool_run(&spec);
     nn_progress_end(&s.progress);
     nn_error err;

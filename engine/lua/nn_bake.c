@@ -95,7 +95,8 @@ static int bake_one(const nn_run_config *cfg, const char *dir, const char *name,
     char path[PATH_MAX];
     snprintf(path, sizeof path, "%s/%s.lua", dir, name);
     const char *dirs[] = {cfg->scripts_dir, dir};
-    nn_sandbox_config sc = {dirs, 2, cfg->max_steps, cfg->max_memory, cfg->max_seconds, cfg->chunks};
+    nn_sandbox_config sc = {.dirs = dirs, .ndirs = 2, .max_steps = cfg->max_steps, .max_memory = cfg->max_memory,
+                            .max_seconds = cfg->max_seconds, .chunks = cfg->chunks};
     lua_State *L = nn_sandbox_new(&sc, err);
     if (!L) return 1;
     bake_args a = {path, name};

@@ -38,7 +38,8 @@ static lua_State *new_state(const nn_run_config *cfg, const char *script, nn_err
     dirs[n++] = cfg->scripts_dir;
     dirs[n++] = script_dir;
     for (int i = 0; i < cfg->npacks && n < 64; i++) dirs[n++] = cfg->pack_dirs[i];
-    nn_sandbox_config sc = {dirs, n, cfg->max_steps, cfg->max_memory, cfg->max_seconds, cfg->chunks};
+    nn_sandbox_config sc = {.dirs = dirs, .ndirs = n, .max_steps = cfg->max_steps, .max_memory = cfg->max_memory,
+                            .max_seconds = cfg->max_seconds, .chunks = cfg->chunks};
     return nn_sandbox_new(&sc, err);
 }
 
@@ -255,9 +256,10 @@ static int check_run_limits(const nn_run_config *cfg, const nn_job_result *r, nn
     long long tris = triangles_of(r->mesh[0]) + triangles_of(r->mesh[1]);
     long long max_panels = cfg->max_panels > 0 ? cfg->max_panels : NN_DEFAULT_MAX_PANELS;
     long long max_tris = cfg->max_triangles > 0 ? cfg->max_triangles : NN_DEFAULT_MAX_TRIANGLES;
-    nn_run_tally *tally = (nn_run_tally *)&cfg->tally;
-    panels += atomic_fetch_add(&tally->panels, panels);
-    tris += atomic_fetch_add(&tally->triangles, tris);
+    if (cfg->tally) {
+        panels += atomic_fetch_add(&cfg->tally->panels, panels);
+        tris += atomic_fetch_add(&cfg->tally->triangles, tris);
+    }
     if (panels > max_panels)
         return nn_error_set(err, "sub-panel limit of %lld per run exceeded (raise it with --max-panels)",
                             max_panels);

@@ -13,9 +13,8 @@
 #include "nn_mesh.h"
 #include "nn_part.h"
 
-/* What a run's finished jobs have made so far, for the limits per run. The
- * one part of a run's config that changes while it runs: jobs on any thread
- * add to it through their const config (which must not be a const object). */
+/* What a run's finished jobs have made so far, for the limits per run: the
+ * one thing a run's jobs change, on any thread, so the config points to it. */
 typedef struct nn_run_tally {
     _Atomic long long panels, triangles;
 } nn_run_tally;
@@ -38,7 +37,7 @@ typedef struct nn_run_config {
     long max_cells;                 /* cells of one node's grid; 0: the default */
     long long max_panels;           /* sub-panels of the whole run; 0: the default */
     long long max_triangles;        /* triangles of the whole run; 0: the default */
-    nn_run_tally tally;             /* zero before each run (memset with the rest) */
+    nn_run_tally *tally;            /* the run's totals, zero at its start; NULL: each job alone */
 } nn_run_config;
 
 #define NN_DEFAULT_MAX_FACES 20000000L

@@ -28,7 +28,7 @@ static void write_text(const char *path, const char *text) { write_file(path, te
 
 static lua_State *state(nn_chunks *c, size_t max_memory)
 {
-    nn_sandbox_config cfg = {NULL, 0, 0, max_memory, 0, c};
+    nn_sandbox_config cfg = {.max_memory = max_memory, .chunks = c};
     nn_error err;
     lua_State *L = nn_sandbox_new(&cfg, &err);
     ck_assert_ptr_nonnull(L);

@@ -74,7 +74,14 @@ static int run(trial *t, int threads, int window, int fail_at, int deliver_fail_
     pthread_mutex_init(&t->mu, NULL);
     t->fail_at = fail_at;
     t->deliver_fail_at = deliver_fail_at;
-    nn_pool_spec s = {JOBS, threads, window, sizeof(result), work, deliver, discard, t};
+    nn_pool_spec s = {.njobs = JOBS,
+                      .threads = threads,
+                      .window = window,
+                      .result_size = sizeof(result),
+                      .work = work,
+                      .deliver = deliver,
+                      .discard = discard,
+                      .ctx = t};
     int st = nn_pool_run(&s);
     pthread_mutex_destroy(&t->mu);
     return st;
@@ -132,7 +139,7 @@ START_TEST(no_jobs_and_cores)
 {
     trial t;
     memset(&t, 0, sizeof t);
-    nn_pool_spec s = {0, 4, 0, sizeof(result), work, deliver, discard, &t};
+    nn_pool_spec s = {.threads = 4, .result_size = sizeof(result), .work = work, .deliver = deliver, .discard = discard, .ctx = &t};
     ck_assert_int_eq(nn_pool_run(&s), 0);
     ck_assert_int_eq(t.ndelivered, 0);
     ck_assert_int_ge(nn_pool_cores(), 1);

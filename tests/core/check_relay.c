@@ -147,7 +147,7 @@ static void run(int threads, size_t budget, int skip_every)
     nn_file *f = nn_file_open(in_tmp("out.txt"), &err);
     ck_assert_ptr_nonnull(f);
     ck_assert_ptr_nonnull(t.relay = nn_relay_new(f, JOBS, budget));
-    nn_pool_spec s = {JOBS, threads, 0, 1, work, deliver, NULL, &t};
+    nn_pool_spec s = {.njobs = JOBS, .threads = threads, .result_size = 1, .work = work, .deliver = deliver, .ctx = &t};
     ck_assert_int_eq(nn_pool_run(&s), 0);
     ck_assert_int_eq(nn_relay_out_of_memory(t.relay), 0);
     nn_relay_free(t.relay);

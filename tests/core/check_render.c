@@ -73,7 +73,7 @@ static unsigned char *load(const char *path, int *w, int *h)
 
 static void render_box(const char *png, const char *view, int samples)
 {
-    nn_render_opts o = {W, H, samples, view, 0, 1};
+    nn_render_opts o = {.width = W, .height = H, .samples = samples, .view = view, .quiet = 1};
     nn_error err = {{0}};
     int rc = nn_render_mesh(POS, NVERTS, TRI, NULL, NTRIS, NULL, 0, png, &o, &err);
     ck_assert_msg(rc == 0, "%s", err.msg);
@@ -164,7 +164,7 @@ START_TEST(deterministic)
     char *da = read_all(a, &na);
     static const int threads[] = {0, 1, 2, 5};
     for (size_t k = 0; k < sizeof threads / sizeof *threads; k++) {
-        nn_render_opts o = {W, H, 8, "iso", threads[k], 1};
+        nn_render_opts o = {.width = W, .height = H, .samples = 8, .view = "iso", .threads = threads[k], .quiet = 1};
         nn_error err = {{0}};
         ck_assert_msg(nn_render_mesh(POS, NVERTS, TRI, NULL, NTRIS, NULL, 0, in_dir(b, "b.png"), &o, &err) == 0, "%s",
                       err.msg);
@@ -195,7 +195,7 @@ static void expect_fail(const float *pos, size_t nv, const uint32_t *tri, const 
 START_TEST(bad_inputs)
 {
     make_dir();
-    nn_render_opts ok = {W, H, 4, NULL, 0, 1};
+    nn_render_opts ok = {.width = W, .height = H, .samples = 4, .quiet = 1};
     expect_fail(NULL, 0, NULL, NULL, 0, NULL, 0, &ok, "no triangles");
     expect_fail(POS, NVERTS, TRI, NULL, 0, NULL, 0, &ok, "no triangles");
     uint32_t bad_tri[] = {0, 1, 99};
@@ -205,11 +205,11 @@ START_TEST(bad_inputs)
     uint16_t mat[1] = {3};
     const float rgb[1][3] = {{1, 0, 0}};
     expect_fail(POS, NVERTS, TRI, mat, 1, rgb, 1, &ok, "material out of range");
-    nn_render_opts view = {W, H, 4, "fisheye", 0, 1};
+    nn_render_opts view = {.width = W, .height = H, .samples = 4, .view = "fisheye", .quiet = 1};
     expect_fail(POS, NVERTS, TRI, NULL, NTRIS, NULL, 0, &view, "iso, top, front, side, closeup");
-    nn_render_opts size = {-3, H, 4, NULL, 0, 1};
+    nn_render_opts size = {.width = -3, .height = H, .samples = 4, .quiet = 1};
     expect_fail(POS, NVERTS, TRI, NULL, NTRIS, NULL, 0, &size, "size");
-    nn_render_opts samples = {W, H, 100000, NULL, 0, 1};
+    nn_render_opts samples = {.width = W, .height = H, .samples = 100000, .quiet = 1};
     expect_fail(POS, NVERTS, TRI, NULL, NTRIS, NULL, 0, &samples, "samples");
     nn_error err = {{0}};
     ck_assert_int_eq(nn_render_mesh(POS, NVERTS, TRI, NULL, NTRIS, NULL, 0, "/nonexistent/dir/x.png", &ok, &err), -1);
@@ -242,7 +242,7 @@ START_TEST(obj_from_disk)
     char obj[256], mtl[256], png[256];
     write_text(in_dir(obj, "t.obj"), OBJ);
     write_text(in_dir(mtl, "t.mtl"), MTL);
-    nn_render_opts o = {W, H, 8, "top", 0, 1};
+    nn_render_opts o = {.width = W, .height = H, .samples = 8, .view = "top", .quiet = 1};
     nn_error err = {{0}};
     ck_assert_msg(nn_preview_file(obj, in_dir(png, "t.png"), &o, &err) == 0, "%s", err.msg);
     int w, h;
@@ -282,7 +282,7 @@ START_TEST(bad_obj)
     char obj[256], png[256];
     write_text(in_dir(obj, "g.obj"), "mtllib none.mtl\nusemtl x\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     nn_error err = {{0}};
-    ck_assert_msg(nn_preview_file(obj, in_dir(png, "g.png"), &(nn_render_opts){64, 48, 2, NULL, 0, 1}, &err) == 0, "%s",
+    ck_assert_msg(nn_preview_file(obj, in_dir(png, "g.png"), &(nn_render_opts){.width = 64, .height = 48, .samples = 2, .quiet = 1}, &err) == 0, "%s",
                   err.msg);
     remove_dir();
 }

@@ -36,7 +36,7 @@
 
 static nn_split_params params(double scale, double aspect, double k, int splits, double min_panel)
 {
-    nn_split_params p = {scale, aspect, k, splits, min_panel, 0, 0};
+    nn_split_params p = {.scale = scale, .aspect = aspect, .k = k, .splits = splits, .min_panel = min_panel};
     return p;
 }
 
@@ -418,7 +418,8 @@ static size_t shared(const nn_panels *a, const nn_panels *b)
 
 static nn_split_params pair_params(double symmetric, double bias)
 {
-    nn_split_params p = {0.8, 2.5, 0.2, 15, 0.05, symmetric, bias};
+    nn_split_params p = {.scale = 0.8, .aspect = 2.5, .k = 0.2, .splits = 15, .min_panel = 0.05,
+                         .symmetric = symmetric, .symmetric_bias = bias};
     return p;
 }
 
@@ -544,7 +545,7 @@ static void assert_rejected(nn_split_params p, const char *message)
 
 START_TEST(bad_parameters_are_named)
 {
-    nn_split_params ok = {0.8, 2.5, 0.2, 10, 0, 0.5, 1};
+    nn_split_params ok = {.scale = 0.8, .aspect = 2.5, .k = 0.2, .splits = 10, .symmetric = 0.5, .symmetric_bias = 1};
     nn_error err;
     REQUIRE_EQ(nn_split_check(&ok, &err), 0);
     nn_split_params p = ok;
@@ -598,7 +599,7 @@ END_TEST
 START_TEST(many_splits)
 {
     nn_panels a = {0}, b = {0};
-    nn_split_params p = {0.8, 2.5, 0.2, 10000, 0, 0.5, 0.5};
+    nn_split_params p = {.scale = 0.8, .aspect = 2.5, .k = 0.2, .splits = 10000, .symmetric = 0.5, .symmetric_bias = 0.5};
     split(cells[1], p, 1, &a);
     REQUIRE_GE(a.n, 10001);
     assert_tiles(cells[1], &a);

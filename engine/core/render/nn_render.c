@@ -336,7 +336,8 @@ static int render_rows(const scene *s, const params *p, unsigned char *img, int 
     rows_job j = {s, p, img, {0}, (p->h + BAND_ROWS - 1) / BAND_ROWS};
     nn_progress_start(&j.progress, "render", quiet || (double)p->w * p->h * p->samples < PROGRESS_WORK);
     int threads = p->threads > 0 ? p->threads : nn_pool_cores();
-    nn_pool_spec spec = {j.bands, threads, 4 * threads, 1, shade_band, band_done, NULL, &j};
+    nn_pool_spec spec = {.njobs = j.bands, .threads = threads, .window = 4 * threads, .result_size = 1,
+                         .work = shade_band, .deliver = band_done, .ctx = &j};
     int rc = nn_pool_run(&spec);
     nn_progress_end(&j.progress);
     return rc;
