@@ -46,14 +46,6 @@ static const char *base_name(const char *path)
     return slash ? slash + 1 : path;
 }
 
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d) memcpy(d, s, n);
-    return d;
-}
-
 /* SplitMix64's finaliser: spreads a weak seed over all 64 bits. */
 static uint64_t mix64(uint64_t z)
 {
@@ -144,7 +136,7 @@ nn_file *nn_file_open(const char *path, nn_error *err)
     nn_file *f = calloc(1, sizeof *f);
     if (!f) return nn_error_set(err, "%s: out of memory", path), NULL;
     f->fd = -1;
-    f->path = dup_str(path);
+    f->path = strdup(path);
     f->buf = malloc(NN_FILE_BUF);
     if (!f->path || !f->buf) {
         nn_file_abort(f);

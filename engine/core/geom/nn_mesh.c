@@ -94,19 +94,11 @@ static int reserve_solid(nn_mesh *m, size_t verts, size_t index, size_t faces)
     return reserve_all(m, verts, index, faces) || nn_mesh_reserve_solid(m) ? -1 : 0;
 }
 
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d) memcpy(d, s, n);
-    return d;
-}
-
 nn_mesh *nn_mesh_new(const char *name)
 {
     nn_mesh *m = calloc(1, sizeof *m);
     if (!m) return NULL;
-    m->name = dup_str(name ? name : "");
+    m->name = strdup(name ? name : "");
     if (!m->name) {
         free(m);
         return NULL;
@@ -180,7 +172,7 @@ int nn_mesh_material(nn_mesh *m, const char *name)
     if (!shapes) return -1;
     m->shapes = shapes;
     shapes[m->nmaterials] = 0;
-    p[m->nmaterials] = dup_str(name);
+    p[m->nmaterials] = strdup(name);
     if (!p[m->nmaterials]) return -1;
     return m->nmaterials++;
 }

@@ -36,14 +36,6 @@ struct nn_kitbash {
 
 /* ---- small helpers ------------------------------------------------------- */
 
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d) memcpy(d, s, n);
-    return d;
-}
-
 static int name_char(char c)
 {
     return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
@@ -187,7 +179,7 @@ static nn_part *part_from_obj(const char *path, const char *name, const nn_part_
     if (check_extent(path, lo, hi, err)) goto done;
     p = calloc(1, sizeof *p);
     if (p) {
-        p->name = name ? dup_str(name) : name_from_path(path);
+        p->name = name ? strdup(name) : name_from_path(path);
         p->pos = malloc(3 * nused * sizeof *p->pos);
         p->index = malloc(o->nindex * sizeof *p->index);
         p->counts = malloc(o->nfaces * sizeof *p->counts);
@@ -328,7 +320,7 @@ static char **list_objs(const char *dir, int *count, nn_error *err)
             if (!grown) failed = 1;
             else names = grown;
         }
-        if (!failed && !(names[n] = dup_str(e->d_name))) failed = 1;
+        if (!failed && !(names[n] = strdup(e->d_name))) failed = 1;
         if (!failed) n++;
     }
     closedir(d);
@@ -682,7 +674,7 @@ static int copy_tags(nn_part *p, const cJSON *t)
     if (n == 0) return 0;
     if (!(p->tags = calloc((size_t)n, sizeof *p->tags))) return -1;
     for (const cJSON *it = t->child; it; it = it->next, p->ntags++)
-        if (!(p->tags[p->ntags] = dup_str(it->valuestring))) return -1;
+        if (!(p->tags[p->ntags] = strdup(it->valuestring))) return -1;
     return 0;
 }
 

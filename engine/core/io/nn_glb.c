@@ -92,14 +92,6 @@ struct nn_glb_writer {
 
 /* ---- small helpers ------------------------------------------------------- */
 
-static char *str_dup(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d) memcpy(d, s, n);
-    return d;
-}
-
 /* ---- the writer ---------------------------------------------------------- */
 
 static void writer_free(nn_glb_writer *w)
@@ -125,7 +117,7 @@ nn_glb_writer *nn_glb_open(const char *path, nn_error *err)
 {
     if (!path || !*path) return nn_error_set(err, "glb output: the path is empty"), NULL;
     nn_glb_writer *w = calloc(1, sizeof *w);
-    if (!w || !(w->path = str_dup(path))) {
+    if (!w || !(w->path = strdup(path))) {
         free(w);
         return nn_error_set(err, "%s: out of memory", path), NULL;
     }
@@ -258,7 +250,7 @@ static long add_node(nn_glb_writer *w, const char *name, long mesh, long inst)
 {
     if (nn_glb_grow(&w->nodes, &w->cap_nodes, w->nnodes + 1, sizeof *w->nodes)) return -1;
     node_rec *n = &w->nodes[w->nnodes];
-    if (!(n->name = str_dup(name))) return -1;
+    if (!(n->name = strdup(name))) return -1;
     n->mesh = mesh, n->inst = inst, n->nchildren = 0;
     return (long)w->nnodes++;
 }
@@ -274,7 +266,7 @@ static int add_faces_mesh(nn_glb_writer *w, const nn_mesh *m, const uint8_t *ski
     if (rc == 0 && start[m->nmaterials] > 0) {
         int room = nn_glb_grow(&w->meshes, &w->cap_meshes, w->nmeshes + 1, sizeof *w->meshes) == 0;
         mesh_rec *r = room ? &w->meshes[w->nmeshes] : NULL;
-        if (!r || !(r->name = str_dup(m->name))) rc = nn_error_set(err, "%s: out of memory", w->path);
+        if (!r || !(r->name = strdup(m->name))) rc = nn_error_set(err, "%s: out of memory", w->path);
         else {
             r->first = w->nprims;
             r->material = -1;

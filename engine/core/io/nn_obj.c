@@ -25,14 +25,6 @@ struct nn_obj_writer {
 
 /* ---- names --------------------------------------------------------------- */
 
-static char *str_dup(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d) memcpy(d, s, n);
-    return d;
-}
-
 static const char *base_name(const char *path)
 {
     const char *slash = strrchr(path, '/');
@@ -78,7 +70,7 @@ nn_obj_writer *nn_obj_open(const char *path, int precision, nn_error *err)
     nn_obj_writer *w = calloc(1, sizeof *w);
     if (!w) return nn_error_set(err, "%s: out of memory", path), NULL;
     w->prec = precision;
-    w->path = str_dup(path);
+    w->path = strdup(path);
     w->mtl_path = mtl_path_for(path);
     if (!w->path || !w->mtl_path) {
         writer_free(w);

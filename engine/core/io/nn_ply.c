@@ -22,14 +22,6 @@ struct nn_ply_writer {
     nn_matlist mats;       /* first-seen order, with their colours */
 };
 
-static char *str_dup(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d) memcpy(d, s, n);
-    return d;
-}
-
 static void writer_free(nn_ply_writer *w)
 {
     nn_file_abort(w->out);
@@ -44,7 +36,7 @@ nn_ply_writer *nn_ply_open(const char *path, nn_error *err)
 {
     if (!path || !*path) return nn_error_set(err, "ply output: the path is empty"), NULL;
     nn_ply_writer *w = calloc(1, sizeof *w);
-    if (!w || !(w->path = str_dup(path))) {
+    if (!w || !(w->path = strdup(path))) {
         free(w);
         return nn_error_set(err, "%s: out of memory", path), NULL;
     }

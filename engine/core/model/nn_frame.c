@@ -102,14 +102,6 @@ static const char *kind(const cJSON *j)
 
 /* ---- small helpers ---- */
 
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d) memcpy(d, s, n);
-    return d;
-}
-
 static int json_space(char ch) { return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r'; }
 
 static int name_char(char ch)
@@ -330,7 +322,7 @@ static char *default_name(const char *path)
     const char *dot = strrchr(base, '.');
     size_t len = dot && dot != base ? (size_t)(dot - base) : strlen(base);
     if (len > NN_FRAME_NAME_MAX) len = NN_FRAME_NAME_MAX;
-    if (len == 0) return dup_str("frame");
+    if (len == 0) return strdup("frame");
     char *s = malloc(len + 1);
     if (!s) return NULL;
     for (size_t i = 0; i < len; i++) s[i] = name_char(base[i]) ? base[i] : '_';
@@ -342,7 +334,7 @@ static int read_frame_name(ctx *c, nn_frame *f, const cJSON *root)
 {
     const cJSON *j = get(root, "name");
     if (j && check_name(c, j)) return -1;
-    f->name = j ? dup_str(j->valuestring) : default_name(c->path);
+    f->name = j ? strdup(j->valuestring) : default_name(c->path);
     return f->name ? 0 : fail_oom(c);
 }
 
@@ -522,7 +514,7 @@ static int read_tags(ctx *c, const cJSON *j, nn_node *out)
     if (n == 0) return 0;
     if (!(out->tags = calloc((size_t)n, sizeof *out->tags))) return fail_oom(c);
     for (const cJSON *it = t->child; it; it = it->next, out->ntags++)
-        if (!(out->tags[out->ntags] = dup_str(it->valuestring))) return fail_oom(c);
+        if (!(out->tags[out->ntags] = strdup(it->valuestring))) return fail_oom(c);
     return 0;
 }
 
@@ -535,7 +527,7 @@ static int read_node(ctx *c, cJSON *j, int index, nn_node *out)
     const cJSON *name = get(j, "name");
     if (!name) return fail(c, "missing key 'name'");
     if (check_name(c, name)) return -1;
-    if (!(out->name = dup_str(name->valuestring))) return fail_oom(c);
+    if (!(out->name = strdup(name->valuestring))) return fail_oom(c);
     if (read_geometry(c, j, out) || read_params(c, j, out) || read_tags(c, j, out)) return -1;
     return 0;
 }
@@ -579,7 +571,7 @@ static nn_frame *frame_from_json(ctx *c, cJSON *root)
     }
     if (check_repeats(c, root, "") || check_version(c, root) || check_unknown(c, root, &frame_keys)) return NULL;
     nn_frame *f = calloc(1, sizeof *f);
-    if (!f || !(f->path = dup_str(c->path))) {
+    if (!f || !(f->path = strdup(c->path))) {
         free(f);
         fail_oom(c);
         return NULL;
