@@ -22,6 +22,11 @@ endif()
 file(GLOB NN_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)
 foreach(script ${NN_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
+  # Peak RSS under ASan is its quarantine and shadow memory, not the engine's:
+  # test_memory would measure the sanitizer, so only the plain build runs it.
+  if(NN_SANITIZE AND name STREQUAL "test_memory")
+    continue()
+  endif()
   add_test(NAME cli/${name} COMMAND sh ${script})
   set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77
     ENVIRONMENT "NURNIE=$<TARGET_FILE:nurnie>;OBJCHECK=$<TARGET_FILE:nn_objcheck>;LAYOUTCHECK=$<TARGET_FILE:nn_layoutcheck>;NN_SRC=${CMAKE_SOURCE_DIR};NN_TESTS=${CMAKE_CURRENT_SOURCE_DIR};NN_SANITIZED=${NN_SANITIZE}")

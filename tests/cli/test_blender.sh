@@ -4,19 +4,13 @@
 # Skipped (77) without a blender on PATH, or one whose Python lacks numpy.
 . "$(dirname "$0")/lib.sh"
 
-if ! command -v blender >/dev/null 2>&1; then
-  echo "skipped: blender is not installed"
-  exit 77
-fi
+command -v blender >/dev/null 2>&1 || skip "blender is not installed"
 ADDON="$NN_SRC/scripts/blender/nurnie_import.py"
 CHECK="$NN_TESTS/blender/check_import.py"
 # --factory-startup: no user add-ons or preferences; exit code 1 on a Python error.
 bl() { blender -b --factory-startup --python-exit-code 1 "$@"; }
 # Debian's blender package does not depend on python3-numpy.
-if ! bl --python-expr "import numpy" >/dev/null 2>&1; then
-  echo "skipped: blender's Python has no numpy (apt-get install python3-numpy)"
-  exit 77
-fi
+bl --python-expr "import numpy" >/dev/null 2>&1 || skip "blender's Python has no numpy (apt-get install python3-numpy)"
 
 # check NAME INSTANCED PLAIN [--blend SAVED]: the check's closing line, or a failure.
 check() {

@@ -1,10 +1,11 @@
 # Peak memory is bounded by the jobs in flight, not by the ship: eight times
 # the nodes (and the output) may only add a little to the peak RSS. Measured
-# with GNU time; skipped under the sanitizers, whose quarantine keeps freed
-# memory on purpose.
+# with GNU time. Not registered in the sanitizer build (tests/CMakeLists.txt):
+# ASan's quarantine keeps freed memory on purpose and its shadow memory grows
+# with the heap, so the peak there measures the sanitizer, not the engine.
 . "$(dirname "$0")/lib.sh"
 
-if [ "${NN_SANITIZED:-OFF}" = "ON" ]; then echo "skipped: sanitizer build"; exit 0; fi
+[ "${NN_SANITIZED:-OFF}" = "ON" ] && skip "peak RSS means nothing under the sanitizers"
 TIME=/usr/bin/time
 [ -x "$TIME" ] || { fail "GNU time is missing (make deps installs it)"; finish; }
 
