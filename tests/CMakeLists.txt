@@ -12,7 +12,11 @@ if(CHECK_FOUND)
     target_compile_definitions(${name} PRIVATE NN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
     add_test(NAME core/${name} COMMAND ${name})
     # Check forks per test by default; keep it, so one crash does not hide the rest.
-    set_tests_properties(core/${name} PROPERTIES LABELS core TIMEOUT 120)
+    # Check's own default of 4 s a test fails a slow test on a busy machine (or
+    # under the sanitizers), so every test gets 120 s unless its suite sets
+    # more; ctest's limit is for a suite that hangs as a whole.
+    set_tests_properties(core/${name} PROPERTIES LABELS core TIMEOUT 900
+      ENVIRONMENT "CK_DEFAULT_TIMEOUT=120")
   endforeach()
 else()
   message(WARNING "check not found: the C suites are not built (run `make deps`)")
@@ -29,7 +33,7 @@ foreach(script ${NN_CLI_TESTS})
   endif()
   add_test(NAME cli/${name} COMMAND sh ${script})
   set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77
-    ENVIRONMENT "NURNIE=$<TARGET_FILE:nurnie>;OBJCHECK=$<TARGET_FILE:nn_objcheck>;LAYOUTCHECK=$<TARGET_FILE:nn_layoutcheck>;NN_SRC=${CMAKE_SOURCE_DIR};NN_TESTS=${CMAKE_CURRENT_SOURCE_DIR};NN_SANITIZED=${NN_SANITIZE}")
+    ENVIRONMENT "NURNIE=$<TARGET_FILE:nurnie>;OBJCHECK=$<TARGET_FILE:nn_objcheck>;LAYOUTCHECK=$<TARGET_FILE:nn_layoutcheck>;READBACK=$<TARGET_FILE:nn_readback>;NN_SRC=${CMAKE_SOURCE_DIR};NN_TESTS=${CMAKE_CURRENT_SOURCE_DIR};NN_SANITIZED=${NN_SANITIZE}")
 endforeach()
 
 # Lua tests: tests/lua/test_*.lua, run in the engine's sandbox by `nurnie test`.
@@ -44,6 +48,11 @@ endforeach()
 # checks counts and that every face of every connected piece faces outward.
 add_executable(nn_objcheck ${CMAKE_CURRENT_SOURCE_DIR}/tools/objcheck.cpp)
 target_link_libraries(nn_objcheck PRIVATE PkgConfig::TINYOBJ)
+
+# nn_readback: counts what a glb or ply holds and the colours of a PNG, read
+# from the file with cJSON and stb_image rather than the engine's own readers.
+add_executable(nn_readback ${CMAKE_CURRENT_SOURCE_DIR}/tools/readback.c)
+target_link_libraries(nn_readback PRIVATE PkgConfig::CJSON m)
 
 # nn_layoutcheck: checks a --dump-layout file against its frame (tiling, sizes,
 # n-ominoes, symmetry, blocked panels along concave seams).

@@ -1,22 +1,22 @@
 # Output formats: obj, glb and ply by extension or --format, the same mesh in
-# each (counts held against the OBJ's), UVs on every face, the Khronos glTF
-# validator when it is installed, and refusals that write nothing.
+# each (counts read back from each file and held against the OBJ's), UVs on
+# every face, the Khronos glTF validator when it is installed, and refusals
+# that write nothing.
 . "$(dirname "$0")/lib.sh"
+: "${READBACK:?}"
 
 # The glb's JSON chunk: its length is the little-endian word at byte 12.
 glb_json() {
   _len=$(od -An -tu4 -j12 -N4 "$1" | tr -d ' ')
   dd if="$1" bs=1 skip=20 count="$_len" 2>/dev/null
 }
-# Sums of "count" over the accessors of one componentType (5125: indices).
-glb_sum() {
-  glb_json "$1" | grep -o "\"componentType\":$2,\"count\":[0-9]*" | awk -F: '{ s += $3 } END { print s + 0 }'
+# count KIND FILE WHAT: one count nn_readback reads from a glb or ply (what
+# the writer emitted: a glb's scene walked, instances expanded, every index
+# checked; a ply's faces walked to its end), or "unreadable".
+count() {
+  "$READBACK" "$1" "$2" > "$WORK/rb" 2>&1 || { echo unreadable; return; }
+  awk -v w="$3" '{ for (i = 1; i < NF; i++) if ($i == w) print $(i + 1) }' "$WORK/rb"
 }
-# Vertices: the POSITION accessors, the only ones with a min.
-glb_vertices() {
-  glb_json "$1" | grep -o '"count":[0-9]*,"type":"VEC3","min"' | awk -F'[:,]' '{ s += $2 } END { print s + 0 }'
-}
-ply_count() { head -c 4096 "$1" | grep -a "^element $2 " | awk '{ print $3 }'; }
 # Corners and triangles of the OBJ's faces.
 obj_corners() { awk '/^f / { s += NF - 1 } END { print s + 0 }' "$1"; }
 obj_tris() { awk '/^f / { s += NF - 3 } END { print s + 0 }' "$1"; }
@@ -30,14 +30,14 @@ for seed in 1 5 9; do
   tris=$(obj_tris "$d/x.obj"); corners=$(obj_corners "$d/x.obj")
   faces=$(grep -c '^f ' "$d/x.obj"); vts=$(grep -c '^vt ' "$d/x.obj")
   [ "$tris" -gt 0 ] || fail "seed $seed: no triangles in the OBJ"
-  gt=$(($(glb_sum "$d/x.glb" 5125) / 3)); gv=$(glb_vertices "$d/x.glb")
-  [ "$gt" -eq "$tris" ] && [ "$gv" -eq "$corners" ] &&
+  gt=$(count glb "$d/x.glb" triangles); gv=$(count glb "$d/x.glb" vertices)
+  [ "$gt" = "$tris" ] && [ "$gv" = "$corners" ] &&
     pass "seed $seed: glb has the OBJ's $tris triangles, a vertex per face corner ($gv)" ||
     fail "seed $seed: glb $gt triangles / $gv vertices, OBJ $tris / $corners"
-  pf=$(ply_count "$d/x.ply" face); pv=$(ply_count "$d/x.ply" vertex)
-  [ "$pf" = "$faces" ] && [ "$pv" = "$vts" ] &&
-    pass "seed $seed: ply has the OBJ's $faces faces and a vertex per vt ($pv)" ||
-    fail "seed $seed: ply $pf faces / $pv vertices, OBJ $faces / $vts"
+  pf=$(count ply "$d/x.ply" faces); pt=$(count ply "$d/x.ply" triangles); pv=$(count ply "$d/x.ply" vertices)
+  [ "$pf" = "$faces" ] && [ "$pt" = "$tris" ] && [ "$pv" = "$vts" ] &&
+    pass "seed $seed: ply has the OBJ's $faces faces ($tris triangles) and a vertex per vt ($pv)" ||
+    fail "seed $seed: ply $pf faces / $pt triangles / $pv vertices, OBJ $faces / $tris / $vts"
   # Every face corner has a finite UV, read back by tinyobjloader.
   "$OBJCHECK" "$d/x.obj" --require-uvs >"$WORK/check" 2>&1 && pass "seed $seed: objcheck with UVs: $(head -1 "$WORK/check")" ||
     fail "seed $seed: objcheck: $(head -5 "$WORK/check")"
@@ -47,7 +47,7 @@ done
 
 # The same run gives the same bytes, in every format.
 for ext in glb ply; do
-  "$NURNIE" run imperial "$FRAMES/plate.json" --seed 5 -o "$WORK/again.$ext" -q
+  "$NURNIE" run imperial "$FRAMES/plate.json" --seed 5 -o "$WORK/again.$ext" -q || fail "$ext: the second run"
   cmp -s "$WORK/again.$ext" "$WORK/s5/x.$ext" && pass "$ext: same seed, same bytes" || fail "$ext differs between runs"
 done
 
@@ -67,8 +67,8 @@ EOF
 for ext in obj glb ply; do
   "$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/pair.$ext" -q || fail "pair: run -o pair.$ext"
 done
-[ "$(($(glb_sum "$WORK/pair.glb" 5125) / 3))" -eq "$(obj_tris "$WORK/pair.obj")" ] &&
-  [ "$(ply_count "$WORK/pair.ply" face)" -eq "$(grep -c '^f ' "$WORK/pair.obj")" ] &&
+[ "$(count glb "$WORK/pair.glb" triangles)" = "$(obj_tris "$WORK/pair.obj")" ] &&
+  [ "$(count ply "$WORK/pair.ply" faces)" = "$(grep -c '^f ' "$WORK/pair.obj")" ] &&
   pass "mirror pair: glb and ply counts match the OBJ" || fail "mirror pair: counts differ from the OBJ"
 "$OBJCHECK" "$WORK/pair.obj" --require-uvs >"$WORK/check" 2>&1 && pass "mirror pair: UVs on every face" ||
   fail "mirror pair: objcheck: $(head -5 "$WORK/check")"
@@ -87,11 +87,17 @@ else
   echo "skip: gltf-validator not installed (npm install -g gltf-validator)"
 fi
 
-# --preview renders from what was written, whatever the format.
+# image FILE WxH: a PNG of that size (its IHDR) with something drawn on it
+# (decoded: a blank image is one colour).
+image() {
+  _size=$(png_size "$1"); _colours=$(count png "$1" colours)
+  [ "$_size" = "$2" ] && [ "${_colours:-0}" != unreadable ] && [ "${_colours:-0}" -ge 16 ]
+}
+# --preview renders from what was written, whatever the format (1200x800 by default).
 for ext in glb ply; do
   "$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/pv.$ext" -q --preview "$WORK/pv-$ext.png" &&
-    [ -s "$WORK/pv-$ext.png" ] && head -c 8 "$WORK/pv-$ext.png" | od -An -c | grep -q 'P   N   G' &&
-    pass "$ext --preview renders" || fail "$ext --preview"
+    image "$WORK/pv-$ext.png" 1200x800 && pass "$ext --preview renders ($(cat "$WORK/rb"))" ||
+    fail "$ext --preview: $(png_size "$WORK/pv-$ext.png"), $(cat "$WORK/rb")"
 done
 
 # --instances: each solid kept once as a shape and placed, for ships too big
@@ -102,12 +108,22 @@ done
 "$NURNIE" run imperial "$FRAMES/destroyer.json" --seed 4 -o "$WORK/flat.glb" 2>"$WORK/flat.err" || fail "plain glb run"
 isz=$(stat -c %s "$WORK/inst.glb"); fsz=$(stat -c %s "$WORK/flat.glb")
 [ $((isz * 8)) -lt "$fsz" ] && pass "--instances: $isz bytes against $fsz" || fail "--instances: $isz bytes against $fsz"
-[ "$(grep 'wrote .*glb' "$WORK/inst.err" | sed 's/.*glb//')" = "$(grep 'wrote .*glb' "$WORK/flat.err" | sed 's/.*glb//')" ] &&
-  pass "--instances: the same objects, vertices and faces reported" || fail "--instances: counts differ"
+# Read back from both files: the instanced one, its instances expanded, holds
+# the plain one's triangles and vertices.
+"$READBACK" glb "$WORK/inst.glb" > "$WORK/inst.rb" 2>&1 || fail "--instances: unreadable: $(cat "$WORK/inst.rb")"
+"$READBACK" glb "$WORK/flat.glb" > "$WORK/flat.rb" 2>&1 || fail "plain glb: unreadable: $(cat "$WORK/flat.rb")"
+it=$(count glb "$WORK/inst.glb" triangles); iv=$(count glb "$WORK/inst.glb" vertices)
+ft=$(count glb "$WORK/flat.glb" triangles); fv=$(count glb "$WORK/flat.glb" vertices)
+[ "${ft:-0}" != unreadable ] && [ "${ft:-0}" -gt 0 ] && [ "$it" = "$ft" ] && [ "$iv" = "$fv" ] &&
+  pass "--instances: expands to the plain file's $ft triangles and $fv vertices" ||
+  fail "--instances: $it triangles / $iv vertices expanded, the plain file $ft / $fv"
+[ "$(count glb "$WORK/inst.glb" instanced)" -gt 0 ] 2>/dev/null && [ "$(count glb "$WORK/flat.glb" instanced)" = 0 ] &&
+  pass "--instances: $(count glb "$WORK/inst.glb" instanced) instanced nodes, none in the plain file" ||
+  fail "--instances: instanced nodes: $(cat "$WORK/inst.rb") / plain: $(cat "$WORK/flat.rb")"
 glb_json "$WORK/inst.glb" | grep -q '"extensionsRequired":\["EXT_mesh_gpu_instancing"\]' &&
   pass "--instances: EXT_mesh_gpu_instancing required" || fail "--instances: the extension is not required"
-head -c 8 "$WORK/inst.png" | od -An -c | grep -q 'P   N   G' && pass "--instances: --preview renders" ||
-  fail "--instances: no preview"
+image "$WORK/inst.png" 1200x800 && pass "--instances: --preview renders ($(cat "$WORK/rb"))" ||
+  fail "--instances: preview $(png_size "$WORK/inst.png"), $(cat "$WORK/rb")"
 
 expect_exit 0 "--help" -- "$NURNIE" --help && grep -qF -- "--format obj|glb|ply" "$WORK/out" &&
   pass "--help names --format" || fail "--help does not name --format obj|glb|ply"
@@ -115,20 +131,21 @@ expect_exit 0 "--help" -- "$NURNIE" --help && grep -qF -- "--format obj|glb|ply"
 # Refusals: exit 2, one line, nothing written.
 mkdir -p "$WORK/empty"
 expect_exit 2 "bad --format" -- "$NURNIE" run imperial "$FRAMES/plate.json" --format fbx -o "$WORK/empty/x.obj" &&
-  stderr_has "--format: 'fbx' is not obj, glb or ply" "bad --format" && [ "$(wc -l < "$WORK/err")" -eq 1 ] &&
+  stderr_has "--format: 'fbx' is not obj, glb or ply" "bad --format" && one_line "bad --format" &&
   pass "bad --format: exit 2, one line"
 ( cd "$WORK/empty" && "$NURNIE" run imperial "$FRAMES/plate.json" --format stl ) 2>"$WORK/err"
 [ $? -eq 2 ] && [ "$(wc -l < "$WORK/err")" -eq 1 ] && pass "bad --format without -o: exit 2, one line" ||
   fail "bad --format without -o: $(cat "$WORK/err")"
 expect_exit 2 "empty --format" -- "$NURNIE" run imperial "$FRAMES/plate.json" --format= -o "$WORK/empty/x.obj" &&
-  pass "empty --format: exit 2"
+  stderr_has "--format: '' is not obj, glb or ply" "empty --format" && one_line "empty --format" &&
+  pass "empty --format: exit 2, one line naming it"
 expect_exit 2 "mismatch" -- "$NURNIE" run imperial "$FRAMES/plate.json" --format glb -o "$WORK/empty/x.obj" &&
   stderr_has "x.obj: --format glb writes a .glb file" "mismatch" && pass "--format against the extension: exit 2"
 expect_exit 2 "unknown extension" -- "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/empty/x.gltf" &&
   stderr_has ".obj, .glb or .ply" "unknown extension" && pass "an output of no known format: exit 2"
 for ext in obj ply; do
   expect_exit 2 "--instances .$ext" -- "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/empty/x.$ext" --instances &&
-    stderr_has "x.$ext: only glb output keeps instances" "--instances .$ext" && [ "$(wc -l < "$WORK/err")" -eq 1 ] &&
+    stderr_has "x.$ext: only glb output keeps instances" "--instances .$ext" && one_line "--instances .$ext" &&
     pass "--instances with .$ext: exit 2, one line"
 done
 [ -z "$(ls -A "$WORK/empty")" ] && pass "refused runs wrote nothing" || fail "refused runs left: $(ls -A "$WORK/empty")"
@@ -136,11 +153,13 @@ done
 # A glb or ply output may not overwrite an input either.
 cp "$FRAMES/plate.json" "$WORK/frame.glb"
 expect_exit 2 "clobber" -- "$NURNIE" run imperial "$WORK/frame.glb" -o "$WORK/frame.glb" &&
-  stderr_has "refusing to overwrite" "clobber" && cmp -s "$WORK/frame.glb" "$FRAMES/plate.json" &&
+  stderr_has "refusing to overwrite" "clobber" && one_line "clobber" &&
+  { cmp -s "$WORK/frame.glb" "$FRAMES/plate.json" || { fail "clobber: the frame was changed"; false; }; } &&
   pass "a glb output never overwrites the frame"
 # nurnie render reads what nurnie wrote in each format.
 for ext in glb ply; do
   "$NURNIE" render "$WORK/pair.$ext" -o "$WORK/pair-$ext.png" --size 160x120 --samples 2 -q &&
-    [ -s "$WORK/pair-$ext.png" ] && pass "nurnie render of a .$ext" || fail "nurnie render of a .$ext"
+    image "$WORK/pair-$ext.png" 160x120 && pass "nurnie render of a .$ext ($(cat "$WORK/rb"))" ||
+    fail "nurnie render of a .$ext: $(png_size "$WORK/pair-$ext.png"), $(cat "$WORK/rb")"
 done
 finish
