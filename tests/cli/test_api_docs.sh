@@ -8,13 +8,23 @@
 DOC="$NN_SRC/docs/styles.md"
 META="$NN_SRC/scripts/meta/nurnie.lua"
 
-"$NURNIE" test "$NN_TESTS/lua/api_names.lua" > "$WORK/names" 2> "$WORK/err" || fail "api_names.lua: $(cat "$WORK/err")"
+# api_names.lua asks a node and a part for every word of the engine's C
+# source (FIELD_CANDIDATES, put before it here): what they answer are their
+# fields, found from the running engine, however their lookup is written.
+{
+  printf 'local FIELD_CANDIDATES = {\n'
+  cat "$NN_SRC"/engine/*/*.c | grep -o '[A-Za-z_][A-Za-z_0-9]*' | LC_ALL=C sort -u | sed 's/.*/  "&",/'
+  printf '}\n'
+  cat "$NN_TESTS/lua/api_names.lua"
+} > "$WORK/api_names.lua"
+"$NURNIE" test "$WORK/api_names.lua" > "$WORK/names" 2> "$WORK/err" || fail "api_names.lua: $(cat "$WORK/err")"
 sed -i '$d' "$WORK/names" # its "ok" line
 [ "$(wc -l < "$WORK/names")" -gt 100 ] || fail "only $(wc -l < "$WORK/names") names listed"
-
-# The fields a Node and a Part answer to, as their __index functions know them.
-for f in nn_lnode.c:Node nn_lpart.c:Part; do
-  grep -o 'strcmp(key, "[a-z_]*")' "$NN_SRC/engine/lua/${f%%:*}" | sed "s/.*\"\(.*\)\".*/${f##*:}.field \1/" >> "$WORK/names"
+# As many fields as the bindings had when this was written: fewer means the
+# probe has lost some, not that the API has.
+for t in Node:14 Part:8; do
+  got=$(grep -c "^${t%%:*}\.field " "$WORK/names")
+  [ "$got" -ge "${t##*:}" ] || fail "only $got fields of ${t%%:*} found, wanted ${t##*:} or more"
 done
 
 var_of() {
@@ -45,8 +55,9 @@ while read -r kind name; do
     *) grep -qF -- "$meta" "$META" ;;
   esac || { fail "scripts/meta/nurnie.lua does not declare $kind $name (no '$meta')"; missing_meta=$((missing_meta + 1)); }
 done < "$WORK/names"
-[ $missing_doc -eq 0 ] && pass "all $n names are in docs/styles.md"
-[ $missing_meta -eq 0 ] && pass "every binding is declared in scripts/meta/nurnie.lua"
+[ $missing_doc -eq 0 ] && pass "all $n names are in docs/styles.md" || fail "$missing_doc of $n names undocumented"
+[ $missing_meta -eq 0 ] && pass "every binding is declared in scripts/meta/nurnie.lua" ||
+  fail "$missing_meta bindings undeclared"
 
 # The meta file is Lua that loads (in the sandbox, it only declares).
 printf 'local m = require "meta.nurnie"\nassert(type(m) == "table" and type(m.rng) == "function")\n' > "$WORK/meta_loads.lua"
