@@ -1,13 +1,30 @@
 #include "nn_progress.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
 
 #define SHOW_AFTER 0.5   /* seconds: quicker work never shows a bar */
+#define MAX_DELAY 60.0
 #define REDRAW_EVERY 0.1
 #define BAR 24
+
+/* The delay before a bar shows: SHOW_AFTER, or NURNIE_PROGRESS_DELAY seconds
+ * (0 to MAX_DELAY; anything else is ignored), so that a test of the bar does
+ * not depend on how fast the machine gets through its work. Set by
+ * nn_progress_start, before any worker thread that updates the bar runs. */
+static double show_after = SHOW_AFTER;
+
+static double delay_from_env(void)
+{
+    const char *s = getenv("NURNIE_PROGRESS_DELAY");
+    if (!s || !*s) return SHOW_AFTER;
+    char *end;
+    double d = strtod(s, &end);
+    return *end == 0 && d >= 0 && d <= MAX_DELAY ? d : SHOW_AFTER;
+}
 
 double nn_progress_now(void)
 {
@@ -22,6 +39,7 @@ void nn_progress_start(nn_progress *p, const char *label, int quiet)
     p->label = label;
     p->enabled = !quiet && isatty(STDERR_FILENO);
     p->start = nn_progress_now();
+    show_after = delay_from_env();
 }
 
 static void draw(nn_progress *p, double done, const char *detail, double elapsed)
@@ -44,7 +62,7 @@ void nn_progress_update(nn_progress *p, double done, const char *detail)
 {
     if (!p->enabled) return;
     double t = nn_progress_now(), elapsed = t - p->start;
-    if (elapsed < SHOW_AFTER || t - p->last_draw < REDRAW_EVERY) return;
+    if (elapsed < show_after || t - p->last_draw < REDRAW_EVERY) return;
     p->last_draw = t;
     draw(p, done < 0 ? 0 : done > 1 ? 1 : done, detail, elapsed);
 }

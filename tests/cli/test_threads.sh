@@ -62,16 +62,24 @@ done
 ls "$WORK" | grep -q '\.tmp' && fail "a temporary file was left behind"
 
 # The progress bar: on a terminal only, and not with -q. `script` gives the
-# run a terminal; the frame is run with cell=2 so that it lasts past the
-# half second before which no bar is drawn.
+# run a terminal; NURNIE_PROGRESS_DELAY=0 draws the bar from the first job
+# on, however fast the machine gets through them (by default it waits half a
+# second), and a delay longer than the run draws none.
 grep -q "$(printf '\r')" "$WORK/err" && fail "progress drawn on a stderr that is not a terminal"
-if command -v script >/dev/null 2>&1; then
-  script -qec "'$NURNIE' run imperial '$WORK/many.json' -o '$WORK/tty.obj' --set cell=2 --threads 1" /dev/null > "$WORK/tty" 2>&1
-  grep -q "nurnie \[#*-*\] *[0-9]*% .* jobs, [0-9]* sub-panels" "$WORK/tty" && pass "a progress bar on a terminal" ||
-    fail "no progress bar on a terminal: $(tr '\r' '\n' < "$WORK/tty" | tail -n 3)"
-  script -qec "'$NURNIE' run imperial '$WORK/many.json' -o '$WORK/tty.obj' --set cell=2 --threads 1 -q" /dev/null > "$WORK/tty" 2>&1
-  [ -s "$WORK/tty" ] && fail "-q still printed: $(head -c 200 "$WORK/tty")" || pass "-q: silent on a terminal too"
-fi
+command -v script >/dev/null 2>&1 || fail "no script(1) to give a run a terminal (util-linux)"
+tty_run() { # DELAY ARGS...: the run's terminal output in $WORK/tty
+  _delay=$1; shift
+  NURNIE_PROGRESS_DELAY=$_delay script -qec "'$NURNIE' run imperial '$WORK/many.json' -o '$WORK/tty.obj' --threads 1 $*" \
+    /dev/null > "$WORK/tty" 2>&1 || fail "the run on a terminal (delay $_delay $*): $(tail -c 300 "$WORK/tty")"
+}
+tty_run 0
+grep -q "nurnie \[#*-*\] *[0-9]*% .* jobs, [0-9]* sub-panels" "$WORK/tty" && pass "a progress bar on a terminal" ||
+  fail "no progress bar on a terminal: $(tr '\r' '\n' < "$WORK/tty" | tail -n 3)"
+tty_run 60
+grep -q "nurnie \[" "$WORK/tty" && fail "a bar drawn before its delay: $(tr '\r' '\n' < "$WORK/tty" | tail -n 3)" ||
+  pass "no bar before NURNIE_PROGRESS_DELAY"
+tty_run 0 -q
+[ -s "$WORK/tty" ] && fail "-q still printed: $(head -c 200 "$WORK/tty")" || pass "-q: silent on a terminal too"
 
 expect_exit 2 "--threads 0" -- "$NURNIE" run imperial "$WORK/many.json" -o "$WORK/x.obj" --threads 0 &&
   stderr_has "--threads: '0' is not an integer from 1 to 1024" "--threads 0" && pass "--threads 0 refused"
