@@ -12,11 +12,15 @@ if(CHECK_FOUND)
     target_compile_definitions(${name} PRIVATE NN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
     add_test(NAME core/${name} COMMAND ${name})
     # Check forks per test by default; keep it, so one crash does not hide the rest.
-    # Check's own default of 4 s a test fails a slow test on a busy machine (or
-    # under the sanitizers), so every test gets 120 s unless its suite sets
-    # more; ctest's limit is for a suite that hangs as a whole.
-    set_tests_properties(core/${name} PROPERTIES LABELS core TIMEOUT 900
-      ENVIRONMENT "CK_DEFAULT_TIMEOUT=120")
+    # Check's own default of 4 s a test fails a slow test on a busy machine, so
+    # every test gets 120 s unless its suite sets its own, and three times as
+    # long under the sanitizers; ctest's limit is for a suite that hangs as a
+    # whole.
+    set(ck_env "CK_DEFAULT_TIMEOUT=120")
+    if(NN_SANITIZE)
+      set(ck_env "CK_DEFAULT_TIMEOUT=120;CK_TIMEOUT_MULTIPLIER=3")
+    endif()
+    set_tests_properties(core/${name} PROPERTIES LABELS core TIMEOUT 1800 ENVIRONMENT "${ck_env}")
   endforeach()
 else()
   message(WARNING "check not found: the C suites are not built (run `make deps`)")

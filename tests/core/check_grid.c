@@ -8,18 +8,7 @@
 
 #include "nn_grid.h"
 #include "nn_rng.h"
-
-/* ck_assert reports every passing assertion through a pipe: too slow inside
- * loops of many thousands, so these report failures only. */
-#define REQUIRE(expr)                                                                                                 \
-    do {                                                                                                              \
-        if (!(expr)) ck_abort_msg("Assertion '%s' failed", #expr);                                                    \
-    } while (0)
-#define REQUIRE_EQ(a, b)                                                                                              \
-    do {                                                                                                              \
-        long long a_ = (long long)(a), b_ = (long long)(b);                                                           \
-        if (a_ != b_) ck_abort_msg("Assertion '%s == %s' failed: %lld vs %lld", #a, #b, a_, b_);                      \
-    } while (0)
+#include "require.h"
 
 static nn_grid *grid(double w, double h, double cell)
 {

@@ -10,16 +10,7 @@
 #include <string.h>
 
 #include "nn_planar.h"
-
-#define REQUIRE(expr)                                                                                                 \
-    do {                                                                                                              \
-        if (!(expr)) ck_abort_msg("Assertion '%s' failed", #expr);                                                    \
-    } while (0)
-#define REQUIRE_EQ(a, b)                                                                                              \
-    do {                                                                                                              \
-        long long a_ = (long long)(a), b_ = (long long)(b);                                                           \
-        if (a_ != b_) ck_abort_msg("Assertion '%s == %s' failed: %lld vs %lld", #a, #b, a_, b_);                      \
-    } while (0)
+#include "require.h"
 
 #define NSEEDS 300
 #define MAXP 2000
