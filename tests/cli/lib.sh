@@ -90,6 +90,33 @@ png_size() {
   od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%dx%d\n", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }'
 }
 
+# failures: how many failures are recorded so far.
+failures() { wc -l < "$FAILED"; }
+# pass_since N MESSAGE: MESSAGE as a pass if no failure was recorded since
+# `failures` said N; else nothing more (each failure was reported as it came)
+# and status 1. For a summary over a loop of checks that report their own.
+pass_since() {
+  [ "$(failures)" -eq "$1" ] || return 1
+  pass "$2"
+}
+
+# in_dir DIR COMMAND...: the command run in DIR, in a subshell of its own,
+# for expect_exit (which runs its command in this shell).
+in_dir() { (cd "$1" && shift && exec "$@"); }
+
+# expect_image FILE WxH WHAT: FILE is a PNG of that size (its IHDR) with
+# something drawn on it: decoded by nn_readback, 16 colours or more (a blank
+# image is one). Leaves the readback line in $WORK/image. Reports its own
+# failure (lint: self-reporting).
+expect_image() {
+  _size=$(png_size "$1")
+  "${READBACK:?}" png "$1" > "$WORK/image" 2>&1 || { fail "$3: $1 does not decode: $(cat "$WORK/image")"; return 1; }
+  _colours=$(awk '{ print $3 }' "$WORK/image")
+  [ "$_size" = "$2" ] || { fail "$3: $1 is $_size, wanted $2"; return 1; }
+  [ "${_colours:-0}" -ge 16 ] || { fail "$3: $1 is blank ($_colours colours)"; return 1; }
+  return 0
+}
+
 finish() {
   if [ -f "$FAILED" ]; then _n=$(wc -l < "$FAILED"); else _n=1; fi
   _nn_finished=1

@@ -87,17 +87,11 @@ else
   echo "skip: gltf-validator not installed (npm install -g gltf-validator)"
 fi
 
-# image FILE WxH: a PNG of that size (its IHDR) with something drawn on it
-# (decoded: a blank image is one colour).
-image() {
-  _size=$(png_size "$1"); _colours=$(count png "$1" colours)
-  [ "$_size" = "$2" ] && [ "${_colours:-0}" != unreadable ] && [ "${_colours:-0}" -ge 16 ]
-}
 # --preview renders from what was written, whatever the format (1200x800 by default).
 for ext in glb ply; do
-  "$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/pv.$ext" -q --preview "$WORK/pv-$ext.png" &&
-    image "$WORK/pv-$ext.png" 1200x800 && pass "$ext --preview renders ($(cat "$WORK/rb"))" ||
-    fail "$ext --preview: $(png_size "$WORK/pv-$ext.png"), $(cat "$WORK/rb")"
+  "$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/pv.$ext" -q --preview "$WORK/pv-$ext.png" ||
+    fail "$ext --preview: the run"
+  expect_image "$WORK/pv-$ext.png" 1200x800 "$ext --preview" && pass "$ext --preview renders ($(cat "$WORK/image"))"
 done
 
 # --instances: each solid kept once as a shape and placed, for ships too big
@@ -122,8 +116,7 @@ ft=$(count glb "$WORK/flat.glb" triangles); fv=$(count glb "$WORK/flat.glb" vert
   fail "--instances: instanced nodes: $(cat "$WORK/inst.rb") / plain: $(cat "$WORK/flat.rb")"
 glb_json "$WORK/inst.glb" | grep -q '"extensionsRequired":\["EXT_mesh_gpu_instancing"\]' &&
   pass "--instances: EXT_mesh_gpu_instancing required" || fail "--instances: the extension is not required"
-image "$WORK/inst.png" 1200x800 && pass "--instances: --preview renders ($(cat "$WORK/rb"))" ||
-  fail "--instances: preview $(png_size "$WORK/inst.png"), $(cat "$WORK/rb")"
+expect_image "$WORK/inst.png" 1200x800 "--instances --preview" && pass "--instances: --preview renders ($(cat "$WORK/image"))"
 
 expect_exit 0 "--help" -- "$NURNIE" --help && grep -qF -- "--format obj|glb|ply" "$WORK/out" &&
   pass "--help names --format" || fail "--help does not name --format obj|glb|ply"
@@ -153,13 +146,12 @@ done
 # A glb or ply output may not overwrite an input either.
 cp "$FRAMES/plate.json" "$WORK/frame.glb"
 expect_exit 2 "clobber" -- "$NURNIE" run imperial "$WORK/frame.glb" -o "$WORK/frame.glb" &&
-  stderr_has "refusing to overwrite" "clobber" && one_line "clobber" &&
-  { cmp -s "$WORK/frame.glb" "$FRAMES/plate.json" || { fail "clobber: the frame was changed"; false; }; } &&
-  pass "a glb output never overwrites the frame"
+  stderr_has "refusing to overwrite" "clobber" && one_line "clobber" && pass "a glb output onto the frame is refused"
+cmp -s "$WORK/frame.glb" "$FRAMES/plate.json" && pass "the frame is untouched" || fail "clobber: the frame was changed"
 # nurnie render reads what nurnie wrote in each format.
 for ext in glb ply; do
-  "$NURNIE" render "$WORK/pair.$ext" -o "$WORK/pair-$ext.png" --size 160x120 --samples 2 -q &&
-    image "$WORK/pair-$ext.png" 160x120 && pass "nurnie render of a .$ext ($(cat "$WORK/rb"))" ||
-    fail "nurnie render of a .$ext: $(png_size "$WORK/pair-$ext.png"), $(cat "$WORK/rb")"
+  "$NURNIE" render "$WORK/pair.$ext" -o "$WORK/pair-$ext.png" --size 160x120 --samples 2 -q ||
+    fail "nurnie render of a .$ext"
+  expect_image "$WORK/pair-$ext.png" 160x120 "render of a .$ext" && pass "nurnie render of a .$ext ($(cat "$WORK/image"))"
 done
 finish

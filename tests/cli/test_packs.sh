@@ -35,9 +35,9 @@ grep -q '"mine.masts": [1-9]' "$WORK/step4.json" && grep -q '"core.stepped": [1-
   pass "step 4: the own rule and the core rules both apply" || fail "step 4 rules: $(grep '\.' "$WORK/step4.json" | head)"
 "$OBJCHECK" "$WORK/step4/ship.obj" > "$WORK/check" 2>&1 && pass "step 4's mesh faces outward" ||
   fail "objcheck: $(head -3 "$WORK/check")"
-(cd "$WORK/doc/step-4" && "$NURNIE" run ships/hangar.lua "$HULL" -o "$WORK/p.obj" --preview "$WORK/p.png" -q) &&
-  [ "$(head -c 4 "$WORK/p.png" | od -An -c | tr -d ' ')" = "211PNG" ] && pass "step 4 in the preview" ||
+(cd "$WORK/doc/step-4" && "$NURNIE" run ships/hangar.lua "$HULL" -o "$WORK/p.obj" --preview "$WORK/p.png" -q) ||
   fail "no preview of step 4"
+expect_image "$WORK/p.png" 1200x800 "step 4's preview" && pass "step 4 in the preview ($(cat "$WORK/image"))"
 (cd "$WORK/doc/step-4" && "$NURNIE" check ships/mine > "$WORK/out" && "$NURNIE" check ships/hangar.lua >> "$WORK/out") &&
   pass "the guide's pack and style check clean" || fail "nurnie check: $(cat "$WORK/out")"
 

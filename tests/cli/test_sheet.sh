@@ -2,18 +2,15 @@
 # on any thread count, and the usual care with bad arguments and failures.
 . "$(dirname "$0")/lib.sh"
 
-# The PNG's width and height, from its IHDR chunk.
-png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%dx%d\n", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }'; }
-
 "$NURNIE" run plates "$FRAMES/plate.json" --seeds 1-4 --sheet "$WORK/a.png" --threads 1 -q || fail "sheet of 4 seeds"
 # 2 x 2 thumbnails of 320x240, 8 px margins and a 24 px label under each.
-[ "$(png_size "$WORK/a.png")" = "664x552" ] && pass "4 seeds: a 2x2 grid" || fail "sheet size $(png_size "$WORK/a.png")"
+expect_image "$WORK/a.png" 664x552 "sheet of 4 seeds" && pass "4 seeds: a 2x2 grid ($(cat "$WORK/image"))"
 "$NURNIE" run plates "$FRAMES/plate.json" --seeds 1,2,3-4 --sheet "$WORK/b.png" --threads 2 -q || fail "sheet, 2 threads"
 cmp -s "$WORK/a.png" "$WORK/b.png" && pass "same sheet on 1 and 2 threads, and for 1-4 and 1,2,3-4" || fail "sheets differ across threads"
 "$NURNIE" run plates "$FRAMES/plate.json" --seeds 5-8 --sheet "$WORK/c.png" -q || fail "sheet of seeds 5-8"
 cmp -s "$WORK/a.png" "$WORK/c.png" && fail "seeds 5-8 gave the sheet of 1-4" || pass "other seeds, another sheet"
 "$NURNIE" run plates "$FRAMES/plate.json" --seeds 9 --sheet "$WORK/one.png" -q || fail "sheet of one seed"
-[ "$(png_size "$WORK/one.png")" = "336x280" ] && pass "1 seed: one thumbnail" || fail "one-seed size $(png_size "$WORK/one.png")"
+expect_image "$WORK/one.png" 336x280 "sheet of one seed" && pass "1 seed: one thumbnail ($(cat "$WORK/image"))"
 ls "$WORK"/*.obj 2>/dev/null && fail "--sheet wrote a mesh"
 
 expect_exit 2 "bad --seeds" -- "$NURNIE" run plates "$FRAMES/plate.json" --seeds 4-1 --sheet "$WORK/x.png" &&
