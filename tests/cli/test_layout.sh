@@ -19,7 +19,9 @@ for frame in plate trench cube; do
     fail "$frame: imperial's layout differs from the layout phases'"
 done
 
-check() { # frame seed extra-checker-args... -- extra-run-args...
+# check FRAME SEED CHECKER-ARGS... -- RUN-ARGS...: the run and its layout.
+# lint: self-reporting
+check() {
   frame=$1; seed=$2; shift 2
   cargs=""; while [ $# -gt 0 ] && [ "$1" != "--" ]; do cargs="$cargs $1"; shift; done
   [ $# -gt 0 ] && shift
@@ -32,11 +34,11 @@ check() { # frame seed extra-checker-args... -- extra-run-args...
 }
 
 for frame in plate trench cube; do
-  ok=1
+  before=$(failures)
   for seed in 1 2 3 4 5 6 7 8 9 10 11 12; do
-    check "$frame" "$seed" --min-panel 0.5 --nomino 4 || ok=0
+    check "$frame" "$seed" --min-panel 0.5 --nomino 4
   done
-  [ $ok = 1 ] && pass "$frame: 12 seeds pass the invariants ($(cat "$WORK/check"))"
+  pass_since "$before" "$frame: 12 seeds pass the invariants ($(cat "$WORK/check"))"
 done
 
 for nomino in 1 3 5; do
@@ -44,28 +46,36 @@ for nomino in 1 3 5; do
 done
 check trench 5 --min-panel 1.5 -- --set min_panel=1.5 --set splits=20 && pass "min_panel holds with many splits"
 
-ok=1
-for seed in 1 2 3 4 5; do check trench "$seed" --mirror-exact -- --set symmetric_split=1 || ok=0; done
-[ $ok = 1 ] && pass "symmetric_split=1: partners mirror exactly"
-ok=1
-for seed in 1 2 3 4 5; do check cube "$seed" --mirror-differs -- --set symmetric_split=0 || ok=0; done
-[ $ok = 1 ] && pass "symmetric_split=0: partners differ"
+before=$(failures)
+for seed in 1 2 3 4 5; do check trench "$seed" --mirror-exact -- --set symmetric_split=1; done
+pass_since "$before" "symmetric_split=1: partners mirror exactly"
+before=$(failures)
+for seed in 1 2 3 4 5; do check cube "$seed" --mirror-differs -- --set symmetric_split=0; done
+pass_since "$before" "symmetric_split=0: partners differ"
 
 # Concave seams block panels on one side: the trench walls meet the floor at 90°.
-"$NURNIE" run imperial "$FRAMES/trench.json" -o "$WORK/t.obj" -q --dump-layout "$WORK/t.json" --layout "$WORK/t.svg"
+# Each run is checked, and the plate's dump must hold panels, so that a run
+# that wrote nothing cannot pass as a layout without blocked panels.
+"$NURNIE" run imperial "$FRAMES/trench.json" -o "$WORK/t.obj" -q --dump-layout "$WORK/t.json" --layout "$WORK/t.svg" ||
+  fail "the trench run"
 grep -q '"blocked": *true' "$WORK/t.json" && pass "the trench has blocked panels" || fail "no blocked panels in the trench"
-"$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/p.obj" -q --dump-layout "$WORK/p.json"
-grep -q '"blocked": *true' "$WORK/p.json" && fail "a lone plate has blocked panels" || pass "a lone plate has none"
+"$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/p.obj" -q --dump-layout "$WORK/p.json" || fail "the plate run"
+unblocked=$(grep -c '"blocked": *false' "$WORK/p.json")
+if grep -q '"blocked": *true' "$WORK/p.json"; then fail "a lone plate has blocked panels"
+elif [ "$unblocked" -gt 0 ]; then pass "a lone plate has none of its $unblocked sub-panels blocked"
+else fail "the plate's layout has no sub-panels: $(head -c 200 "$WORK/p.json")"; fi
 
 # The SVG draws and labels every node.
+before=$(failures)
 head -c 200 "$WORK/t.svg" | grep -q '<svg' || fail "t.svg is not an SVG"
 for name in floor+x floor-x wall-l wall-r deck-l deck-r; do
   grep -q ">$name" "$WORK/t.svg" || fail "t.svg has no label $name"
 done
-pass "the SVG labels every node"
+pass_since "$before" "the SVG labels every node"
 
 # The same seed gives the same layout, in separate processes.
-"$NURNIE" run imperial "$FRAMES/trench.json" -o "$WORK/t2.obj" -q --dump-layout "$WORK/t2.json" --layout "$WORK/t2.svg"
+"$NURNIE" run imperial "$FRAMES/trench.json" -o "$WORK/t2.obj" -q --dump-layout "$WORK/t2.json" --layout "$WORK/t2.svg" ||
+  fail "the second trench run"
 cmp -s "$WORK/t.json" "$WORK/t2.json" && cmp -s "$WORK/t.svg" "$WORK/t2.svg" && pass "layout is deterministic" ||
   fail "the same seed gave a different layout"
 

@@ -52,8 +52,27 @@ JSON
   --set kitbash_chance=1 --stats-json "$WORK/mine.json" || fail "run with --kitbash"
 grep -q '"kitbash": [1-9]' "$WORK/mine.json" && pass "--kitbash parts are placed" || fail "no user parts placed"
 "$OBJCHECK" "$WORK/mine.obj" > "$WORK/check" 2>&1 || fail "user parts: objcheck: $(head -3 "$WORK/check")"
+# A bare folder: its parts have no tags, so leaving out every tag of the
+# library leaves them alone to place; without the folder the same run places
+# no part at all, so the parts counted are the folder's.
 rm "$WORK/mine/manifest.json"
-"$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/bare.obj" -q --kitbash "$WORK/mine" || fail "a bare folder of OBJs"
+tags=$(grep -o '"tags": *\[[^]]*\]' "$NN_SRC/kitbash/manifest.json" | sed 's/"tags": *//' | grep -o '"[^"]*"' | tr -d '"' |
+  sort -u | paste -sd, -)
+[ "$(printf '%s' "$tags" | tr ',' '\n' | wc -l)" -ge 10 ] || fail "only these tags in the library: $tags"
+only_mine="--set kitbash_exclude=$tags --set kitbash_chance=1"
+# shellcheck disable=SC2086
+"$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/bare.obj" -q --kitbash "$WORK/mine" $only_mine \
+  --stats-json "$WORK/bare.json" || fail "a bare folder of OBJs"
+# shellcheck disable=SC2086
+"$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/none.obj" -q $only_mine --stats-json "$WORK/none.json" ||
+  fail "the run without the folder"
+bare=$(sed -n 's/.*"kitbash": \([0-9]*\).*/\1/p' "$WORK/bare.json")
+if [ "${bare:-0}" -gt 0 ] && [ -s "$WORK/none.json" ] && ! grep -q '"kitbash": [1-9]' "$WORK/none.json"; then
+  pass "a bare folder's parts are placed: $bare, and none without it"
+else
+  fail "bare folder: ${bare:-no} parts placed; without it: $(grep -o '"kitbash": [0-9]*' "$WORK/none.json")"
+fi
+"$OBJCHECK" "$WORK/bare.obj" > "$WORK/check" 2>&1 || fail "bare parts: objcheck: $(head -3 "$WORK/check")"
 
 # Bad parts: the message names the file, exit 2, nothing written.
 printf 'v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n' > "$WORK/mine/bad.obj"
