@@ -1,20 +1,24 @@
 # The command line: help, version, arguments, default output, built-in styles.
 . "$(dirname "$0")/lib.sh"
 
+before=$(failures)
 expect_exit 0 "--help" -- "$NURNIE" --help && {
   for word in "run" "test" "--help" "--version" "-o" "--output" "--seed" "--set" "--precision" \
               "--max-steps" "--max-memory" "--max-faces" "--quiet"; do
     grep -qF -- "$word" "$WORK/out" || fail "--help does not mention $word"
   done
-  pass "--help lists every subcommand and flag"
+  pass_since "$before" "--help lists every subcommand and flag"
 }
-expect_exit 0 "--version" -- "$NURNIE" --version && grep -q '^nurnie [0-9]' "$WORK/out" && pass "--version"
-expect_exit 2 "no arguments" -- "$NURNIE" && pass "no arguments: exit 2"
+expect_exit 0 "--version" -- "$NURNIE" --version && {
+  grep -q '^nurnie [0-9]' "$WORK/out" && pass "--version: $(head -n 1 "$WORK/out")" || fail "--version printed: $(head -c 200 "$WORK/out")"
+}
+expect_exit 2 "no arguments" -- "$NURNIE" && stderr_has "usage: nurnie run" "no arguments" && pass "no arguments: exit 2, the usage"
 expect_exit 2 "unknown command" -- "$NURNIE" frobnicate && stderr_has "unknown command 'frobnicate'" "unknown command" && pass "unknown command"
 expect_exit 2 "run without frame" -- "$NURNIE" run plates && stderr_has "needs a STYLE and a FRAME" "run without frame" && pass "run needs two arguments"
 expect_exit 2 "unknown option" -- "$NURNIE" run plates "$FRAMES/plate.json" --frob && stderr_has "unknown option '--frob'" "unknown option" && pass "unknown option"
 expect_exit 2 "bad seed" -- "$NURNIE" run plates "$FRAMES/plate.json" --seed -3 -o "$WORK/x.obj" && stderr_has "--seed" "bad seed" && pass "bad seed"
-expect_exit 2 "bad precision" -- "$NURNIE" run plates "$FRAMES/plate.json" --precision 12 -o "$WORK/x.obj" && pass "bad precision"
+expect_exit 2 "bad precision" -- "$NURNIE" run plates "$FRAMES/plate.json" --precision 12 -o "$WORK/x.obj" &&
+  stderr_has "--precision: '12' is not an integer from 0 to 9" "bad precision" && one_line "bad precision" && pass "bad precision"
 expect_exit 2 "missing style" -- "$NURNIE" run "$WORK/nope.lua" "$FRAMES/plate.json" -o "$WORK/x.obj" && stderr_has "no such style file" "missing style" && pass "missing style file"
 expect_exit 2 "unknown style name" -- "$NURNIE" run nosuchstyle "$FRAMES/plate.json" -o "$WORK/x.obj" && stderr_has "no such style" "unknown style" && pass "unknown built-in style"
 expect_exit 2 "missing frame" -- "$NURNIE" run plates "$WORK/nope.json" -o "$WORK/x.obj" && stderr_has "nope.json" "missing frame" && pass "missing frame"
@@ -28,7 +32,7 @@ expect_exit 2 "not obj" -- "$NURNIE" run plates "$FRAMES/plate.json" -o "$WORK/x
 
 # Built-in by name and by path give the same bytes.
 mkdir -p "$WORK/by-path"
-"$NURNIE" run "$NN_SRC/scripts/styles/plates.lua" "$FRAMES/trench.json" -o "$WORK/by-path/trench.obj" -q
+"$NURNIE" run "$NN_SRC/scripts/styles/plates.lua" "$FRAMES/trench.json" -o "$WORK/by-path/trench.obj" -q || fail "the run by path"
 cmp -s "$WORK/trench.obj" "$WORK/by-path/trench.obj" && pass "style by name = by path" || fail "style by name differs from by path"
 
 # One object per node, materials per kind, quads kept.

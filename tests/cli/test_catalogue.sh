@@ -36,6 +36,7 @@ resolve() {
 trim() { printf '%s' "$1" | sed 's/^ *//; s/ *$//'; }
 
 n=0
+before=$(failures)
 while IFS= read -r line; do
   case $line in '#'* | '') continue ;; esac
   name=$(trim "$(printf '%s' "$line" | cut -d'|' -f1)")
@@ -70,5 +71,5 @@ while IFS= read -r line; do
   ls -A "$OUT" | cmp -s - "$WORK/listing.orig" || fail "$name: files were written: $(ls -A "$OUT" | tr '\n' ' ')"
 done < "$DATA/catalogue.txt"
 [ "$n" -ge 40 ] || fail "only $n cases in the catalogue"
-pass "$n cases"
+pass_since "$before" "$n cases"
 finish

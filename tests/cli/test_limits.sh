@@ -5,7 +5,7 @@
 . "$(dirname "$0")/lib.sh"
 
 PLATE="$FRAMES/plate.json"
-"$NURNIE" --help > "$WORK/help"
+"$NURNIE" --help > "$WORK/help" || fail "--help"
 for flag in --max-steps --max-memory --max-faces --max-cells --max-panels --max-triangles; do
   grep -q -- "^  $flag .*(default [0-9]*)" "$WORK/help" && pass "--help lists $flag and its default" ||
     fail "--help does not list $flag with a default"
@@ -89,8 +89,10 @@ took=$(( $(date +%s) - start ))
 [ "$took" -le 60 ] && pass "stopped after $took s" || fail "the time limit took $took s to stop the load"
 [ "$(cat "$WORK/keep.obj")" = "earlier" ] || fail "the timed-out load touched the output"
 start=$(date +%s)
-expect_exit 2 "check --max-seconds" -- "$NURNIE" check "$NN_TESTS/data/styles/limits/slow_load.lua" --max-seconds 2 &&
-  grep -qF "time limit of 2 s exceeded" "$WORK/out" "$WORK/err" && pass "nurnie check keeps --max-seconds"
+expect_exit 2 "check --max-seconds" -- "$NURNIE" check "$NN_TESTS/data/styles/limits/slow_load.lua" --max-seconds 2 && {
+  grep -qF "time limit of 2 s exceeded (raise it with --max-seconds)" "$WORK/out" "$WORK/err" &&
+    pass "nurnie check keeps --max-seconds" || fail "check --max-seconds: $(cat "$WORK/out" "$WORK/err" | head -c 300)"
+}
 took=$(( $(date +%s) - start ))
 [ "$took" -le 60 ] && pass "check stopped after $took s" || fail "check took $took s to stop"
 finish

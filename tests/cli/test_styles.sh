@@ -18,6 +18,7 @@ min_panel() { case $1 in steampunk) echo 1.4 ;; borg) echo 0.35 ;; *) echo 0.5 ;
 nomino() { case $1 in steampunk) echo 3 ;; borg) echo 5 ;; *) echo 4 ;; esac; }
 
 # run STYLE FRAME_PATH SEED NAME [objcheck]: the run, the layout, the OBJ.
+# lint: self-reporting
 run() {
   style=$1; frame=$2; seed=$3; name=$4; read_back=${5:-}
   out="$WORK/$name.obj"
@@ -41,8 +42,8 @@ run() {
 
 # Every style on every example frame.
 for style in $STYLES; do
-  ok=1
-  for seed in 1 2; do run "$style" "$FRAMES/plate.json" "$seed" "$style-plate-$seed" objcheck || ok=0; done
+  before=$(failures)
+  for seed in 1 2; do run "$style" "$FRAMES/plate.json" "$seed" "$style-plate-$seed" objcheck; done
   big="trench cube destroyer"
   # Under the sanitizers the plate runs every style's code; the big frames
   # take minutes there, and the plain build runs them all.
@@ -50,29 +51,31 @@ for style in $STYLES; do
   for frame in $big; do
     check=""
     if [ -n "${NURNIE_TEST_FULL:-}" ] || [ "$style-$frame" = imperial-destroyer ]; then check=objcheck; fi
-    run "$style" "$FRAMES/$frame.json" 2 "$style-$frame" $check || ok=0
+    run "$style" "$FRAMES/$frame.json" 2 "$style-$frame" $check
   done
-  [ $ok = 1 ] && pass "$style: runs on every example frame, the layouts hold, the OBJs read back"
+  pass_since "$before" "$style: runs on every example frame, the layouts hold, the OBJs read back"
 done
 
 # Every example frame is exercised above; a new frame must be added here too.
+at_least 4 "example frames" "$FRAMES"/*.json
 for f in "$FRAMES"/*.json; do
   case $(basename "$f" .json) in plate | trench | cube | destroyer) ;; *) fail "frame $f is not tested by test_styles" ;; esac
 done
 
 # The styles differ: what they draw (the kinds of the statistics) and the
 # colours of their MTL.
+before=$(failures)
 kinds() { tr -d '\n' < "$WORK/$1-plate-1-stats.json" | sed 's/.*"kinds": {\([^}]*\)}.*/\1/; s/: [0-9]*//g'; }
 for a in $STYLES; do
   for b in $STYLES; do
     if [ "$a" \< "$b" ] && [ "$(kinds "$a")" = "$(kinds "$b")" ]; then fail "$a and $b draw the same kinds: $(kinds "$a")"; fi
   done
 done
-pass "the styles draw different kinds"
-"$NURNIE" run steampunk "$FRAMES/plate.json" -o "$WORK/s.obj" -q
+pass_since "$before" "the styles draw different kinds"
+"$NURNIE" run steampunk "$FRAMES/plate.json" -o "$WORK/s.obj" -q || fail "steampunk run"
 grep -A1 '^newmtl brass$' "$WORK/s.mtl" | grep -q '^Kd 0.8 0.63 0.27$' && pass "steampunk's brass has its colour" ||
   fail "steampunk's MTL lacks its brass: $(grep -A1 brass "$WORK/s.mtl" | head -2)"
-"$NURNIE" run borg "$FRAMES/plate.json" -o "$WORK/b.obj" -q
+"$NURNIE" run borg "$FRAMES/plate.json" -o "$WORK/b.obj" -q || fail "borg run"
 grep -A1 '^newmtl borg_hull$' "$WORK/b.mtl" | grep -q '^Kd 0.17 0.18 0.18$' && pass "borg's hull is dark" ||
   fail "borg's MTL lacks its dark hull: $(grep -A1 borg_hull "$WORK/b.mtl" | head -2)"
 
@@ -96,6 +99,7 @@ fi
 # A quiet node gets its plates and nothing else (10 triangles a
 # plate, no pattern cells); an engine node gets engine parts, which an
 # untagged one does not.
+before=$(failures)
 cat > "$WORK/tags.json" <<'EOF'
 { "nurnie_frame": 1, "nodes": [
   { "name": "calm", "origin": [0, 0, 0], "u": [1, 0, 0], "v": [0, 0, -1], "size": [40, 24], "tags": ["quiet"] },
@@ -123,9 +127,9 @@ for style in imperial steampunk borg; do
     grep -q '"engine":' "$WORK/u.json" && fail "$style seed $seed: engine parts without the engine tag"
   done
 done
-pass "quiet nodes get plates only, engine nodes engine parts"
+pass_since "$before" "quiet nodes get plates only, engine nodes engine parts"
 # Riveted plates are plates too: steampunk's quiet node is more than bare plates.
-"$NURNIE" run steampunk "$WORK/tags.json" -o "$WORK/t.obj" -q --stats-json "$WORK/t.json"
+"$NURNIE" run steampunk "$WORK/tags.json" -o "$WORK/t.obj" -q --stats-json "$WORK/t.json" || fail "steampunk on tags.json"
 set -- $(node_field "$WORK/t.json" calm)
 [ "$2" -gt $((10 * $1)) ] && pass "steampunk rivets its quiet plates" || fail "steampunk's quiet plates have no rivets"
 finish

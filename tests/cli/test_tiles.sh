@@ -2,6 +2,7 @@
 # job: the same bytes on any thread count, every piece outward, mirror pairs
 # kept; --tile 0 keeps the node whole; a cut into too many tiles is refused.
 . "$(dirname "$0")/lib.sh"
+: "${OBJCHECK:?}"
 
 cat > "$WORK/deck.json" <<'JSON'
 { "nurnie_frame": 1, "symmetry": "x", "nodes": [
@@ -14,9 +15,7 @@ cmp -s "$WORK/a.obj" "$WORK/two/a.obj" && pass "tiles: same bytes on 1 and 2 thr
 names=$(grep '^o ' "$WORK/a.obj" | sed 's/^o //' | sort | tr '\n' ' ')
 want="deck.0.0 deck.0.1 deck.0.2 deck.1.0 deck.1.1 deck.1.2 deck.2.0 deck.2.1 deck.2.2 deck.3.0 deck.3.1 deck.3.2 "
 [ "$names" = "$want" ] && pass "400 x 300 cut into 4 x 3 tiles of 100" || fail "tiles: got $names"
-if [ -n "${OBJCHECK:-}" ]; then
-  "$OBJCHECK" "$WORK/a.obj" > "$WORK/check" 2>&1 && pass "tiles read back, faces outward" || fail "objcheck: $(head -c 300 "$WORK/check")"
-fi
+"$OBJCHECK" "$WORK/a.obj" > "$WORK/check" 2>&1 && pass "tiles read back, faces outward" || fail "objcheck: $(head -c 300 "$WORK/check")"
 "$NURNIE" run plates "$WORK/deck.json" -o "$WORK/c.obj" --tile 0 -q || fail "--tile 0"
 [ "$(grep -c '^o ' "$WORK/c.obj")" -eq 2 ] && pass "--tile 0: the node stays whole (two mirror halves)" || fail "--tile 0 cut the node"
 "$NURNIE" run plates "$WORK/deck.json" -o "$WORK/d.obj" --tile 400 -q || fail "--tile 400"
