@@ -7,6 +7,13 @@ PREFIX    ?= /usr/local
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 DEPS      := cmake make gcc g++ pkg-config liblua5.4-dev libcjson-dev libtinyobjloader-dev check \
              libembree-dev libstb-dev time
+# The tests' one npm package (Debian has none of it): the Khronos glTF
+# validator, at the version tests/tools/package-lock.json pins, installed into
+# tests/tools/node_modules. Node.js and npm are Debian's nodejs and npm unless a
+# node and an npm are already on PATH (they may come from elsewhere, e.g.
+# NodeSource, whose nodejs conflicts with Debian's npm).
+NPM_DIR   := tests/tools
+NPM_STAMP := $(NPM_DIR)/node_modules/.package-lock.json
 DEMO_FRAME ?= trench
 BENCH_MAX ?= 6
 FUZZ_BUILD ?= build-fuzz
@@ -23,16 +30,23 @@ BLENDER_DEPS := blender python3-numpy
 
 all: build
 
-# Installs the Debian packages that are missing, and nothing else.
+# Installs the Debian packages that are missing, then the tests' npm package
+# if it is missing or not the pinned version, and nothing else.
 deps:
 	@missing=""; for p in $(DEPS); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
+	{ command -v node && command -v npm; } >/dev/null 2>&1 || missing="$$missing nodejs npm"; \
 	if [ -n "$$missing" ]; then \
 	  echo "installing:$$missing"; \
 	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; \
 	fi
+	@$(MAKE) -s --no-print-directory $(NPM_STAMP)
+
+# npm ci: exactly what the lock file says (no scripts run), into node_modules.
+$(NPM_STAMP): $(NPM_DIR)/package.json $(NPM_DIR)/package-lock.json
+	cd $(NPM_DIR) && npm ci --ignore-scripts --no-audit --no-fund
 
 deps-blender:
 	$(MAKE) deps DEPS="$(DEPS) $(BLENDER_DEPS)"

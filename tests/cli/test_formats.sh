@@ -1,6 +1,6 @@
 # Output formats: obj, glb and ply by extension or --format, the same mesh in
 # each (counts held against the OBJ's), UVs on every face, the Khronos glTF
-# validator when it is installed, and refusals that write nothing.
+# validator (installed by `make deps`), and refusals that write nothing.
 . "$(dirname "$0")/lib.sh"
 
 # The glb's JSON chunk: its length is the little-endian word at byte 12.
@@ -73,7 +73,10 @@ done
 "$OBJCHECK" "$WORK/pair.obj" --require-uvs >"$WORK/check" 2>&1 && pass "mirror pair: UVs on every face" ||
   fail "mirror pair: objcheck: $(head -5 "$WORK/check")"
 
-# The Khronos validator, when node and the gltf-validator module are here.
+# The Khronos validator, pinned in tests/tools/package.json and installed there
+# by `make deps`: without it this is a failure, not a skip. (It does not know
+# EXT_mesh_gpu_instancing, so of an --instances file it checks all but the
+# instances' transforms.)
 validate() {
   node "$NN_TESTS/tools/gltf_validate.js" "$1" >"$WORK/valid" 2>&1
 }
@@ -83,8 +86,15 @@ if command -v node >/dev/null 2>&1 && { validate "$WORK/pair.glb"; [ $? -ne 3 ];
     if validate "$f"; then pass "gltf-validator $(basename "$(dirname "$f")")/$(basename "$f"): $(head -1 "$WORK/valid")"
     else fail "gltf-validator $f: $(head -5 "$WORK/valid")"; fi
   done
+  # An index past the vertices (the last bytes are the last primitive's last
+  # index) must be an error, or the validator is passing anything.
+  cp "$WORK/pair.glb" "$WORK/bad.glb"
+  printf '\377\377\377\377' | dd of="$WORK/bad.glb" bs=1 seek=$(($(stat -c %s "$WORK/bad.glb") - 4)) conv=notrunc 2>/dev/null
+  validate "$WORK/bad.glb"
+  [ $? -eq 1 ] && grep -q '^error ACCESSOR_INDEX_OOB' "$WORK/valid" && pass "gltf-validator finds a corrupt index" ||
+    fail "gltf-validator on a corrupt index: $(head -3 "$WORK/valid")"
 else
-  echo "skip: gltf-validator not installed (npm install -g gltf-validator)"
+  fail "gltf-validator cannot run: $(head -2 "$WORK/valid" 2>/dev/null || echo 'no node (run make deps)')"
 fi
 
 # --preview renders from what was written, whatever the format.
