@@ -44,3 +44,26 @@ target_link_libraries(nn_objcheck PRIVATE PkgConfig::TINYOBJ)
 # n-ominoes, symmetry, blocked panels along concave seams).
 add_executable(nn_layoutcheck ${CMAKE_CURRENT_SOURCE_DIR}/tools/layoutcheck.c)
 target_link_libraries(nn_layoutcheck PRIVATE nn_core)
+
+# The fuzz corpora, replayed: each libFuzzer harness of tests/fuzz (fuzzed by
+# `make fuzz`, which needs clang) is linked here with a plain main,
+# tests/fuzz/replay.c, and runs every input of its corpus once, in this build
+# and the sanitized one. A broken rule or a crash fails it, and so does a
+# corpus with fewer inputs than are committed (the counts below), so that an
+# emptied or moved corpus does not pass as a clean one. The part harness also
+# takes the refused parts of the kitbash tests (tests/data/kitbash/bad).
+set(NN_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+file(GLOB NN_FUZZ_BAD_PARTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/kitbash/bad/*.obj)
+set(NN_FUZZ_INPUTS_frame ${NN_FUZZ_CORPUS}/frame)
+set(NN_FUZZ_INPUTS_part ${NN_FUZZ_CORPUS}/part ${NN_FUZZ_BAD_PARTS})
+set(NN_FUZZ_INPUTS_style ${NN_FUZZ_CORPUS}/style)
+set(NN_FUZZ_MIN_frame 15)
+set(NN_FUZZ_MIN_part 21)
+set(NN_FUZZ_MIN_style 30)
+foreach(h frame part style)
+  add_executable(replay_${h} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay.c ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${h}.c)
+  target_link_libraries(replay_${h} PRIVATE nn_lua)
+  target_compile_definitions(replay_${h} PRIVATE NN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_test(NAME fuzz/fuzz_${h} COMMAND replay_${h} --min ${NN_FUZZ_MIN_${h}} ${NN_FUZZ_INPUTS_${h}})
+  set_tests_properties(fuzz/fuzz_${h} PROPERTIES LABELS fuzz TIMEOUT 300)
+endforeach()

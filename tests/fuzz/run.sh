@@ -1,6 +1,7 @@
 #!/bin/sh
 # `make fuzz`: runs each libFuzzer harness for SECONDS from its corpus in
-# tests/fuzz/corpus/<harness>/ (read-only; what the fuzzer finds goes to
+# tests/fuzz/corpus/<harness>/ (read-only; `make test` replays these corpora
+# through tests/fuzz/replay.c; what the fuzzer finds goes to
 # BUILD/corpus/<harness>/, crashes to BUILD/artifacts/). Exits 1 when any
 # harness found a crash, a hang or a leak; prints the reproducer's path.
 #
@@ -22,9 +23,11 @@ for h in $HARNESSES; do
   # style harness's own step limit ends a runaway script well within it.
   # a style input is a few --set lines; frames and parts are files
   max_len=8192; [ "$h" = style ] && max_len=600
+  # the part harness starts from the kitbash tests' refused parts too
+  seeds=""; [ "$h" = part ] && seeds="$HERE/../data/kitbash/bad"
   if "$bin" -max_total_time="$SECONDS_EACH" -timeout=25 -rss_limit_mb=3072 -max_len=$max_len -len_control=10 \
       -dict="$HERE/$h.dict" -artifact_prefix="$BUILD/artifacts/$h-" -print_final_stats=1 \
-      "$BUILD/corpus/$h" "$HERE/corpus/$h" >"$BUILD/fuzz_$h.log" 2>&1; then
+      "$BUILD/corpus/$h" "$HERE/corpus/$h" $seeds >"$BUILD/fuzz_$h.log" 2>&1; then
     grep -E "^#[0-9]+.*DONE|stat::number_of_executed_units|stat::peak_rss" "$BUILD/fuzz_$h.log" | tr '\n' ' '
     echo
   else
