@@ -72,8 +72,7 @@ static int bake_main(lua_State *L)
     lua_settop(L, 0);
     nn_open_nurnie(L);
     lua_pop(L, 1);
-    nn_mesh_set_xform(nn_push_new_mesh(L, a->name), y_up());
-    lua_replace(L, 1);
+    nn_mesh_set_xform(nn_push_new_mesh(L, a->name), y_up()); /* at 1 */
     lua_getglobal(L, "require");
     lua_pushliteral(L, "nurnie.bake");
     lua_call(L, 1, 1);

@@ -5,15 +5,16 @@
 # not. Baked into a temporary folder: the tree is never written.
 . "$(dirname "$0")/lib.sh"
 KB="$NN_SRC/kitbash"
-# The library as committed: far fewer would mean a glob that found nothing.
-MIN_PARTS=60
 
 if ! "$NURNIE" bake "$KB/src" "$WORK/kb" >"$WORK/out" 2>"$WORK/err"; then
   fail "bake: $(head -c 400 "$WORK/err")"
   finish
 fi
 
+before=$(failures)
 n=0
+# The library as committed: far fewer would mean a glob that found nothing.
+at_least 60 "part scripts in kitbash/src" "$KB"/src/*.lua
 for src in "$KB"/src/*.lua; do
   part=$(basename "$src" .lua)
   n=$((n + 1))
@@ -26,8 +27,7 @@ for src in "$KB"/src/*.lua; do
     fi
   done
 done
-[ "$n" -ge "$MIN_PARTS" ] && pass "$n part scripts baked" || fail "only $n part scripts in kitbash/src (at least $MIN_PARTS)"
-[ "$FAILS" -eq 0 ] && pass "every part's obj and mtl is its bake"
+pass_since "$before" "all $n part scripts' obj and mtl are their bakes"
 
 # Nothing committed that no script makes, nothing baked that is not committed.
 (cd "$KB/parts" && ls) >"$WORK/committed"
