@@ -44,6 +44,15 @@ else()
   message(WARNING "check not found: the C suites are not built (run `make deps`)")
 endif()
 
+# ctest's timeouts are a backstop against a hang, never a measure: generous,
+# and more so under the sanitizers (a CLI test runs several times slower there,
+# and slower again on a busy machine).
+if(NN_SANITIZE)
+  set(NN_SCRIPT_TIMEOUT 1800)
+else()
+  set(NN_SCRIPT_TIMEOUT 600)
+endif()
+
 # CLI tests: tests/cli/<name>.sh, run against the built program.
 file(GLOB NN_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)
 foreach(script ${NN_CLI_TESTS})
@@ -54,7 +63,7 @@ foreach(script ${NN_CLI_TESTS})
     continue()
   endif()
   add_test(NAME cli/${name} COMMAND sh ${script})
-  set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77
+  set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT ${NN_SCRIPT_TIMEOUT} SKIP_RETURN_CODE 77
     ENVIRONMENT "NURNIE=$<TARGET_FILE:nurnie>;OBJCHECK=$<TARGET_FILE:nn_objcheck>;LAYOUTCHECK=$<TARGET_FILE:nn_layoutcheck>;READBACK=$<TARGET_FILE:nn_readback>;NN_SRC=${CMAKE_SOURCE_DIR};NN_TESTS=${CMAKE_CURRENT_SOURCE_DIR};NN_SANITIZED=${NN_SANITIZE}")
 endforeach()
 
@@ -63,7 +72,7 @@ file(GLOB NN_LUA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_*.
 foreach(script ${NN_LUA_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME lua/${name} COMMAND nurnie test ${script})
-  set_tests_properties(lua/${name} PROPERTIES LABELS lua TIMEOUT 300)
+  set_tests_properties(lua/${name} PROPERTIES LABELS lua TIMEOUT ${NN_SCRIPT_TIMEOUT})
 endforeach()
 
 # nn_objcheck: reads an OBJ back through tinyobjloader (what other tools use) and
@@ -101,5 +110,5 @@ foreach(h frame part style)
   target_link_libraries(replay_${h} PRIVATE nn_lua)
   target_compile_definitions(replay_${h} PRIVATE NN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_test(NAME fuzz/fuzz_${h} COMMAND replay_${h} --min ${NN_FUZZ_MIN_${h}} ${NN_FUZZ_INPUTS_${h}})
-  set_tests_properties(fuzz/fuzz_${h} PROPERTIES LABELS fuzz TIMEOUT 300)
+  set_tests_properties(fuzz/fuzz_${h} PROPERTIES LABELS fuzz TIMEOUT ${NN_SCRIPT_TIMEOUT})
 endforeach()
