@@ -51,13 +51,6 @@ local function warning(rep, fmt, ...)
   rep.warnings[#rep.warnings + 1] = "warning: " .. string.format(fmt, ...)
 end
 
-local function sorted_keys(t)
-  local keys = {}
-  for k in pairs(t) do keys[#keys + 1] = k end
-  table.sort(keys, function(a, b) return tostring(a) < tostring(b) end)
-  return keys
-end
-
 local function one_line(msg)
   return (tostring(msg):gsub("\n.*", ""))
 end
@@ -232,7 +225,7 @@ local function verdict(path, fields)
 end
 
 local function check_table(rep, style, path)
-  for _, k in ipairs(sorted_keys(style)) do
+  for _, k in ipairs(params.sorted_keys(style)) do
     if k ~= "phases" and k ~= "params" then
       local why = verdict(path, { [k] = style[k] })
       if why then problem(rep, "%s", why) end
@@ -249,7 +242,7 @@ local function check_table(rep, style, path)
     end
   end
   if type(style.params) == "table" then
-    for _, k in ipairs(sorted_keys(style.params)) do
+    for _, k in ipairs(params.sorted_keys(style.params)) do
       local why = verdict(path, { params = { [k] = style.params[k] } })
       if why then problem(rep, "%s", why) end
     end
@@ -326,7 +319,7 @@ local function check_reads(rep, style, path, reads, overrides)
   for k in pairs(reads) do if declared[k] ~= nil then candidates[#candidates + 1] = k end end
   for k in pairs(pipeline.params) do if not reads[k] then candidates[#candidates + 1] = k end end
   table.sort(candidates)
-  for _, k in ipairs(sorted_keys(declared)) do
+  for _, k in ipairs(params.sorted_keys(declared)) do
     if not reads[k] and pipeline.params[k] == nil then
       local others = {}
       for _, c in ipairs(candidates) do if c ~= k then others[#others + 1] = c end end
@@ -340,8 +333,8 @@ local function check_reads(rep, style, path, reads, overrides)
       end
     end
   end
-  local names = sorted_keys(declared)
-  for _, k in ipairs(sorted_keys(reads)) do
+  local names = params.sorted_keys(declared)
+  for _, k in ipairs(params.sorted_keys(reads)) do
     if declared[k] == nil and type(k) == "string" then
       local hint = params.closest(k, names)
       if hint then

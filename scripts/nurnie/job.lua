@@ -18,17 +18,8 @@ local function fail(where, fmt, ...)
 end
 
 local function check_keys(style, path)
-  local keys = {}
-  for k in pairs(style) do keys[#keys + 1] = tostring(k) end
-  table.sort(keys)
-  for _, k in ipairs(keys) do
-    local known = false
-    for _, s in ipairs(STYLE_KEYS) do known = known or s == k end
-    if not known then
-      local hint = params.closest(k, STYLE_KEYS)
-      fail(path, "unknown key '%s' in the style table%s", k, hint and (" (did you mean '" .. hint .. "'?)") or "")
-    end
-  end
+  local u = params.unknown_keys(style, STYLE_KEYS)[1]
+  if u then fail(path, "unknown key '%s' in the style table%s", u.key, u.hint) end
 end
 
 local function check_phases(style, path)

@@ -20,8 +20,6 @@ local params = require "nurnie.params"
 local packs = {}
 
 packs.KEYS = { "description", "engine", "name", "parts", "rules", "styles", "version" }
-local KNOWN = {}
-for _, k in ipairs(packs.KEYS) do KNOWN[k] = true end
 
 --- The kinds of shape a rule may rewrite (what nurnie.shape knows how to draw).
 packs.KINDS = { cuboid = true, cylinder = true, cone = true, pyramid = true, wedge = true }
@@ -54,13 +52,6 @@ end
 
 ---------------------------------------------------------------------------
 -- The manifest
-
-local function sorted_keys(t)
-  local keys = {}
-  for k in pairs(t) do keys[#keys + 1] = tostring(k) end
-  table.sort(keys)
-  return keys
-end
 
 local function check_rule(i, rule, add)
   if type(rule) ~= "table" then return add("rules[%d]: must be a table, got %s", i, params.describe(rule)) end
@@ -138,12 +129,7 @@ function packs.problems(name, m, skip)
     add("pack.lua must return a table, got %s", params.describe(m))
     return out
   end
-  for _, k in ipairs(sorted_keys(m)) do
-    if not KNOWN[k] then
-      local hint = params.closest(k, packs.KEYS)
-      add("unknown key '%s' in pack.lua%s", k, hint and (" (did you mean '" .. hint .. "'?)") or "")
-    end
-  end
+  for _, u in ipairs(params.unknown_keys(m, packs.KEYS)) do add("unknown key '%s' in pack.lua%s", u.key, u.hint) end
   for _, key in ipairs { "name", "version", "description" } do
     if type(m[key]) ~= "string" then add("%s: must be a string", key) end
   end

@@ -40,11 +40,31 @@ function params.closest(name, candidates)
   return best
 end
 
-local function sorted_keys(t)
+--- The keys of t in a fixed order (sorted by their text), so that messages
+--- about a table come in the same order on every run.
+function params.sorted_keys(t)
   local keys = {}
   for k in pairs(t) do keys[#keys + 1] = k end
   table.sort(keys, function(a, b) return tostring(a) < tostring(b) end)
   return keys
+end
+local sorted_keys = params.sorted_keys
+
+--- The keys of t that are not among `names`, in sorted order, each as
+--- { key = its text, hint = " (did you mean 'x'?)" or "" }: what a message
+--- about a mistyped field needs.
+function params.unknown_keys(t, names)
+  local known = {}
+  for _, n in ipairs(names) do known[n] = true end
+  local out = {}
+  for _, k in ipairs(sorted_keys(t)) do
+    local key = tostring(k)
+    if not known[key] then
+      local hint = params.closest(key, names)
+      out[#out + 1] = { key = key, hint = hint and (" (did you mean '" .. hint .. "'?)") or "" }
+    end
+  end
+  return out
 end
 
 -- The kind of a parameter value: "number", "boolean", "string" or "list"
