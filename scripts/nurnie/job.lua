@@ -118,13 +118,6 @@ local function merge_params(j, style)
   return merged
 end
 
--- The names the default pipeline gives its phases, for timings.
-local function phase_names()
-  local names = {}
-  for name, fn in pairs(require("nurnie.pipeline").phases) do names[fn] = name end
-  return names
-end
-
 -- With a clock (the engine passes one only when timings are asked for), each
 -- phase's seconds go to ctx.phase_times as {name, seconds}, in run order.
 local function run_phases(ctx, phases, clock)
@@ -132,11 +125,11 @@ local function run_phases(ctx, phases, clock)
     for _, phase in ipairs(phases) do phase(ctx) end
     return
   end
-  local names, times = phase_names(), {}
+  local name, times = require("nurnie.pipeline").name, {}
   for i, phase in ipairs(phases) do
     local t0 = clock()
     phase(ctx)
-    times[#times + 1] = { names[phase] or ("phase " .. i), clock() - t0 }
+    times[#times + 1] = { name(phase) or ("phase " .. i), clock() - t0 }
   end
   ctx.phase_times = times
 end

@@ -1,11 +1,13 @@
 -- nurnie.pipeline: the paper's phases in order, and its parameter values.
--- A style uses `pipeline.default` as it is, or builds its own list from
+-- A style uses `pipeline.default` as it is, or a list made from it with
+-- pipeline.insert and pipeline.without, or builds its own from
 -- `pipeline.phases`, replacing any phase with a function of its own.
 
 local connectors = require "nurnie.connectors"
 local grammar = require "nurnie.grammar"
 local layout = require "nurnie.layout"
 local nurnies = require "nurnie.nurnies"
+local params = require "nurnie.params"
 local paint = require "nurnie.paint"
 local pipes = require "nurnie.pipes"
 local surface = require "nurnie.surface"
@@ -44,6 +46,67 @@ pipeline.default = {
   P.grid, P.pattern, P.subpanels, P.seams, P.engines, P.windows, P.record,
   P.cuboids, P.wedges, P.fill, P.rules, P.pipes, P.connectors, P.paint, P.plates, P.tiles, P.emit,
 }
+
+---------------------------------------------------------------------------
+-- Lists of phases
+
+--- The name of a phase: its key in pipeline.phases (the name --stats times it
+--- under), or nil for a function of a style's own.
+function pipeline.name(phase)
+  for name, fn in pairs(pipeline.phases) do
+    if fn == phase then return name end
+  end
+end
+
+local function names_in(list)
+  local names = {}
+  for _, phase in ipairs(list) do names[#names + 1] = pipeline.name(phase) end
+  return names
+end
+
+-- Where `phase` (a name of pipeline.phases, or a function of the list) stands
+-- in `list`. The error names the caller's line (level 3: the style's call of
+-- insert or without) and, for a mistyped name, the closest one in the list.
+local function position(list, phase, caller)
+  local fn = phase
+  if type(phase) == "string" then
+    fn = pipeline.phases[phase]
+    if not fn then
+      local hint = params.closest(phase, names_in(list))
+      error(string.format("pipeline.%s: no phase '%s'%s", caller, phase,
+        hint and (" (did you mean '" .. hint .. "'?)") or ""), 3)
+    end
+  elseif type(phase) ~= "function" then
+    error(string.format("pipeline.%s: a phase is named by its name in pipeline.phases or is the function itself, "
+      .. "got %s", caller, params.describe(phase)), 3)
+  end
+  for i, f in ipairs(list) do
+    if f == fn then return i end
+  end
+  error(string.format("pipeline.%s: the list has no phase %s", caller,
+    type(phase) == "string" and ("'" .. phase .. "'") or "of that function"), 3)
+end
+
+--- A copy of `list` with `fn` run right after the phase `after` (its name in
+--- pipeline.phases, such as "connectors", or a function of the list); `list`
+--- itself (pipeline.default, usually) is left as it is.
+function pipeline.insert(list, after, fn)
+  local at = position(list, after, "insert")
+  if type(fn) ~= "function" then
+    error("pipeline.insert: the new phase must be a function, got " .. params.describe(fn), 2)
+  end
+  local out = table.move(list, 1, at, 1, {})
+  out[at + 1] = fn
+  return table.move(list, at + 1, #list, at + 2, out)
+end
+
+--- A copy of `list` without the phase `name` (its name in pipeline.phases, or
+--- a function of the list).
+function pipeline.without(list, name)
+  local at = position(list, name, "without")
+  local out = table.move(list, 1, at - 1, 1, {})
+  return table.move(list, at + 1, #list, at, out)
+end
 
 --- The values the pipeline's parameters may take: shares and chances lie in
 --- [0, 1], counts and sizes are not negative. A value outside is refused

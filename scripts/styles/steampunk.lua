@@ -24,8 +24,6 @@ local function metal_by_tag(ctx)
   end
 end
 
-local P = pipeline.phases
-
 return {
   name = "steampunk",
   description = "Victorian machinery: riveted iron plate, boilers, chimneys, gauges, brass and copper pipes",
@@ -76,8 +74,7 @@ return {
     engine = { 0.26, 0.25, 0.24 },
     window = { 0.95, 0.78, 0.42 },
   },
-  phases = {
-    P.grid, P.pattern, P.subpanels, P.seams, P.engines, P.windows, P.record,
-    P.cuboids, P.wedges, P.fill, P.rules, P.pipes, P.connectors, metal_by_tag, P.paint, P.plates, P.tiles, P.emit,
-  },
+  -- The paper's pipeline, with the metals chosen before the paint phase
+  -- (which keeps them) picks the rest.
+  phases = pipeline.insert(pipeline.default, "connectors", metal_by_tag),
 }
