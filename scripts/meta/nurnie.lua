@@ -434,7 +434,7 @@ function PlanarMap:pipe_tree(source_edge, destination_edges, bend_penalty) end
 
 ---A shape that rules rewrite (see nurnie.shape).
 ---@class nurnie.Shape
----@field kind "cuboid"|"cylinder"|"cone"|"pyramid"|"wedge"
+---@field kind "cuboid"|"cylinder"|"cone"|"pyramid"|"wedge"|string a kind of shape (nurnie.kinds)
 ---@field rect nurnie.Rect
 ---@field base number
 ---@field height number
@@ -447,10 +447,24 @@ function PlanarMap:pipe_tree(source_edge, destination_edges, bend_penalty) end
 ---A substitution rule.
 ---@class nurnie.Rule
 ---@field name string a word; "pack.name" in statistics
----@field kind "cuboid"|"cylinder"|"cone"|"pyramid"|"wedge" the kind it rewrites
+---@field kind "cuboid"|"cylinder"|"cone"|"pyramid"|"wedge"|string the kind of shape it rewrites
 ---@field weight? number its chance among the rules that apply (default 1)
 ---@field condition? fun(s: nurnie.Shape, ctx: nurnie.Context): boolean
 ---@field apply fun(s: nurnie.Shape, ctx: nurnie.Context, rng: nurnie.Rng): nurnie.Shape[]
+
+---A row of the registry of nurnie kinds (see nurnie.kinds).
+---@class nurnie.Kind
+---@field name string a word: the `kind` of its nurnies and shapes
+---@field emit fun(mesh: nurnie.Mesh, s: table, base: number, height: number, ctx: nurnie.Context|nil)
+---@field shape? boolean a kind of shape: rules may make it and rewrite it
+---@field rewritten? boolean the rules phase rewrites the placed ones
+---@field fill? boolean fill_primitives may name it
+---@field round? boolean it takes segments
+---@field fields? table<string, string[]> the fields a shape of it must carry, and their values
+---@field material? string the parameter it is painted from, such as "nurnie_material"
+---@field hull? boolean it stands on the hull in place of its plate
+---@field covers_edges? boolean its plate's edges carry no rivets
+---@field stand? fun(n: table, plate: number): number, number where a placed one stands: base, height
 
 ---What a pack's pack.lua returns.
 ---@class nurnie.Pack
@@ -459,6 +473,7 @@ function PlanarMap:pipe_tree(source_edge, destination_edges, bend_penalty) end
 ---@field description string one line
 ---@field engine? string the oldest nurnie it runs on, such as "0.1"
 ---@field rules? nurnie.Rule[]
+---@field kinds? nurnie.Kind[] nurnie kinds, registered when the pack loads
 ---@field parts? string a kitbash folder inside the pack
 ---@field styles? string[] names of the files in the pack's styles/ folder
 

@@ -1,7 +1,7 @@
 -- nurnie.check: `nurnie check PACK_OR_STYLE` — loads a pack or a style in the
 -- sandbox and reports every problem it finds, one line each naming the file,
 -- without generating a ship: missing rule files, bad manifest fields, rules
--- that fail on test shapes, style tables the engine would refuse, packs a
+-- and kinds that fail on test shapes, style tables the engine would refuse, packs a
 -- style cannot load, parameters that nothing reads (a typo, usually: the
 -- closest valid name is given), and a style that fails on a small test frame
 -- run in memory.
@@ -13,6 +13,7 @@
 local nurnie = require "nurnie"
 local grammar = require "nurnie.grammar"
 local job = require "nurnie.job"
+local kinds = require "nurnie.kinds"
 local packs = require "nurnie.packs"
 local params = require "nurnie.params"
 local shape = require "nurnie.shape"
@@ -87,9 +88,7 @@ local function test_shapes(kind)
         local w, d = short * aspect, short
         if r:chance(0.5) then w, d = d, w end
         local u0, v0 = r:range(-4, 4), r:range(-4, 4)
-        local rect = { u0, v0, u0 + w, v0 + d }
-        local s = kind == "wedge" and shape.wedge(rect, 0.12, h, r:pick(shape.SIDES))
-          or shape[kind](rect, 0.12, h)
+        local s = shape.new(kind, { u0, v0, u0 + w, v0 + d }, 0.12, h, kinds.random_fields(kind, r))
         s.depth = r:int(0, 2)
         list[#list + 1] = s
       end
@@ -140,9 +139,10 @@ end
 -- Applies the rule to every test shape its condition takes, over a few seeds.
 local function try_rule(rep, file, rule, ctx)
   local where = string.format("%s: rule '%s'", file, rule.name)
-  if not packs.KINDS[rule.kind] then
-    return problem(rep, "%s: kind: '%s' is not a kind of shape (cuboid, cylinder, cone, pyramid, wedge)",
-      where, tostring(rule.kind))
+  local kind = kinds.get(rule.kind)
+  if not (kind and kind.shape) then
+    return problem(rep, "%s: kind: '%s' is not a kind of shape (%s)", where, tostring(rule.kind),
+      table.concat(shape.KINDS, ", "))
   end
   local taken, spills = 0, false
   for _, s in ipairs(test_shapes(rule.kind)) do
@@ -162,6 +162,20 @@ local function try_rule(rep, file, rule, ctx)
   end
   if taken == 0 then warning(rep, "%s: its condition refuses every test shape: it may never apply", where) end
   if spills then warning(rep, "%s: some shapes it returns reach outside their parent's footprint", where) end
+end
+
+-- Draws every test shape of a kind of shape, as shape.emit and, placed on a
+-- plate, as the emit phase does: it must not fail, and it should draw something.
+local function try_kind(rep, file, row, ctx)
+  local where = string.format("%s: kind '%s'", file, row.name)
+  local mesh = nurnie.mesh("check")
+  for _, s in ipairs(test_shapes(row.name)) do
+    local ok, err = pcall(shape.emit, mesh, shape.copy(s), ctx)
+    if ok then ok, err = pcall(kinds.draw, mesh, shape.copy(s), 0.12, ctx) end
+    if not ok then return problem(rep, "%s: emit fails on %s: %s", where, describe_shape(s), one_line(err)) end
+  end
+  local _, faces = mesh:counts()
+  if faces == 0 then warning(rep, "%s: emit draws nothing on any test shape", where) end
 end
 
 -- The pack's rules together, as the rules phase runs them: the recursion must
@@ -197,7 +211,16 @@ function check.pack(name, folder)
   if m == MISSING then return rep end
   for _, p in ipairs(packs.problems(name, m, function(r) return r == MISSING end)) do problem(rep, "%s: %s", file, p) end
   if type(m) ~= "table" then return rep end
-  local ctx = rule_context()
+  -- Its sound kinds join, so that its rules may make them; each is drawn.
+  local ctx, own = rule_context(), {}
+  for i, row in ipairs(type(m.kinds) == "table" and m.kinds or {}) do
+    if #kinds.problems(row, i) == 0 and pcall(kinds.register, row, "pack '" .. name .. "'") then
+      own[#own + 1] = row
+    end
+  end
+  for _, row in ipairs(own) do
+    if row.shape then try_kind(rep, file, row, ctx) end
+  end
   local rules = type(m.rules) == "table" and m.rules or {}
   for _, rule in ipairs(rules) do
     if rule ~= MISSING and type(rule) == "table" and type(rule.apply) == "function" and type(rule.name) == "string" then

@@ -10,6 +10,7 @@
 -- rule_depth is reached; what remains is drawn.
 
 local nurnie = require "nurnie"
+local kinds = require "nurnie.kinds"
 local packs = require "nurnie.packs"
 local params = require "nurnie.params"
 local shape = require "nurnie.shape"
@@ -91,34 +92,32 @@ function grammar.rewrite(s, ctx, rng, out)
   return out
 end
 
--- Cuboids with a wedge against them stay as they are: the wedge is lined up
--- with the face the rules would change.
-local function carries_wedge(side)
+-- Nurnies that another leans against (a cuboid with a wedge) stay as they
+-- are: the wedge is lined up with the face the rules would change.
+local function leaned_on(side)
   local held = {}
   for _, panel in ipairs(side.panels) do
     local n = panel.nurnie
-    if n and n.kind == "wedge" then held[n.against] = true end
+    if n and n.against then held[n.against] = true end
   end
   return held
 end
 
-local REWRITTEN = { cuboid = true, cylinder = true }
-
---- Phase: every cuboid and cylinder nurnie is rewritten by the style's rules;
---- the shapes that result go to panel.shapes.
+--- Phase: every nurnie of a kind the rules rewrite (nurnie.kinds: cuboids and
+--- cylinders) is rewritten by the style's rules, from where it stands; the
+--- shapes that result go to panel.shapes.
 function grammar.phase(ctx)
   local rng = ctx:stream("rules")
   ctx.rule_counts = ctx.rule_counts or {}
   if #ctx.rules == 0 then return end
+  local plate = ctx.params.plate_depth
   for _, side in ipairs(ctx.sides) do
-    local held = carries_wedge(side)
+    local held = leaned_on(side)
     for _, panel in ipairs(side.panels) do
       local n = panel.nurnie
-      if n and REWRITTEN[n.kind] and not held[panel] then
-        local base = n.kind == "cuboid" and 0 or ctx.params.plate_depth
-        local s = shape[n.kind](n.rect, base, n.height)
-        s.depth = 0
-        panel.shapes = grammar.rewrite(s, ctx, rng, {})
+      if n and kinds.of(n).rewritten and not held[panel] then
+        local base, height = kinds.stand(n, plate)
+        panel.shapes = grammar.rewrite(shape.new(n.kind, n.rect, base, height), ctx, rng, {})
       end
     end
   end

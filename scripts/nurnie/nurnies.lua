@@ -9,11 +9,11 @@
 local nurnie = require "nurnie"
 local shape = require "nurnie.shape"
 local connectors = require "nurnie.connectors"
+local kinds = require "nurnie.kinds"
+local params = require "nurnie.params"
 local pipes = require "nurnie.pipes"
 
 local nurnies = {}
-
-local PRIMITIVES = { cylinder = true, pyramid = true, cone = true }
 
 -- The phases run for every sub-panel of a ship, so the loops over panels
 -- count up rather than call ipairs, and rects {u0, v0, u1, v1} are measured
@@ -129,17 +129,20 @@ local function fill_primitive(p, panel, rect, rng, kinds)
 end
 
 --- The primitives of fill_primitives ("cylinder, pyramid, cone"; a name may
---- repeat, to make it likelier).
+--- repeat, to make it likelier): kinds whose row says `fill`.
 function nurnies.primitives(p)
-  local kinds = {}
+  local list, fill = {}, kinds.names("fill")
   for k in p.fill_primitives:gmatch("[^,%s]+") do
-    if not PRIMITIVES[k] then
-      error(string.format("fill_primitives: '%s' is not one of cylinder, pyramid, cone", k), 0)
+    local kind = kinds.get(k)
+    if not (kind and kind.fill) then
+      local hint = params.closest(k, fill)
+      error(string.format("fill_primitives: '%s' is not one of %s%s (a pack's kinds join when the style lists "
+        .. "the pack)", k, table.concat(fill, ", "), hint and (": did you mean '" .. hint .. "'?") or ""), 0)
     end
-    kinds[#kinds + 1] = k
+    list[#list + 1] = k
   end
-  if #kinds == 0 then error("fill_primitives: names no primitive (cylinder, pyramid, cone)", 0) end
-  return kinds
+  if #list == 0 then error("fill_primitives: names no primitive (" .. table.concat(fill, ", ") .. ")", 0) end
+  return list
 end
 
 --- Whether a part carries the tag.
@@ -183,7 +186,7 @@ function nurnies.footprint(p, r)
 end
 
 --- Phase: every remaining unblocked sub-panel gets a primitive (one of
---- fill_primitives: cylinder, pyramid, cone) or, with probability
+--- fill_primitives: cylinder, pyramid, cone, or a kind of a pack) or, with probability
 --- kitbash_chance, a kitbash part; parts on panels more than twice as long as
 --- wide go in a row of copies.
 function nurnies.fill(ctx)
@@ -193,7 +196,7 @@ function nurnies.fill(ctx)
   if p.kitbash_chance > 0 then
     for i, name in ipairs(nurnies.parts(p)) do parts[i] = nurnie.part(name) end
   end
-  local kinds, room, kitbash = nurnies.primitives(p), clearance(p), #parts > 0
+  local primitives, room, kitbash = nurnies.primitives(p), clearance(p), #parts > 0
   for _, side in ipairs(ctx.sides) do
     local panels = side.panels
     for i = 1, #panels do
@@ -201,60 +204,25 @@ function nurnies.fill(ctx)
       if free(panel) then
         local rect = inset(panel.rect, room) -- its footprint (nurnies.footprint)
         if kitbash and rng:chance(p.kitbash_chance) then fill_part(p, panel, rect, rng, parts)
-        else fill_primitive(p, panel, rect, rng, kinds) end
+        else fill_primitive(p, panel, rect, rng, primitives) end
       end
     end
   end
 end
 
--- Rows of windows across a panel, running along its level axis: each row a
--- sill with mullions standing on it; the dark gaps between them are the
--- windows, their glass in window_material.
-local function windows(mesh, n, base, frame, p)
-  local a = n.axis                       -- 1: rows run along u, 2: along v
-  local r = n.rect
-  local l0, l1, c0, c1 = r[a], r[a + 2], r[3 - a], r[5 - a]
-  local nrows = math.max(1, math.floor((c1 - c0) / p.window_rows))
-  local count = math.max(1, math.floor((l1 - l0) / p.window_pitch))
-  local mull = 0.3 * (l1 - l0) / count
-  local function box(la, lb, ca, cb, h0, h, mat)
-    local q = a == 1 and { la, ca, lb, cb } or { ca, la, cb, lb }
-    mesh:cuboid(q, h, { base = h0, material = mat })
-  end
-  for k = 0, nrows - 1 do
-    local pitch = (c1 - c0) / nrows
-    local ca, cb = c0 + (k + 0.3) * pitch, c0 + (k + 0.7) * pitch
-    box(l0, l1, ca, cb, base, 0.06, frame)
-    box(l0, l1, ca + 0.02 * pitch, cb - 0.02 * pitch, base + 0.06, 0.02, p.window_material)
-    for j = 0, count do
-      local x = l0 + j * ((l1 - l0 - mull) / count)
-      box(x, x + mull, ca, cb, base + 0.06, n.height, frame)
-    end
-  end
-end
-
-local function emit(mesh, n, base, panel, p)
-  local m = n.material
-  if n.kind == "cuboid" then mesh:cuboid(n.rect, n.height, { material = m })
-  elseif n.kind == "wedge" then mesh:wedge(n.rect, n.height - base, n.high, { base = base, material = m })
-  elseif n.kind == "kitbash" then
-    for _, r in ipairs(n.copies) do mesh:part(n.part, r, n.height, { base = base, material = m }) end
-  elseif n.kind == "windows" then windows(mesh, n, base, panel.material, p)
-  else mesh[n.kind](mesh, n.rect, n.height, { base = base, material = m }) end
-end
-
 --- Phase: the geometry of every nurnie — the shapes the rules made of it, if
---- any — and of the connectors and pipes. A cuboid stands on the hull in place of its
---- plate; a wedge rises from its plate to the cuboid's top; the rest stand on
---- their plates.
+--- any — and of the connectors and pipes. Each stands where its kind says
+--- (nurnie.kinds): a cuboid on the hull in place of its plate, a wedge rising
+--- from its plate to the cuboid's top, the rest on their plates.
 function nurnies.emit(ctx)
-  local p = ctx.params
+  local plate = ctx.params.plate_depth
   for _, side in ipairs(ctx.sides) do
+    local mesh = side.mesh
     for _, panel in ipairs(side.panels) do
       if panel.shapes then
-        for _, s in ipairs(panel.shapes) do shape.emit(side.mesh, s) end
+        for _, s in ipairs(panel.shapes) do shape.emit(mesh, s, ctx) end
       elseif panel.nurnie then
-        emit(side.mesh, panel.nurnie, p.plate_depth, panel, p)
+        kinds.draw(mesh, panel.nurnie, plate, ctx)
       end
     end
   end

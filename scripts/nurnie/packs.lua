@@ -1,5 +1,5 @@
 -- nurnie.packs: rule packs, the unit of sharing — their manifests (pack.lua),
--- what they provide (rules, kitbash parts, styles), the engine version they
+-- what they provide (rules, nurnie kinds, kitbash parts, styles), the engine version they
 -- need, and what the command line asks of them (`nurnie packs`, `nurnie styles`,
 -- the parts and files of a run).
 --
@@ -8,6 +8,7 @@
 --   { name = "mypack", version = "1.0.0", description = "one line",
 --     engine = "0.1",                       -- optional: the oldest nurnie it runs on
 --     rules = { require "mypack.fins" },    -- optional: substitution rules
+--     kinds = { require "mypack.antenna" }, -- optional: nurnie kinds (nurnie.kinds)
 --     parts = "parts",                      -- optional: a kitbash folder in the pack
 --     styles = { "finned" } }               -- optional: styles/finned.lua in the pack
 --
@@ -15,14 +16,12 @@
 -- hands their names in; everything read from a manifest is checked here.
 
 local nurnie = require "nurnie"
+local kinds = require "nurnie.kinds"
 local params = require "nurnie.params"
 
 local packs = {}
 
-packs.KEYS = { "description", "engine", "name", "parts", "rules", "styles", "version" }
-
---- The kinds of shape a rule may rewrite (what nurnie.shape knows how to draw).
-packs.KINDS = { cuboid = true, cylinder = true, cone = true, pyramid = true, wedge = true }
+packs.KEYS = { "description", "engine", "kinds", "name", "parts", "rules", "styles", "version" }
 
 ---------------------------------------------------------------------------
 -- Versions
@@ -77,6 +76,24 @@ local function check_rules(m, add, skip)
     if not (skip and skip(rule)) and check_rule(i, rule, add) then
       if seen[rule.name] then add("two rules are named '%s'", rule.name) end
       seen[rule.name] = true
+    end
+  end
+end
+
+-- The pack's kinds: each row as nurnie.kinds checks it, no two of a name, and
+-- none of a name another source (the engine, a pack loaded before) registered.
+local function check_kinds(m, add)
+  if m.kinds == nil then return end
+  if type(m.kinds) ~= "table" then return add("kinds: must be a list of kinds, got %s", params.describe(m.kinds)) end
+  local seen = {}
+  for i, row in ipairs(m.kinds) do
+    local problems = kinds.problems(row, i)
+    for _, p in ipairs(problems) do add("%s", p) end
+    if #problems == 0 then
+      if seen[row.name] then add("two kinds are named '%s'", row.name) end
+      seen[row.name] = true
+      local clash = kinds.clash(row)
+      if clash then add("%s", clash) end
     end
   end
 end
@@ -142,6 +159,7 @@ function packs.problems(name, m, skip)
   end
   check_engine(m, add)
   check_rules(m, add, skip)
+  check_kinds(m, add)
   check_provides(m, add)
   return out
 end
@@ -153,11 +171,18 @@ function packs.check(name, m)
   return m
 end
 
---- The checked manifest of the pack `name`, found on the require path.
+--- Adds the kinds of a checked manifest to the registry (again: nothing).
+function packs.register_kinds(name, m)
+  for _, row in ipairs(m.kinds or {}) do kinds.register(row, string.format("pack '%s'", name)) end
+end
+
+--- The checked manifest of the pack `name`, found on the require path; its
+--- kinds join the registry.
 function packs.load(name)
   local ok, m = pcall(require, name .. ".pack")
   if not ok then error(string.format("pack '%s': %s", name, tostring(m)), 0) end
-  return packs.check(name, m)
+  packs.register_kinds(name, packs.check(name, m))
+  return m
 end
 
 --- The pack and rule named by an entry of a style's `packs` list: "core" or

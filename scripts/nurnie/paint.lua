@@ -8,7 +8,10 @@
 -- is a decision like any other phase's, left in ctx before anything is drawn:
 -- `panel.material` (and a pattern cell's `cell.material`) for the plate, `panel.nurnie.material` (and that of the
 -- shapes the rules made of it) for the nurnie, `run.material` for a pipe. A
--- material already chosen (by an earlier phase of the style) is kept.
+-- material already chosen (by an earlier phase of the style) is kept. Which
+-- parameter a nurnie is painted from is its kind's (nurnie.kinds: `material`).
+
+local kinds = require "nurnie.kinds"
 
 local paint = {}
 
@@ -26,14 +29,43 @@ local function pick(rng, list)
   return list[rng:int(1, #list)]
 end
 
--- Per cell, one choice from each list (cells are shared by both sides of a
--- pair, so a pair's materials mirror).
-local function by_cell(ctx, rng, lists)
+-- The parameters things are painted from: the plates' first, then each
+-- kind's, in the order the kinds were registered (so the draws of the
+-- built-in ones come first, whatever a pack adds).
+local function material_keys()
+  local keys, seen = { "plate_material" }, { plate_material = true }
+  for _, kind in ipairs(kinds.list) do
+    local key = kind.material
+    if key and not seen[key] then
+      seen[key] = true
+      keys[#keys + 1] = key
+    end
+  end
+  return keys
+end
+
+-- The names of each material parameter; one a pack's kind reads that the
+-- style lacks names none (each thing in its kind's name).
+local function material_lists(p, keys)
+  local lists = {}
+  for i, key in ipairs(keys) do
+    local text = p[key] or ""
+    if type(text) ~= "string" then
+      error(string.format("paint: params.%s must be material names, got %s", key, type(text)), 0)
+    end
+    lists[i] = paint.names(text)
+  end
+  return lists
+end
+
+-- Per cell, one choice from each list, in the order of the keys (cells are
+-- shared by both sides of a pair, so a pair's materials mirror).
+local function by_cell(ctx, rng, keys, lists)
   local out = {}
   for _, cell in ipairs(ctx.cells) do
-    out[cell] = {
-      plate = pick(rng, lists.plate), nurnie = pick(rng, lists.nurnie), part = pick(rng, lists.part),
-    }
+    local c = {}
+    for i, key in ipairs(keys) do c[key] = pick(rng, lists[i]) end
+    out[cell] = c
   end
   return out
 end
@@ -47,20 +79,21 @@ end
 --- Phase: a material for every plate, nurnie, pipe and connector.
 function paint.phase(ctx)
   local p, rng = ctx.params, ctx:stream("paint")
-  local cells = by_cell(ctx, rng, {
-    plate = paint.names(p.plate_material), nurnie = paint.names(p.nurnie_material),
-    part = paint.names(p.kitbash_material),
-  })
+  local keys = material_keys()
+  local cells = by_cell(ctx, rng, keys, material_lists(p, keys))
   local pipe = paint.names(p.pipe_material)
   for _, cell in ipairs(ctx.cells) do
-    if cell.pattern then cell.material = cell.material or cells[cell].plate end
+    if cell.pattern then cell.material = cell.material or cells[cell].plate_material end
   end
   for _, side in ipairs(ctx.sides) do
     for _, panel in ipairs(side.panels) do
       local c = cells[panel.cell]
-      panel.material = panel.material or c.plate
+      panel.material = panel.material or c.plate_material
       local n = panel.nurnie
-      if n and n.kind ~= "windows" then paint_nurnie(panel, n.kind == "kitbash" and c.part or c.nurnie) end
+      local key = n and kinds.of(n).material
+      -- A kind painted like its plate (window rows' frames) takes the plate's
+      -- own material, which an earlier phase may have chosen.
+      if key then paint_nurnie(panel, key == "plate_material" and panel.material or c[key]) end
     end
     for _, run in ipairs(side.pipes or {}) do run.material = run.material or pick(rng, pipe) end
   end

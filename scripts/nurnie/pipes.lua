@@ -24,7 +24,8 @@ local function exclude_pattern_joins(map, first, cells)
 end
 
 -- The map's input: every sub-panel, then every pattern cell (pipes may run
--- along them too), and the exclusions between cuboids and their wedges.
+-- along them too), and the exclusions between cuboids and the wedges that
+-- lean against them (`against`).
 local function build_map(ctx, side)
   local rects, index, cells = {}, {}, {}
   for _, panel in ipairs(side.panels) do
@@ -38,7 +39,7 @@ local function build_map(ctx, side)
   local map = nurnie.planar_map(rects)
   for _, panel in ipairs(side.panels) do
     local n = panel.nurnie
-    if n and n.kind == "wedge" then map:exclude_between(index[panel], index[n.against]) end
+    if n and n.against then map:exclude_between(index[panel], index[n.against]) end
   end
   exclude_pattern_joins(map, #side.panels + 1, cells)
   return map

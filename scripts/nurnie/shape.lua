@@ -3,12 +3,13 @@
 --
 -- A shape is a plain table in node-local coordinates:
 --
---   { kind = "cuboid" | "cylinder" | "cone" | "pyramid" | "wedge",
+--   { kind = "cuboid" | "cylinder" | "cone" | "pyramid" | "wedge" | ...,
+--                                -- a kind of shape (nurnie.kinds: shape = true)
 --     rect = {u0, v0, u1, v1},   -- the plan footprint
 --     base = h0, height = h,     -- it stands from h0 up to h0 + h
 --     depth = 0,                 -- rule generations above it (0: placed by a phase)
 --     material = nil | name,     -- nil: named after its kind
---     high = "u0" | "u1" | "v0" | "v1",  -- wedges only: the tall side
+--     high = "u0" | "u1" | "v0" | "v1",  -- wedges only: the tall side (a kind's `fields`)
 --     segments = nil | int,      -- round kinds only
 --     final = nil | true }       -- set by rules on blocks that others stand on:
 --                                -- no rule rewrites a final shape
@@ -16,15 +17,15 @@
 -- Rectangles are {u0, v0, u1, v1} with u0 < u1 and v0 < v1; every helper
 -- returns new tables and never changes its arguments.
 
+local kinds = require "nurnie.kinds"
+local params = require "nurnie.params"
+
 local shape = {}
 
-shape.KINDS = { "cuboid", "cylinder", "cone", "pyramid", "wedge" }
-shape.SIDES = { "u0", "u1", "v0", "v1" }
-
-local KIND = {}
-for _, k in ipairs(shape.KINDS) do KIND[k] = true end
-local SIDE = {}
-for _, k in ipairs(shape.SIDES) do SIDE[k] = true end
+--- The kinds of shape, as the registry lists them (a pack's join them), and a
+--- wedge's sides.
+shape.KINDS = kinds.SHAPES
+shape.SIDES = kinds.get("wedge").fields.high
 
 ---------------------------------------------------------------------------
 -- Rectangles
@@ -145,6 +146,9 @@ local function make(kind, rect, base, height, extra)
   return merge(s, extra)
 end
 
+--- A shape of any kind at depth 0; shape.cuboid and the rest name theirs.
+shape.new = make
+
 function shape.cuboid(rect, base, height, extra) return make("cuboid", rect, base, height, extra) end
 function shape.cylinder(rect, base, height, extra) return make("cylinder", rect, base, height, extra) end
 function shape.cone(rect, base, height, extra) return make("cone", rect, base, height, extra) end
@@ -183,10 +187,34 @@ function shape.top(s) return s.base + s.height end
 
 local function finite(x) return type(x) == "number" and x == x and x > -math.huge and x < math.huge end
 
+local function one_of(values)
+  if #values == 1 then return values[1] end
+  return table.concat(values, ", ", 1, #values - 1) .. " or " .. values[#values]
+end
+
+local function member(values, v)
+  for _, x in ipairs(values) do
+    if x == v then return true end
+  end
+  return false
+end
+
+-- The fields its kind asks of a shape (a wedge's high side), or what is wrong.
+local function check_fields(s, kind)
+  local fields = kind.fields or {}
+  for _, f in ipairs(params.sorted_keys(fields)) do
+    if not member(fields[f], s[f]) then return nil, string.format("%s: %s must be %s", s.kind, f, one_of(fields[f])) end
+  end
+  return true
+end
+
 --- true, or nil and what is wrong with `s`.
 function shape.check(s)
   if type(s) ~= "table" then return nil, "a shape is a table" end
-  if not KIND[s.kind] then return nil, "unknown kind " .. tostring(s.kind) end
+  local kind = kinds.get(s.kind)
+  if not (kind and kind.shape) then
+    return nil, string.format("'%s' is not a kind of shape (%s)", tostring(s.kind), table.concat(shape.KINDS, ", "))
+  end
   local r = s.rect
   if type(r) ~= "table" then return nil, s.kind .. ": no rect" end
   for i = 1, 4 do
@@ -197,9 +225,15 @@ function shape.check(s)
   if not (finite(s.height) and s.height > 0) then return nil, s.kind .. ": height must be > 0" end
   if math.type(s.depth) ~= "integer" or s.depth < 0 then return nil, s.kind .. ": depth must be an integer >= 0" end
   if s.material ~= nil and type(s.material) ~= "string" then return nil, s.kind .. ": material must be a string" end
-  if s.kind == "wedge" and not SIDE[s.high] then return nil, "wedge: high must be u0, u1, v0 or v1" end
-  if s.segments ~= nil and (math.type(s.segments) ~= "integer" or s.segments < 3 or s.segments > 256) then
-    return nil, s.kind .. ": segments must be an integer from 3 to 256"
+  local ok, why = check_fields(s, kind)
+  if not ok then return nil, why end
+  if s.segments ~= nil then
+    if not kind.round then
+      return nil, string.format("%s: segments: only a round kind (%s) takes them", s.kind, one_of(kinds.names("round")))
+    end
+    if math.type(s.segments) ~= "integer" or s.segments < 3 or s.segments > 256 then
+      return nil, s.kind .. ": segments must be an integer from 3 to 256"
+    end
   end
   return true
 end
@@ -236,24 +270,20 @@ function shape.serialise_list(list)
   return table.concat(lines, "\n")
 end
 
---- Draws `s` into `mesh` (a nurnie.Mesh).
-function shape.emit(mesh, s)
-  local opts = { base = s.base, material = s.material }
-  local kind = s.kind
-  if kind == "cuboid" then mesh:cuboid(s.rect, s.height, opts)
-  elseif kind == "pyramid" then mesh:pyramid(s.rect, s.height, opts)
-  elseif kind == "wedge" then mesh:wedge(s.rect, s.height, s.high, opts)
-  elseif kind == "cylinder" or kind == "cone" then
-    opts.segments = s.segments
-    mesh[kind](mesh, s.rect, s.height, opts)
-  else
-    error("shape.emit: unknown kind " .. tostring(kind), 2)
+--- Draws `s` into `mesh` (a nurnie.Mesh), as its kind's row says; `ctx`, the
+--- job's context, is handed on to the kind (optional).
+function shape.emit(mesh, s, ctx)
+  local kind = kinds.get(s.kind)
+  if not (kind and kind.shape) then
+    error(string.format("shape.emit: '%s' is not a kind of shape (%s)", tostring(s.kind),
+      table.concat(shape.KINDS, ", ")), 2)
   end
+  kind.emit(mesh, s, s.base, s.height, ctx)
 end
 
 --- Draws every shape of a list.
-function shape.emit_all(mesh, list)
-  for _, s in ipairs(list) do shape.emit(mesh, s) end
+function shape.emit_all(mesh, list, ctx)
+  for _, s in ipairs(list) do shape.emit(mesh, s, ctx) end
 end
 
 return shape

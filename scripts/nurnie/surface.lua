@@ -1,6 +1,8 @@
 -- nurnie.surface: the hull itself — a bevelled plate on every sub-panel, so that
 -- the panel lines of the layout show on the ship.
 
+local kinds = require "nurnie.kinds"
+
 local surface = {}
 
 -- Rivets along the four edges of a plate's flat top, rivet_spacing apart,
@@ -24,20 +26,19 @@ local function rivets(mesh, r, p)
 end
 
 -- A plate carries rivets when nothing covers its edges (a cuboid, a wedge or
--- window rows do; what fill places keeps clear of them).
-local COVERS_EDGES = { cuboid = true, wedge = true, windows = true }
+-- window rows do, as their kinds say; what fill places keeps clear of them).
 local function riveted(panel)
-  return not panel.nurnie or not COVERS_EDGES[panel.nurnie.kind]
+  return not panel.nurnie or not kinds.of(panel.nurnie).covers_edges
 end
 
---- Phase: a plate per sub-panel (but where a cuboid stands in its place, unless
---- pipes squeezed it) and per pattern cell, on every side of the job; with
+--- Phase: a plate per sub-panel (but where a nurnie stands on the hull in its
+--- place, as a cuboid does, unless pipes squeezed it) and per pattern cell, on every side of the job; with
 --- rivet_spacing > 0, rows of rivets round the plates nothing covers.
 function surface.plates(ctx)
   local p = ctx.params
   for _, side in ipairs(ctx.sides) do
     for _, panel in ipairs(side.panels) do
-      local covered = panel.nurnie and panel.nurnie.kind == "cuboid" and not panel.squeezed
+      local covered = panel.nurnie and kinds.of(panel.nurnie).hull and not panel.squeezed
       local plate = { inset = p.plate_inset, depth = p.plate_depth, material = panel.material }
       if not covered then side.mesh:plate(panel.rect, plate) end
       if p.rivet_spacing > 0 and riveted(panel) then rivets(side.mesh, panel.rect, p) end

@@ -2,8 +2,8 @@
 -- every cell gets a bevelled hull plate (the panel lines show between them), and
 -- a share of the cells carry a primitive. Mirror partners get the mirror image.
 
-local KINDS = { "cuboid", "cylinder", "cone", "pyramid", "wedge" }
-local SIDES = { "u0", "u1", "v0", "v1" }
+local kinds = require "nurnie.kinds"
+local shape = require "nurnie.shape"
 
 -- Cells as square as the node allows, fitting it exactly.
 local function cells(ctx)
@@ -37,18 +37,17 @@ local function shrink(r, f)
   return { r[1] + mu, r[2] + mv, r[3] - mu, r[4] - mv }
 end
 
+-- A primitive of any kind of shape, with what its kind needs drawn at random
+-- too (a wedge's high side).
 local function primitives(ctx)
   local p, rng = ctx.params, ctx.rng
   for _, cell in ipairs(ctx.cells) do
     if rng:chance(p.primitive_chance) then
-      local kind, r = rng:pick(KINDS), shrink(cell, rng:range(0.1, 0.25))
-      local h, opts = rng:range(p.height), { base = p.depth }
-      if kind == "wedge" then
-        local side = rng:pick(SIDES)
-        each_mesh(ctx, function(mesh) mesh:wedge(r, h, side, opts) end)
-      else
-        each_mesh(ctx, function(mesh) mesh[kind](mesh, r, h, opts) end)
-      end
+      local kind = rng:pick(shape.KINDS)
+      local r = shrink(cell, rng:range(0.1, 0.25))
+      local h = rng:range(p.height)
+      local s = shape.new(kind, r, p.depth, h, kinds.random_fields(kind, rng))
+      each_mesh(ctx, function(mesh) shape.emit(mesh, s) end)
     end
   end
 end

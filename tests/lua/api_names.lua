@@ -36,7 +36,7 @@ local names = nurnie.parts()
 assert(#names > 0 and nurnie.part(names[1]), "no kitbash part to look at")
 
 -- The modules of scripts/nurnie a style or a pack uses, and what they export.
-local MODULES = { "pipeline", "shape", "nomino", "params", "grammar", "packs", "testing", "layout", "nurnies",
+local MODULES = { "pipeline", "shape", "kinds", "nomino", "params", "grammar", "packs", "testing", "layout", "nurnies",
                   "pipes", "connectors", "surface", "tiles" }
 for _, extra in ipairs { "tags", "paint" } do
   if pcall(require, "nurnie." .. extra) then MODULES[#MODULES + 1] = extra end
