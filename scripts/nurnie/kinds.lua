@@ -129,7 +129,9 @@ local function check_fields(fields, add)
     local values = fields[f]
     local ok = type(f) == "string" and type(values) == "table" and #values > 0
     for _, v in ipairs(ok and values or {}) do ok = ok and type(v) == "string" end
-    if not ok then return add("fields: must map each field's name to the list of its values, as { high = { \"u0\", \"u1\" } }") end
+    if not ok then
+      return add("fields: must map each field's name to the list of its values, as { high = { \"u0\", \"u1\" } }")
+    end
   end
 end
 
@@ -165,7 +167,7 @@ function kinds.problems(row, i)
     for _, k in ipairs { "rewritten", "fill", "fields" } do
       if row[k] then add("%s: only a kind of shape (shape = true) may have it", k) end
     end
-  elseif row.fill and row.fields and next(row.fields) then
+  elseif row.fill and type(row.fields) == "table" and next(row.fields) then
     add("fill: fill places a kind without fields; this one needs %s", table.concat(params.sorted_keys(row.fields), ", "))
   end
   return out

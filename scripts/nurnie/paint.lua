@@ -12,6 +12,7 @@
 -- parameter a nurnie is painted from is its kind's (nurnie.kinds: `material`).
 
 local kinds = require "nurnie.kinds"
+local params = require "nurnie.params"
 
 local paint = {}
 
@@ -30,8 +31,9 @@ local function pick(rng, list)
 end
 
 -- The parameters things are painted from: the plates' first, then each
--- kind's, in the order the kinds were registered (so the draws of the
--- built-in ones come first, whatever a pack adds).
+-- kind's, in the order the kinds were registered. A pack's kind painted from
+-- a parameter of its own shifts the draws only when that parameter names
+-- more than one material (pick draws nothing for one).
 local function material_keys()
   local keys, seen = { "plate_material" }, { plate_material = true }
   for _, kind in ipairs(kinds.list) do
@@ -51,7 +53,7 @@ local function material_lists(p, keys)
   for i, key in ipairs(keys) do
     local text = p[key] or ""
     if type(text) ~= "string" then
-      error(string.format("paint: params.%s must be material names, got %s", key, type(text)), 0)
+      error(string.format("paint: params.%s must be material names, got %s", key, params.describe(text)), 0)
     end
     lists[i] = paint.names(text)
   end
