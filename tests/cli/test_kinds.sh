@@ -38,6 +38,27 @@ awk '/^-- antenna\/antenna.lua$/ {on = 1; next} on && /^```$/ {exit} on' "$NN_SR
 sed -n '/^local shape/,$p' "$PACKS/antenna/antenna.lua" | cmp -s - "$WORK/doc.lua" &&
   pass "docs/styles.md shows the antenna kind as the pack has it" || fail "docs/styles.md's antenna.lua differs from the pack's"
 
+# docs/styles.md's table of the built-in kinds is the registry's.
+cat > "$WORK/rows.lua" <<'EOF'
+local kinds = require "nurnie.kinds"
+local function cell(text) return text == "" and " |" or " " .. text .. " |" end
+local function yes(v) return cell(v and "yes" or "") end
+for _, row in ipairs(kinds.list) do
+  local fields = {}
+  for f in pairs(row.fields or {}) do fields[#fields + 1] = "`" .. f .. "`" end
+  table.sort(fields)
+  print("|" .. cell("`" .. row.name .. "`") .. yes(row.shape) .. yes(row.rewritten) .. yes(row.fill) .. yes(row.round)
+    .. cell(table.concat(fields, ", ")) .. cell(row.material and "`" .. row.material .. "`" or "") .. yes(row.hull)
+    .. yes(row.covers_edges))
+end
+EOF
+"$NURNIE" test "$WORK/rows.lua" > "$WORK/rows" || fail "rows.lua: $(cat "$WORK/rows")"
+sed -i '$d' "$WORK/rows" # its "ok" line
+sed -n '/^| kind | shape | rewritten |/,/^$/p' "$NN_SRC/docs/styles.md" | sed '1,2d; /^$/d' > "$WORK/doc_rows"
+[ -s "$WORK/rows" ] && cmp -s "$WORK/rows" "$WORK/doc_rows" &&
+  pass "docs/styles.md lists the built-in kinds as the registry has them" ||
+  fail "docs/styles.md's table of kinds differs from the registry: $(diff "$WORK/rows" "$WORK/doc_rows")"
+
 # The kind joins with its pack: a style that does not list it cannot fill with it.
 expect_exit 2 "antenna without its pack" -- "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/x.obj" \
   --set fill_primitives=antenna && stderr_has "fill_primitives: 'antenna' is not one of cylinder, cone, pyramid" \
