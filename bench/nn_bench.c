@@ -59,7 +59,7 @@ static int run_frame(const nn_run_config *cfg, const nn_frame *f, figures *out)
     for (int i = 0; i < f->nnodes; i++) {
         if (!f->nodes[i].primary) continue;
         nn_job_result r;
-        nn_error err;
+        nn_error err = {{0}};
         char *trace = NULL;
         if (nn_job_run(cfg, f, i, &r, &err, &trace) != 0) {
             fprintf(stderr, "nn_bench: %s\n%s\n", err.msg, trace ? trace : "");
@@ -96,7 +96,7 @@ static double baseline(size_t count)
 static void layout_row(const nn_run_config *cfg, const char *label, int count, double side)
 {
     char *text = grid_frame(count, side);
-    nn_error err;
+    nn_error err = {{0}};
     /* Cut into tiles as `nurnie run` does by default: a node in one piece
      * (--tile 0) is bound by memory, its Lua heap far beyond the caches. */
     nn_frame *f = text ? nn_frame_parse_tiled(text, strlen(text), label, NN_DEFAULT_TILE, &err) : NULL;
@@ -151,7 +151,7 @@ static double pipes_time(int n, int *edges)
 {
     nn_rect *r = random_tiling(n);
     if (!r) return -1;
-    nn_error err;
+    nn_error err = {{0}};
     double t0 = now();
     nn_planar *m = nn_planar_build(r, n, &err);
     double t = -1;
@@ -194,7 +194,7 @@ static void place_rows(nn_run_config *cfg, int quick)
     snprintf(style, sizeof style, "%s/bench/place.lua", NN_SOURCE_DIR);
     snprintf(parts, sizeof parts, "%s/kitbash", NN_SOURCE_DIR);
     const char *dirs[] = {parts};
-    nn_error err;
+    nn_error err = {{0}};
     nn_kitbash *kb = nn_kitbash_load(dirs, 1, &err);
     if (!kb) {
         fprintf(stderr, "nn_bench: %s\n", err.msg);

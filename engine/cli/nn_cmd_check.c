@@ -72,7 +72,7 @@ static nn_kitbash *kitbash(checker *c, const nn_strs *extra)
         }
         dirs[n++] = c->args->kitbash[i];
     }
-    nn_error err;
+    nn_error err = {{0}};
     nn_kitbash *kb = nn_kitbash_load(dirs, n, &err);
     if (!kb) problem(c, "%s", err.msg);
     return kb;
@@ -102,7 +102,7 @@ static int call_check(checker *c, const char *fn, const char *chunk, const char 
         {"problems", &c->problems}, {"warnings", &c->warnings}, {"styles", styles ? styles : &none},
         {"parts", parts ? parts : &none},
     };
-    nn_error err;
+    nn_error err = {{0}};
     char *trace = NULL;
     int rc = nn_packlua_call(&call, fields, 4, &err, &trace);
     if (rc == 2) problem(c, "%s: %s", chunk ? chunk : args[1], err.msg);
@@ -116,7 +116,7 @@ static int call_check(checker *c, const char *fn, const char *chunk, const char 
 static void check_style(checker *c, const char *path)
 {
     nn_plan plan;
-    nn_error err;
+    nn_error err = {{0}};
     int n;
     const char **dirs = nn_packcmd_path(&c->search, NULL, &n);
     char *trace = NULL;
@@ -151,7 +151,7 @@ static void check_parts(checker *c, const char *folder, const char *rel)
     snprintf(dir, sizeof dir, "%s/%s", folder, rel);
     if (!is_dir(dir)) return problem(c, "%s/pack.lua: parts: no folder '%s' in the pack", folder, rel);
     const char *dirs[] = {dir};
-    nn_error err;
+    nn_error err = {{0}};
     nn_kitbash *kb = nn_kitbash_load(dirs, 1, &err);
     if (!kb) problem(c, "%s/pack.lua: parts: %s", folder, err.msg);
     else if (nn_kitbash_count(kb) == 0)
@@ -190,7 +190,7 @@ static void check_pack(checker *c, const char *folder)
         problem(c, "%s: '%s' cannot be a pack name (1-63 of A-Z a-z 0-9 _ -): rename the folder", folder, name);
         return;
     }
-    nn_error err;
+    nn_error err = {{0}};
     if (nn_search_prepend(&c->search, parent, NN_FROM_HERE, &err)) {
         problem(c, "%s", err.msg);
         return;
@@ -239,7 +239,7 @@ static int check_target(checker *c, const char *arg)
     /* a name may be a pack's and a style's at once (steampunk): both are checked */
     int pack = !strchr(target, '/') && nn_pack_folder(dirs, n, target, folder, sizeof folder);
     char style[PATH_MAX];
-    nn_error err;
+    nn_error err = {{0}};
     int found_style = nn_find_style(c->data, dirs, n, target, style, sizeof style, &err) == 0;
     free(dirs);
     if (!pack && !found_style) return fprintf(stderr, "nurnie: %s\n", err.msg), 2;

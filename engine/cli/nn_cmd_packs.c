@@ -41,7 +41,7 @@ static void print_parts(const nn_pack_dir *d, const nn_pack_info *info)
     char folder[PATH_MAX + 64];
     snprintf(folder, sizeof folder, "%s/%s", d->folder, info->parts.v[0]);
     const char *dirs[] = {folder};
-    nn_error err;
+    nn_error err = {{0}};
     nn_kitbash *kb = nn_kitbash_load(dirs, 1, &err);
     if (kb) printf("    parts:   %s/ (%d parts)\n", info->parts.v[0], nn_kitbash_count(kb));
     else printf("    parts:   %s/ cannot be loaded: %s\n", info->parts.v[0], err.msg);
@@ -173,7 +173,7 @@ int nn_cmd_packs(int argc, char **argv)
     if (rc || (rc = nn_packcmd_setup(&a, data, sizeof data, &l.search))) return rc;
     l.data = data;
     nn_strs skipped = {0};
-    nn_error err;
+    nn_error err = {{0}};
     if (nn_pack_dirs_scan(&l.search, &l.dirs, &skipped, &err) != 0 ||
         !(l.info = calloc((size_t)l.dirs.n + 1, sizeof *l.info))) {
         fprintf(stderr, "nurnie: out of memory\n");

@@ -56,7 +56,7 @@ static int builtin_styles(const char *data, entries *out)
 static void run_name(const char *data, const nn_search *s, const nn_pack_dir *d, const char *style, entry *e)
 {
     char found[PATH_MAX];
-    nn_error err;
+    nn_error err = {{0}};
     snprintf(e->file, sizeof e->file, "%s/styles/%s.lua", d->folder, style);
     if (nn_find_style(data, (const char *const *)s->dirs, s->n, style, found, sizeof found, &err) == 0 &&
         !strcmp(found, e->file))
@@ -68,7 +68,7 @@ static void run_name(const char *data, const nn_search *s, const nn_pack_dir *d,
 static int pack_styles(const char *data, const nn_search *s, entries *out)
 {
     nn_pack_dirs dirs;
-    nn_error err;
+    nn_error err = {{0}};
     if (nn_pack_dirs_scan(s, &dirs, NULL, &err) != 0) return -1;
     int rc = 0;
     for (int i = 0; !rc && i < dirs.n; i++) {

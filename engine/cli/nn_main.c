@@ -301,7 +301,7 @@ static int is_dir(const char *path)
 static int resolve_style(const char *data_dir, const char *const *packs, int npacks, const char *arg, char *out,
                          size_t n)
 {
-    nn_error err;
+    nn_error err = {{0}};
     if (nn_find_style(data_dir, packs, npacks, arg, out, n, &err) == 0) return 0;
     fprintf(stderr, "nurnie: %s\n", err.msg);
     return EXIT_BAD_INPUT;
@@ -482,7 +482,7 @@ static void report_done(const options *o, const char *output, const nn_stats *st
 static int generate_into(const options *o, const nn_run_config *cfg, const nn_frame *f, nn_out_writer *w,
                          const char *output)
 {
-    nn_error err;
+    nn_error err = {{0}};
     nn_stats st;
     nn_layout **layouts = NULL;
     int want_layouts = o->layout_svg || o->layout_json;
@@ -509,7 +509,7 @@ static int generate_into(const options *o, const nn_run_config *cfg, const nn_fr
 static int preview(const options *o, const char *output)
 {
     nn_render_opts ro = {.width = 1200, .height = 800, .samples = 16, .view = "iso", .quiet = o->quiet};
-    nn_error err;
+    nn_error err = {{0}};
     if (nn_preview_file(output, o->preview, &ro, &err) == 0) {
         if (!o->quiet) fprintf(stderr, "nurnie: wrote %s\n", o->preview);
         return 0;
@@ -520,7 +520,7 @@ static int preview(const options *o, const char *output)
 
 static int generate(const options *o, const nn_run_config *cfg, const char *output)
 {
-    nn_error err;
+    nn_error err = {{0}};
     nn_frame *f = nn_frame_load_tiled(o->frame, (double)o->tile, &err);
     if (!f) {
         fprintf(stderr, "nurnie: %s\n", err.msg);
@@ -539,7 +539,7 @@ static int generate(const options *o, const nn_run_config *cfg, const char *outp
 static int contact_sheet(const options *o, const nn_run_config *cfg)
 {
     static uint64_t seeds[NN_SHEET_MAX_SEEDS];
-    nn_error err;
+    nn_error err = {{0}};
     int n = nn_sheet_parse_seeds(o->seeds ? o->seeds : "1-16", seeds, &err);
     if (n < 0) return fprintf(stderr, "nurnie: %s (see nurnie --help)\n", err.msg), EXIT_BAD_INPUT;
     nn_frame *f = nn_frame_load_tiled(o->frame, (double)o->tile, &err);
@@ -606,7 +606,7 @@ static nn_kitbash *load_kitbash(const char *data, const nn_strs *pack_parts, con
         }
         dirs[1 + nparts + i] = extra[i];
     }
-    nn_error err;
+    nn_error err = {{0}};
     nn_kitbash *kb = nn_kitbash_load(dirs, 1 + nparts + nextra, &err);
     free(dirs);
     if (!kb) {
@@ -630,7 +630,7 @@ static int run_once(const run_args *r, nn_strs *files)
 {
     options *o = r->o;
     nn_plan plan;
-    nn_error err;
+    nn_error err = {{0}};
     char *trace = NULL;
     int rc = nn_plan_style(r->data, r->style, r->packs, r->npacks, o->max_steps, (size_t)o->max_memory_mb << 20,
                            (double)o->max_seconds, &plan, &err, &trace);
@@ -707,7 +707,7 @@ static int cmd_test(int argc, char **argv)
     cfg.kitbash = kb;
     cfg.chunks = nn_chunks_new(0); /* NULL (out of memory): each test compiles its own */
     for (int i = 2; i < argc; i++) {
-        nn_error err;
+        nn_error err = {{0}};
         char *trace = NULL;
         int status = nn_run_lua_test(&cfg, argv[i], &err, &trace);
         if (status) {
@@ -732,7 +732,7 @@ static int cmd_bake(int argc, char **argv)
     memset(&cfg, 0, sizeof cfg);
     cfg.scripts_dir = scripts;
     cfg.chunks = nn_chunks_new(0); /* NULL (out of memory): each part compiles its own */
-    nn_error err;
+    nn_error err = {{0}};
     char *trace = NULL;
     rc = nn_bake_parts(&cfg, argv[2], argv[3], &err, &trace);
     if (rc) report(&err, trace);

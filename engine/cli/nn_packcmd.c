@@ -75,7 +75,7 @@ int nn_packcmd_setup(const nn_packcmd_args *a, char *data, size_t n, nn_search *
         fprintf(stderr, "nurnie: cannot find the engine's scripts (set NURNIE_HOME to the folder holding scripts/)\n");
         return EXIT_INTERNAL;
     }
-    nn_error err;
+    nn_error err = {{0}};
     if (nn_search_init(s, data, a->packs, a->npacks, &err) != 0) {
         fprintf(stderr, "nurnie: %s\n", err.msg);
         return EXIT_BAD_INPUT;
@@ -106,7 +106,7 @@ int nn_pack_info_load(const char *data_dir, const nn_search *s, const nn_pack_di
         {"engine", &info->engine},   {"parts", &info->parts},     {"rules", &info->rules},
         {"styles", &info->styles},   {"error", &info->error},
     };
-    nn_error err;
+    nn_error err = {{0}};
     int rc = nn_packlua_call(&c, fields, (int)(sizeof fields / sizeof fields[0]), &err, NULL);
     free(path);
     if (rc == 2) rc = nn_strs_add(&info->error, err.msg) ? EXIT_INTERNAL : 0;
@@ -134,7 +134,7 @@ int nn_style_info_load(const char *data_dir, const nn_search *s, const char *fil
     nn_packlua_field fields[] = {
         {"name", &info->name}, {"description", &info->description}, {"packs", &info->packs}, {"error", &info->error},
     };
-    nn_error err;
+    nn_error err = {{0}};
     int rc = nn_packlua_call(&c, fields, 4, &err, NULL);
     free(path);
     if (rc == 2) rc = nn_strs_add(&info->error, err.msg) ? EXIT_INTERNAL : 0;

@@ -264,7 +264,7 @@ int nn_sheet_run(const nn_run_config *cfg, const nn_frame *f, const uint64_t *se
                          .deliver = deliver_seed, .discard = discard_seed, .ctx = &s};
     int rc = nn_pool_run(&spec);
     nn_progress_end(&s.progress);
-    nn_error err;
+    nn_error err = {{0}};
     if (rc < 0) fprintf(stderr, "nurnie: cannot start %d threads\n", o->threads), rc = 1;
     else if (rc == 0 && nn_png_write(png, s.img, s.w, s.h, &err) != 0) fprintf(stderr, "nurnie: %s\n", err.msg), rc = 1;
     free(s.img);

@@ -26,7 +26,7 @@ static int nurnie_frame(lua_State *L)
     lframe *p = lua_newuserdatauv(L, sizeof *p, 0);
     p->f = NULL;
     luaL_setmetatable(L, NN_FRAME_MT);
-    nn_error err;
+    nn_error err = {{0}};
     if (!(p->f = nn_frame_parse(text, len, name, &err))) {
         luaL_pushfail(L);
         lua_pushstring(L, err.msg);

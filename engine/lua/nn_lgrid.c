@@ -66,7 +66,7 @@ static int nurnie_grid(lua_State *L)
     lgrid *p = lua_newuserdatauv(L, sizeof *p, 0);
     p->g = NULL;
     luaL_setmetatable(L, NN_GRID_MT);
-    nn_error err;
+    nn_error err = {{0}};
     p->g = nn_grid_new(w, h, cell, &err);
     if (!p->g) return luaL_error(L, "%s", err.msg);
     return 1;

@@ -146,7 +146,7 @@ static int mesh_plate(lua_State *L)
     int o = nn_check_opts(L, 3);
     double inset = nn_opt_number(L, o, "inset", 0), depth = nn_opt_number(L, o, "depth", 0);
     int mat = nn_opt_material(L, m, o, "plate");
-    nn_error err;
+    nn_error err = {{0}};
     return primitive_result(L, m, mat, nn_mesh_plate(m, r, inset, depth, mat, &err), &err);
 }
 
@@ -160,7 +160,7 @@ static int solid(lua_State *L, solid_fn fn, const char *kind)
     int o = nn_check_opts(L, 4);
     double base = nn_opt_number(L, o, "base", 0);
     int mat = nn_opt_material(L, m, o, kind);
-    nn_error err;
+    nn_error err = {{0}};
     return primitive_result(L, m, mat, fn(m, r, base, h, mat, &err), &err);
 }
 
@@ -181,7 +181,7 @@ static int round_solid(lua_State *L, round_fn fn, const char *kind)
     double seg = nn_opt_number(L, o, "segments", DEFAULT_SEGMENTS);
     luaL_argcheck(L, seg >= 3 && seg <= 256 && seg == floor(seg), 4, "segments must be an integer from 3 to 256");
     int mat = nn_opt_material(L, m, o, kind);
-    nn_error err;
+    nn_error err = {{0}};
     return primitive_result(L, m, mat, fn(m, r, base, h, (int)seg, mat, &err), &err);
 }
 
@@ -202,7 +202,7 @@ static int mesh_wedge(lua_State *L)
     int o = nn_check_opts(L, 5);
     double base = nn_opt_number(L, o, "base", 0);
     int mat = nn_opt_material(L, m, o, "wedge");
-    nn_error err;
+    nn_error err = {{0}};
     return primitive_result(L, m, mat, nn_mesh_wedge(m, r, base, h, (enum nn_side)side, mat, &err), &err);
 }
 

@@ -182,7 +182,7 @@ static int mesh_part(lua_State *L)
     int o = nn_check_opts(L, 5);
     double base = nn_opt_number(L, o, "base", 0);
     int mat = nn_opt_material(L, m, o, "kitbash");
-    nn_error err;
+    nn_error err = {{0}};
     if (nn_mesh_part(m, p, r, base, h, mat, &err) != 0) return luaL_error(L, "%s", err.msg);
     nn_mesh_count_shape(m, mat);
     nn_check_face_budget(L, m);

@@ -89,7 +89,7 @@ static int nurnie_planar_map(lua_State *L)
     lplanar *p = lua_newuserdatauv(L, sizeof *p, 0);
     p->m = NULL;
     luaL_setmetatable(L, NN_PLANAR_MT);
-    nn_error err;
+    nn_error err = {{0}};
     p->m = nn_planar_build(box->p, n, &err);
     if (!p->m) return luaL_error(L, "%s", err.msg);
     return 1;
@@ -198,7 +198,7 @@ static int map_pipe_tree(lua_State *L)
     nn_sandbox_charge(L, 64 * (uint64_t)m->nedges * (1 + (uint64_t)nd / 8)); /* Dijkstra over every edge */
     planar_box *tree = push_box(L);
     tree->free = free_tree;
-    nn_error err;
+    nn_error err = {{0}};
     nn_pipe_tree *t = nn_planar_pipe_tree(m, source, dests->p, nd, penalty, &err);
     if (!t) return luaL_error(L, "%s", err.msg);
     tree->p = t;

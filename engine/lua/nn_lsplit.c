@@ -79,7 +79,7 @@ static nn_split_params check_params(lua_State *L, int arg, int pair)
     p.min_panel = param_number(L, arg, "min_panel", NULL);
     p.symmetric = pair ? param_number(L, arg, "symmetric_split", NULL) : 0;
     p.symmetric_bias = pair ? param_number(L, arg, "symmetric_bias", &zero) : 0;
-    nn_error err;
+    nn_error err = {{0}};
     if (nn_split_check(&p, &err)) luaL_error(L, "%s", err.msg);
     return p;
 }
@@ -110,7 +110,7 @@ static int nurnie_split(lua_State *L)
     nn_rng *rng = luaL_checkudata(L, 3, NN_RNG_MT);
     charge_split(L, &p);
     panels_box *box = push_box(L);
-    nn_error err;
+    nn_error err = {{0}};
     if (nn_split_cell(cell, &p, rng, &box->a, &err)) return luaL_error(L, "%s", err.msg);
     push_panels(L, &box->a);
     nn_panels_free(&box->a);
@@ -127,7 +127,7 @@ static int nurnie_split_pair(lua_State *L)
     nn_rng *rng = luaL_checkudata(L, 3, NN_RNG_MT);
     charge_split(L, &p);
     panels_box *box = push_box(L);
-    nn_error err;
+    nn_error err = {{0}};
     if (nn_split_pair(cell, &p, rng, &box->a, &box->b, &err)) return luaL_error(L, "%s", err.msg);
     push_panels(L, &box->a);
     push_panels(L, &box->b);

@@ -80,7 +80,7 @@ static int mesh_tube(lua_State *L)
     int mat = nn_opt_material(L, m, o, DEFAULT_MATERIAL);
     int npts;
     const double *pts = check_points(L, 2, &npts);
-    nn_error err;
+    nn_error err = {{0}};
     return result(L, m, mat, nn_mesh_tube(m, pts, npts, height, radius, segments, mat, &err), &err);
 }
 
@@ -95,7 +95,7 @@ static int mesh_collar(lua_State *L)
     double height = nn_opt_number(L, o, "height", radius);
     int segments = opt_segments(L, o);
     int mat = nn_opt_material(L, m, o, DEFAULT_MATERIAL);
-    nn_error err;
+    nn_error err = {{0}};
     int status = nn_mesh_collar(m, s, t, ds, dt, height, radius, length, segments, mat, &err);
     return result(L, m, mat, status, &err);
 }

@@ -11,12 +11,12 @@ printf 'its materials\n' > "$WORK/ship.mtl"
 cp "$WORK/ship.obj" "$WORK/ship.obj.orig"
 cp "$WORK/ship.mtl" "$WORK/ship.mtl.orig"
 
-# full WHAT FILE ARGS...: the run fails with 1, its first line names FILE and
-# the full disk.
+# full WHAT FILE ARGS...: the run of $FRAME (the plate by default) fails with
+# 1, its first line names FILE and the full disk.
 # lint: self-reporting
 full() {
   _what=$1; _file=$2; shift 2
-  expect_exit 1 "$_what" -- "$NURNIE" run imperial "$FRAMES/plate.json" -q "$@" || return 1
+  expect_exit 1 "$_what" -- "$NURNIE" run imperial "${FRAME:-$FRAMES/plate.json}" -q "$@" || return 1
   case $(head -n 1 "$WORK/err") in
     "nurnie: $_file: No space left on device") return 0 ;;
   esac
@@ -33,15 +33,19 @@ untouched() {
   return 1
 }
 
-# The mesh itself, in each format. The OBJ's run is not held to one line yet:
-# after the runner has reported the failure, generate_into (engine/cli/nn_main.c)
-# prints its own nn_error, never set on that path, as a second line of stack
-# garbage. Add one_line to it once that is fixed.
-full "obj on a full disk" "$WORK/full.obj" -o "$WORK/full.obj" && pass "obj: exit 1, the file named"
-for ext in glb ply; do
-  full "$ext on a full disk" "$WORK/full.$ext" -o "$WORK/full.$ext" && one_line "$ext on a full disk" &&
-    pass "$ext: exit 1, one line naming the file"
+# The mesh itself, in each format: a one-node frame (one job, written by the
+# writer), and the trench on 2 threads (jobs format their own text and meet
+# the full disk themselves). Either way one line: the failure's, and no second
+# message (an unset one printed stack bytes after it).
+for frame in plate trench; do
+  FRAME="$FRAMES/$frame.json"
+  for ext in obj glb ply; do
+    full "$frame $ext on a full disk" "$WORK/full.$ext" -o "$WORK/full.$ext" --threads 2 &&
+      one_line "$frame $ext on a full disk" && pass "$frame $ext: exit 1, one line naming the file"
+  done
 done
+
+FRAME="$FRAMES/plate.json"
 
 # The outputs beside the mesh: the run fails, and the earlier mesh of the
 # same name is not replaced.
