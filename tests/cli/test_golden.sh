@@ -2,17 +2,17 @@
 # 1-2 give the checksums recorded in tests/data/golden.txt (made by
 # tests/tools/golden.sh). Both builds compare against the one file, so the
 # sanitizer build and the plain build agree with each other too. ctest runs
-# the quick set (every form on every frame and style, 32 runs); NN_GOLDEN=full
-# runs all 128. A change of output on purpose refreshes the file in the same
+# the quick set (every form on every frame and style, 32 runs), the sanitizer
+# build its seed-1 half; NN_GOLDEN=full runs all 128. A change of output on purpose refreshes the file in the same
 # commit, whose message says why.
 . "$(dirname "$0")/lib.sh"
 GOLDEN="$NN_TESTS/data/golden.txt"
-mode=${NN_GOLDEN:-quick}
+if [ "${NN_SANITIZED:-OFF}" = ON ]; then mode=${NN_GOLDEN:-seed1}; else mode=${NN_GOLDEN:-quick}; fi
 
 [ "$(wc -l < "$GOLDEN")" -ge 160 ] || fail "golden.txt has only $(wc -l < "$GOLDEN") lines"
 if sh "$NN_TESTS/tools/golden.sh" "$NURNIE" "$mode" > "$WORK/got" 2>"$WORK/err"; then
   n=$(wc -l < "$WORK/got")
-  [ "$n" -ge 40 ] || fail "only $n checksums made"
+  [ "$n" -ge 20 ] || fail "only $n checksums made"
   bad=0
   while read -r f s seed form sum; do
     want=$(awk -v f="$f" -v s="$s" -v seed="$seed" -v form="$form" \

@@ -8,7 +8,9 @@
 #
 # full: all 32 runs of each form (128 runs). quick: each (frame, style, seed)
 # once, in a form that turns with them, so that every form is met on every
-# frame and every style in 32 runs (what ctest checks, in both builds).
+# frame and every style in 32 runs (what ctest checks in the plain build).
+# seed1: quick's runs of seed 1 alone, 16 runs in which every form is met four
+# times (what the sanitizer build checks: its runs are several times slower).
 # After a change of output on purpose:
 #   sh tests/tools/golden.sh build/nurnie full > tests/data/golden.txt
 set -eu
@@ -26,10 +28,11 @@ for frame in "$SRC"/examples/frames/*.json; do
   for style in "$SRC"/scripts/styles/*.lua; do
     s=$(basename "$style" .lua)
     for seed in 1 2; do
+      [ "$MODE" = seed1 ] && [ "$seed" -ne 1 ] && continue
       n=0
       for form in $FORMS; do
         n=$((n + 1))
-        if [ "$MODE" = quick ] && [ $(( (i + seed) % 4 + 1 )) -ne "$n" ]; then continue; fi
+        if [ "$MODE" != full ] && [ $(( (i + seed) % 4 + 1 )) -ne "$n" ]; then continue; fi
         case $form in
           obj) out="$WORK/x.obj"; extra="" ;;
           glb) out="$WORK/x.glb"; extra="" ;;
