@@ -26,7 +26,13 @@ else()
   message(WARNING "check not found: the C suites are not built (run `make deps`)")
 endif()
 
-# CLI tests: tests/cli/<name>.sh, run against the built program.
+# CLI tests: tests/cli/<name>.sh, run against the built program. ctest's
+# limit only stops a test that hangs; the sanitizer build runs three to five
+# times slower, and slower still on a machine shared with other work.
+set(NN_SCRIPT_TIMEOUT 300)
+if(NN_SANITIZE)
+  set(NN_SCRIPT_TIMEOUT 1200)
+endif()
 file(GLOB NN_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)
 foreach(script ${NN_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
@@ -36,7 +42,7 @@ foreach(script ${NN_CLI_TESTS})
     continue()
   endif()
   add_test(NAME cli/${name} COMMAND sh ${script})
-  set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77
+  set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT ${NN_SCRIPT_TIMEOUT} SKIP_RETURN_CODE 77
     ENVIRONMENT "NURNIE=$<TARGET_FILE:nurnie>;OBJCHECK=$<TARGET_FILE:nn_objcheck>;LAYOUTCHECK=$<TARGET_FILE:nn_layoutcheck>;READBACK=$<TARGET_FILE:nn_readback>;NN_SRC=${CMAKE_SOURCE_DIR};NN_TESTS=${CMAKE_CURRENT_SOURCE_DIR};NN_SANITIZED=${NN_SANITIZE}")
 endforeach()
 
@@ -45,7 +51,7 @@ file(GLOB NN_LUA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_*.
 foreach(script ${NN_LUA_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME lua/${name} COMMAND nurnie test ${script})
-  set_tests_properties(lua/${name} PROPERTIES LABELS lua TIMEOUT 300)
+  set_tests_properties(lua/${name} PROPERTIES LABELS lua TIMEOUT ${NN_SCRIPT_TIMEOUT})
 endforeach()
 
 # nn_objcheck: reads an OBJ back through tinyobjloader (what other tools use) and

@@ -12,10 +12,17 @@ glb_json() {
 }
 # count KIND FILE WHAT: one count nn_readback reads from a glb or ply (what
 # the writer emitted: a glb's scene walked, instances expanded, every index
-# checked; a ply's faces walked to its end), or "unreadable".
+# checked; a ply's faces walked to its end), or "unreadable". Each file is
+# read once (some are hundreds of MB) into $WORK/rb-NAME, again only when it
+# changes (its time and size, the first line there).
 count() {
-  "$READBACK" "$1" "$2" > "$WORK/rb" 2>&1 || { echo unreadable; return; }
-  awk -v w="$3" '{ for (i = 1; i < NF; i++) if ($i == w) print $(i + 1) }' "$WORK/rb"
+  _rb="$WORK/rb-$(printf '%s' "$2" | tr / _)"
+  _sig=$(stat -c '%y %s' "$2" 2>/dev/null)
+  if [ ! -f "$_rb" ] || [ "$(head -n 1 "$_rb")" != "$_sig" ]; then
+    { echo "$_sig"; "$READBACK" "$1" "$2" 2>&1 || echo unreadable; } > "$_rb"
+  fi
+  if grep -q unreadable "$_rb"; then echo unreadable; return; fi
+  sed 1d "$_rb" | awk -v w="$3" '{ for (i = 1; i < NF; i++) if ($i == w) print $(i + 1) }'
 }
 # Corners and triangles of the OBJ's faces.
 obj_corners() { awk '/^f / { s += NF - 1 } END { print s + 0 }' "$1"; }
@@ -104,8 +111,6 @@ isz=$(stat -c %s "$WORK/inst.glb"); fsz=$(stat -c %s "$WORK/flat.glb")
 [ $((isz * 8)) -lt "$fsz" ] && pass "--instances: $isz bytes against $fsz" || fail "--instances: $isz bytes against $fsz"
 # Read back from both files: the instanced one, its instances expanded, holds
 # the plain one's triangles and vertices.
-"$READBACK" glb "$WORK/inst.glb" > "$WORK/inst.rb" 2>&1 || fail "--instances: unreadable: $(cat "$WORK/inst.rb")"
-"$READBACK" glb "$WORK/flat.glb" > "$WORK/flat.rb" 2>&1 || fail "plain glb: unreadable: $(cat "$WORK/flat.rb")"
 it=$(count glb "$WORK/inst.glb" triangles); iv=$(count glb "$WORK/inst.glb" vertices)
 ft=$(count glb "$WORK/flat.glb" triangles); fv=$(count glb "$WORK/flat.glb" vertices)
 [ "${ft:-0}" != unreadable ] && [ "${ft:-0}" -gt 0 ] && [ "$it" = "$ft" ] && [ "$iv" = "$fv" ] &&
@@ -113,7 +118,7 @@ ft=$(count glb "$WORK/flat.glb" triangles); fv=$(count glb "$WORK/flat.glb" vert
   fail "--instances: $it triangles / $iv vertices expanded, the plain file $ft / $fv"
 [ "$(count glb "$WORK/inst.glb" instanced)" -gt 0 ] 2>/dev/null && [ "$(count glb "$WORK/flat.glb" instanced)" = 0 ] &&
   pass "--instances: $(count glb "$WORK/inst.glb" instanced) instanced nodes, none in the plain file" ||
-  fail "--instances: instanced nodes: $(cat "$WORK/inst.rb") / plain: $(cat "$WORK/flat.rb")"
+  fail "--instances: instanced nodes: $(sed 1d "$WORK"/rb-*inst.glb) / plain: $(sed 1d "$WORK"/rb-*flat.glb)"
 glb_json "$WORK/inst.glb" | grep -q '"extensionsRequired":\["EXT_mesh_gpu_instancing"\]' &&
   pass "--instances: EXT_mesh_gpu_instancing required" || fail "--instances: the extension is not required"
 expect_image "$WORK/inst.png" 1200x800 "--instances --preview" && pass "--instances: --preview renders ($(cat "$WORK/image"))"

@@ -21,6 +21,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_ONLY_PNG
@@ -42,20 +43,18 @@ static void die(const char *what)
     exit(1);
 }
 
+/* The whole file, in one buffer of its size (the files are regular: no
+ * growing a buffer through hundreds of MB). */
 static unsigned char *slurp(size_t *len)
 {
     FILE *f = fopen(file, "rb");
     if (!f) die("cannot open");
-    size_t cap = 1 << 20, n = 0;
-    unsigned char *buf = malloc(cap);
-    for (;;) {
-        if (!buf) die("out of memory");
-        n += fread(buf + n, 1, cap - n, f);
-        if (n < cap) break;
-        cap *= 2;
-        buf = realloc(buf, cap);
-    }
-    if (ferror(f)) die("read error");
+    struct stat st;
+    if (fstat(fileno(f), &st) || !S_ISREG(st.st_mode)) die("not a regular file");
+    size_t n = (size_t)st.st_size;
+    unsigned char *buf = malloc(n ? n : 1);
+    if (!buf) die("out of memory");
+    if (fread(buf, 1, n, f) != n || ferror(f)) die("read error");
     fclose(f);
     *len = n;
     return buf;
