@@ -30,6 +30,10 @@ _nn_exit() {
   exit "$_rc"
 }
 trap _nn_exit EXIT
+# A signal ends the script through the EXIT trap too, so that $WORK goes.
+trap 'exit 129' HUP
+trap 'exit 130' INT
+trap 'exit 143' TERM
 
 # One line a failure in the record, however many lines its message has.
 fail() {
