@@ -114,8 +114,13 @@ done
 # --instances: each solid kept once as a shape and placed, for ships too big
 # for plain meshes. The same run, far fewer bytes; the preview (read back and
 # expanded) works; the extension is required, so no viewer draws it half.
+# The destroyer's preview is rendered small: at --preview's 1200x800 and 16
+# samples it took most of this test's time under the sanitizers.
 "$NURNIE" run imperial "$FRAMES/destroyer.json" --seed 4 -o "$WORK/inst.glb" --instances \
-  --preview "$WORK/inst.png" 2>"$WORK/inst.err" || fail "--instances run: $(cat "$WORK/inst.err")"
+  2>"$WORK/inst.err" || fail "--instances run: $(cat "$WORK/inst.err")"
+"$NURNIE" render "$WORK/inst.glb" -o "$WORK/inst.png" --size 240x160 --samples 1 -q || fail "render of the instanced glb"
+"$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/pair-i.glb" --instances -q --preview "$WORK/pair-i.png" ||
+  fail "--instances --preview: the run"
 "$NURNIE" run imperial "$FRAMES/destroyer.json" --seed 4 -o "$WORK/flat.glb" 2>"$WORK/flat.err" || fail "plain glb run"
 isz=$(stat -c %s "$WORK/inst.glb"); fsz=$(stat -c %s "$WORK/flat.glb")
 [ $((isz * 8)) -lt "$fsz" ] && pass "--instances: $isz bytes against $fsz" || fail "--instances: $isz bytes against $fsz"
@@ -131,7 +136,8 @@ ft=$(count glb "$WORK/flat.glb" triangles); fv=$(count glb "$WORK/flat.glb" vert
   fail "--instances: instanced nodes: $(sed 1d "$WORK"/rb-*inst.glb) / plain: $(sed 1d "$WORK"/rb-*flat.glb)"
 glb_json "$WORK/inst.glb" | grep -q '"extensionsRequired":\["EXT_mesh_gpu_instancing"\]' &&
   pass "--instances: EXT_mesh_gpu_instancing required" || fail "--instances: the extension is not required"
-expect_image "$WORK/inst.png" 1200x800 "--instances --preview" && pass "--instances: --preview renders ($(cat "$WORK/image"))"
+expect_image "$WORK/inst.png" 240x160 "render of an instanced glb" && pass "--instances: nurnie render reads it ($(cat "$WORK/image"))"
+expect_image "$WORK/pair-i.png" 1200x800 "--instances --preview" && pass "--instances: --preview renders ($(cat "$WORK/image"))"
 
 expect_exit 0 "--help" -- "$NURNIE" --help && grep -qF -- "--format obj|glb|ply" "$WORK/out" &&
   pass "--help names --format" || fail "--help does not name --format obj|glb|ply"
