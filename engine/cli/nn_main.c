@@ -102,10 +102,13 @@ static const char USAGE[] =
     "\n"
     "exit status: 0 success, 2 bad input (frame, style, arguments), 1 internal failure\n";
 
+/* 1 when the n bytes at s are the mark `name` (between its @s in USAGE). */
+static int is_mark(const char *s, size_t n, const char *name) { return strlen(name) == n && !memcmp(s, name, n); }
+
 /* USAGE with the format table's words in place of its @MARKS@. */
 static void print_usage(FILE *out)
 {
-    char list[128];
+    char list[128], flag[160];
     for (const char *s = USAGE; *s;) {
         const char *at = strchr(s, '@');
         const char *end = at ? strchr(at + 1, '@') : NULL;
@@ -114,19 +117,17 @@ static void print_usage(FILE *out)
             break;
         }
         fwrite(s, 1, (size_t)(at - s), out);
-        size_t n = (size_t)(end - at - 1);
-        if (n == 7 && strncmp(at + 1, "FORMATS", n) == 0) {
-            for (int i = 0; i < nn_format_count(); i++) {
-                const nn_format *f = nn_format_at(i);
-                fprintf(out, "%27s%-5s %s\n", "", f->ext, f->help);
-            }
-        } else if (n == 5 && strncmp(at + 1, "FIRST", n) == 0) {
+        const char *mark = at + 1;
+        size_t n = (size_t)(end - mark);
+        if (is_mark(mark, n, "FORMATS")) {
+            for (int i = 0; i < nn_format_count(); i++)
+                fprintf(out, "%27s%-5s %s\n", "", nn_format_at(i)->ext, nn_format_at(i)->help);
+        } else if (is_mark(mark, n, "FIRST")) {
             fputs(nn_format_at(0)->name, out);
-        } else if (n == 10 && strncmp(at + 1, "FORMATFLAG", n) == 0) {
-            char flag[160];
+        } else if (is_mark(mark, n, "FORMATFLAG")) {
             snprintf(flag, sizeof flag, "--format %s", nn_format_list(list, sizeof list, NN_LIST_BAR, 0));
             fprintf(out, "%-22s", flag);
-        } else if (n == 9 && strncmp(at + 1, "INSTANCES", n) == 0) {
+        } else if (is_mark(mark, n, "INSTANCES")) {
             fputs(nn_format_list(list, sizeof list, NN_LIST_OR, 1), out);
         } else {
             fwrite(at, 1, (size_t)(end - at + 1), out);
