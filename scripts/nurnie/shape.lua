@@ -201,7 +201,8 @@ end
 
 -- The fields its kind asks of a shape (a wedge's high side), or what is wrong.
 local function check_fields(s, kind)
-  local fields = kind.fields or {}
+  local fields = kind.fields
+  if not fields then return true end -- most kinds: no table made, nothing sorted, for every shape
   for _, f in ipairs(params.sorted_keys(fields)) do
     if not member(fields[f], s[f]) then return nil, string.format("%s: %s must be %s", s.kind, f, one_of(fields[f])) end
   end
