@@ -5,7 +5,7 @@ BUILD     ?= build
 SAN_BUILD ?= build-san
 PREFIX    ?= /usr/local
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
-DEPS      := cmake make gcc g++ pkg-config liblua5.4-dev libcjson-dev libtinyobjloader-dev check \
+DEPS      := cmake make gcc g++ pkg-config liblua5.4-dev libcjson-dev libtinyobjloader-dev libpolyclipping-dev check \
              libembree-dev libstb-dev time python3
 # The tests' one npm package (Debian has none of it): the Khronos glTF
 # validator, at the version tests/tools/package-lock.json pins, installed into
