@@ -29,6 +29,7 @@
 #include "nn_sheet.h"
 #include "nn_stats.h"
 #include "nn_node_tiles.h"
+#include "nn_signal.h"
 #include "nn_watch.h"
 
 #ifndef NN_VERSION
@@ -378,9 +379,11 @@ static int check_place(const char *path)
         fprintf(stderr, "nurnie: %s: there is no folder %s\n", path, dir);
         return EXIT_BAD_INPUT;
     }
+    /* A folder that is there but takes no files (read-only, not ours) is the
+     * machine's failure, as a full disk is, not the input's. */
     if (access(dir, W_OK | X_OK) != 0) {
-        fprintf(stderr, "nurnie: %s: cannot write in %s (%s)\n", path, dir, strerror(errno));
-        return EXIT_BAD_INPUT;
+        fprintf(stderr, "nurnie: %s: cannot write in %s: %s\n", path, dir, strerror(errno));
+        return EXIT_INTERNAL;
     }
     return 0;
 }
@@ -744,6 +747,7 @@ static int cmd_bake(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
+    nn_signal_install();
     if (argc < 2) {
         print_usage(stderr);
         return EXIT_BAD_INPUT;

@@ -1,38 +1,21 @@
 #include "nn_watch.h"
 
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
 
+#include "nn_signal.h"
+
 #define POLL_MS 200
 #define SETTLE_MS 150
 #define SETTLE_TRIES 20
 
-static volatile sig_atomic_t stop;
-
-/* The first signal asks the watch to end after the current run; a second one
- * does what the signal would have done. */
-static void on_signal(int sig)
-{
-    if (stop) {
-        signal(sig, SIG_DFL);
-        raise(sig);
-    }
-    stop = 1;
-}
-
-static void catch_signals(void)
-{
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-}
+/* Between runs a Ctrl-C ends the watch after the current wait (nn_signal's
+ * soft stop); during a run it ends the run as it would any other, leaving
+ * nothing behind (nn_signal). */
+static int stopping(void) { return nn_signal_caught(); }
 
 static void sleep_ms(int ms)
 {
@@ -107,28 +90,29 @@ static int touched_since(const nn_strs *files, const stamp *stamps, struct times
 /* Waits for a change; the index of the file that changed, or -1 on a signal. */
 static int wait_for_change(const nn_strs *files, stamp *stamps)
 {
-    while (!stop) {
+    while (!stopping()) {
         sleep_ms(POLL_MS);
         int which = changed(files, stamps);
         if (which < 0) continue;
         /* an editor may write in several steps: wait until nothing moves */
-        for (int k = 0; k < SETTLE_TRIES && !stop; k++) {
+        for (int k = 0; k < SETTLE_TRIES && !stopping(); k++) {
             sleep_ms(SETTLE_MS);
             if (changed(files, stamps) < 0) break;
         }
-        return stop ? -1 : which;
+        return stopping() ? -1 : which;
     }
     return -1;
 }
 
 int nn_watch(nn_watch_fn fn, void *arg, int quiet)
 {
-    catch_signals();
-    for (int round = 1; !stop; round++) {
+    for (int round = 1; !stopping(); round++) {
         nn_strs files = {0};
         struct timespec t0;
         clock_gettime(CLOCK_REALTIME, &t0);
+        nn_signal_soft(0);
         int rc = fn(arg, &files);
+        nn_signal_soft(1);
         stamp *stamps = calloc((size_t)files.n + 1, sizeof *stamps);
         if (!stamps) {
             nn_strs_free(&files);

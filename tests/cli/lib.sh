@@ -106,6 +106,16 @@ pass_since() {
 
 # in_dir DIR COMMAND...: the command run in DIR, in a subshell of its own,
 # for expect_exit (which runs its command in this shell).
+# interruptible CMD...: runs CMD (exec'd, so a background job's $! is its pid)
+# with SIGINT and SIGTERM at their default actions: a non-interactive shell
+# starts background jobs with SIGINT ignored, and nurnie keeps an ignored
+# signal ignored, as any program should.
+interruptible() {
+  exec python3 -c 'import os, signal, sys
+signal.signal(signal.SIGINT, signal.SIG_DFL)
+signal.signal(signal.SIGTERM, signal.SIG_DFL)
+os.execvp(sys.argv[1], sys.argv[1:])' "$@"
+}
 in_dir() { (cd "$1" && shift && exec "$@"); }
 
 # expect_image FILE WxH WHAT: FILE is a PNG of that size (its IHDR) with

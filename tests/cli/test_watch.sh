@@ -26,7 +26,7 @@ runs() { grep -c "changed: running again" watch.log; }
 # settled N: the Nth re-run was announced and has finished (written, or failed).
 settled() { [ "$(runs)" -ge "$1" ] && [ "$(grep -c '^nurnie: wrote ship.png\|^nurnie: still watching' watch.log)" -gt "$1" ]; }
 
-"$NURNIE" run style.lua frame.json -o ship.obj --preview ship.png --pack packs --watch > watch.log 2>&1 &
+interruptible "$NURNIE" run style.lua frame.json -o ship.obj --preview ship.png --pack packs --watch > watch.log 2>&1 &
 pid=$!
 wait_for '[ -s ship.png ] && grep -q "watching [0-9]* files" watch.log' && pass "the first run, then it watches" ||
   fail "no first run: $(cat watch.log)"

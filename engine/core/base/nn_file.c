@@ -7,10 +7,12 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include "nn_fmt.h"
+#include "nn_signal.h"
 #include "nn_writeback.h"
 
 /* Big enough that an output of many megabytes costs a few hundred write(2)
@@ -20,8 +22,12 @@
 
 struct nn_file {
     char *path;  /* the target */
-    char *tmp;   /* the temporary, until renamed into place; then NULL */
-    int fd;      /* open on tmp, or -1 once closed */
+    char *tmp;   /* the named temporary, until renamed into place; then NULL */
+    int slot;    /* tmp's place in nn_signal's list, or -1 */
+    int fd;      /* open on the temporary; -1 once closed (an anonymous one stays open until installed) */
+    int anon;    /* the temporary is an O_TMPFILE: it has no name until installed */
+    int closed;  /* flushed: nothing more may be written */
+    int installed;
     int werr;    /* errno of the first failed write, 0 while all is well */
     int in_place; /* a device or a pipe: written as it is, with nothing to rename */
     nn_writeback wb;
@@ -76,11 +82,50 @@ static char *temp_name(const char *target, const void *who, int attempt)
     return s;
 }
 
+/* The folder a target is in, as open(2) takes it. */
+static char *dir_of(const char *path)
+{
+    const char *base = base_name(path);
+    if (base == path) return strdup(".");
+    size_t n = (size_t)(base - path);
+    char *d = malloc(n + 1);
+    if (d) {
+        memcpy(d, path, n);
+        d[n] = 0;
+    }
+    return d;
+}
+
+/* An O_TMPFILE in the target's folder: a file with no name until it is
+ * complete and linked in, so that nothing of it is left behind whatever ends
+ * the run (SIGKILL or a power cut too). Linking it needs /proc/self/fd (or
+ * CAP_DAC_READ_SEARCH); without /proc, or on a file system without O_TMPFILE,
+ * the caller falls back to a named temporary (as it does with
+ * NURNIE_NAMED_TEMPS set, for the tests of that path). */
+static int create_anonymous(nn_file *f)
+{
+#ifdef O_TMPFILE
+    if (getenv("NURNIE_NAMED_TEMPS") || access("/proc/self/fd", X_OK) != 0) return -1;
+    char *dir = dir_of(f->path);
+    if (!dir) return -1;
+    f->fd = open(dir, O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+    free(dir);
+    if (f->fd < 0) return -1;
+    f->anon = 1;
+    return 0;
+#else
+    (void)f;
+    return -1;
+#endif
+}
+
 /* open(2) with O_EXCL rather than mkstemp, so the file gets the usual
  * 0666 & ~umask mode instead of 0600: it becomes the user's output once
- * renamed. */
+ * renamed. The name goes on nn_signal's list, so that an interrupted run
+ * removes it. */
 static int create_temp(nn_file *f, nn_error *err)
 {
+    if (create_anonymous(f) == 0) return 0;
     for (int attempt = 0; attempt < NN_TEMP_TRIES; attempt++) {
         char *s = temp_name(f->path, f, attempt);
         if (!s) return nn_error_set(err, "%s: out of memory", f->path);
@@ -88,6 +133,7 @@ static int create_temp(nn_file *f, nn_error *err)
         if (fd >= 0) {
             f->tmp = s;
             f->fd = fd;
+            f->slot = nn_signal_track(s);
             return 0;
         }
         int e = errno;
@@ -136,6 +182,7 @@ nn_file *nn_file_open(const char *path, nn_error *err)
     nn_file *f = calloc(1, sizeof *f);
     if (!f) return nn_error_set(err, "%s: out of memory", path), NULL;
     f->fd = -1;
+    f->slot = -1;
     f->path = strdup(path);
     f->buf = malloc(NN_FILE_BUF);
     if (!f->path || !f->buf) {
@@ -156,8 +203,9 @@ const char *nn_file_path(const nn_file *f) { return f->path; }
 void nn_file_abort(nn_file *f)
 {
     if (!f) return;
-    if (f->fd >= 0) close(f->fd);
+    if (f->fd >= 0) close(f->fd); /* an anonymous temporary is gone with it */
     if (f->tmp) unlink(f->tmp);
+    nn_signal_untrack(f->slot);
     free(f->tmp);
     free(f->path);
     free(f->buf);
@@ -197,7 +245,7 @@ static void flush(nn_file *f)
 void nn_file_put(nn_file *f, const char *s, size_t n)
 {
     if (f->werr) return;
-    if (f->fd < 0) { /* closed: misuse must not reach a recycled descriptor */
+    if (f->closed) { /* misuse must not reach a recycled descriptor */
         f->werr = EBADF;
         return;
     }
@@ -215,7 +263,7 @@ void nn_file_puts(nn_file *f, const char *s) { nn_file_put(f, s, strlen(s)); }
 char *nn_file_room(nn_file *f, size_t n)
 {
     if (f->werr || n > NN_FILE_BUF) return NULL;
-    if (f->fd < 0) {
+    if (f->closed) {
         f->werr = EBADF;
         return NULL;
     }
@@ -229,7 +277,7 @@ void nn_file_wrote(nn_file *f, size_t n) { f->len += n; }
  * short numbers. */
 void nn_file_putc(nn_file *f, char c)
 {
-    if (f->fd >= 0 && f->len < NN_FILE_BUF) f->buf[f->len++] = c;
+    if (!f->closed && f->len < NN_FILE_BUF) f->buf[f->len++] = c;
     else nn_file_put(f, &c, 1);
 }
 
@@ -246,25 +294,62 @@ int nn_file_check(const nn_file *f, nn_error *err)
 
 int nn_file_close(nn_file *f, nn_error *err)
 {
-    if (f->fd < 0) return nn_file_check(f, err);
+    if (f->closed) return nn_file_check(f, err);
     flush(f);
+    f->closed = 1;
     int e = f->werr;
-    if (close(f->fd) != 0 && !e) e = errno; /* NFS reports some write errors only here */
-    f->fd = -1;
+    /* An anonymous temporary must stay open until it is linked in: closing it
+     * would delete it. Its close comes at install. */
+    if (!f->anon) {
+        if (close(f->fd) != 0 && !e) e = errno; /* NFS reports some write errors only here */
+        f->fd = -1;
+    }
     free(f->buf); /* a writer may keep closed files until it installs them all */
     f->buf = NULL;
     if (e && !f->werr) f->werr = e;
     return e ? nn_file_error(err, f->path, e) : 0;
 }
 
+/* Gives the anonymous temporary a hidden name beside the target (linkat
+ * cannot replace a file, rename can), then closes it. While held, no signal
+ * can come between the link and the rename that follows. */
+static int link_anonymous(nn_file *f, nn_error *err)
+{
+    char proc[64];
+    snprintf(proc, sizeof proc, "/proc/self/fd/%d", f->fd);
+    for (int attempt = 0; attempt < NN_TEMP_TRIES; attempt++) {
+        char *s = temp_name(f->path, f, attempt);
+        if (!s) return nn_error_set(err, "%s: out of memory", f->path);
+        if (linkat(AT_FDCWD, proc, AT_FDCWD, s, AT_SYMLINK_FOLLOW) == 0) {
+            f->tmp = s;
+            break;
+        }
+        int e = errno;
+        free(s);
+        if (e != EEXIST) return nn_file_error(err, f->path, e);
+    }
+    if (!f->tmp) return nn_file_error(err, f->path, EEXIST);
+    int e = close(f->fd) != 0 ? errno : 0;
+    f->fd = -1;
+    return e ? nn_file_error(err, f->path, e) : 0;
+}
+
 int nn_file_install(nn_file *f, nn_error *err)
 {
-    if (f->in_place && f->fd < 0) return 0;
-    if (!f->tmp || f->fd >= 0) return nn_error_set(err, "%s: not ready to install", f->path);
-    if (rename(f->tmp, f->path) != 0) return nn_file_error(err, f->path, errno);
-    free(f->tmp);
-    f->tmp = NULL;
-    return 0;
+    if (f->in_place && f->closed) return 0;
+    if (!f->closed || f->installed || (!f->tmp && !f->anon)) return nn_error_set(err, "%s: not ready to install", f->path);
+    nn_signal_hold();
+    int rc = f->anon && !f->tmp ? link_anonymous(f, err) : 0;
+    if (rc == 0 && rename(f->tmp, f->path) != 0) rc = nn_file_error(err, f->path, errno);
+    if (rc == 0) {
+        nn_signal_untrack(f->slot);
+        f->slot = -1;
+        free(f->tmp);
+        f->tmp = NULL;
+        f->installed = 1;
+    }
+    nn_signal_release();
+    return rc;
 }
 
 int nn_file_commit(nn_file *f, nn_error *err)
@@ -274,4 +359,24 @@ int nn_file_commit(nn_file *f, nn_error *err)
     if (rc == 0) rc = nn_file_install(f, err);
     nn_file_abort(f); /* removes the temporary unless it was renamed */
     return rc;
+}
+
+int nn_file_lock_dir(const char *path)
+{
+    char *dir = dir_of(path);
+    int fd = dir ? open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC) : -1;
+    free(dir);
+    if (fd < 0) return -1;
+    while (flock(fd, LOCK_EX) != 0) {
+        if (errno != EINTR) {
+            close(fd);
+            return -1;
+        }
+    }
+    return fd;
+}
+
+void nn_file_unlock_dir(int fd)
+{
+    if (fd >= 0) close(fd); /* the lock goes with it */
 }

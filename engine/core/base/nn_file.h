@@ -1,7 +1,9 @@
 /* nn_file: atomic output, shared by every writer (OBJ/MTL, layout JSON, SVG).
  *
- * Owns: a temporary file beside the target (O_CREAT|O_EXCL, a random hidden
- * name, so it is on the same file system and rename(2) is atomic), buffered
+ * Owns: a temporary file beside the target, so that it is on the same file
+ * system and the rename into place is atomic: an O_TMPFILE where the file
+ * system has them, which has no name until it is linked in whole, else a
+ * random hidden name (O_CREAT|O_EXCL) that nn_signal removes on Ctrl-C; buffered
  * write(2) that keeps the first error and drops the rest, and the rename into
  * place. A failed or abandoned output leaves nothing behind and never touches
  * an existing file. A target that exists and is not a regular file (a device
@@ -60,6 +62,14 @@ const char *nn_file_path(const nn_file *f);
  * none: *none tells whether `path` did not exist (rather than a link that could
  * not be made, say on a file system without hard links). Free the name. */
 char *nn_file_backup(const char *path, int *none);
+
+/* An exclusive lock on the folder `path` is in (flock(2) on the folder
+ * itself, so that no lock file is left anywhere), for a writer installing
+ * several files that belong together: two runs writing the same outputs then
+ * install theirs one after the other, never a mix. The descriptor, or -1 when
+ * the folder cannot be locked (the install then goes on without). */
+int nn_file_lock_dir(const char *path);
+void nn_file_unlock_dir(int fd);
 
 /* write(2) until all n bytes are out, through EINTR: 0, or the errno. */
 int nn_file_write_all(int fd, const void *data, size_t n);

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "nn_file.h"
+#include "nn_signal.h"
 #include "nn_format.h"
 #include "nn_fmt.h"
 #include "nn_matlist.h"
@@ -344,9 +345,13 @@ static void restore_mtl(nn_obj_writer *w, const char *bak, int none)
 }
 
 /* MTL first, so that whoever sees the new OBJ also finds its materials; a
- * hard link keeps the old MTL, to put back if the OBJ cannot follow. */
+ * hard link keeps the old MTL, to put back if the OBJ cannot follow. The
+ * folder's lock keeps a concurrent run from installing its MTL between our
+ * two renames, and the hold keeps a signal from ending us there. */
 static int install(nn_obj_writer *w, nn_error *err)
 {
+    int lock = nn_file_lock_dir(w->path);
+    nn_signal_hold();
     int none;
     char *bak = nn_file_backup(w->mtl_path, &none);
     int rc = nn_file_install(w->mtl, err);
@@ -355,6 +360,8 @@ static int install(nn_obj_writer *w, nn_error *err)
         unlink(bak); /* already gone if it was renamed back */
         free(bak);
     }
+    nn_signal_release();
+    nn_file_unlock_dir(lock);
     return rc;
 }
 

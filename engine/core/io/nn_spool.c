@@ -6,6 +6,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "nn_signal.h"
+
 #define NN_SPOOL_BUF ((size_t)1 << 20)
 
 struct nn_spool {
@@ -39,9 +41,11 @@ nn_spool *nn_spool_open(const char *path, nn_error *err)
         nn_spool_free(s);
         return nn_error_set(err, "%s: out of memory", path), NULL;
     }
+    nn_signal_hold(); /* no signal between the name and its unlink */
     s->fd = mkstemp(tmpl);
     int e = errno;
     if (s->fd >= 0) unlink(tmpl); /* anonymous from here on: gone when closed */
+    nn_signal_release();
     free(tmpl);
     if (s->fd < 0) {
         nn_spool_free(s);
