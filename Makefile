@@ -87,6 +87,7 @@ bench: build
 	./$(BUILD)/nn_bench
 	@echo
 	BENCH_OUT=$(BENCH_OUT) sh bench/scale.sh ./$(BUILD)/nurnie $(BENCH_MAX)
+	sh bench/hostile.sh ./$(BUILD)/nurnie .
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

@@ -239,7 +239,105 @@ static int guard_pattern(lua_State *L, const char *name, int literal_caret, int 
 static int cost_find(lua_State *L) { return guard_pattern(L, "find", 0, 1); }
 static int cost_match(lua_State *L) { return guard_pattern(L, "match", 0, 0); }
 static int cost_gmatch(lua_State *L) { return guard_pattern(L, "gmatch", 1, 0); }
-static int cost_gsub(lua_State *L) { return guard_pattern(L, "gsub", 0, 0); }
+/* ---- calls from C into the script ---------------------------------------- */
+
+/* A call of a Lua function from C (a comparator, a gsub callback), a
+ * coroutine switch, a protected call or a raised error takes tens to hundreds
+ * of instructions' time that the count hook never sees: each is charged a
+ * number of steps, set so that a loop of nothing else meets the step limit
+ * about as soon as `while true do end` does (bench/hostile.sh).
+ * Deterministic, unlike a charge by the clock. */
+#define STEPS_PER_CALLBACK 32
+#define STEPS_PER_SWITCH 64
+#define STEPS_PER_PCALL 96
+#define STEPS_PER_ERROR 128
+
+/* The callback (upvalue 1), charged per call. */
+static int charged_callback(lua_State *L)
+{
+    charge(L, STEPS_PER_CALLBACK);
+    return call_original(L);
+}
+
+/* Argument i, when it is a function, replaced by charged_callback over it. */
+static void charge_callback(lua_State *L, int i)
+{
+    if (lua_type(L, i) != LUA_TFUNCTION) return;
+    lua_pushvalue(L, i);
+    lua_pushcclosure(L, charged_callback, 1);
+    lua_replace(L, i);
+}
+
+static int cost_gsub(lua_State *L)
+{
+    charge_callback(L, 3);
+    return guard_pattern(L, "gsub", 0, 0);
+}
+
+static int cost_resume(lua_State *L)
+{
+    charge(L, STEPS_PER_SWITCH);
+    return call_original(L);
+}
+
+/* coroutine.wrap's function, charged per switch like resume. */
+static int cost_wrapped(lua_State *L)
+{
+    charge(L, STEPS_PER_SWITCH);
+    return call_original(L);
+}
+
+static int cost_wrap(lua_State *L)
+{
+    call_original(L);
+    lua_pushcclosure(L, cost_wrapped, 1);
+    return 1;
+}
+
+/* The original error sees this function as its caller: a level above 0 is
+ * one more, so that the position it adds is still the script's. */
+static int cost_error(lua_State *L)
+{
+    charge(L, STEPS_PER_ERROR);
+    lua_Integer level = luaL_optinteger(L, 2, 1);
+    lua_settop(L, 1);
+    lua_pushinteger(L, level > 0 ? level + 1 : level);
+    return call_original(L);
+}
+
+/* pcall and xpcall are written anew rather than wrapped, so that a coroutine
+ * may still yield inside them (a continuation, as the originals have). */
+static int finish_pcall(lua_State *L, int status, lua_KContext extra)
+{
+    if (status != LUA_OK && status != LUA_YIELD) {
+        lua_pushboolean(L, 0);
+        lua_pushvalue(L, -2);
+        return 2;
+    }
+    return lua_gettop(L) - (int)extra;
+}
+
+static int cost_pcall(lua_State *L)
+{
+    charge(L, STEPS_PER_PCALL);
+    luaL_checkany(L, 1);
+    lua_pushboolean(L, 1); /* the first result, when all goes well */
+    lua_insert(L, 1);
+    return finish_pcall(L, lua_pcallk(L, lua_gettop(L) - 2, LUA_MULTRET, 0, 0, finish_pcall), 0);
+}
+
+/* xpcall(f, handler, ...): the handler goes below the call, at index 2 once
+ * the leading true is in place. */
+static int cost_xpcall(lua_State *L)
+{
+    charge(L, STEPS_PER_PCALL);
+    int n = lua_gettop(L);
+    luaL_checktype(L, 2, LUA_TFUNCTION);
+    lua_pushboolean(L, 1);
+    lua_pushvalue(L, 1);
+    lua_rotate(L, 3, 2); /* true, f after the handler: handler, true, f, args */
+    return finish_pcall(L, lua_pcallk(L, n - 2, LUA_MULTRET, 2, 2, finish_pcall), 2);
+}
 
 /* rep of an empty string loops n times without allocating anything. */
 static int cost_rep(lua_State *L)
@@ -356,7 +454,8 @@ static int cost_unpack(lua_State *L) { return cost_range(L, 2); }
 static int cost_sort(lua_State *L)
 {
     double n = (double)check_len(L, 1);
-    if (n > 1) charge(L, n * log2(n));
+    double per = lua_type(L, 2) == LUA_TFUNCTION ? 1 + STEPS_PER_CALLBACK : 1;
+    if (n > 1) charge(L, per * n * log2(n));
     return call_original(L);
 }
 
@@ -376,6 +475,8 @@ static const replacement replacements[] = {
     {"table", "insert", cost_insert},  {"table", "remove", cost_remove},  {"table", "move", cost_move},
     {"table", "concat", cost_concat},  {"table", "unpack", cost_unpack},  {"table", "sort", cost_sort},
     {NULL, "tonumber", cost_by_bytes},  {NULL, "print", cost_by_bytes},
+    {"coroutine", "resume", cost_resume}, {"coroutine", "wrap", cost_wrap},
+    {NULL, "error", cost_error},        {NULL, "pcall", cost_pcall},       {NULL, "xpcall", cost_xpcall},
 };
 
 void nn_lcost_install(lua_State *L)

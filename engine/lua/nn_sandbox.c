@@ -63,7 +63,10 @@ static int add_steps(sandbox *sb, uint64_t steps)
 /* The allocator enforces the memory cap; once it refuses, the state is
  * poisoned and the hook keeps raising, so a pcall in the script cannot carry on.
  * Growing also costs steps (NN_SANDBOX_BYTES_PER_STEP): a C function that
- * makes a big string in one call (string.rep, upper, ..) must not be free. */
+ * makes a big string in one call (string.rep, upper, ..) must not be free;
+ * and so does every new object (NN_SANDBOX_STEPS_PER_OBJECT), whose making
+ * and collecting take far longer than the instruction that asked for it
+ * (tostring({}) in a loop). */
 static void *sandbox_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
 {
     sandbox *sb = ud;
@@ -80,7 +83,8 @@ static void *sandbox_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
     }
     /* The growth that spends the budget fails; later ones may go on (the
      * error's message and traceback need them), as the hook raises anyway. */
-    if (nsize > osize && !sb->steps_hit && add_steps(sb, (nsize - osize) / NN_SANDBOX_BYTES_PER_STEP))
+    if (nsize > osize && !sb->steps_hit &&
+        add_steps(sb, (nsize - osize) / NN_SANDBOX_BYTES_PER_STEP + (ptr ? 0 : NN_SANDBOX_STEPS_PER_OBJECT)))
         return NULL;
     void *p = realloc(ptr, nsize);
     if (p) sb->used += nsize - osize;

@@ -53,6 +53,9 @@ int nn_sandbox_limit_hit(lua_State *L);
 /* C work the count hook cannot see, in steps: one per this many bytes a C
  * function reads, writes or allocates (about what a Lua instruction costs). */
 #define NN_SANDBOX_BYTES_PER_STEP 64
+/* ... and this many for each new object (table, string, closure, coroutine):
+ * allocating and later collecting one takes about as long as 30 instructions. */
+#define NN_SANDBOX_STEPS_PER_OBJECT 32
 
 /* Charges C work to the step budget: a binding whose one call can do work in
  * proportion to its input (a long string, a big table) pays for it, so that

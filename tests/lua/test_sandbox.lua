@@ -124,4 +124,36 @@ local lines = 0
 for _ in text:gmatch("[^\n]+") do lines = lines + 1 end
 assert(lines == 2500, "gmatch over 100 kB of lines")
 assert(#text:gsub("%s+", " ") > 0 and text:match("^%s*(.-)%s*$"):sub(1, 6) == "a line", "gsub and trim on 100 kB")
+
+-- The charged pcall, xpcall and error behave as the originals: results,
+-- messages with the caller's position, handlers, and yields from inside a
+-- protected call in a coroutine.
+do
+  local ok, a, b = pcall(function(x, y) return x + y, x * y end, 3, 4)
+  assert(ok and a == 7 and b == 12, "pcall's results")
+  local ok2, msg = pcall(function() error("boom") end)
+  assert(not ok2 and msg:find("test_sandbox.lua:%d+: boom"), "error's position: " .. tostring(msg))
+  local ok3, msg3 = pcall(function() error("plain", 0) end)
+  assert(not ok3 and msg3 == "plain", "error level 0")
+  local function inner() error("deeper", 2) end
+  local ok4, msg4 = pcall(function() inner() end)
+  assert(not ok4 and msg4:find("test_sandbox.lua:%d+: deeper"), "error level 2: " .. tostring(msg4))
+  local ok5, t = pcall(error, { code = 7 })
+  assert(not ok5 and t.code == 7, "a table as the error")
+  local okx, hx = xpcall(function() error("x") end, function(m) return "handled: " .. m end)
+  assert(not okx and hx:find("^handled: .*x$"), "xpcall's handler: " .. tostring(hx))
+  local okv, v1, v2 = xpcall(function(p, q) return p, q end, print, "p", "q")
+  assert(okv and v1 == "p" and v2 == "q", "xpcall passes arguments")
+  assert(select("#", pcall(function() end)) == 1, "pcall of nothing returns true alone")
+  local co = coroutine.wrap(function()
+    local ok6, r = pcall(function() return coroutine.yield(1) + 1 end)
+    coroutine.yield(ok6 and r)
+    local ok7, r7 = xpcall(function() coroutine.yield(3); error("late") end, function(m) return m end)
+    return not ok7 and r7:find("late") and "done"
+  end)
+  assert(co() == 1, "a yield inside pcall reaches the resumer")
+  assert(co(41) == 42, "and the pcall goes on after the resume")
+  assert(co() == 3, "a yield inside xpcall")
+  assert(co() == "done", "xpcall's handler after a resume")
+end
 print("sandbox: ok")
