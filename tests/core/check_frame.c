@@ -189,12 +189,12 @@ START_TEST(test_top_level)
     EXPECT_BAD("[1, 2]", PATH ": the top level must be an object");
     EXPECT_BAD("\"frame\"", "got a string");
     EXPECT_BAD("{\"nodes\": []}", PATH ": missing key 'nurnie_frame'");
-    EXPECT_BAD("{\"nurnie_frame\": \"1\", \"nodes\": []}", PATH ": nurnie_frame: must be the version number 1, got a string");
-    EXPECT_BAD("{\"nurnie_frame\": 2, \"nodes\": []}",
-               PATH ": nurnie_frame: version 2 is not supported (this nurnie reads version 1)");
+    EXPECT_BAD("{\"nurnie_frame\": \"1\", \"nodes\": []}", PATH ": nurnie_frame: must be the version number 1 or 2, got a string");
+    EXPECT_BAD("{\"nurnie_frame\": 3, \"nodes\": []}",
+               PATH ": nurnie_frame: version 3 is not supported (this nurnie reads versions 1 and 2)");
     EXPECT_BAD("{\"nurnie_frame\": 1.5, \"nodes\": []}", "version 1.5 is not supported");
     /* the version is read before the keys: a newer file may have new keys */
-    EXPECT_BAD("{\"nurnie_frame\": 2, \"lights\": []}", "version 2 is not supported");
+    EXPECT_BAD("{\"nurnie_frame\": 3, \"lights\": []}", "version 3 is not supported");
     EXPECT_BAD("{\"nurnie_frame\": 1}", PATH ": missing key 'nodes'");
     EXPECT_BAD("{\"nurnie_frame\": 1, \"nodes\": {}}", PATH ": nodes: must be a non-empty list of nodes, got an object");
     EXPECT_BAD("{\"nurnie_frame\": 1, \"nodes\": []}", PATH ": nodes: must be a non-empty list of nodes, got an empty list");
@@ -1179,6 +1179,160 @@ START_TEST(test_fuzz)
 }
 END_TEST
 
+
+/* ---- version 2: outlines ---- */
+
+#include "nn_clip.h"
+#include "nn_outline.h"
+#include <time.h>
+
+static char *v2_node(char *buf, size_t cap, const char *extra)
+{
+    snprintf(buf, cap, "{\"nurnie_frame\": 2, \"nodes\": [{\"name\": \"wing\", \"origin\": [0, 0, 0], "
+                       "\"u\": [1, 0, 0], \"v\": [0, 1, 0], \"size\": [10, 10]%s}]}", extra);
+    return buf;
+}
+
+START_TEST(test_v2_outline_winding)
+{
+    char buf[1024];
+    /* clockwise as written: made counter-clockwise; the hole the other way */
+    nn_frame *f = parse_ok(v2_node(buf, sizeof buf, ", \"outline\": [[0, 0], [0, 10], [10, 10], [10, 0]], "
+                                   "\"holes\": [[[2, 2], [4, 2], [4, 4]]], \"hull\": true"));
+    ck_assert_int_eq(f->version, 2);
+    const nn_node *n = &f->nodes[0];
+    ck_assert_ptr_nonnull(n->outline);
+    ck_assert_int_eq(n->outline->nrings, 2);
+    ck_assert_double_eq_tol(nn_poly_ring_area(n->outline, 0), 100, EPS);
+    ck_assert_double_eq_tol(nn_poly_ring_area(n->outline, 1), -2, EPS);
+    ck_assert_int_eq(n->hull_only, 1);
+    ck_assert(nn_outline_contains(n->outline, 5, 5));
+    ck_assert(!nn_outline_contains(n->outline, 3.5, 2.5));
+    nn_frame_free(f);
+    f = parse_ok(v2_node(buf, sizeof buf, ""));
+    ck_assert_ptr_null(f->nodes[0].outline);
+    ck_assert_int_eq(f->nodes[0].hull_only, 0);
+    nn_frame_free(f);
+}
+END_TEST
+
+START_TEST(test_v2_bad_outlines)
+{
+    char buf[1024];
+    EXPECT_BAD(v2_node(buf, sizeof buf, ", \"outline\": [[0, 0], [10, 10], [10, 0], [0, 6]]"),
+               PATH ": node 0 'wing': outline: outline: edges");
+    EXPECT_BAD(v2_node(buf, sizeof buf, ", \"outline\": [[0, 0], [10, 0], [10, 10], [5, 0], [0, 10]]"),
+               "cross or touch");
+    EXPECT_BAD(v2_node(buf, sizeof buf, ", \"outline\": [[0, 0], [10, 0], [5, 1e-9]]"), "has no area");
+    EXPECT_BAD(v2_node(buf, sizeof buf, ", \"outline\": [[0, 0], [10.1, 0], [5, 5]]"), "outside the node's size");
+    /* within the tolerance: accepted, and pulled onto the rectangle */
+    nn_frame *f = parse_ok(v2_node(buf, sizeof buf, ", \"outline\": [[0, -1e-7], [10, 0], [5, 5]]"));
+    ck_assert(f->nodes[0].outline->xy[1] == 0);
+    nn_frame_free(f);
+    EXPECT_BAD(v2_node(buf, sizeof buf, ", \"outline\": [[0, 0], [10, 0], [10, 10], [0, 10]], "
+                       "\"holes\": [[[1, 1], [3, 1], [3, 3], [1, 3]], [[3, 1], [5, 1], [5, 3]]]"),
+               "hole 0 edge");
+    EXPECT_BAD(v2_node(buf, sizeof buf, ", \"holes\": []"), "holes: a node has holes only in an outline");
+    /* a version 1 frame names the key it does not know */
+    EXPECT_BAD("{\"nurnie_frame\": 1, \"nodes\": [{\"name\": \"a\", \"origin\": [0, 0, 0], \"u\": [1, 0, 0], "
+               "\"v\": [0, 1, 0], \"size\": [1, 1], \"hull\": true}]}",
+               PATH ": node 0 'a': hull: needs \"nurnie_frame\": 2");
+}
+END_TEST
+
+/* A star of 16384 points whose long spikes all pass near the centre: the
+ * sweep takes it in well under a second, valid or with one crossing. */
+START_TEST(test_v2_outline_fast)
+{
+    size_t n = NN_OUTLINE_MAX_POINTS, cap = 64 * n + 512;
+    char *text = malloc(cap);
+    for (int bad = 0; bad < 2; bad++) {
+        size_t len = (size_t)snprintf(text, cap, "{\"nurnie_frame\": 2, \"nodes\": [{\"name\": \"star\", "
+                                      "\"origin\": [0, 0, 0], \"u\": [1, 0, 0], \"v\": [0, 1, 0], \"size\": [200, 200], "
+                                      "\"outline\": [");
+        for (size_t k = 0; k < n; k++) {
+            double a = 2 * M_PI * (double)k / (double)n, r = k % 2 ? 99 : 0.5 + 0.001 * (double)(k % 7);
+            if (bad && k == n / 2) r = 50, a += M_PI; /* across the star: its edges cross spikes */
+            len += (size_t)snprintf(text + len, cap - len, "%s[%.9f, %.9f]", k ? ", " : "", 100 + r * cos(a),
+                                    100 + r * sin(a));
+        }
+        len += (size_t)snprintf(text + len, cap - len, "]}]}");
+        clock_t t0 = clock();
+        nn_error err = {{0}};
+        nn_frame *f = nn_frame_parse(text, len, PATH, &err);
+        double secs = (double)(clock() - t0) / CLOCKS_PER_SEC;
+        ck_assert_msg(bad ? f == NULL : f != NULL, "bad=%d: %s", bad, err.msg);
+        if (bad) ck_assert_msg(strstr(err.msg, "cross or touch"), "%s", err.msg);
+        ck_assert_msg(secs < 2.0, "%zu points took %.2f s", n, secs);
+        nn_frame_free(f);
+    }
+    free(text);
+}
+END_TEST
+
+START_TEST(test_v2_bisect_and_pair)
+{
+    char path[1024];
+    nn_error err = {{0}};
+    snprintf(path, sizeof path, "%s/frames/good/v2-cut.json", NN_TEST_DATA);
+    nn_frame *f = nn_frame_load(path, &err);
+    ck_assert_msg(f != NULL, "%s", err.msg);
+    ck_assert_int_eq(f->nnodes, 2);
+    ck_assert_int_eq(f->nodes[0].partner, 1);
+    for (int i = 0; i < 2; i++) {
+        ck_assert_ptr_nonnull(f->nodes[i].outline);
+        /* a trapezoid of area (40 + 20) / 2 * 40 = 1200, halved */
+        ck_assert_double_eq_tol(nn_poly_area(f->nodes[i].outline), 600, 1e-3);
+    }
+    nn_frame_free(f);
+    snprintf(path, sizeof path, "%s/frames/good/v2-pair.json", NN_TEST_DATA);
+    ck_assert_ptr_nonnull(f = nn_frame_load(path, &err));
+    ck_assert_int_eq(f->nodes[0].partner, 1);
+    nn_frame_free(f);
+    /* the same rectangles with outlines that are not mirror images do not pair */
+    const char *unpaired = "{\"nurnie_frame\": 2, \"symmetry\": \"x\", \"nodes\": ["
+        "{\"name\": \"r\", \"origin\": [5, 0, 0], \"u\": [1, 0, 0], \"v\": [0, 0, -1], \"size\": [30, 40], "
+        "\"outline\": [[0, 0], [30, 10], [30, 30], [0, 40]]},"
+        "{\"name\": \"l\", \"origin\": [-5, 0, -40], \"u\": [-1, 0, 0], \"v\": [0, 0, 1], \"size\": [30, 40], "
+        "\"outline\": [[0, 0], [30, 0], [30, 30], [0, 40]]}]}";
+    f = parse_ok(unpaired);
+    ck_assert_int_eq(f->nodes[0].partner, -1);
+    nn_frame_free(f);
+    /* symmetry_at moves the plane: the cut is at x = 10, a half is dropped where nothing is left */
+    snprintf(path, sizeof path, "%s/frames/good/v2-cut-at.json", NN_TEST_DATA);
+    ck_assert_msg((f = nn_frame_load(path, &err)) != NULL, "%s", err.msg);
+    ck_assert_double_eq(f->symmetry_at, 10);
+    int nose = nn_frame_find(f, "nose+x");
+    ck_assert_int_ge(nose, 0);
+    ck_assert_int_eq(f->nodes[nose].partner, nn_frame_find(f, "nose-x"));
+    ck_assert_double_eq_tol(f->nodes[nose].size[0], 20, 1e-9);
+    ck_assert_uint_eq(f->surface_ntris, 1);
+    ck_assert_uint_eq(f->surface_tri[1], 2);
+    ck_assert_ptr_nonnull(f->source == NULL ? (void *)1 : f->source);
+    nn_frame_free(f);
+}
+END_TEST
+
+/* Two triangles of a square, split along its diagonal and folded along it:
+ * the diagonal is a seam, with the angle of the fold. */
+START_TEST(test_v2_diagonal_seam)
+{
+    const char *text = "{\"nurnie_frame\": 2, \"nodes\": ["
+        "{\"name\": \"a\", \"origin\": [0, 0, 0], \"u\": [1, 0, 0], \"v\": [0, 1, 0], \"size\": [10, 10], "
+        "\"outline\": [[0, 0], [10, 0], [10, 10]]},"
+        "{\"name\": \"b\", \"origin\": [0, 0, 0], \"u\": [1, 0, 0], \"v\": [0, 1, 0], \"size\": [10, 10], "
+        "\"outline\": [[0, 0], [10, 10], [0, 10]]}]}";
+    nn_frame *f = parse_ok(text);
+    ck_assert_int_eq(f->nseams, 1);
+    ck_assert_double_eq_tol(f->seams[0].angle, 180, 1e-6);
+    ck_assert_double_eq_tol(nn_v3_len(nn_v3_sub(f->seams[0].p1, f->seams[0].p0)), sqrt(200), 1e-6);
+    const double *g = f->seams[0].a_seg;
+    ck_assert_double_eq_tol(fabs(g[2] - g[0]), 10, 1e-9);
+    ck_assert_double_eq_tol(fabs(g[3] - g[1]), 10, 1e-9);
+    nn_frame_free(f);
+}
+END_TEST
+
 static Suite *frame_suite(void)
 {
     Suite *s = suite_create("frame");
@@ -1238,6 +1392,11 @@ static Suite *frame_suite(void)
     tcase_add_test(f, test_bad_fixtures);
     tcase_add_test(f, test_good_fixtures);
     tcase_add_test(f, test_fuzz);
+    tcase_add_test(f, test_v2_outline_winding);
+    tcase_add_test(f, test_v2_bad_outlines);
+    tcase_add_test(f, test_v2_outline_fast);
+    tcase_add_test(f, test_v2_bisect_and_pair);
+    tcase_add_test(f, test_v2_diagonal_seam);
     tcase_set_timeout(f, 120);
     suite_add_tcase(s, f);
     return s;

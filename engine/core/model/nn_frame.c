@@ -9,12 +9,15 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "nn_clip.h"
 #include "nn_frame_geom.h"
+#include "nn_outline.h"
 #include "nn_text.h"
 
 #define FILE_LIMIT (16L * 1024 * 1024)
 #define MAX_NODES 100000
-#define MAX_DEPTH 5
+#define MAX_DEPTH 5    /* version 1 */
+#define MAX_DEPTH_V2 6 /* frame, nodes, node, holes, hole, point */
 #define COORD_LIMIT 1e6
 #define PERP_TOL 1e-6
 #define SHOW_MAX 40
@@ -27,6 +30,8 @@ typedef struct ctx {
     const char *path;
     nn_error *err;
     char where[128]; /* "node 3 'wing': " while a node is read */
+    int version;     /* the file's nurnie_frame, once read */
+    double tol;      /* lengths closer than this are equal (from the nodes' extent) */
 } ctx;
 
 /* ---- messages ---- */
@@ -174,13 +179,20 @@ static int check_repeats(ctx *c, const cJSON *obj, const char *field)
 
 typedef struct keyset {
     const char *const *keys;
-    const char *list; /* for the message */
+    int v2;                     /* keys[v2] is the first of version 2 */
+    const char *list, *list_v2; /* for the message */
 } keyset;
 
-static const char *const frame_key_names[] = {"nurnie_frame", "name", "symmetry", "nodes", NULL};
-static const char *const node_key_names[] = {"name", "origin", "u", "v", "size", "params", "tags", NULL};
-static const keyset frame_keys = {frame_key_names, "a frame's keys are nurnie_frame, name, symmetry, nodes"};
-static const keyset node_keys = {node_key_names, "a node's keys are name, origin, u, v, size, params, tags"};
+/* Version 2's keys come after version 1's, from `v2` on. */
+static const char *const frame_key_names[] = {"nurnie_frame", "name", "symmetry", "nodes",
+                                              "symmetry_at", "source", "surface", NULL};
+static const char *const node_key_names[] = {"name", "origin", "u", "v", "size", "params", "tags",
+                                             "outline", "holes", "hull", NULL};
+static const keyset frame_keys = {frame_key_names, 4,
+                                  "a frame's keys are nurnie_frame, name, symmetry, nodes",
+                                  "a frame's keys are nurnie_frame, name, symmetry, symmetry_at, nodes, source, surface"};
+static const keyset node_keys = {node_key_names, 7, "a node's keys are name, origin, u, v, size, params, tags",
+                                 "a node's keys are name, origin, u, v, size, params, tags, outline, holes, hull"};
 
 /* Within 2 edits, and not a replacement of the whole word ('w' is not a typo of 'u'). */
 static const char *closest_key(const char *key, const keyset *ks)
@@ -206,15 +218,22 @@ static int known_key(const char *key, const keyset *ks)
     return 0;
 }
 
+/* A version 1 frame knows only the first keys of the set: a key of version 2
+ * in it is named as such. */
 static int check_unknown(ctx *c, const cJSON *obj, const keyset *ks)
 {
     for (const cJSON *it = obj->child; it; it = it->next) {
         const char *key = it->string ? it->string : "";
-        if (known_key(key, ks)) continue;
+        if (known_key(key, ks)) {
+            for (int k = ks->v2; c->version < 2 && ks->keys[k]; k++)
+                if (!strcmp(key, ks->keys[k]))
+                    return fail(c, "%s: needs \"nurnie_frame\": 2 (a version 1 frame has no '%s')", key, key);
+            continue;
+        }
         char b[SHOW_BUF];
         const char *near = closest_key(key, ks);
         if (near) return fail(c, "unknown key '%s' (did you mean '%s'?)", show(b, key), near);
-        return fail(c, "unknown key '%s' (%s)", show(b, key), ks->list);
+        return fail(c, "unknown key '%s' (%s)", show(b, key), c->version < 2 ? ks->list : ks->list_v2);
     }
     return 0;
 }
@@ -229,10 +248,14 @@ static int blank(const char *s, size_t n)
 }
 
 /* cJSON would accept deep nesting (up to 1000) and recurse; a frame never needs
- * more than frame > nodes > node > params > list, and the scan can say where. */
-static int check_depth(ctx *c, const char *text, size_t len)
+ * more than frame > nodes > node > params > list (and a version 2 frame one
+ * level more, a hole's points), and the scan can say where. Before the parse
+ * the version is unknown: past six levels the place shown is where the fifth
+ * was passed, as for version 1. */
+static int check_depth(ctx *c, const char *text, size_t len, int max_depth)
 {
     int depth = 0, in_string = 0;
+    size_t past5 = 0;
     for (size_t i = 0; i < len; i++) {
         char ch = text[i];
         if (in_string) {
@@ -241,9 +264,14 @@ static int check_depth(ctx *c, const char *text, size_t len)
         } else if (ch == '"') {
             in_string = 1;
         } else if (ch == '{' || ch == '[') {
-            if (++depth > MAX_DEPTH)
-                return fail_at(c, text, i, "nested too deeply: a frame file has at most %d levels "
-                               "(frame, nodes, node, params, list)", MAX_DEPTH);
+            if (++depth == MAX_DEPTH + 1 && !past5) past5 = i;
+            if (depth > max_depth)
+                return max_depth == MAX_DEPTH
+                           ? fail_at(c, text, i, "nested too deeply: a frame file has at most %d levels "
+                                     "(frame, nodes, node, params, list)", MAX_DEPTH)
+                           : fail_at(c, text, past5, "nested too deeply: a frame file has at most %d levels "
+                                     "(frame, nodes, node, params, list; %d for a hole's points in version 2)",
+                                     MAX_DEPTH, MAX_DEPTH_V2);
         } else if ((ch == '}' || ch == ']') && depth > 0) {
             depth--;
         }
@@ -293,13 +321,13 @@ static int check_version(ctx *c, const cJSON *root)
 {
     const cJSON *v = get(root, "nurnie_frame");
     if (!v)
-        return fail(c, "missing key 'nurnie_frame' (a frame file is a JSON object with \"nurnie_frame\": %d)",
-                    NN_FRAME_VERSION);
+        return fail(c, "missing key 'nurnie_frame' (a frame file is a JSON object with \"nurnie_frame\": 1)");
     if (!cJSON_IsNumber(v))
-        return fail(c, "nurnie_frame: must be the version number %d, got %s", NN_FRAME_VERSION, kind(v));
-    if (v->valuedouble != NN_FRAME_VERSION)
-        return fail(c, "nurnie_frame: version %g is not supported (this nurnie reads version %d)",
-                    v->valuedouble, NN_FRAME_VERSION);
+        return fail(c, "nurnie_frame: must be the version number 1 or 2, got %s", kind(v));
+    if (v->valuedouble != 1 && v->valuedouble != 2)
+        return fail(c, "nurnie_frame: version %g is not supported (this nurnie reads versions 1 and 2)",
+                    v->valuedouble);
+    c->version = (int)v->valuedouble;
     return 0;
 }
 
@@ -366,6 +394,8 @@ void nn_frame_node_clear(nn_node *n)
     for (int i = 0; i < n->ntags; i++) free(n->tags[i]);
     free(n->tags);
     cJSON_Delete(n->params);
+    if (n->outline) nn_poly_free(n->outline);
+    free(n->outline);
 }
 
 static void node_defaults(nn_node *n, int index)
@@ -518,6 +548,68 @@ static int read_tags(ctx *c, const cJSON *j, nn_node *out)
     return 0;
 }
 
+/* ---- version 2: outlines ---- */
+
+/* A ring: a list of [s, t] points, appended to p. `field` names it in messages
+ * ("outline", "holes: item 2"). */
+static int read_ring(ctx *c, const cJSON *j, const char *field, nn_poly *p)
+{
+    if (!cJSON_IsArray(j))
+        return fail(c, "%s: must be a list of [s, t] points, got %s", field, kind(j));
+    int n = count_items(j), i = 0;
+    if (n < 3) return fail(c, "%s: has %d points, a polygon needs at least 3", field, n);
+    if ((size_t)n + p->npts > NN_OUTLINE_MAX_POINTS)
+        return fail(c, "%s: more than %d points with the holes (the limit)", field, NN_OUTLINE_MAX_POINTS);
+    double *xy = malloc(2 * (size_t)n * sizeof *xy);
+    if (!xy) return fail_oom(c);
+    for (const cJSON *it = j->child; it; it = it->next, i++) {
+        const cJSON *s = cJSON_IsArray(it) ? it->child : NULL, *t = s ? s->next : NULL;
+        if (!s || !t || t->next || !cJSON_IsNumber(s) || !cJSON_IsNumber(t)) {
+            free(xy);
+            return fail(c, "%s: point %d must be a list of two numbers [s, t], got %s", field, i, kind(it));
+        }
+        if (!isfinite(s->valuedouble) || !isfinite(t->valuedouble) || fabs(s->valuedouble) > COORD_LIMIT ||
+            fabs(t->valuedouble) > COORD_LIMIT) {
+            free(xy);
+            return fail(c, "%s: point %d must be two finite numbers of at most %g, got [%g, %g]", field, i,
+                        COORD_LIMIT, s->valuedouble, t->valuedouble);
+        }
+        xy[2 * i] = s->valuedouble;
+        xy[2 * i + 1] = t->valuedouble;
+    }
+    int rc = nn_poly_add_ring(p, xy, (size_t)n);
+    free(xy);
+    return rc ? fail_oom(c) : 0;
+}
+
+static int read_outline(ctx *c, const cJSON *j, nn_node *out)
+{
+    const cJSON *o = get(j, "outline"), *h = get(j, "holes");
+    if (!o) return h ? fail(c, "holes: a node has holes only in an outline (add \"outline\")") : 0;
+    if (!(out->outline = calloc(1, sizeof *out->outline))) return fail_oom(c);
+    if (read_ring(c, o, "outline", out->outline)) return -1;
+    if (h && !cJSON_IsArray(h)) return fail(c, "holes: must be a list of polygons, got %s", kind(h));
+    int i = 0;
+    for (const cJSON *it = h ? h->child : NULL; it; it = it->next, i++) {
+        char field[32];
+        snprintf(field, sizeof field, "holes: item %d", i);
+        if (read_ring(c, it, field, out->outline)) return -1;
+    }
+    char why[NN_ERROR_MAX / 2];
+    if (nn_outline_check(out->outline, out->size[0], out->size[1], c->tol, why, sizeof why))
+        return fail(c, "outline: %s", why);
+    return 0;
+}
+
+static int read_hull(ctx *c, const cJSON *j, nn_node *out)
+{
+    const cJSON *h = get(j, "hull");
+    if (!h) return 0;
+    if (!cJSON_IsBool(h)) return fail(c, "hull: must be true or false, got %s", kind(h));
+    out->hull_only = cJSON_IsTrue(h);
+    return 0;
+}
+
 static int read_node(ctx *c, cJSON *j, int index, nn_node *out)
 {
     node_defaults(out, index);
@@ -558,15 +650,108 @@ static int read_nodes(ctx *c, nn_frame *f, cJSON *root)
         f->nnodes = i + 1;
         if (read_node(c, it, i, &f->nodes[i])) return -1;
     }
+    /* Outlines are checked within the frame's tolerance, which needs every
+     * node's rectangle: a second pass. */
+    c->tol = nn_frame_tolerance(f);
+    i = 0;
+    for (cJSON *it = list->child; c->version >= 2 && it; it = it->next, i++) {
+        set_where(c, i, it);
+        if (read_outline(c, it, &f->nodes[i]) || read_hull(c, it, &f->nodes[i])) return -1;
+    }
     c->where[0] = '\0';
     return check_unique_names(c, f->nodes, f->nnodes);
+}
+
+/* ---- version 2: the frame's own keys ---- */
+
+static int read_symmetry_at(ctx *c, nn_frame *f, const cJSON *root)
+{
+    const cJSON *j = get(root, "symmetry_at");
+    if (!j) return 0;
+    if (!cJSON_IsNumber(j) || !isfinite(j->valuedouble) || fabs(j->valuedouble) > COORD_LIMIT)
+        return fail(c, "symmetry_at: must be a finite number of at most %g, got %s", COORD_LIMIT, kind(j));
+    f->symmetry_at = j->valuedouble;
+    return 0;
+}
+
+static int read_source(ctx *c, nn_frame *f, cJSON *root)
+{
+    const cJSON *j = get(root, "source");
+    if (!j) return 0;
+    if (!cJSON_IsObject(j)) return fail(c, "source: must be an object, got %s", kind(j));
+    f->source = cJSON_DetachItemFromObjectCaseSensitive(root, "source");
+    return 0;
+}
+
+/* A list of at most NN_FRAME_SURFACE_MAX triples, each item checked by `ok`. */
+static int surface_list(ctx *c, const cJSON *s, const char *key, const cJSON **out)
+{
+    const cJSON *j = get(s, key);
+    if (!j) return fail(c, "surface: missing key '%s'", key);
+    if (!cJSON_IsArray(j)) return fail(c, "surface: %s: must be a list, got %s", key, kind(j));
+    if (count_items(j) > NN_FRAME_SURFACE_MAX)
+        return fail(c, "surface: %s: more than the limit of %d", key, NN_FRAME_SURFACE_MAX);
+    *out = j;
+    return 0;
+}
+
+static int triple(const cJSON *it, double x[3])
+{
+    const cJSON *a = cJSON_IsArray(it) ? it->child : NULL, *b = a ? a->next : NULL, *d = b ? b->next : NULL;
+    if (!d || d->next || !cJSON_IsNumber(a) || !cJSON_IsNumber(b) || !cJSON_IsNumber(d)) return 0;
+    x[0] = a->valuedouble;
+    x[1] = b->valuedouble;
+    x[2] = d->valuedouble;
+    return isfinite(x[0]) && isfinite(x[1]) && isfinite(x[2]);
+}
+
+static int read_surface(ctx *c, nn_frame *f, const cJSON *root)
+{
+    static const char *const surface_keys[] = {"vertices", "triangles", NULL};
+    static const keyset ks = {surface_keys, 2, "surface's keys are vertices, triangles",
+                              "surface's keys are vertices, triangles"};
+    const cJSON *s = get(root, "surface"), *vs, *ts;
+    if (!s) return 0;
+    if (!cJSON_IsObject(s)) return fail(c, "surface: must be an object with vertices and triangles, got %s", kind(s));
+    snprintf(c->where, sizeof c->where, "surface: ");
+    int bad = check_repeats(c, s, "") || check_unknown(c, s, &ks);
+    c->where[0] = '\0';
+    if (bad || surface_list(c, s, "vertices", &vs) || surface_list(c, s, "triangles", &ts)) return -1;
+    size_t nv = (size_t)count_items(vs), nt = (size_t)count_items(ts), i = 0;
+    if (!(f->surface_xyz = malloc((3 * nv + 1) * sizeof *f->surface_xyz)) ||
+        !(f->surface_tri = malloc((3 * nt + 1) * sizeof *f->surface_tri)))
+        return fail_oom(c);
+    for (const cJSON *it = vs->child; it; it = it->next, i++) {
+        double x[3];
+        if (!triple(it, x) || fabs(x[0]) > COORD_LIMIT || fabs(x[1]) > COORD_LIMIT || fabs(x[2]) > COORD_LIMIT)
+            return fail(c, "surface: vertices: item %zu must be [x, y, z], three finite numbers of at most %g", i,
+                        COORD_LIMIT);
+        memcpy(f->surface_xyz + 3 * i, x, sizeof x);
+    }
+    i = 0;
+    for (const cJSON *it = ts->child; it; it = it->next, i++) {
+        double x[3];
+        if (!triple(it, x))
+            return fail(c, "surface: triangles: item %zu must be [i, j, k], three vertex indices", i);
+        for (int k = 0; k < 3; k++) {
+            if (x[k] != floor(x[k]) || x[k] < 0 || x[k] >= (double)nv)
+                return fail(c, "surface: triangles: item %zu: %g is not a vertex index (0 to %zu)", i, x[k],
+                            nv ? nv - 1 : 0);
+            f->surface_tri[3 * i + k] = (unsigned)x[k];
+        }
+        if (x[0] == x[1] || x[1] == x[2] || x[0] == x[2])
+            return fail(c, "surface: triangles: item %zu repeats a vertex", i);
+    }
+    f->surface_nverts = nv;
+    f->surface_ntris = nt;
+    return 0;
 }
 
 static nn_frame *frame_from_json(ctx *c, cJSON *root)
 {
     if (!cJSON_IsObject(root)) {
         fail(c, "the top level must be an object (a frame file is a JSON object with \"nurnie_frame\": %d), got %s",
-             NN_FRAME_VERSION, kind(root));
+             1, kind(root));
         return NULL;
     }
     if (check_repeats(c, root, "") || check_version(c, root) || check_unknown(c, root, &frame_keys)) return NULL;
@@ -576,7 +761,9 @@ static nn_frame *frame_from_json(ctx *c, cJSON *root)
         fail_oom(c);
         return NULL;
     }
-    if (read_frame_name(c, f, root) || read_symmetry(c, f, root) || read_nodes(c, f, root)) {
+    f->version = c->version;
+    if (read_frame_name(c, f, root) || read_symmetry(c, f, root) || read_symmetry_at(c, f, root) ||
+        read_source(c, f, root) || read_surface(c, f, root) || read_nodes(c, f, root)) {
         nn_frame_free(f);
         return NULL;
     }
@@ -598,17 +785,17 @@ static int finish(ctx *c, nn_frame *f)
 
 nn_frame *nn_frame_parse(const char *text, size_t len, const char *path, nn_error *err)
 {
-    ctx c = {path ? path : "<memory>", err, ""};
+    ctx c = {.path = path ? path : "<memory>", .err = err};
     if (!text) len = 0;
     if (len >= 3 && !memcmp(text, "\xEF\xBB\xBF", 3)) {
         text += 3;
         len -= 3;
     }
     if (blank(text, len)) {
-        fail(&c, "the file is empty (a frame file is a JSON object with \"nurnie_frame\": %d)", NN_FRAME_VERSION);
+        fail(&c, "the file is empty (a frame file is a JSON object with \"nurnie_frame\": 1)");
         return NULL;
     }
-    if (check_depth(&c, text, len)) return NULL;
+    if (check_depth(&c, text, len, MAX_DEPTH_V2)) return NULL;
     char *copy = malloc(len + 1);
     if (!copy) {
         fail_oom(&c);
@@ -617,6 +804,12 @@ nn_frame *nn_frame_parse(const char *text, size_t len, const char *path, nn_erro
     memcpy(copy, text, len);
     copy[len] = '\0';
     cJSON *root = parse_json(&c, copy, len);
+    /* Only version 2 has a sixth level (a hole's points). */
+    const cJSON *v = cJSON_IsObject(root) ? get(root, "nurnie_frame") : NULL;
+    if (root && !(cJSON_IsNumber(v) && v->valuedouble == 2) && check_depth(&c, copy, len, MAX_DEPTH)) {
+        cJSON_Delete(root);
+        root = NULL;
+    }
     free(copy);
     if (!root) return NULL;
     nn_frame *f = frame_from_json(&c, root);
@@ -721,6 +914,9 @@ void nn_frame_free(nn_frame *f)
     for (int i = 0; i < f->nnodes; i++) nn_frame_node_clear(&f->nodes[i]);
     free(f->nodes);
     free(f->seams);
+    cJSON_Delete(f->source);
+    free(f->surface_xyz);
+    free(f->surface_tri);
     free(f->path);
     free(f->name);
     free(f);

@@ -13,8 +13,12 @@
 #include "nn_vec.h"
 
 struct cJSON;
+struct nn_poly;
 
-#define NN_FRAME_VERSION 1
+#define NN_FRAME_VERSION 2 /* the newest version read; 1 is read too */
+
+/* The most vertices, and triangles, a frame's "surface" may hold. */
+#define NN_FRAME_SURFACE_MAX 4194304
 
 enum nn_symmetry { NN_SYM_NONE = -1, NN_SYM_X = 0, NN_SYM_Y = 1, NN_SYM_Z = 2 };
 
@@ -35,6 +39,12 @@ typedef struct nn_node {
     char **tags;          /* strings, ntags of them */
     int ntags;
     struct cJSON *params; /* a JSON object (owned), or NULL when the node has none */
+    /* Version 2: the node's outline in its (s, t), an nn_poly (nn_clip.h) of
+     * outer rings counter-clockwise each followed by its holes clockwise; NULL
+     * for a plain rectangle. One outer ring as read; a half or a tile may hold
+     * several. Owned. */
+    struct nn_poly *outline;
+    int hull_only;        /* "hull": true — plates over the outline, nothing grown */
 } nn_node;
 
 typedef struct nn_seam {
@@ -55,6 +65,12 @@ typedef struct nn_frame {
     int nnodes;
     nn_seam *seams;
     int nseams;
+    int version;          /* the file's nurnie_frame: 1 or 2 */
+    double symmetry_at;   /* the mirror plane is axis = symmetry_at (0 in version 1) */
+    struct cJSON *source; /* the file's "source" object (owned), or NULL */
+    double *surface_xyz;  /* "surface": 3 per vertex */
+    unsigned *surface_tri; /* 3 per triangle, 0-based, counter-clockwise from outside */
+    size_t surface_nverts, surface_ntris;
 } nn_frame;
 
 /* Loads and validates a frame file. On failure returns NULL and sets err to one

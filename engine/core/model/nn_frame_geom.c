@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "nn_clip.h"
+
 #define PARALLEL_TOL 1e-9
 #define REL_TOL 1e-6
 #define PI 3.14159265358979323846
@@ -98,6 +100,26 @@ static int copy_extras(const nn_node *src, nn_node *out)
     return 0;
 }
 
+/* A half's outline: the node's outline on that side of the cut, in the
+ * half's own (s, t). Left NULL when nothing of it is on that side. */
+static int half_outline(const nn_node *src, cut k, int upper, double tol, nn_node *out)
+{
+    nn_poly rect = {0}, part = {0};
+    double lo[2] = {0, 0}, hi[2] = {src->size[0], src->size[1]};
+    if (upper) lo[k.edge] = k.at;
+    else hi[k.edge] = k.at;
+    int rc = nn_poly_add_rect(&rect, lo[0], lo[1], hi[0], hi[1]) || nn_clip(src->outline, &rect, NN_CLIP_AND, 0, &part)
+                 ? -1 : 0;
+    nn_poly_free(&rect);
+    if (!rc && nn_poly_area(&part) > tol * fmax(src->size[0], src->size[1])) {
+        for (size_t i = 0; upper && i < part.npts; i++) part.xy[2 * i + k.edge] -= k.at;
+        if (!(out->outline = malloc(sizeof *out->outline))) rc = -1;
+        else *out->outline = part, part = (nn_poly){0};
+    }
+    nn_poly_free(&part);
+    return rc;
+}
+
 /* The part of `src` beyond the cut (`upper`) or before it, with the same u, v, n. */
 static int make_half(const nn_node *src, cut k, int upper, int axis, nn_node *out)
 {
@@ -107,6 +129,7 @@ static int make_half(const nn_node *src, cut k, int upper, int axis, nn_node *ou
     out->tags = NULL;
     out->ntags = 0;
     out->params = NULL;
+    out->outline = NULL;
     out->half = (nn_v3_get(dir, axis) > 0) == upper ? 1 : -1;
     if (upper) {
         out->origin = nn_v3_add(src->origin, nn_v3_scale(dir, k.at));
@@ -133,7 +156,8 @@ static int check_half_names(ctx *c, const nn_frame *f, int axis, double tol)
     return 0;
 }
 
-/* Writes the halves (the positive one first) of a node, or the node itself. */
+/* Writes the halves (the positive one first) of a node, or the node itself.
+ * An outlined node's half with nothing of the outline on it is dropped. */
 static int split_into(const nn_node *n, int axis, double tol, nn_node *out, int *m)
 {
     cut k = find_cut(n, axis, tol);
@@ -143,8 +167,18 @@ static int split_into(const nn_node *n, int axis, double tol, nn_node *out, int 
     }
     int upper_first = nn_v3_get(k.edge ? n->v : n->u, axis) > 0;
     for (int h = 0; h < 2; h++) {
-        if (make_half(n, k, h ? !upper_first : upper_first, axis, &out[*m])) return -1;
+        int upper = h ? !upper_first : upper_first;
+        if (make_half(n, k, upper, axis, &out[*m])) return -1;
         ++*m;
+        if (!n->outline) continue;
+        if (half_outline(n, k, upper, tol, &out[*m - 1])) {
+            --*m; /* the caller clears out[*m] */
+            return -1;
+        }
+        if (!out[*m - 1].outline) {
+            nn_frame_node_clear(&out[--*m]);
+            memset(&out[*m], 0, sizeof out[*m]);
+        }
     }
     return 0;
 }
@@ -234,6 +268,41 @@ static int is_mirror(const nn_node *a, const nn_node *b, int axis, double tol)
     return 1;
 }
 
+static void mirror_map(const nn_node *a, const nn_node *b, int axis, double m[6]);
+
+/* An outline, or the node's rectangle when it has none. */
+static int outline_or_rect(const nn_node *n, nn_poly *out)
+{
+    if (n->outline) return nn_poly_copy(out, n->outline);
+    return nn_poly_add_rect(out, 0, 0, n->size[0], n->size[1]);
+}
+
+/* Outlined nodes pair only when a's outline mapped into b's (s, t) covers b's:
+ * what lies in one and not the other has no area to speak of. */
+static int outlines_mirror(const nn_node *a, const nn_node *b, int axis, double tol)
+{
+    if (!a->outline && !b->outline) return 1;
+    nn_poly pa = {0}, pb = {0}, x = {0};
+    double m[6];
+    int same = 0;
+    mirror_map(a, b, axis, m);
+    if (!outline_or_rect(a, &pa) && !outline_or_rect(b, &pb)) {
+        for (size_t i = 0; i < pa.npts; i++) {
+            double s = pa.xy[2 * i], t = pa.xy[2 * i + 1];
+            pa.xy[2 * i] = m[0] * s + m[1] * t + m[2];
+            pa.xy[2 * i + 1] = m[3] * s + m[4] * t + m[5];
+        }
+        /* A mirror turns a ring round; Clipper's non-zero rule needs it the right way. */
+        for (int r = 0; r < pa.nrings; r++) nn_poly_reverse_ring(&pa, r);
+        if (!nn_clip(&pa, &pb, NN_CLIP_XOR, 0, &x))
+            same = fabs(nn_poly_area(&x)) <= 4 * tol * (b->size[0] + b->size[1]);
+    }
+    nn_poly_free(&pa);
+    nn_poly_free(&pb);
+    nn_poly_free(&x);
+    return same;
+}
+
 static int find_mirror(const nn_frame *f, const keyed *k, int nk, int a, double tol)
 {
     const nn_node *na = &f->nodes[a];
@@ -242,7 +311,8 @@ static int find_mirror(const nn_frame *f, const keyed *k, int nk, int a, double 
     for (int i = lower_bound(k, nk, target - 2 * tol); i < nk && k[i].key <= target + 2 * tol; i++) {
         int b = k[i].index;
         if (b == a || f->nodes[b].partner >= 0 || (best >= 0 && b > best)) continue;
-        if (is_mirror(na, &f->nodes[b], f->symmetry, tol)) best = b;
+        if (is_mirror(na, &f->nodes[b], f->symmetry, tol) && outlines_mirror(na, &f->nodes[b], f->symmetry, tol))
+            best = b;
     }
     return best;
 }
@@ -307,6 +377,8 @@ static int pair_nodes(ctx *c, nn_frame *f, double tol)
 typedef struct side {
     nn_vec3 p0, dir, in; /* start, unit direction, into the node */
     double len;
+    int k;               /* a rectangle's side 0..3, or -1 for an outline's edge */
+    double l0[2], ld[2]; /* an outline edge's start and unit direction in (s, t) */
 } side;
 
 /* Sides: 0 is t = 0, 1 is s = size[0], 2 is t = size[1], 3 is s = 0; each runs
@@ -320,11 +392,34 @@ static side node_side(const nn_node *n, int k)
          : k == 2 ? nn_v3_add(n->origin, nn_v3_scale(n->v, n->size[1]))
                   : n->origin;
     e.in = k == 0 ? n->v : k == 1 ? nn_v3_scale(n->u, -1) : k == 2 ? nn_v3_scale(n->v, -1) : n->u;
+    e.k = k;
     return e;
 }
 
-static void side_local(const nn_node *n, int k, double x, double st[2])
+/* An outline's edge from point i to the next of its ring; the filled side is
+ * to its left (outer rings counter-clockwise, holes clockwise). */
+static side outline_side(const nn_node *n, int ring, size_t i)
 {
+    const nn_poly *p = n->outline;
+    size_t a = nn_poly_ring_start(p, ring), c = nn_poly_ring_count(p, ring);
+    const double *q0 = p->xy + 2 * (a + i), *q1 = p->xy + 2 * (a + (i + 1) % c);
+    double ds = q1[0] - q0[0], dt = q1[1] - q0[1], len = hypot(ds, dt);
+    side e = {.len = len, .k = -1, .l0 = {q0[0], q0[1]}, .ld = {len > 0 ? ds / len : 1, len > 0 ? dt / len : 0}};
+    e.p0 = nn_node_point(n, q0[0], q0[1], 0);
+    e.dir = nn_v3_add(nn_v3_scale(n->u, e.ld[0]), nn_v3_scale(n->v, e.ld[1]));
+    e.in = nn_v3_add(nn_v3_scale(n->u, -e.ld[1]), nn_v3_scale(n->v, e.ld[0]));
+    return e;
+}
+
+static void side_local(const nn_node *n, const side *e, double x, double st[2])
+{
+    int k = e->k;
+    if (k < 0) {
+        x = fmin(fmax(x, 0), e->len);
+        st[0] = e->l0[0] + e->ld[0] * x;
+        st[1] = e->l0[1] + e->ld[1] * x;
+        return;
+    }
     double len = n->size[k % 2];
     x = fmin(fmax(x, 0), len);
     st[0] = k == 1 ? n->size[0] : k == 3 ? 0 : x;
@@ -352,8 +447,7 @@ static double dihedral(nn_vec3 a_in, nn_vec3 b_in, nn_vec3 a_n)
     return nn_v3_dot(b_in, a_n) > 0 ? theta : 360 - theta;
 }
 
-static int side_seam(const nn_frame *f, int ia, int ka, const side *ea, int ib, int kb, const side *eb, double tol,
-                     nn_seam *s)
+static int side_seam(const nn_frame *f, int ia, const side *ea, int ib, const side *eb, double tol, nn_seam *s)
 {
     const nn_node *a = &f->nodes[ia], *b = &f->nodes[ib];
     if (!collinear(ea, eb, tol)) return 0;
@@ -365,10 +459,10 @@ static int side_seam(const nn_frame *f, int ia, int ka, const side *ea, int ib, 
     s->b = ib;
     s->p0 = nn_v3_add(ea->p0, nn_v3_scale(ea->dir, lo));
     s->p1 = nn_v3_add(ea->p0, nn_v3_scale(ea->dir, hi));
-    side_local(a, ka, lo, s->a_seg);
-    side_local(a, ka, hi, s->a_seg + 2);
-    side_local(b, kb, nn_v3_dot(nn_v3_sub(s->p0, eb->p0), eb->dir), s->b_seg);
-    side_local(b, kb, nn_v3_dot(nn_v3_sub(s->p1, eb->p0), eb->dir), s->b_seg + 2);
+    side_local(a, ea, lo, s->a_seg);
+    side_local(a, ea, hi, s->a_seg + 2);
+    side_local(b, eb, nn_v3_dot(nn_v3_sub(s->p0, eb->p0), eb->dir), s->b_seg);
+    side_local(b, eb, nn_v3_dot(nn_v3_sub(s->p1, eb->p0), eb->dir), s->b_seg + 2);
     s->angle = dihedral(ea->in, eb->in, a->n);
     return 1;
 }
@@ -419,31 +513,106 @@ typedef struct seams {
     int n, cap, limit;
 } seams;
 
+static int room_for_seam(seams *out)
+{
+    if (out->n < out->cap) return 0;
+    if (out->n >= out->limit) return -2;
+    int cap = out->cap ? 2 * out->cap : 64;
+    nn_seam *v = realloc(out->v, (size_t)cap * sizeof *v);
+    if (!v) return -1;
+    out->v = v;
+    out->cap = cap;
+    return 0;
+}
+
+/* A node's sides: its rectangle's four, or its outline's edges. */
+static side *node_sides(const nn_node *n, side four[4], int *count)
+{
+    if (!n->outline) {
+        for (int k = 0; k < 4; k++) four[k] = node_side(n, k);
+        *count = 4;
+        return four;
+    }
+    side *e = malloc((n->outline->npts ? n->outline->npts : 1) * sizeof *e);
+    if (!e) return NULL;
+    int m = 0;
+    for (int r = 0; r < n->outline->nrings; r++)
+        for (size_t i = 0; i < nn_poly_ring_count(n->outline, r); i++) e[m++] = outline_side(n, r, i);
+    *count = m;
+    return e;
+}
+
+typedef struct ranged {
+    double lo, hi;
+    int index;
+} ranged;
+
+static int ranged_cmp(const void *pa, const void *pb)
+{
+    const ranged *a = pa, *b = pb;
+    if (a->lo != b->lo) return a->lo < b->lo ? -1 : 1;
+    return (a->index > b->index) - (a->index < b->index);
+}
+
+static void side_range(const side *e, int axis, double tol, ranged *r, int index)
+{
+    double x0 = nn_v3_get(e->p0, axis), x1 = x0 + nn_v3_get(e->dir, axis) * e->len;
+    *r = (ranged){fmin(x0, x1) - tol, fmax(x0, x1) + tol, index};
+}
+
+/* Many edges against many: sorted along one axis, an edge meets only the
+ * edges whose ranges overlap its own; the pairs keep a's order, then b's, as
+ * the nested loops do, so that the seams come out the same. */
+static int edge_pairs(const nn_frame *f, int a, const side *sa, int na, int b, const side *sb, int nb, double tol,
+                      seams *out)
+{
+    ranged *rb = malloc((size_t)nb * sizeof *rb);
+    int *hits = malloc((size_t)nb * sizeof *hits), rc = 0;
+    if (!rb || !hits) rc = -1;
+    for (int j = 0; !rc && j < nb; j++) side_range(&sb[j], 0, tol, &rb[j], j);
+    if (!rc) qsort(rb, (size_t)nb, sizeof *rb, ranged_cmp);
+    for (int i = 0; !rc && i < na; i++) {
+        ranged ra;
+        side_range(&sa[i], 0, tol, &ra, i);
+        int lo = 0, hi = nb, nh = 0;
+        while (lo < hi) {
+            int mid = lo + (hi - lo) / 2;
+            if (rb[mid].lo <= ra.hi) lo = mid + 1;
+            else hi = mid;
+        }
+        /* rb[0 .. lo) start before a's edge ends; those that end after it starts meet it. */
+        for (int j = 0; j < lo; j++)
+            if (rb[j].hi >= ra.lo) hits[nh++] = rb[j].index;
+        for (int h = 0; !rc && h < nh; h++) {
+            if ((rc = room_for_seam(out))) break;
+            out->n += side_seam(f, a, &sa[i], b, &sb[hits[h]], tol, &out->v[out->n]);
+        }
+    }
+    free(rb);
+    free(hits);
+    return rc;
+}
+
 static int push_seams(const nn_frame *f, int a, int b, double tol, seams *out)
 {
-    side sa[4], sb[4];
+    side fa[4], fb[4];
+    int na = 0, nb = 0, rc = 0;
     if (a > b) {
         int t = a;
         a = b;
         b = t;
     }
-    for (int k = 0; k < 4; k++) {
-        sa[k] = node_side(&f->nodes[a], k);
-        sb[k] = node_side(&f->nodes[b], k);
-    }
-    for (int ka = 0; ka < 4; ka++)
-        for (int kb = 0; kb < 4; kb++) {
-            if (out->n == out->cap) {
-                if (out->n >= out->limit) return -2;
-                int cap = out->cap ? 2 * out->cap : 64;
-                nn_seam *v = realloc(out->v, (size_t)cap * sizeof *v);
-                if (!v) return -1;
-                out->v = v;
-                out->cap = cap;
-            }
-            out->n += side_seam(f, a, ka, &sa[ka], b, kb, &sb[kb], tol, &out->v[out->n]);
+    side *sa = node_sides(&f->nodes[a], fa, &na), *sb = node_sides(&f->nodes[b], fb, &nb);
+    if (!sa || !sb) rc = -1;
+    else if ((long)na * nb > 256) rc = edge_pairs(f, a, sa, na, b, sb, nb, tol, out);
+    for (int ka = 0; !rc && (long)na * nb <= 256 && ka < na; ka++)
+        for (int kb = 0; kb < nb; kb++) {
+            if ((rc = room_for_seam(out))) break;
+            out->n += side_seam(f, a, &sa[ka], b, &sb[kb], tol, &out->v[out->n]);
         }
-    return 0;
+    if (sa != fa) free(sa);
+    if (sb != fb) free(sb);
+    return rc;
 }
 
 static int seam_cmp(const void *pa, const void *pb)
@@ -499,16 +668,35 @@ static int find_seams(ctx *c, nn_frame *f, double tol)
 
 double nn_frame_tolerance(const nn_frame *f) { return tolerance(f); }
 
+/* Bisection and pairing work about the plane through the origin: with
+ * symmetry_at the frame is moved onto it for them, and back. */
+static void shift(nn_frame *f, double by)
+{
+    if (by == 0 || f->symmetry == NN_SYM_NONE) return;
+    for (int i = 0; i < f->nnodes; i++) {
+        nn_vec3 *o = &f->nodes[i].origin;
+        if (f->symmetry == NN_SYM_X) o->x += by;
+        else if (f->symmetry == NN_SYM_Y) o->y += by;
+        else o->z += by;
+    }
+}
+
 int nn_frame_bisect(nn_frame *f, double tol, const char *path, nn_error *err)
 {
     ctx c = {path, err};
-    return bisect(&c, f, tol);
+    shift(f, -f->symmetry_at);
+    int rc = bisect(&c, f, tol);
+    shift(f, f->symmetry_at);
+    return rc;
 }
 
 int nn_frame_pair(nn_frame *f, double tol, const char *path, nn_error *err)
 {
     ctx c = {path, err};
-    return pair_nodes(&c, f, tol);
+    shift(f, -f->symmetry_at);
+    int rc = pair_nodes(&c, f, tol);
+    shift(f, f->symmetry_at);
+    return rc;
 }
 
 int nn_frame_find_seams(nn_frame *f, double tol, const char *path, nn_error *err)
