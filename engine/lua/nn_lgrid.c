@@ -9,8 +9,10 @@
 
 #include <lauxlib.h>
 
+#include "nn_cover.h"
 #include "nn_grid.h"
 #include "nn_lgrid.h"
+#include "nn_lpoly.h"
 #include "nn_lua.h"
 #include "nn_sandbox.h"
 
@@ -56,10 +58,19 @@ static void check_cell_budget(lua_State *L, double w, double h, double cell)
                                cell, n, w, h, (long long)budget);
 }
 
-/* nurnie.grid(width, height, cell) -> Grid */
+/* Lengths this close are equal, for a node: as the frame's tolerance, from its own extent. */
+static double node_tolerance(const nn_node *n)
+{
+    double m = fmax(fabs(n->origin.x), fmax(fabs(n->origin.y), fabs(n->origin.z))) + n->size[0] + n->size[1];
+    return 1e-6 * (1 + m);
+}
+
+/* nurnie.grid(width, height, cell [, node]) -> Grid; with a node that has an
+ * outline, every cell learns how the outline covers it (grid:cover). */
 static int nurnie_grid(lua_State *L)
 {
     double w = luaL_checknumber(L, 1), h = luaL_checknumber(L, 2), cell = luaL_checknumber(L, 3);
+    const nn_node *node = lua_isnoneornil(L, 4) ? NULL : nn_check_node(L, 4);
     check_cell_budget(L, w, h, cell);
     /* The userdata exists (empty) before the grid does, so no failure below
      * can leave the grid without an owner. */
@@ -69,6 +80,32 @@ static int nurnie_grid(lua_State *L)
     nn_error err = {{0}};
     p->g = nn_grid_new(w, h, cell, &err);
     if (!p->g) return luaL_error(L, "%s", err.msg);
+    if (node && node->outline && nn_cover_classify(p->g, node->outline, node_tolerance(node), &err))
+        return luaL_error(L, "%s", err.msg);
+    return 1;
+}
+
+/* grid:cover(i, j) -> "inside", "crossing" or "outside": how the node's
+ * outline covers the cell ("inside" everywhere on a plain node) */
+static int grid_cover(lua_State *L)
+{
+    static const char *const names[] = {"inside", "crossing", "outside"};
+    nn_grid *g = check_grid(L, 1);
+    int i, j;
+    check_cell(L, g, 2, &i, &j);
+    lua_pushstring(L, names[nn_grid_cover(g, i, j)]);
+    return 1;
+}
+
+/* grid:piece(i, j) -> Poly: the part of the outline in a crossing cell, or nil */
+static int grid_piece(lua_State *L)
+{
+    nn_grid *g = check_grid(L, 1);
+    int i, j;
+    check_cell(L, g, 2, &i, &j);
+    const nn_poly *p = g->piece ? g->piece[(size_t)j * (size_t)g->nu + (size_t)i] : NULL;
+    if (p) nn_push_poly(L, p);
+    else lua_pushnil(L);
     return 1;
 }
 
@@ -388,7 +425,7 @@ static const luaL_Reg grid_methods[] = {
     {"size", grid_size},           {"cell_size", grid_cell_size}, {"cell", grid_cell},
     {"is_edge", grid_is_edge},     {"is_pattern", grid_is_pattern}, {"can_stamp", grid_can_stamp},
     {"stamp", grid_stamp},         {"mask", grid_mask},           {"class", grid_class},
-    {NULL, NULL},
+    {"cover", grid_cover},         {"piece", grid_piece},         {NULL, NULL},
 };
 
 static const luaL_Reg grid_meta[] = {

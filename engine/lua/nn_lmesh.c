@@ -7,7 +7,9 @@
 
 #include <lauxlib.h>
 
+#include "nn_lpoly.h"
 #include "nn_lua.h"
+#include "nn_poly_plate.h"
 #include "nn_sandbox.h"
 
 typedef struct lmesh {
@@ -148,6 +150,19 @@ static int mesh_plate(lua_State *L)
     int mat = nn_opt_material(L, m, o, "plate");
     nn_error err = {{0}};
     return primitive_result(L, m, mat, nn_mesh_plate(m, r, inset, depth, mat, &err), &err);
+}
+
+/* mesh:poly_plate(poly [, {inset=, depth=, material=}]): a plate over a Poly
+ * (a crossing cell's piece of its node's outline) */
+static int mesh_poly_plate(lua_State *L)
+{
+    nn_mesh *m = check_mesh(L, 1);
+    const nn_poly *p = nn_check_poly(L, 2);
+    int o = nn_check_opts(L, 3);
+    double inset = nn_opt_number(L, o, "inset", 0), depth = nn_opt_number(L, o, "depth", 0);
+    int mat = nn_opt_material(L, m, o, "plate");
+    nn_error err = {{0}};
+    return primitive_result(L, m, mat, nn_mesh_poly_plate(m, p, inset, depth, mat, &err), &err);
 }
 
 typedef int (*solid_fn)(nn_mesh *, nn_rect, double, double, int, nn_error *);
@@ -296,7 +311,7 @@ static int mesh_tostring(lua_State *L)
 }
 
 static const luaL_Reg mesh_methods[] = {
-    {"plate", mesh_plate},   {"cuboid", mesh_cuboid}, {"wedge", mesh_wedge},
+    {"plate", mesh_plate},   {"poly_plate", mesh_poly_plate}, {"cuboid", mesh_cuboid}, {"wedge", mesh_wedge},
     {"cylinder", mesh_cylinder}, {"cone", mesh_cone}, {"pyramid", mesh_pyramid},
     {"vertex", mesh_vertex}, {"face", mesh_face},     {"counts", mesh_counts},
     {"name", mesh_name},     {"color", mesh_color}, {NULL, NULL},

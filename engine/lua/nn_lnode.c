@@ -5,6 +5,7 @@
 #include <cjson/cJSON.h>
 #include <lauxlib.h>
 
+#include "nn_clip.h"
 #include "nn_lua.h"
 
 typedef struct lnode {
@@ -18,6 +19,8 @@ static const nn_node *check_node(lua_State *L, int i, const nn_frame **f)
     if (f) *f = p->f;
     return &p->f->nodes[p->idx];
 }
+
+const nn_node *nn_check_node(lua_State *L, int idx) { return check_node(L, idx, NULL); }
 
 void nn_push_node(lua_State *L, const nn_frame *f, int idx)
 {
@@ -143,6 +146,29 @@ static int node_seams(lua_State *L)
     return 1;
 }
 
+/* node:outline() -> { {s1, t1, s2, t2, ...}, ... }: the outline's rings (outer
+ * counter-clockwise, holes clockwise), or nil for a plain rectangle */
+static int node_outline(lua_State *L)
+{
+    const nn_node *n = check_node(L, 1, NULL);
+    const nn_poly *p = n->outline;
+    if (!p) {
+        lua_pushnil(L);
+        return 1;
+    }
+    lua_createtable(L, p->nrings, 0);
+    for (int r = 0; r < p->nrings; r++) {
+        size_t a = nn_poly_ring_start(p, r), c = nn_poly_ring_count(p, r);
+        lua_createtable(L, (int)(2 * c), 0);
+        for (size_t i = 0; i < 2 * c; i++) {
+            lua_pushnumber(L, p->xy[2 * a + i]);
+            lua_rawseti(L, -2, (lua_Integer)i + 1);
+        }
+        lua_rawseti(L, -2, r + 1);
+    }
+    return 1;
+}
+
 /* node:params() -> the frame's params for this node, as a fresh table */
 static int node_params(lua_State *L)
 {
@@ -166,6 +192,8 @@ static int push_field(lua_State *L, const nn_frame *f, const nn_node *n, const c
     else if (!strcmp(key, "normal")) push_vec(L, n->n);
     else if (!strcmp(key, "half")) lua_pushinteger(L, n->half);
     else if (!strcmp(key, "primary")) lua_pushboolean(L, n->primary);
+    else if (!strcmp(key, "outlined")) lua_pushboolean(L, n->outline != NULL);
+    else if (!strcmp(key, "hull")) lua_pushboolean(L, n->hull_only);
     else if (!strcmp(key, "partner")) {
         if (n->partner >= 0) lua_pushstring(L, f->nodes[n->partner].name);
         else lua_pushnil(L);
@@ -212,7 +240,7 @@ static int node_eq(lua_State *L)
 
 static const luaL_Reg node_methods[] = {
     {"has_tag", node_has_tag}, {"point", node_point}, {"seams", node_seams},
-    {"params", node_params},   {"mirror_point", node_mirror_point}, {NULL, NULL},
+    {"params", node_params},   {"mirror_point", node_mirror_point}, {"outline", node_outline}, {NULL, NULL},
 };
 
 static const luaL_Reg node_meta[] = {

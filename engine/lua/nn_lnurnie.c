@@ -4,6 +4,7 @@
 
 #include "nn_lgrid.h"
 #include "nn_lplanar.h"
+#include "nn_lpoly.h"
 #include "nn_ltube.h"
 #include "nn_lua.h"
 #include "nn_sandbox.h"
@@ -47,6 +48,7 @@ int nn_open_nurnie(lua_State *L)
     nn_lsplit_register(L, -1);
     nn_lframe_register(L, -1);
     nn_lplanar_register(L, -1);
+    nn_lpoly_register(L, -1);
     lua_pushliteral(L, NN_VERSION);
     lua_setfield(L, -2, "version");
     lua_pushvalue(L, -1);

@@ -151,6 +151,23 @@ static int map_is_excluded(lua_State *L)
     return 1;
 }
 
+/* map:exclude_face(k): no pipe runs along any edge of panel k (1-based), or
+ * with k = 0 along the border of the whole map — for the cells round an
+ * outlined node's layout, which only fill its bounding rectangle. */
+static int map_exclude_face(lua_State *L)
+{
+    nn_planar *m = check_map(L, 1);
+    lua_Integer k = luaL_checkinteger(L, 2);
+    luaL_argcheck(L, k >= 0 && k < m->nfaces, 2, "no such panel");
+    int face = k == 0 ? 0 : m->panel_face[k - 1], h = m->face_half[face], start = h;
+    if (h < 0) return 0;
+    do {
+        m->excluded[m->half[h].edge] = 1;
+        h = m->half[h].next;
+    } while (h != start && h >= 0);
+    return 0;
+}
+
 /* The destination list into the box's array (0-based); its length. */
 static int check_dests(lua_State *L, int arg, const nn_planar *m, planar_box *box)
 {
@@ -229,6 +246,7 @@ static int map_tostring(lua_State *L)
 static const luaL_Reg map_methods[] = {
     {"counts", map_counts},       {"edge", map_edge},           {"edges_of", map_edges_of},
     {"exclude_between", map_exclude_between}, {"is_excluded", map_is_excluded}, {"pipe_tree", map_pipe_tree},
+    {"exclude_face", map_exclude_face},
     {NULL, NULL},
 };
 

@@ -53,6 +53,8 @@ nn_layout *nn_take_layout(lua_State *L, int idx);
 
 /* A Node userdata for node `idx` of f; f must outlive the state. */
 void nn_push_node(lua_State *L, const nn_frame *f, int idx);
+/* The node of the Node userdata at idx, raising when it is not one. */
+const nn_node *nn_check_node(lua_State *L, int idx);
 
 /* Options tables of the Mesh methods ({base=, material=, ...}): the table at
  * arg or none; a finite number field or its default; the material named by

@@ -5,6 +5,12 @@
 -- panels blocked along concave seams. Each side of the job (the node, and its
 -- partner if any) gets its own sub-panels; cells and pattern cells are shared,
 -- so they are symmetric by construction.
+--
+-- On a node with an outline (frame format 2) only the cells wholly inside it
+-- are cells of the layout; a cell the outline crosses becomes a hull cell, a
+-- plate clipped to the outline (ctx.hull_cells), and a cell outside is left
+-- out. Every later phase sees only the cells inside, so nothing it places can
+-- reach past the outline.
 
 local nurnie = require "nurnie"
 local nomino = require "nurnie.nomino"
@@ -17,17 +23,28 @@ local function new_side(node, mesh, record)
   return { node = node, mesh = mesh, record = record, panels = {} }
 end
 
---- Phase: the node's grid of cells, as square as the node allows.
+--- Phase: the node's grid of cells, as square as the node allows; on an
+--- outlined node, the cells inside it, and the hull cells it crosses.
 function layout.grid(ctx)
-  local grid = nurnie.grid(ctx.node.width, ctx.node.height, ctx.params.cell)
+  local node = ctx.node
+  local grid = nurnie.grid(node.width, node.height, ctx.params.cell, node.outlined and node or nil)
   local nu, nv = grid:size()
-  local cells = {}
+  local cells, hull = {}, {}
+  ctx.outside_rects = {} -- cells not wholly inside the outline, for the pipes' map
   for j = 1, nv do
     for i = 1, nu do
-      cells[#cells + 1] = { i = i, j = j, rect = grid:cell(i, j), edge = grid:is_edge(i, j), pattern = false }
+      local cover = node.outlined and grid:cover(i, j) or "inside"
+      if cover == "inside" then
+        cells[#cells + 1] = { i = i, j = j, rect = grid:cell(i, j), edge = grid:is_edge(i, j), pattern = false }
+      elseif cover == "crossing" then
+        hull[#hull + 1] = { i = i, j = j, rect = grid:cell(i, j), piece = grid:piece(i, j) }
+        ctx.outside_rects[#ctx.outside_rects + 1] = grid:cell(i, j)
+      else
+        ctx.outside_rects[#ctx.outside_rects + 1] = grid:cell(i, j)
+      end
     end
   end
-  ctx.grid, ctx.cells = grid, cells
+  ctx.grid, ctx.cells, ctx.hull_cells = grid, cells, hull
   ctx.sides = { new_side(ctx.node, ctx.mesh, ctx.layout) }
   if ctx.partner then ctx.sides[2] = new_side(ctx.partner, ctx.partner_mesh, ctx.partner_layout) end
 end
@@ -35,7 +52,7 @@ end
 local function stamp_nominoes(ctx, shape, rng)
   local p, grid = ctx.params, ctx.grid
   local nu, nv = grid:size()
-  local wanted = math.floor(p.pattern_density * nu * nv / #shape + 0.5)
+  local wanted = math.floor(p.pattern_density * #ctx.cells / #shape + 0.5)
   local placed, tries = 0, 20 * wanted
   while placed < wanted and tries > 0 do
     if grid:stamp(shape, rng:int(1, nu), rng:int(1, nv)) then placed = placed + 1 end
@@ -109,25 +126,44 @@ local function overlap(a0, a1, b0, b1)
   return math.min(math.max(a0, a1), math.max(b0, b1)) - math.max(math.min(a0, a1), math.min(b0, b1))
 end
 
---- True when one of the rectangle's edges lies along the segment.
-function layout.touches(r, seg)
+-- The distance from the rectangle to the segment (0 when they meet).
+local function rect_distance(r, seg)
+  local function point_rect(s, t)
+    local ds = math.max(r[1] - s, 0, s - r[3])
+    local dt = math.max(r[2] - t, 0, t - r[4])
+    return math.sqrt(ds * ds + dt * dt)
+  end
+  local best, n = math.huge, 16
+  for k = 0, n do
+    local f = k / n
+    best = math.min(best, point_rect(seg[1] + f * (seg[3] - seg[1]), seg[2] + f * (seg[4] - seg[2])))
+  end
+  return best
+end
+
+--- True when one of the rectangle's edges lies along the segment; for a
+--- slanting segment (an outline's edge), when the rectangle comes within
+--- `reach` of it (a panel of a cell beside the hull cells it runs through).
+function layout.touches(r, seg, reach)
   if math.abs(seg[1] - seg[3]) < EPS then
     return (math.abs(r[1] - seg[1]) < EPS or math.abs(r[3] - seg[1]) < EPS) and overlap(r[2], r[4], seg[2], seg[4]) > EPS
   end
   if math.abs(seg[2] - seg[4]) < EPS then
     return (math.abs(r[2] - seg[2]) < EPS or math.abs(r[4] - seg[2]) < EPS) and overlap(r[1], r[3], seg[1], seg[3]) > EPS
   end
-  return false
+  return reach ~= nil and rect_distance(r, seg) <= reach
 end
 
 --- Phase: sub-panels along a concave seam are blocked on the side that yields.
 function layout.seams(ctx)
+  local du, dv = ctx.grid:cell_size()
+  local reach = ctx.node.outlined and 1.5 * math.sqrt(du * du + dv * dv) or nil
   for k, side in ipairs(ctx.sides) do
     local seams = yielding_seams(side, k == 2)
     if #seams > 0 then
       for _, panel in ipairs(side.panels) do
         for _, seg in ipairs(seams) do
-          if panel.cell.edge and layout.touches(panel.rect, seg) then panel.blocked = true end
+          if panel.cell.edge and layout.touches(panel.rect, seg, reach) then panel.blocked = true end
         end
       end
     end

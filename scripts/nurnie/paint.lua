@@ -102,6 +102,10 @@ function paint.phase(ctx)
   for _, c in ipairs(ctx.connectors or {}) do
     for _, s in ipairs(c.shapes) do s.material = p.connector_material end
   end
+  -- Hull cells of an outlined node, last, so that the draws before stay as
+  -- they are for a node without an outline.
+  local plates = paint.names(p.plate_material)
+  for _, cell in ipairs(ctx.hull_cells or {}) do cell.material = cell.material or pick(rng, plates) end
 end
 
 return paint

@@ -48,6 +48,10 @@ function surface.plates(ctx)
         side.mesh:plate(cell.rect, { inset = p.plate_inset, depth = p.plate_depth, material = cell.material })
       end
     end
+    -- The cells an outline crosses: a plate over the part inside it, no rivets.
+    for _, cell in ipairs(ctx.hull_cells or {}) do
+      side.mesh:poly_plate(cell.piece, { inset = p.plate_inset, depth = p.plate_depth, material = cell.material })
+    end
   end
 end
 

@@ -16,7 +16,8 @@ local nurnies = require "nurnie.nurnies"
 
 local tags = {}
 
-local function quiet(side) return side.node:has_tag("quiet") end
+-- A hull node (frame format 2, "hull": true) is as quiet: only its plates.
+local function quiet(side) return side.node:has_tag("quiet") or side.node.hull end
 
 --- The phase, run only on the sides that are not quiet.
 function tags.busy(phase)

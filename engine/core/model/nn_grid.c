@@ -4,6 +4,8 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "nn_clip.h"
+
 /* Neighbour offsets by direction: 0 = +u, 1 = +v, 2 = -u, 3 = -v. */
 static const int dir_di[4] = {1, 0, -1, 0};
 static const int dir_dj[4] = {0, 1, 0, -1};
@@ -51,6 +53,8 @@ nn_grid *nn_grid_new(double width, double height, double cell, nn_error *err)
     g->dv = height / g->nv;
     g->width = width;
     g->height = height;
+    g->cover = NULL;
+    g->piece = NULL;
     g->pattern = calloc((size_t)g->nu * (size_t)g->nv, 1);
     if (!g->pattern) {
         free(g);
@@ -64,6 +68,13 @@ void nn_grid_free(nn_grid *g)
 {
     if (!g) return;
     free(g->pattern);
+    for (size_t k = 0; g->piece && k < (size_t)g->nu * (size_t)g->nv; k++)
+        if (g->piece[k]) {
+            nn_poly_free(g->piece[k]);
+            free(g->piece[k]);
+        }
+    free(g->piece);
+    free(g->cover);
     free(g);
 }
 
@@ -83,9 +94,20 @@ nn_rect nn_grid_cell(const nn_grid *g, int i, int j)
     return r;
 }
 
+int nn_grid_cover(const nn_grid *g, int i, int j)
+{
+    if (!inside(g, i, j)) return NN_COVER_OUTSIDE;
+    return g->cover ? g->cover[(size_t)j * (size_t)g->nu + (size_t)i] : NN_COVER_INSIDE;
+}
+
 int nn_grid_is_edge(const nn_grid *g, int i, int j)
 {
-    return inside(g, i, j) && (i == 0 || j == 0 || i == g->nu - 1 || j == g->nv - 1);
+    if (!inside(g, i, j)) return 0;
+    if (i == 0 || j == 0 || i == g->nu - 1 || j == g->nv - 1) return 1;
+    if (!g->cover) return 0;
+    for (int d = 0; d < 4; d++)
+        if (nn_grid_cover(g, i + dir_di[d], j + dir_dj[d]) != NN_COVER_INSIDE) return 1;
+    return 0;
 }
 
 /* Outside the grid counts as "not a pattern cell", which is what masks and the
@@ -114,6 +136,7 @@ int nn_grid_can_stamp(const nn_grid *g, const int *offsets, int n, int i, int j)
         /* long long: an int offset added to an int anchor cannot overflow */
         long long ci = (long long)i + offsets[2 * c], cj = (long long)j + offsets[2 * c + 1];
         if (!inside(g, ci, cj) || pattern_at(g, ci, cj) || touches_pattern(g, ci, cj)) return 0;
+        if (g->cover && g->cover[(size_t)cj * (size_t)g->nu + (size_t)ci] != NN_COVER_INSIDE) return 0;
     }
     return 1;
 }

@@ -24,11 +24,20 @@ enum nn_pattern_class {
     NN_PCLASS_FOUR = 5,
 };
 
+/* How an outline covers a cell (nn_cover.h); a grid without one is all inside. */
+enum nn_cover { NN_COVER_INSIDE = 0, NN_COVER_CROSSING = 1, NN_COVER_OUTSIDE = 2 };
+
+struct nn_poly;
+
 typedef struct nn_grid {
     int nu, nv;
     double du, dv;
     unsigned char *pattern; /* nu * nv, index j * nu + i: 1 for a pattern cell */
     double width, height;   /* the node's size: the last cells end exactly here, not at nu * du */
+    /* Set by nn_cover_classify, NULL for a plain node: per cell an nn_cover,
+     * and for a crossing cell the part of the outline in it (else NULL). */
+    unsigned char *cover;
+    struct nn_poly **piece;
 } nn_grid;
 
 /* NULL with err set for a non-positive or non-finite size or cell, or more than
@@ -42,11 +51,14 @@ double nn_grid_count(double width, double height, double cell);
 void nn_grid_free(nn_grid *g);
 
 nn_rect nn_grid_cell(const nn_grid *g, int i, int j);
+/* On the node's border, or (with an outline) next to a cell not wholly inside it. */
 int nn_grid_is_edge(const nn_grid *g, int i, int j);
+/* enum nn_cover of cell (i, j); NN_COVER_OUTSIDE beyond the grid. */
+int nn_grid_cover(const nn_grid *g, int i, int j);
 int nn_grid_is_pattern(const nn_grid *g, int i, int j);
 
 /* A shape is n cells given as 2n offsets (di, dj) from an anchor. It fits at
- * (i, j) when every cell is inside the grid and free, and no cell of it touches
+ * (i, j) when every cell is inside the grid (and wholly inside its outline) and free, and no cell of it touches
  * (4-neighbour) a pattern cell already there, so stamps stay distinct. */
 int nn_grid_can_stamp(const nn_grid *g, const int *offsets, int n, int i, int j);
 /* Marks the shape's cells as pattern cells; 0, or -1 when it does not fit. */
