@@ -170,6 +170,35 @@ static void discard_job(void *ctx, int job, void *out)
     free_out(out);
 }
 
+/* The frame's "surface" (format version 2): its triangles as they are, one
+ * object in the hull material, after every node's, so that no job's output
+ * moves and the bytes are the same whatever the thread count. */
+static int write_surface(const nn_frame *f, nn_out_writer *w, nn_stats *st, nn_error *err)
+{
+    if (!f->surface_ntris) return 0;
+    nn_mesh *m = nn_mesh_new("surface");
+    int mat = m ? nn_mesh_material(m, "hull") : -1, rc = mat < 0 ? -1 : 0;
+    for (size_t i = 0; !rc && i < f->surface_nverts; i++) {
+        const double *p = f->surface_xyz + 3 * i;
+        rc = nn_mesh_vertex(m, p[0], p[1], p[2]) < 0;
+    }
+    for (size_t k = 0; !rc && k < f->surface_ntris; k++) {
+        const unsigned *t = f->surface_tri + 3 * k;
+        long idx[3] = {(long)t[0], (long)t[1], (long)t[2]};
+        rc = nn_mesh_face(m, mat, 3, idx);
+    }
+    if (!rc) nn_mesh_count_shape(m, mat);
+    rc = rc ? nn_error_set(err, "out of memory") : nn_out_write_mesh(w, m, err);
+    if (!rc) { /* the totals only: the surface is no node's */
+        st->vertices += m->nverts;
+        st->faces += m->nfaces;
+        st->triangles += m->nfaces;
+        st->objects++;
+    }
+    nn_mesh_free(m);
+    return rc;
+}
+
 int nn_run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_out_writer *w, nn_layout **layouts, nn_stats *st,
                 const nn_runner_opts *o)
 {
@@ -192,5 +221,9 @@ int nn_run_jobs(const nn_run_config *cfg, const nn_frame *f, nn_out_writer *w, n
     nn_relay_free(s.relay);
     free(s.primary);
     if (rc < 0) return fprintf(stderr, "nurnie: cannot start %d threads\n", o->threads), EXIT_INTERNAL;
+    if (rc == 0) {
+        nn_error err = {{0}};
+        if (write_surface(f, w, st, &err) != 0) o->report(&err, NULL), rc = EXIT_INTERNAL;
+    }
     return rc;
 }

@@ -83,8 +83,17 @@ static void push_results(lua_State *L, const job_args *a)
     const nn_node *node = &a->f->nodes[a->idx];
     int partner = node->partner;
     push_new_mesh(L, node, nn_xform_node(node, -1));
-    if (partner >= 0) push_new_mesh(L, &a->f->nodes[partner], nn_xform_node(node, a->f->symmetry));
-    else lua_pushnil(L);
+    if (partner >= 0) {
+        /* The mirror plane is axis = symmetry_at: a reflection through the
+         * origin's plane, moved along the axis by twice that. */
+        nn_xform xf = nn_xform_node(node, a->f->symmetry);
+        double shift = 2 * a->f->symmetry_at;
+        if (shift == 0) (void)0; /* -0 stays -0: version 1 bytes */
+        else if (a->f->symmetry == NN_SYM_X) xf.o.x += shift;
+        else if (a->f->symmetry == NN_SYM_Y) xf.o.y += shift;
+        else if (a->f->symmetry == NN_SYM_Z) xf.o.z += shift;
+        push_new_mesh(L, &a->f->nodes[partner], xf);
+    } else lua_pushnil(L);
     nn_push_new_layout(L, a->idx);
     if (partner >= 0) nn_push_new_layout(L, a->idx);
     else lua_pushnil(L);

@@ -2,12 +2,31 @@
 -- every cell gets a bevelled hull plate (the panel lines show between them), and
 -- a share of the cells carry a primitive. Mirror partners get the mirror image.
 
+local nurnie = require "nurnie"
 local kinds = require "nurnie.kinds"
 local shape = require "nurnie.shape"
+
+-- On a node with an outline the engine's grid says which cells lie wholly
+-- inside it (they are cells as usual) and which it crosses (a plate over the
+-- part inside, and nothing on it).
+local function outlined_cells(ctx)
+  local node = ctx.node
+  local grid = nurnie.grid(node.width, node.height, ctx.params.cell, node)
+  local nu, nv = grid:size()
+  ctx.cells, ctx.pieces = {}, {}
+  for j = 1, nv do
+    for i = 1, nu do
+      local cover = grid:cover(i, j)
+      if cover == "inside" then ctx.cells[#ctx.cells + 1] = grid:cell(i, j)
+      elseif cover == "crossing" then ctx.pieces[#ctx.pieces + 1] = grid:piece(i, j) end
+    end
+  end
+end
 
 -- Cells as square as the node allows, fitting it exactly.
 local function cells(ctx)
   local p, node = ctx.params, ctx.node
+  if node.outlined then return outlined_cells(ctx) end
   local nu = math.max(1, math.floor(node.width / p.cell + 0.5))
   local nv = math.max(1, math.floor(node.height / p.cell + 0.5))
   local du, dv = node.width / nu, node.height / nv
@@ -30,6 +49,9 @@ local function plates(ctx)
   for _, r in ipairs(ctx.cells) do
     each_mesh(ctx, function(mesh) mesh:plate(r, opts) end)
   end
+  for _, piece in ipairs(ctx.pieces or {}) do
+    each_mesh(ctx, function(mesh) mesh:poly_plate(piece, opts) end)
+  end
 end
 
 local function shrink(r, f)
@@ -41,6 +63,7 @@ end
 -- too (a wedge's high side).
 local function primitives(ctx)
   local p, rng = ctx.params, ctx.rng
+  if ctx.node.hull then return end
   for _, cell in ipairs(ctx.cells) do
     if rng:chance(p.primitive_chance) then
       local kind = rng:pick(shape.KINDS)
