@@ -64,7 +64,7 @@ foreach(script ${NN_CLI_TESTS})
   endif()
   add_test(NAME cli/${name} COMMAND sh ${script})
   set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT ${NN_SCRIPT_TIMEOUT} SKIP_RETURN_CODE 77
-    ENVIRONMENT "NURNIE=$<TARGET_FILE:nurnie>;OBJCHECK=$<TARGET_FILE:nn_objcheck>;LAYOUTCHECK=$<TARGET_FILE:nn_layoutcheck>;READBACK=$<TARGET_FILE:nn_readback>;NN_SRC=${CMAKE_SOURCE_DIR};NN_TESTS=${CMAKE_CURRENT_SOURCE_DIR};NN_SANITIZED=${NN_SANITIZE}")
+    ENVIRONMENT "NURNIE=$<TARGET_FILE:nurnie>;OBJCHECK=$<TARGET_FILE:nn_objcheck>;LAYOUTCHECK=$<TARGET_FILE:nn_layoutcheck>;READBACK=$<TARGET_FILE:nn_readback>;OUTLINECHECK=$<TARGET_FILE:nn_outlinecheck>;NN_SRC=${CMAKE_SOURCE_DIR};NN_TESTS=${CMAKE_CURRENT_SOURCE_DIR};NN_SANITIZED=${NN_SANITIZE}")
 endforeach()
 
 # Lua tests: tests/lua/test_*.lua, run in the engine's sandbox by `nurnie test`.
@@ -84,6 +84,11 @@ target_link_libraries(nn_objcheck PRIVATE PkgConfig::TINYOBJ)
 # from the file with cJSON and stb_image rather than the engine's own readers.
 add_executable(nn_readback ${CMAKE_CURRENT_SOURCE_DIR}/tools/readback.c)
 target_link_libraries(nn_readback PRIVATE PkgConfig::CJSON m)
+
+# nn_outlinecheck: checks an OBJ against its frame's outlines (nothing outside
+# them) and a mirror-symmetric frame's output against its mirror image.
+add_executable(nn_outlinecheck ${CMAKE_CURRENT_SOURCE_DIR}/tools/outlinecheck.c)
+target_link_libraries(nn_outlinecheck PRIVATE nn_model m)
 
 # nn_layoutcheck: checks a --dump-layout file against its frame (tiling, sizes,
 # n-ominoes, symmetry, blocked panels along concave seams).
