@@ -41,6 +41,20 @@ for style in imperial borg steampunk plates; do
   pass_since "$before" "$style: every vertex inside its node's outline, $(ls "$GOOD"/v2-*.json | wc -l) frames x 3 seeds"
 done
 
+# Tiles (--tile): a tile of an outlined node holds the outline's part in it;
+# a tile with nothing of it (the square's middle, in its hole) is dropped.
+for case in "v2-hole 15 8" "v2-triangle 12 10" "v2-cut 15 12"; do
+  set -- $case
+  expect_exit 0 "$1 --tile $2" -- "$NURNIE" run imperial "$GOOD/$1.json" --tile "$2" -o "$WORK/tile.obj" || continue
+  objects=$(grep -c '^o ' "$WORK/tile.obj")
+  if "$OUTLINECHECK" inside "$GOOD/$1.json" "$WORK/tile.obj" "$EPS" "$2" > "$WORK/check" 2>&1 &&
+     grep -q "^vertices [1-9][0-9]* outside 0 objects $3\$" "$WORK/check" && [ "$objects" = "$3" ]; then
+    pass "$1 --tile $2: $3 tiles, every vertex inside its tile's outline"
+  else
+    fail "$1 --tile $2: $objects objects (wanted $3): $(head -c 600 "$WORK/check")"
+  fi
+done
+
 # Symmetry: a pair's layout is shared, so its cells and the plates of the cells
 # the outline crosses mirror exactly; with only plates (quiet) and every split
 # mirrored, so does the whole mesh. The plates style mirrors everything.

@@ -1,8 +1,8 @@
 /* nn_outlinecheck: reads an OBJ nurnie wrote back and checks it against its
  * frame's outlines (frame format version 2), without the engine's writers.
  *
- *   nn_outlinecheck inside FRAME OBJ EPS
- *       Every vertex of the object named after an outlined node, seen along
+ *   nn_outlinecheck inside FRAME OBJ EPS [TILE]
+ *       (With TILE, the frame cut into tiles as `--tile TILE` cuts it.) Every vertex of the object named after an outlined node, seen along
  *       the node's normal, lies inside the node's outline grown by EPS (holes
  *       shrunk by it). Prints "vertices V outside 0 objects N"; the first few
  *       vertices outside, and exit 1, otherwise.
@@ -19,6 +19,7 @@
 
 #include "nn_clip.h"
 #include "nn_frame.h"
+#include "nn_node_tiles.h"
 #include "nn_outline.h"
 
 typedef struct verts {
@@ -57,10 +58,10 @@ static void read_obj(const char *path, verts *v)
     fclose(fp);
 }
 
-static int inside(const char *frame_path, const char *obj_path, double eps)
+static int inside(const char *frame_path, const char *obj_path, double eps, double tile)
 {
     nn_error err = {{0}};
-    nn_frame *f = nn_frame_load(frame_path, &err);
+    nn_frame *f = nn_frame_load_tiled(frame_path, tile, &err);
     if (!f) die(err.msg, NULL);
     verts v = {0};
     read_obj(obj_path, &v);
@@ -133,12 +134,13 @@ static int mirror(const char *obj_path, int axis, double at, double tol)
 
 int main(int argc, char **argv)
 {
-    if (argc == 5 && !strcmp(argv[1], "inside")) return inside(argv[2], argv[3], atof(argv[4]));
+    if ((argc == 5 || argc == 6) && !strcmp(argv[1], "inside"))
+        return inside(argv[2], argv[3], atof(argv[4]), argc == 6 ? atof(argv[5]) : 0);
     if (argc == 6 && !strcmp(argv[1], "mirror")) {
         int axis = argv[3][0] - 'x';
         if (axis < 0 || axis > 2 || argv[3][1]) die("the axis is x, y or z", argv[3]);
         return mirror(argv[2], axis, atof(argv[4]), atof(argv[5]));
     }
-    fprintf(stderr, "usage: nn_outlinecheck inside FRAME OBJ EPS | mirror OBJ AXIS AT TOL\n");
+    fprintf(stderr, "usage: nn_outlinecheck inside FRAME OBJ EPS [TILE] | mirror OBJ AXIS AT TOL\n");
     return 1;
 }

@@ -6,6 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "nn_clip.h"
+#include "nn_frame_geom.h"
+
 /* Tiles along one side: as few as keep each at most `tile` long. */
 static long tiles_along(double side, double tile) { return side > tile ? (long)ceil(side / tile) : 1; }
 
@@ -53,19 +56,130 @@ static cJSON *make_tile(const cJSON *node, long i, long j, long nu, long nv)
     return t;
 }
 
-static int add_tiles(cJSON *out, const cJSON *node, long nu, long nv)
+/* ---- outlined nodes (frame format 2) ---- */
+
+static int add_json_ring(nn_poly *p, const cJSON *ring)
 {
-    for (long j = 0; j < nv; j++)
-        for (long i = 0; i < nu; i++) {
-            cJSON *t = make_tile(node, i, j, nu, nv);
-            if (!t || !cJSON_AddItemToArray(out, t)) return cJSON_Delete(t), -1;
-        }
+    int n = cJSON_GetArraySize(ring), i = 0;
+    double *xy = malloc(2 * (size_t)(n ? n : 1) * sizeof *xy);
+    if (!xy) return -1;
+    for (const cJSON *pt = ring->child; pt; pt = pt->next, i++) {
+        xy[2 * i] = cJSON_GetArrayItem(pt, 0)->valuedouble;
+        xy[2 * i + 1] = cJSON_GetArrayItem(pt, 1)->valuedouble;
+    }
+    int rc = nn_poly_add_ring(p, xy, (size_t)n);
+    free(xy);
+    return rc;
+}
+
+/* The node's outline as the loader accepted it, turned the nn_clip way round. */
+static int json_outline(const cJSON *node, nn_poly *p)
+{
+    const cJSON *o = cJSON_GetObjectItemCaseSensitive(node, "outline");
+    const cJSON *h = cJSON_GetObjectItemCaseSensitive(node, "holes");
+    if (add_json_ring(p, o)) return -1;
+    for (const cJSON *ring = h ? h->child : NULL; ring; ring = ring->next)
+        if (add_json_ring(p, ring)) return -1;
+    for (int r = 0; r < p->nrings; r++) {
+        double a = nn_poly_ring_area(p, r);
+        if ((r == 0 && a < 0) || (r > 0 && a > 0)) nn_poly_reverse_ring(p, r);
+    }
     return 0;
+}
+
+static cJSON *ring_json(const nn_poly *p, int r, double s0, double t0)
+{
+    cJSON *ring = cJSON_CreateArray();
+    size_t a = nn_poly_ring_start(p, r), c = nn_poly_ring_count(p, r);
+    for (size_t k = 0; ring && k < c; k++) {
+        double st[2] = {p->xy[2 * (a + k)] - s0, p->xy[2 * (a + k) + 1] - t0};
+        cJSON *pt = cJSON_CreateDoubleArray(st, 2);
+        if (!pt || !cJSON_AddItemToArray(ring, pt)) cJSON_Delete(pt), cJSON_Delete(ring), ring = NULL;
+    }
+    return ring;
+}
+
+/* Tile t takes the piece of the outline made of rings first .. end - 1 (an
+ * outer ring and its holes), in its own (s, t). */
+static int set_piece(cJSON *t, const nn_poly *p, int first, int end, double s0, double t0)
+{
+    cJSON *outline = ring_json(p, first, s0, t0), *holes = cJSON_CreateArray();
+    for (int r = first + 1; outline && holes && r < end; r++) {
+        cJSON *ring = ring_json(p, r, s0, t0);
+        if (!ring || !cJSON_AddItemToArray(holes, ring)) cJSON_Delete(ring), cJSON_Delete(holes), holes = NULL;
+    }
+    cJSON_DeleteItemFromObjectCaseSensitive(t, "holes");
+    if (!outline || !holes || !cJSON_ReplaceItemInObjectCaseSensitive(t, "outline", outline)) {
+        cJSON_Delete(outline), cJSON_Delete(holes);
+        return -1;
+    }
+    if (end - first > 1) return cJSON_AddItemToObject(t, "holes", holes) ? 0 : (cJSON_Delete(holes), -1);
+    cJSON_Delete(holes);
+    return 0;
+}
+
+/* An outlined node's tile (i, j): outline ∩ the tile's rectangle, one tile
+ * node per piece ("<name>.<i>.<j>", then ".<k>" for a second piece on), none
+ * when nothing of the outline is there. The piece is shrunk by a quarter of
+ * the frame's tolerance: where a hole meets the tile's side the cut leaves
+ * rings that touch at a point, which an outline may not; shrunk, they part,
+ * and the tiles still meet within the tolerance (their seams are found). */
+static int add_outlined_tile(cJSON *out, const cJSON *node, const nn_poly *outline, long i, long j, long nu, long nv,
+                             double tol)
+{
+    const cJSON *size = cJSON_GetObjectItemCaseSensitive(node, "size");
+    double w = cJSON_GetArrayItem(size, 0)->valuedouble / (double)nu;
+    double h = cJSON_GetArrayItem(size, 1)->valuedouble / (double)nv;
+    double s0 = (double)i * w, t0 = (double)j * h;
+    nn_poly rect = {0}, cut = {0}, part = {0};
+    double q = tol / 1000;
+    int rc = nn_poly_add_rect(&rect, s0, t0, s0 + w, t0 + h) || nn_clip(outline, &rect, NN_CLIP_AND, q, &cut) ||
+                     nn_clip_offset(&cut, -tol / 4, q, &part)
+                 ? -1 : 0;
+    nn_poly_free(&cut);
+    int piece = 0;
+    for (int g = 0; !rc && g < part.nrings; piece++) {
+        int end = nn_poly_group_end(&part, g);
+        if (nn_poly_ring_area(&part, g) <= 1e-9 * w * h) {
+            g = end;
+            continue;
+        }
+        cJSON *t = make_tile(node, i, j, nu, nv);
+        if (t && piece > 0) {
+            char name[300];
+            snprintf(name, sizeof name, "%s.%d", cJSON_GetObjectItemCaseSensitive(t, "name")->valuestring, piece);
+            cJSON *n = cJSON_CreateString(name);
+            if (!n || !cJSON_ReplaceItemInObjectCaseSensitive(t, "name", n)) cJSON_Delete(n), cJSON_Delete(t), t = NULL;
+        }
+        if (!t || set_piece(t, &part, g, end, s0, t0) || !cJSON_AddItemToArray(out, t)) cJSON_Delete(t), rc = -1;
+        g = end;
+    }
+    nn_poly_free(&rect);
+    nn_poly_free(&part);
+    return rc;
+}
+
+static int add_tiles(cJSON *out, const cJSON *node, long nu, long nv, double tol)
+{
+    nn_poly outline = {0};
+    int outlined = cJSON_GetObjectItemCaseSensitive(node, "outline") != NULL, rc = 0;
+    if (outlined && json_outline(node, &outline)) rc = -1;
+    for (long j = 0; !rc && j < nv; j++)
+        for (long i = 0; !rc && i < nu; i++) {
+            if (outlined) {
+                rc = add_outlined_tile(out, node, &outline, i, j, nu, nv, tol);
+                continue;
+            }
+            cJSON *t = make_tile(node, i, j, nu, nv);
+            if (!t || !cJSON_AddItemToArray(out, t)) cJSON_Delete(t), rc = -1;
+        }
+    nn_poly_free(&outline);
+    return rc;
 }
 
 /* The nodes array with every oversized node replaced by its tiles; NULL when
  * nothing needs cutting (*cut = 0) or on failure (err set). */
-static cJSON *tiled_nodes(const cJSON *nodes, double tile, const char *path, int *cut, nn_error *err)
+static cJSON *tiled_nodes(const cJSON *nodes, double tile, double tol, const char *path, int *cut, nn_error *err)
 {
     long total = 0, nu, nv;
     int index = 0;
@@ -83,7 +197,7 @@ static cJSON *tiled_nodes(const cJSON *nodes, double tile, const char *path, int
     cJSON *out = cJSON_CreateArray();
     for (const cJSON *n = nodes->child; out && n; n = n->next) {
         tile_counts(n, tile, &nu, &nv);
-        int rc = nu * nv > 1 ? add_tiles(out, n, nu, nv) : !cJSON_AddItemToArray(out, cJSON_Duplicate(n, 1));
+        int rc = nu * nv > 1 ? add_tiles(out, n, nu, nv, tol) : !cJSON_AddItemToArray(out, cJSON_Duplicate(n, 1));
         if (rc) cJSON_Delete(out), out = NULL;
     }
     if (!out) nn_error_set(err, "%s: out of memory", path);
@@ -96,7 +210,8 @@ static nn_frame *retile(nn_frame *f, const char *text, size_t len, const char *p
     cJSON *root = cJSON_ParseWithLength(text, len);
     if (!root) return f; /* cannot happen: the frame parsed */
     int cut;
-    cJSON *nodes = tiled_nodes(cJSON_GetObjectItemCaseSensitive(root, "nodes"), tile, path, &cut, err);
+    cJSON *nodes = tiled_nodes(cJSON_GetObjectItemCaseSensitive(root, "nodes"), tile, nn_frame_tolerance(f), path, &cut,
+                               err);
     if (!cut) return cJSON_Delete(root), f;
     nn_frame_free(f);
     if (!nodes) return cJSON_Delete(root), NULL; /* err says why */
