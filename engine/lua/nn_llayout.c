@@ -3,6 +3,7 @@
  * it back (nn_take_layout). */
 #include <lauxlib.h>
 
+#include "nn_lpoly.h"
 #include "nn_lua.h"
 
 typedef struct llayout {
@@ -44,6 +45,16 @@ static int layout_cell(lua_State *L)
     lua_Integer mask = luaL_optinteger(L, 5, 0);
     luaL_argcheck(L, mask >= 0 && mask <= 15, 5, "a mask is 0 to 15");
     if (nn_layout_add_cell(l, r, pattern, edge, (int)mask) != 0) return luaL_error(L, "not enough memory");
+    return 0;
+}
+
+/* layout:hull_cell(rect, poly): a cell an outline crosses, with its piece */
+static int layout_hull_cell(lua_State *L)
+{
+    nn_layout *l = check_layout(L, 1);
+    nn_rect r = nn_check_rect(L, 2);
+    const nn_poly *piece = nn_check_poly(L, 3);
+    if (nn_layout_add_hull_cell(l, r, piece) != 0) return luaL_error(L, "not enough memory");
     return 0;
 }
 
@@ -96,7 +107,7 @@ static int layout_gc(lua_State *L)
 }
 
 static const luaL_Reg layout_methods[] = {
-    {"cell", layout_cell}, {"panel", layout_panel}, {"pipe", layout_pipe}, {"counts", layout_counts},
+    {"cell", layout_cell}, {"hull_cell", layout_hull_cell}, {"panel", layout_panel}, {"pipe", layout_pipe}, {"counts", layout_counts},
     {NULL, NULL},
 };
 

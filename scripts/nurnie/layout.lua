@@ -183,6 +183,7 @@ function layout.record(ctx)
         panel = panels[next_panel]
       end
     end
+    for _, cell in ipairs(ctx.hull_cells or {}) do record:hull_cell(cell.rect, cell.piece) end
   end
 end
 

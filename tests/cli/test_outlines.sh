@@ -41,6 +41,38 @@ for style in imperial borg steampunk plates; do
   pass_since "$before" "$style: every vertex inside its node's outline, $(ls "$GOOD"/v2-*.json | wc -l) frames x 3 seeds"
 done
 
+# --dump-layout and --layout: the cells inside and the pieces of the cells the
+# outline crosses cover the outline exactly (nn_layoutcheck), and the drawing
+# shows the outline and the clipped cells.
+: "${LAYOUTCHECK:?}"
+for frame in "$GOOD"/v2-*.json; do
+  name=$(basename "$frame" .json)
+  expect_exit 0 "$name layout" -- "$NURNIE" run imperial "$frame" --set cell=3 -o "$WORK/l.obj" \
+    --dump-layout "$WORK/l.json" --layout "$WORK/l.svg" || continue
+  if "$LAYOUTCHECK" "$WORK/l.json" "$frame" > "$WORK/check" 2>&1; then
+    if grep -q 'class="outline"' "$WORK/l.svg" && grep -q 'class="hull"' "$WORK/l.svg" &&
+       grep -q '"hull_cells": \[$' "$WORK/l.json"; then
+      pass "$name: the layout covers the outline ($(tail -1 "$WORK/check")); the drawing shows it"
+    else
+      fail "$name: the drawing or the dump lacks the outline or the clipped cells"
+    fi
+  else
+    fail "$name: layoutcheck: $(head -c 600 "$WORK/check")"
+  fi
+done
+# The check fails a layout made for another outline: the triangle's, against
+# a lower triangle on the same node.
+printf '%s\n' '{"nurnie_frame": 2, "nodes": [{"name": "tri", "origin": [0, 0, 0], "u": [1, 0, 0],' \
+  '"v": [0, 0, -1], "size": [40, 30], "outline": [[0, 0], [40, 0], [20, 25]]}]}' > "$WORK/lower.json"
+if expect_exit 0 "triangle layout" -- "$NURNIE" run imperial "$GOOD/v2-triangle.json" --set cell=3 \
+     -o "$WORK/l.obj" --dump-layout "$WORK/l.json"; then
+  if "$LAYOUTCHECK" "$WORK/l.json" "$WORK/lower.json" > "$WORK/check" 2>&1; then
+    fail "layoutcheck passes the triangle's layout on another outline"
+  else
+    pass "layoutcheck finds a layout that does not fit its outline: $(head -1 "$WORK/check" | cut -c1-160)"
+  fi
+fi
+
 # Tiles (--tile): a tile of an outlined node holds the outline's part in it;
 # a tile with nothing of it (the square's middle, in its hole) is dropped.
 for case in "v2-hole 15 8" "v2-triangle 12 10" "v2-cut 15 12"; do

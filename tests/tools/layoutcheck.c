@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "nn_clip.h"
 #include "nn_frame.h"
 #include "nn_grid.h"
 #include "nn_layout.h"
@@ -393,14 +394,49 @@ static void check_header(checker *c, const cJSON *j, const nn_node *nd, dnode *d
             want ? want : "none");
 }
 
+/* A list of rings, each a list of [s, t], appended to p. */
+static int read_rings(checker *c, const cJSON *a, nn_poly *p, const char *where)
+{
+    if (!cJSON_IsArray(a)) return bad(c, "%s: not a list of rings", where), -1;
+    for (const cJSON *ring = a->child; ring; ring = ring->next) {
+        int n = cJSON_GetArraySize(ring), i = 0;
+        double *xy = xcalloc(2 * (size_t)(n + 1), sizeof *xy);
+        for (const cJSON *pt = cJSON_IsArray(ring) ? ring->child : NULL; pt; pt = pt->next, i++)
+            if (read_nums(c, pt, 2, xy + 2 * i, where)) return free(xy), -1;
+        if (n < 3 || nn_poly_add_ring(p, xy, (size_t)n)) return free(xy), bad(c, "%s: a ring of %d points", where, n), -1;
+        free(xy);
+    }
+    return 0;
+}
+
+/* An outlined node's cells the outline crosses, with their pieces. */
+static void read_hull_cells(checker *c, const cJSON *a, dnode *d, const char *where)
+{
+    static const char *const keys[] = {"rect", "piece", NULL};
+    char w[240];
+    size_t i = 0;
+    if (!cJSON_IsArray(a)) return bad(c, "%s: hull_cells is not an array", where);
+    for (const cJSON *h = a->child; h; h = h->next, i++) {
+        nn_rect r;
+        nn_poly piece = {0};
+        snprintf(w, sizeof w, "%s hull cell %zu", where, i);
+        if (!check_keys(c, h, keys, w) && !read_rect(c, key(h, "rect"), &r, w) &&
+            !read_rings(c, key(h, "piece"), &piece, w) && nn_layout_add_hull_cell(d->l, r, &piece))
+            exit(2);
+        nn_poly_free(&piece);
+    }
+}
+
 static void read_node(checker *c, const cJSON *j, int k, int *last_fi)
 {
     static const char *const keys[] = {"name", "origin", "u", "v", "size", "partner", "cells", NULL};
+    static const char *const outlined_keys[] = {"name", "origin", "u", "v", "size", "partner", "outline",
+                                                "hull_cells", "cells", NULL};
     char where[160], cw[224];
     snprintf(where, sizeof where, "node %d", k);
-    if (check_keys(c, j, keys, where)) return;
-    const cJSON *name = key(j, "name");
+    const cJSON *name = cJSON_IsObject(j) ? key(j, "name") : NULL;
     int fi = cJSON_IsString(name) ? nn_frame_find(c->f, name->valuestring) : -1;
+    if (check_keys(c, j, fi >= 0 && c->f->nodes[fi].outline ? outlined_keys : keys, where)) return;
     if (fi < 0) {
         bad(c, "%s: name is not a node of the frame", where);
         return;
@@ -418,6 +454,7 @@ static void read_node(checker *c, const cJSON *j, int k, int *last_fi)
     d->l = nn_layout_new(fi);
     if (!d->l) exit(2);
     check_header(c, j, &c->f->nodes[fi], d, where);
+    if (c->f->nodes[fi].outline) read_hull_cells(c, key(j, "hull_cells"), d, where);
     const cJSON *cells = key(j, "cells");
     if (!cJSON_IsArray(cells)) {
         bad(c, "%s: cells is not an array", where);
@@ -502,10 +539,43 @@ static int same_rect(nn_rect a, nn_rect b, double tol)
 
 static int area_matches(double sum, double want) { return fabs(sum - want) <= 1e-6 * want + 1e-12; }
 
+/* An outlined node (frame format 2): its cells lie wholly inside the outline,
+ * the pieces of the cells it crosses inside their cells, and the cells and
+ * pieces together cover exactly the outline less its holes. */
+static void check_outlined(checker *c, const dnode *d, const nn_poly *outline)
+{
+    const nn_layout *l = d->l;
+    double sum = nn_poly_area(&l->pieces);
+    for (size_t i = 0; i < l->ncells; i++) {
+        nn_rect cr = l->cells[i].r;
+        nn_poly cell = {0}, in = {0};
+        if (nn_poly_add_rect(&cell, cr.u0, cr.v0, cr.u1, cr.v1) || nn_clip(&cell, outline, NN_CLIP_AND, 0, &in)) exit(2);
+        if (!area_matches(nn_poly_area(&in), nn_rect_area(cr)))
+            bad(c, "node '%s' cell %zu: [%g, %g, %g, %g] is not wholly inside the outline", node_name(c, d), i, cr.u0,
+                cr.v0, cr.u1, cr.v1);
+        sum += nn_rect_area(cr);
+        nn_poly_free(&cell);
+        nn_poly_free(&in);
+    }
+    for (size_t k = 0; k < l->nhull; k++) {
+        nn_rect hr = l->hull_rects[k];
+        for (int r = k ? l->hull_ring_end[k - 1] : 0; r < l->hull_ring_end[k]; r++)
+            for (size_t i = nn_poly_ring_start(&l->pieces, r); i < l->pieces.ring_end[r]; i++) {
+                double s = l->pieces.xy[2 * i], t = l->pieces.xy[2 * i + 1];
+                if (s < hr.u0 - EPS || s > hr.u1 + EPS || t < hr.v0 - EPS || t > hr.v1 + EPS)
+                    bad(c, "node '%s' hull cell %zu: its piece leaves the cell at (%g, %g)", node_name(c, d), k, s, t);
+            }
+    }
+    if (!area_matches(sum, nn_poly_area(outline)))
+        bad(c, "node '%s': the cells and pieces cover %.9g of the outline's area %.9g", node_name(c, d), sum,
+            nn_poly_area(outline));
+}
+
 /* Inside the node, areas summing to the node's and no two overlapping: the
  * cells cover the node exactly. Edge cells are those that touch its border. */
 static void check_cells(checker *c, const dnode *d)
 {
+    if (c->f->nodes[d->fi].outline) return check_outlined(c, d, c->f->nodes[d->fi].outline);
     const nn_layout *l = d->l;
     nn_rect node = {0, 0, d->size[0], d->size[1]};
     nn_rect *r = xcalloc(l->ncells, sizeof *r);
@@ -669,10 +739,21 @@ static void check_pattern(checker *c, const dnode *d, long *npattern)
 /* ---- mirror pairs -------------------------------------------------------- */
 
 /* A rectangle of node a, reflected across the plane, in b's coordinates. */
+static nn_vec3 reflect(const nn_frame *f, nn_vec3 p)
+{
+    nn_vec3 r = nn_v3_reflect(p, f->symmetry);
+    if (f->symmetry_at == 0) return r;
+    double shift = 2 * f->symmetry_at; /* the plane is axis = symmetry_at (format 2) */
+    if (f->symmetry == NN_SYM_X) r.x += shift;
+    else if (f->symmetry == NN_SYM_Y) r.y += shift;
+    else r.z += shift;
+    return r;
+}
+
 static nn_rect to_partner(const nn_frame *f, const nn_node *a, const nn_node *b, nn_rect r)
 {
-    nn_vec3 p0 = nn_v3_sub(nn_v3_reflect(nn_node_point(a, r.u0, r.v0, 0), f->symmetry), b->origin);
-    nn_vec3 p1 = nn_v3_sub(nn_v3_reflect(nn_node_point(a, r.u1, r.v1, 0), f->symmetry), b->origin);
+    nn_vec3 p0 = nn_v3_sub(reflect(f, nn_node_point(a, r.u0, r.v0, 0)), b->origin);
+    nn_vec3 p1 = nn_v3_sub(reflect(f, nn_node_point(a, r.u1, r.v1, 0)), b->origin);
     double s0 = nn_v3_dot(p0, b->u), t0 = nn_v3_dot(p0, b->v), s1 = nn_v3_dot(p1, b->u), t1 = nn_v3_dot(p1, b->v);
     nn_rect out = {fmin(s0, s1), fmin(t0, t1), fmax(s0, s1), fmax(t0, t1)};
     return out;

@@ -27,6 +27,9 @@ void nn_layout_free(nn_layout *l)
     free(l->panels);
     free(l->pipe_pts);
     free(l->pipe_end);
+    free(l->hull_rects);
+    free(l->hull_ring_end);
+    nn_poly_free(&l->pieces);
     free(l);
 }
 
@@ -82,6 +85,26 @@ int nn_layout_add_pipe(nn_layout *l, const double *pts, size_t n)
     }
     if (reserve((void **)&l->pipe_end, &l->cap_pipes, l->npipes, sizeof(size_t))) return -1;
     l->pipe_end[l->npipes++] = l->npipe_pts;
+    return 0;
+}
+
+int nn_layout_add_hull_cell(nn_layout *l, nn_rect r, const nn_poly *piece)
+{
+    if (l->nhull == l->cap_hull) {
+        size_t cap = l->cap_hull ? 2 * l->cap_hull : 16;
+        nn_rect *rects = realloc(l->hull_rects, cap * sizeof *rects);
+        if (!rects) return -1;
+        l->hull_rects = rects;
+        int *ends = realloc(l->hull_ring_end, cap * sizeof *ends);
+        if (!ends) return -1;
+        l->hull_ring_end = ends;
+        l->cap_hull = cap;
+    }
+    for (int k = 0; piece && k < piece->nrings; k++)
+        if (nn_poly_add_ring(&l->pieces, piece->xy + 2 * nn_poly_ring_start(piece, k), nn_poly_ring_count(piece, k)))
+            return -1;
+    l->hull_rects[l->nhull] = r;
+    l->hull_ring_end[l->nhull++] = l->pieces.nrings;
     return 0;
 }
 
@@ -148,6 +171,27 @@ nn_layout *nn_layout_mirror(const nn_layout *in_primary, const nn_frame *f, int 
         }
     }
     if (mirror_pipes(in_primary, m, out)) goto oom;
+    /* A mirror turns a ring round: each is reversed to stay counter-clockwise. */
+    for (size_t k = 0, ring = 0; k < in_primary->nhull; k++) {
+        nn_poly piece = {0};
+        int rc = 0;
+        for (; !rc && (int)ring < in_primary->hull_ring_end[k]; ring++) {
+            const nn_poly *src = &in_primary->pieces;
+            size_t a = nn_poly_ring_start(src, (int)ring), c = nn_poly_ring_count(src, (int)ring);
+            double *xy = malloc(2 * (c ? c : 1) * sizeof *xy);
+            if (!xy) rc = -1;
+            for (size_t i = 0; !rc && i < c; i++) {
+                double s = src->xy[2 * (a + c - 1 - i)], t = src->xy[2 * (a + c - 1 - i) + 1];
+                xy[2 * i] = m[0] * s + m[1] * t + m[2];
+                xy[2 * i + 1] = m[3] * s + m[4] * t + m[5];
+            }
+            if (!rc) rc = nn_poly_add_ring(&piece, xy, c);
+            free(xy);
+        }
+        if (!rc) rc = nn_layout_add_hull_cell(out, map_rect(m, in_primary->hull_rects[k]), &piece);
+        nn_poly_free(&piece);
+        if (rc) goto oom;
+    }
     return out;
 oom:
     nn_layout_free(out);
@@ -288,6 +332,37 @@ static void json_cell(nn_file *o, const nn_layout *l, const nn_layout_cell *c)
     nn_file_puts(o, "]}");
 }
 
+static void json_rings(nn_file *o, const nn_poly *p, int first, int end)
+{
+    nn_file_putc(o, '[');
+    for (int r = first; r < end; r++) {
+        nn_file_puts(o, r > first ? ", [" : "[");
+        size_t a = nn_poly_ring_start(p, r), c = nn_poly_ring_count(p, r);
+        for (size_t i = 0; i < c; i++) {
+            if (i) nn_file_puts(o, ", ");
+            json_nums(o, p->xy + 2 * (a + i), 2);
+        }
+        nn_file_putc(o, ']');
+    }
+    nn_file_putc(o, ']');
+}
+
+/* An outlined node's outline and the cells it crosses, with their pieces. */
+static void json_outline(nn_file *o, const nn_node *nd, const nn_layout *l)
+{
+    nn_file_puts(o, ", \"outline\": ");
+    json_rings(o, nd->outline, 0, nd->outline->nrings);
+    nn_file_puts(o, ", \"hull_cells\": [");
+    for (size_t k = 0; k < l->nhull; k++) {
+        nn_file_puts(o, k ? ",\n  {\"rect\": " : "\n  {\"rect\": ");
+        json_rect(o, l->hull_rects[k]);
+        nn_file_puts(o, ", \"piece\": ");
+        json_rings(o, &l->pieces, k ? l->hull_ring_end[k - 1] : 0, l->hull_ring_end[k]);
+        nn_file_putc(o, '}');
+    }
+    nn_file_puts(o, l->nhull ? "\n]" : "]");
+}
+
 /* One node per block, one cell per line: diffable, and greppable by name. */
 static void json_node(nn_file *o, const nn_frame *f, const nn_layout *l)
 {
@@ -305,6 +380,7 @@ static void json_node(nn_file *o, const nn_frame *f, const nn_layout *l)
     nn_file_puts(o, ", \"partner\": ");
     if (nd->partner >= 0 && nd->partner < f->nnodes) json_str(o, f->nodes[nd->partner].name);
     else nn_file_puts(o, "null");
+    if (nd->outline) json_outline(o, nd, l);
     nn_file_puts(o, ", \"cells\": [");
     for (size_t i = 0; i < l->ncells; i++) {
         nn_file_puts(o, i ? ",\n  " : "\n  ");
@@ -571,6 +647,38 @@ static void svg_pipes(nn_file *o, const svg_plan *p, const svg_item *it, double 
     nn_file_puts(o, "</g>\n");
 }
 
+/* Rings of p as one path in px (even-odd fill, so holes stay open). */
+static void svg_path(nn_file *o, const svg_plan *p, const svg_item *it, const nn_poly *poly, int first, int end)
+{
+    double s = p->scale, top = it->y + s * it->nd->size[1];
+    nn_file_puts(o, "<path d=\"");
+    for (int r = first; r < end; r++) {
+        size_t a = nn_poly_ring_start(poly, r), c = nn_poly_ring_count(poly, r);
+        for (size_t i = 0; i < c; i++) {
+            nn_file_putc(o, i ? 'L' : 'M');
+            nn_file_fixed(o, it->x + s * poly->xy[2 * (a + i)], SVG_PREC);
+            nn_file_putc(o, ',');
+            nn_file_fixed(o, top - s * poly->xy[2 * (a + i) + 1], SVG_PREC);
+        }
+        nn_file_putc(o, 'Z');
+    }
+    nn_file_puts(o, "\"/>\n");
+}
+
+/* The cells an outline crosses (their pieces filled, their rectangles
+ * dashed), under everything; the outline itself goes over everything. */
+static void svg_hull_cells(nn_file *o, const svg_plan *p, const svg_item *it, double stroke)
+{
+    const nn_layout *l = it->l;
+    svg_group(o, "class=\"hull\" fill=\"#5aa05a\" fill-opacity=\"0.35\" fill-rule=\"evenodd\"", 0);
+    for (size_t k = 0; k < l->nhull; k++)
+        svg_path(o, p, it, &l->pieces, k ? l->hull_ring_end[k - 1] : 0, l->hull_ring_end[k]);
+    nn_file_puts(o, "</g>\n");
+    svg_group(o, "class=\"hull-cells\" fill=\"none\" stroke=\"#5aa05a\" stroke-dasharray=\"2,2\"", stroke);
+    for (size_t k = 0; k < l->nhull; k++) svg_rect(o, p, it, l->hull_rects[k]);
+    nn_file_puts(o, "</g>\n");
+}
+
 /* Figure 1(a) and (b) in one: fills under outlines, cells over panels. */
 static void svg_node(nn_file *o, const nn_frame *f, const svg_plan *p, const svg_item *it)
 {
@@ -579,6 +687,7 @@ static void svg_node(nn_file *o, const nn_frame *f, const svg_plan *p, const svg
     svg_label(o, f, it);
     svg_box(o, it->x, it->y, p->scale * it->nd->size[0], p->scale * it->nd->size[1]);
     nn_file_puts(o, " fill=\"#ffffff\"/>\n");
+    if (it->nd->outline) svg_hull_cells(o, p, it, cw / 2);
     svg_group(o, "class=\"pattern\" fill=\"#3b6fe0\" fill-opacity=\"0.35\"", 0);
     svg_cells(o, p, it, SVG_PATTERN);
     nn_file_puts(o, "</g>\n");
@@ -595,6 +704,11 @@ static void svg_node(nn_file *o, const nn_frame *f, const svg_plan *p, const svg
     svg_cells(o, p, it, SVG_ALL);
     nn_file_puts(o, "</g>\n");
     svg_pipes(o, p, it, 3 * cw);
+    if (it->nd->outline) {
+        svg_group(o, "class=\"outline\" fill=\"none\" stroke=\"#1a7a1a\"", 1.5);
+        svg_path(o, p, it, it->nd->outline, 0, it->nd->outline->nrings);
+        nn_file_puts(o, "</g>\n");
+    }
     svg_box(o, it->x, it->y, p->scale * it->nd->size[0], p->scale * it->nd->size[1]);
     nn_file_puts(o, " fill=\"none\" stroke=\"#000000\" stroke-width=\"1.5\"/>\n</g>\n");
 }
