@@ -37,6 +37,7 @@ endif()
 #   geom    meshes, the paper's primitives, UVs, tubes, unit shapes, kitbash parts
 #   io      the format table and its writers and readers, relay, spool
 #   render  the ray tracer, PNG output, previews of mesh files
+#   mesh_in hull meshes (OBJ, glb, ply) read and made into version-2 frames
 function(nn_room name)
   file(GLOB sources CONFIGURE_DEPENDS engine/core/${name}/*.c engine/core/${name}/*.cpp)
   add_library(nn_${name} STATIC ${sources})
@@ -48,9 +49,10 @@ nn_room(model nn_base PkgConfig::CJSON PkgConfig::CLIPPER)
 nn_room(geom nn_model nn_base PkgConfig::CJSON PkgConfig::TINYOBJ)
 nn_room(io nn_geom nn_base PkgConfig::CJSON)
 nn_room(render nn_io nn_base embree)
+nn_room(mesh_in nn_model nn_base PkgConfig::CJSON)
 # The whole engine core, for the Lua bindings and the tools.
 add_library(nn_core INTERFACE)
-target_link_libraries(nn_core INTERFACE nn_render nn_io nn_geom nn_model nn_base)
+target_link_libraries(nn_core INTERFACE nn_mesh_in nn_render nn_io nn_geom nn_model nn_base)
 
 # engine/lua: the bindings and the sandboxed host.
 file(GLOB NN_LUA_SOURCES CONFIGURE_DEPENDS engine/lua/*.c)

@@ -12,6 +12,7 @@
 
 #include "nn_bake.h"
 #include "nn_cmd_check.h"
+#include "nn_cmd_frame.h"
 #include "nn_cmd_packs.h"
 #include "nn_cmd_styles.h"
 #include "nn_frame.h"
@@ -43,6 +44,8 @@ enum { EXIT_BAD_INPUT = 2, EXIT_INTERNAL = 1 };
 
 static const char USAGE[] =
     "usage: nurnie run STYLE FRAME.json [options]   grow detail on a frame, write a mesh\n"
+    "       nurnie frame HULL.obj -o FRAME.json [--angle DEG] [--symmetry auto|x|y|z|none]\n"
+    "                    [--scale S]              make a hull mesh (.obj, .glb, .ply) a frame\n"
     "       nurnie test SCRIPT.lua ...             run Lua test scripts in the sandbox\n"
     "       nurnie render MESH.obj -o OUT.png [--size WxH] [--view iso|top|front|side|closeup]\n"
     "                     [--samples N]          an ambient-occlusion preview of a mesh\n"
@@ -56,7 +59,9 @@ static const char USAGE[] =
     "\n"
     "STYLE is a style file (path/to/style.lua), the name of a built-in style (imperial,\n"
     "plates, ...) or of a style a pack provides (PACK.STYLE, or STYLE when no other has\n"
-    "the name; see nurnie styles). FRAME.json is a frame file (see docs/frames.md).\n"
+    "the name; see nurnie styles). FRAME.json is a frame file (see docs/frames.md), or a\n"
+    "hull mesh (.obj, .glb, .ply) made into a frame as nurnie frame does, with its\n"
+    "--angle, --symmetry and --scale.\n"
     "\n"
     "options of run:\n"
     "  -o, --output OUT       where to write, in the format of OUT's extension (default:\n"
@@ -145,6 +150,7 @@ typedef struct options {
     int nsets, nkitbash, npacks, precision, quiet, stats, watch, instances;
     unsigned long long seed, max_steps, max_memory_mb, max_faces, threads, tile;
     unsigned long long max_cells, max_panels, max_triangles, max_seconds;
+    nn_hull_opts hull; /* for a hull mesh given as the frame */
 } options;
 
 static int usage_error(const char *fmt, const char *arg)
@@ -261,6 +267,7 @@ static int parse_flag(int argc, char **argv, int *i, options *o)
         if (parse_count("--precision", v, 0, 9, &p)) return EXIT_BAD_INPUT;
         o->precision = (int)p;
     } else if (parse_numeric_flag(argc, argv, i, o, &matched) != 0) return EXIT_BAD_INPUT;
+    else if (!matched && nn_hull_flag(argc, argv, i, &o->hull, &matched) != 0) return EXIT_BAD_INPUT;
     else if (!matched) return usage_error("unknown option '%s'", arg);
     return 0;
 }
@@ -522,7 +529,7 @@ static int preview(const options *o, const char *output)
 static int generate(const options *o, const nn_run_config *cfg, const char *output)
 {
     nn_error err = {{0}};
-    nn_frame *f = nn_frame_load_tiled(o->frame, (double)o->tile, &err);
+    nn_frame *f = nn_cli_frame_load(o->frame, (double)o->tile, &o->hull, &err);
     if (!f) {
         fprintf(stderr, "nurnie: %s\n", err.msg);
         return EXIT_BAD_INPUT;
@@ -543,7 +550,7 @@ static int contact_sheet(const options *o, const nn_run_config *cfg)
     nn_error err = {{0}};
     int n = nn_sheet_parse_seeds(o->seeds ? o->seeds : "1-16", seeds, &err);
     if (n < 0) return fprintf(stderr, "nurnie: %s (see nurnie --help)\n", err.msg), EXIT_BAD_INPUT;
-    nn_frame *f = nn_frame_load_tiled(o->frame, (double)o->tile, &err);
+    nn_frame *f = nn_cli_frame_load(o->frame, (double)o->tile, &o->hull, &err);
     if (!f) return fprintf(stderr, "nurnie: %s\n", err.msg), EXIT_BAD_INPUT;
     nn_sheet_opts so = {.threads = o->threads ? (int)o->threads : nn_pool_cores(),
                         .quiet = o->quiet,
@@ -760,6 +767,7 @@ int main(int argc, char **argv)
         return 0;
     }
     if (!strcmp(cmd, "run")) return cmd_run(argc, argv);
+    if (!strcmp(cmd, "frame")) return nn_cmd_frame(argc, argv);
     if (!strcmp(cmd, "test")) return cmd_test(argc, argv);
     if (!strcmp(cmd, "bake")) return cmd_bake(argc, argv);
     if (!strcmp(cmd, "render")) return nn_cmd_render(argc, argv);

@@ -1,0 +1,375 @@
+/* nn_hull: the mesh-to-frame pipeline (nn_hull.h): read, clean, regions,
+ * symmetry, a node or plain surface per region, overlapping parts, and the
+ * frame's JSON text.
+ *
+ * Which regions carry detail: a region becomes a node when its rectangle is
+ * at least MIN_SIDE across both ways, it is not a strip of a curved surface
+ * (a region under CURVED_SIDE across whose boundary is mostly shared with
+ * faces at a shallow angle, under SHALLOW_DEG: a cylinder's strips, an
+ * organic mesh's faces), and its outline is one a frame accepts. Everything
+ * else goes into the frame's `surface` as the mesh's own triangles rather
+ * than into `hull: true` nodes: the triangles are exact (no plate can leave a
+ * gap or bulge on a curve), cost the engine nothing per node, and need no
+ * outline that could be refused. So every face is in a node's outline or in
+ * `surface`, and the hull has no holes. */
+#include "nn_hull.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "nn_fmt.h"
+#include "nn_hull_clean.h"
+#include "nn_hull_outline.h"
+#include "nn_hull_overlap.h"
+#include "nn_hull_read.h"
+#include "nn_hull_region.h"
+#include "nn_hull_sym.h"
+
+#define MIN_SIDE 2.0
+#define CURVED_SIDE 8.0
+#define SHALLOW_DEG 25.0
+#define MAX_NODES 100000
+
+typedef struct buf {
+    char *s;
+    size_t n, cap;
+    int oom;
+} buf;
+
+static void put(buf *b, const char *s, size_t n)
+{
+    if (b->oom) return;
+    if (b->n + n + 1 > b->cap) {
+        size_t c = b->cap ? b->cap : 4096;
+        while (c < b->n + n + 1) c *= 2;
+        char *q = realloc(b->s, c);
+        if (!q) {
+            b->oom = 1;
+            return;
+        }
+        b->s = q;
+        b->cap = c;
+    }
+    memcpy(b->s + b->n, s, n);
+    b->n += n;
+    b->s[b->n] = 0;
+}
+static void puts_(buf *b, const char *s) { put(b, s, strlen(s)); }
+static void num(buf *b, double x)
+{
+    char t[40];
+    int n = nn_fmt_fixed(t, x, 9);
+    put(b, t, (size_t)n);
+}
+static void vec(buf *b, const double *v, int n)
+{
+    puts_(b, "[");
+    for (int i = 0; i < n; i++) {
+        if (i) puts_(b, ", ");
+        num(b, v[i]);
+    }
+    puts_(b, "]");
+}
+/* A JSON string of plain text (the base name: anything not printable ASCII is escaped). */
+static void str(buf *b, const char *s)
+{
+    puts_(b, "\"");
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        char t[8];
+        if (c == '"' || c == '\\') t[0] = '\\', t[1] = (char)c, t[2] = 0;
+        else if (c < 0x20 || c >= 0x7f) snprintf(t, sizeof t, "\\u%04x", c);
+        else t[0] = (char)c, t[1] = 0;
+        puts_(b, t);
+    }
+    puts_(b, "\"");
+}
+
+static void ring(buf *b, const nn_poly *p, int r)
+{
+    size_t s = nn_poly_ring_start(p, r), n = nn_poly_ring_count(p, r);
+    puts_(b, "[");
+    for (size_t i = 0; i < n; i++) {
+        if (i) puts_(b, ", ");
+        vec(b, p->xy + 2 * (s + i), 2);
+    }
+    puts_(b, "]");
+}
+
+/* The frame name: the base name without its extension, cut to a node name's
+ * alphabet (A-Z a-z 0-9 _ . -) so that it names an OBJ object cleanly. */
+static void base_name(const char *path, char *out, size_t cap, int keep_ext)
+{
+    const char *b = strrchr(path, '/');
+    b = b ? b + 1 : path;
+    size_t n = 0;
+    const char *dot = keep_ext ? NULL : strrchr(b, '.');
+    for (const char *s = b; *s && s != dot && n + 1 < cap; s++) out[n++] = *s;
+    out[n] = 0;
+    if (!n) snprintf(out, cap, "hull");
+}
+
+/* What becomes of a region. */
+enum { R_SURFACE = 0, R_NODE, R_DROP };
+
+typedef struct plan {
+    int kind;
+    nn_hull_rect rect;
+    nn_poly poly; /* empty for a plain rectangle */
+    int plain;
+} plan;
+
+static double shallow_fraction(const nn_hull_mesh *m, const nn_hull_topo *t, const nn_hull_regions *g, int ri)
+{
+    const nn_hull_region *r = &g->r[ri];
+    double cs = cos(SHALLOW_DEG * M_PI / 180), all = 0, shallow = 0;
+    for (int i = r->first; i < r->first + r->count; i++) {
+        int f = g->tris[i];
+        for (int k = 0; k < 3; k++) {
+            int h = t->adj[3 * (size_t)f + k];
+            if (h >= 0 && g->of[h] == ri) continue;
+            const double *a = m->pos + 3 * (size_t)m->tri[3 * (size_t)f + k], *b = m->pos + 3 * (size_t)m->tri[3 * (size_t)f + (k + 1) % 3];
+            double len = sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+            all += len;
+            if (h >= 0) {
+                const double *n = g->r[g->of[h]].n;
+                if (n[0] * r->n[0] + n[1] * r->n[1] + n[2] * r->n[2] >= cs) shallow += len;
+            }
+        }
+    }
+    return all > 0 ? shallow / all : 0;
+}
+
+/* Region ri laid out in rectangle rect: its polygon, checked; R_SURFACE when
+ * it cannot be a node. */
+static int make_node(const nn_hull_mesh *m, const nn_hull_regions *g, const nn_hull_parts *parts, int ri,
+                     const nn_hull_loops *l, plan *p)
+{
+    if (p->rect.size[0] < MIN_SIDE || p->rect.size[1] < MIN_SIDE) return R_SURFACE;
+    if (nn_hull_loops_poly(m, l, &p->rect, &p->poly)) return -1;
+    if (!nn_hull_poly_ok(&p->poly)) return R_SURFACE;
+    double ra = p->rect.size[0] * p->rect.size[1];
+    p->plain = p->poly.nrings == 1 && fabs(g->r[ri].area - ra) <= 1e-7 * ra;
+    int cut = 0;
+    if (nn_hull_overlap_cut(parts, g, ri, &p->rect, &p->poly, &cut)) return -1;
+    if (!cut) return R_NODE;
+    /* Wholly inside other parts: invisible. Cut in pieces or into a shape a
+     * frame refuses: the region's own faces, hidden parts and all. */
+    if (p->poly.nrings == 0 || nn_poly_area(&p->poly) <= 1e-9 * ra) return R_DROP;
+    p->plain = 0;
+    if (nn_poly_group_end(&p->poly, 0) != p->poly.nrings || !nn_hull_poly_ok(&p->poly)) return R_SURFACE;
+    return R_NODE;
+}
+
+int nn_hull_frame(const char *path, const nn_hull_opts *opts, char **json, size_t *len, nn_error *err)
+{
+    nn_hull_opts o = opts ? *opts : (nn_hull_opts){0};
+    double angle = o.angle > 0 ? o.angle : 1, scale = o.scale != 0 ? o.scale : 1;
+    if (!(angle > 0 && angle < 90)) return nn_error_at(err, path, "", "angle %g: must be between 0 and 90 degrees", angle);
+    if (!(scale > 0 && isfinite(scale))) return nn_error_at(err, path, "", "scale %g: must be a positive number", scale);
+    if (o.symmetry < 0 || o.symmetry > NN_HULL_SYM_NONE) return nn_error_at(err, path, "", "unknown symmetry %d", o.symmetry);
+    nn_hull_mesh m = {.path = path};
+    nn_hull_topo t = {0};
+    nn_hull_regions g = {0};
+    plan *plans = NULL;
+    nn_hull_parts *parts = NULL;
+    int *mate = NULL, rc = -1;
+    buf b = {0};
+    if (nn_hull_read(path, &m, err)) return -1;
+    m.path = path;
+    if (scale != 1 && nn_hull_mesh_scale(&m, scale, err)) goto done;
+    if (nn_hull_clean(&m, &t, err)) goto done;
+    if (nn_hull_regions_find(&m, &t, angle, &g, err)) goto done;
+    plans = calloc((size_t)g.n, sizeof *plans);
+    mate = malloc((size_t)g.n * sizeof(int));
+    parts = nn_hull_parts_new(&m, &t);
+    if (!plans || !mate || !parts) goto oom;
+    int axis = -1;
+    double at = 0;
+    if (o.symmetry >= NN_HULL_SYM_X && o.symmetry <= NN_HULL_SYM_Z) {
+        /* Asked for: kept even where the mesh is not quite symmetric. */
+        axis = o.symmetry - 1;
+        at = (t.lo[axis] + t.hi[axis]) / 2;
+        if (fabs(at) < t.diag * 1e-9) at = 0;
+        if (nn_hull_sym_match(&g, &t, axis, at, mate) < 0) goto oom;
+    } else if (nn_hull_sym_choose(&g, &t, o.symmetry, &axis, &at, mate)) {
+        goto oom;
+    }
+    if (axis < 0)
+        for (int i = 0; i < g.n; i++) mate[i] = -1;
+    int nnodes = 0;
+    for (int i = 0; i < g.n; i++) {
+        plan *p = &plans[i];
+        int j = mate[i];
+        /* A mirror pair is decided by its first region; the second follows. */
+        if (j >= 0 && j < i && mate[j] == i) continue;
+        nn_hull_loops li = {0}, lj = {0};
+        if (nn_hull_loops_find(&m, &t, &g, i, &li)) goto oom;
+        const nn_hull_region *r = &g.r[i];
+        double ax[3] = {0, 0, 0};
+        if (axis >= 0) ax[axis] = 1;
+        int cut = j == i && axis >= 0 && fabs(r->n[axis]) < 1e-6;
+        nn_hull_rect_find(&m, r, &li, cut ? ax : NULL, &p->rect);
+        int kind = R_SURFACE;
+        double sh = shallow_fraction(&m, &t, &g, i);
+        int curved = sh > 0.5 && fmin(p->rect.size[0], p->rect.size[1]) < CURVED_SIDE;
+        if (!curved && nnodes < MAX_NODES) kind = make_node(&m, &g, parts, i, &li, p);
+        if (kind < 0) {
+            nn_hull_loops_free(&li);
+            goto oom;
+        }
+        if (kind == R_NODE && j >= 0 && j != i && mate[j] == i) {
+            /* The mirror image's edges are this one's, mirrored and swapped,
+             * so its outline is this outline mirrored. */
+            plan *q = &plans[j];
+            double u[3], v[3];
+            memcpy(u, p->rect.v, sizeof u);
+            memcpy(v, p->rect.u, sizeof v);
+            u[axis] = -u[axis];
+            v[axis] = -v[axis];
+            if (nn_hull_loops_find(&m, &t, &g, j, &lj)) {
+                nn_hull_loops_free(&li);
+                goto oom;
+            }
+            nn_hull_rect_fit(&m, &g.r[j], &lj, u, v, &q->rect);
+            int k2 = make_node(&m, &g, parts, j, &lj, q);
+            nn_hull_loops_free(&lj);
+            if (k2 < 0) {
+                nn_hull_loops_free(&li);
+                goto oom;
+            }
+            /* A pair is two nodes or none: the engine pairs them by geometry. */
+            if (k2 != R_NODE && kind == R_NODE) kind = R_SURFACE;
+            q->kind = k2 == R_DROP ? R_DROP : kind;
+            nnodes += kind == R_NODE;
+        }
+        p->kind = kind;
+        nnodes += kind == R_NODE;
+        nn_hull_loops_free(&li);
+    }
+    /* Second regions of pairs whose first did not become a node. */
+    for (int i = 0; i < g.n; i++)
+        if (plans[i].kind == R_NODE && mate[i] >= 0 && mate[i] != i && mate[mate[i]] == i && plans[mate[i]].kind == R_SURFACE)
+            plans[i].kind = R_SURFACE;
+    char name[256], file[256];
+    base_name(path, name, sizeof name, 0);
+    base_name(path, file, sizeof file, 1);
+    static const char *SYM[] = {"x", "y", "z"};
+    static const char *WANT[] = {"auto", "x", "y", "z", "none"};
+    puts_(&b, "{\n  \"nurnie_frame\": 2,\n  \"name\": ");
+    str(&b, name);
+    if (axis >= 0) {
+        puts_(&b, ",\n  \"symmetry\": \"");
+        puts_(&b, SYM[axis]);
+        puts_(&b, "\", \"symmetry_at\": ");
+        num(&b, at);
+    }
+    puts_(&b, ",\n  \"source\": {\"mesh\": ");
+    str(&b, file);
+    puts_(&b, ", \"angle\": ");
+    num(&b, angle);
+    puts_(&b, ", \"symmetry\": \"");
+    puts_(&b, WANT[o.symmetry]);
+    puts_(&b, "\", \"scale\": ");
+    num(&b, scale);
+    puts_(&b, "},\n  \"nodes\": [");
+    int first = 1;
+    for (int i = 0; i < g.n; i++) {
+        plan *p = &plans[i];
+        if (p->kind != R_NODE) continue;
+        char nm[32];
+        snprintf(nm, sizeof nm, "region-%d", i);
+        puts_(&b, first ? "\n    {\"name\": " : ",\n    {\"name\": ");
+        first = 0;
+        str(&b, nm);
+        puts_(&b, ", \"origin\": ");
+        vec(&b, p->rect.o, 3);
+        puts_(&b, ", \"u\": ");
+        vec(&b, p->rect.u, 3);
+        puts_(&b, ", \"v\": ");
+        vec(&b, p->rect.v, 3);
+        puts_(&b, ", \"size\": ");
+        vec(&b, p->rect.size, 2);
+        if (!p->plain) {
+            puts_(&b, ",\n      \"outline\": ");
+            ring(&b, &p->poly, 0);
+            if (p->poly.nrings > 1) {
+                puts_(&b, ",\n      \"holes\": [");
+                for (int r = 1; r < p->poly.nrings; r++) {
+                    if (r > 1) puts_(&b, ", ");
+                    ring(&b, &p->poly, r);
+                }
+                puts_(&b, "]");
+            }
+        }
+        puts_(&b, "}");
+    }
+    puts_(&b, "\n  ]");
+    /* The surface: every face of a region that is no node, its vertices in
+     * the order they are first used. */
+    int *remap = malloc((size_t)m.nverts * sizeof(int));
+    if (!remap) goto oom;
+    for (int i = 0; i < m.nverts; i++) remap[i] = -1;
+    int nsv = 0, nst = 0;
+    for (int f = 0; f < m.ntris; f++)
+        if (plans[g.of[f]].kind == R_SURFACE) {
+            nst++;
+            for (int k = 0; k < 3; k++) {
+                int v = m.tri[3 * (size_t)f + k];
+                if (remap[v] < 0) remap[v] = nsv++;
+            }
+        }
+    if (nst) {
+        puts_(&b, ",\n  \"surface\": {\n    \"vertices\": [");
+        int *order = malloc((size_t)(nsv ? nsv : 1) * sizeof(int));
+        if (!order) {
+            free(remap);
+            goto oom;
+        }
+        for (int v = 0; v < m.nverts; v++)
+            if (remap[v] >= 0) order[remap[v]] = v;
+        for (int i = 0; i < nsv; i++) {
+            puts_(&b, i ? ", " : "");
+            vec(&b, m.pos + 3 * (size_t)order[i], 3);
+        }
+        free(order);
+        puts_(&b, "],\n    \"triangles\": [");
+        int k = 0;
+        for (int f = 0; f < m.ntris; f++)
+            if (plans[g.of[f]].kind == R_SURFACE) {
+                char t3[80];
+                const int *v = m.tri + 3 * (size_t)f;
+                snprintf(t3, sizeof t3, "%s[%d, %d, %d]", k++ ? ", " : "", remap[v[0]], remap[v[1]], remap[v[2]]);
+                puts_(&b, t3);
+            }
+        puts_(&b, "]\n  }");
+    }
+    free(remap);
+    puts_(&b, "\n}\n");
+    if (b.oom) goto oom;
+    if (first && !nst) {
+        nn_error_at(err, path, "", "no surface left once hidden faces are dropped");
+        goto done;
+    }
+    *json = b.s;
+    *len = b.n;
+    b.s = NULL;
+    rc = 0;
+    goto done;
+oom:
+    nn_error_at(err, path, "", "out of memory");
+done:
+    if (plans)
+        for (int i = 0; i < g.n; i++) nn_poly_free(&plans[i].poly);
+    free(plans);
+    free(mate);
+    nn_hull_parts_free(parts);
+    free(b.s);
+    nn_hull_regions_free(&g);
+    nn_hull_topo_free(&t);
+    nn_hull_mesh_free(&m);
+    return rc;
+}

@@ -1,0 +1,31 @@
+/* nn_hull_overlap: parts of a hull that overlap (boxes joined into one
+ * object without booleans, an engine pod sunk into the hull): no detail
+ * inside another closed part.
+ *
+ * Owns: the closed components' bounding boxes and faces, and cutting a
+ * region's outline by every other closed component's cross-section in the
+ * region's plane: that component's triangles sliced by the plane, the
+ * segments chained into loops (each segment runs with the solid on its left,
+ * so the loops are counter-clockwise seen from outside), and nn_clip's
+ * difference. Where two parts have coplanar faces, the lower-numbered
+ * component keeps its face: a higher-numbered one is sliced just below the
+ * plane (inside it) and a lower-numbered one just above. */
+#ifndef NN_HULL_OVERLAP_H
+#define NN_HULL_OVERLAP_H
+
+#include "nn_clip.h"
+#include "nn_hull_outline.h"
+
+typedef struct nn_hull_parts nn_hull_parts;
+
+/* NULL on out of memory. */
+nn_hull_parts *nn_hull_parts_new(const nn_hull_mesh *m, const nn_hull_topo *t);
+void nn_hull_parts_free(nn_hull_parts *p);
+
+/* poly (region ri's outline in rect's (s, t)) less the cross-sections of the
+ * other closed parts. *cut is set to 1 when anything was taken away. 0, or -1
+ * out of memory. */
+int nn_hull_overlap_cut(const nn_hull_parts *p, const nn_hull_regions *g, int ri, const nn_hull_rect *rect, nn_poly *poly,
+                        int *cut);
+
+#endif
