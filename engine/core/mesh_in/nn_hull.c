@@ -150,7 +150,14 @@ static int make_node(const nn_hull_mesh *m, const nn_hull_regions *g, const nn_h
 {
     if (p->rect.size[0] < MIN_SIDE || p->rect.size[1] < MIN_SIDE) return R_SURFACE;
     if (nn_hull_loops_poly(m, l, &p->rect, &p->poly)) return -1;
-    if (!nn_hull_poly_ok(&p->poly)) return R_SURFACE;
+    if (!nn_hull_poly_ok(&p->poly)) {
+        if (getenv("NN_HULL_DEBUG")) {
+            fprintf(stderr, "region %d: poly refused, %d rings:", ri, p->poly.nrings);
+            for (int k = 0; k < p->poly.nrings; k++) fprintf(stderr, " %zu pts area %g;", nn_poly_ring_count(&p->poly, k), nn_poly_ring_area(&p->poly, k));
+            fprintf(stderr, "\n");
+        }
+        return R_SURFACE;
+    }
     double ra = p->rect.size[0] * p->rect.size[1];
     p->plain = p->poly.nrings == 1 && fabs(g->r[ri].area - ra) <= 1e-7 * ra;
     int cut = 0;
@@ -221,7 +228,7 @@ int nn_hull_frame(const char *path, const nn_hull_opts *opts, char **json, size_
             nn_hull_loops_free(&li);
             goto oom;
         }
-        if (kind == R_NODE && j >= 0 && j != i && mate[j] == i) {
+        if (kind != R_SURFACE && j >= 0 && j != i && mate[j] == i) {
             /* The mirror image's edges are this one's, mirrored and swapped,
              * so its outline is this outline mirrored. */
             plan *q = &plans[j];
@@ -241,13 +248,16 @@ int nn_hull_frame(const char *path, const nn_hull_opts *opts, char **json, size_
                 nn_hull_loops_free(&li);
                 goto oom;
             }
-            /* A pair is two nodes or none: the engine pairs them by geometry. */
-            if (k2 != R_NODE && kind == R_NODE) kind = R_SURFACE;
-            q->kind = k2 == R_DROP ? R_DROP : kind;
-            nnodes += kind == R_NODE;
+            /* A pair is two nodes or none (the engine pairs them by
+             * geometry); what is hidden stays dropped either way. */
+            if (k2 == R_SURFACE && kind == R_NODE) kind = R_SURFACE;
+            if (kind == R_SURFACE && k2 == R_NODE) k2 = R_SURFACE;
+            q->kind = k2;
+            nnodes += k2 == R_NODE;
         }
         p->kind = kind;
         nnodes += kind == R_NODE;
+        if (getenv("NN_HULL_DEBUG")) fprintf(stderr, "region %d mate %d kind %d size %g x %g shallow %g\n", i, j, kind, p->rect.size[0], p->rect.size[1], sh);
         nn_hull_loops_free(&li);
     }
     /* Second regions of pairs whose first did not become a node. */

@@ -266,20 +266,25 @@ int nn_hull_loops_poly(const nn_hull_mesh *m, const nn_hull_loops *l, const nn_h
     nn_poly_clear(out);
     double *xy = malloc(2 * ((size_t)l->nv + 1) * sizeof(double));
     if (!xy) return -1;
-    for (int k = 0, at = 0; k < l->n; at = l->end[k++]) {
-        int n = l->end[k] - at;
-        for (int i = 0; i < n; i++) {
-            const double *p = m->pos + 3 * (size_t)l->v[at + i];
-            double d[3] = {p[0] - b->o[0], p[1] - b->o[1], p[2] - b->o[2]};
-            double s = dot3(d, b->u), t = dot3(d, b->v);
-            xy[2 * i] = s < 0 ? 0 : s > b->size[0] ? b->size[0] : s;
-            xy[2 * i + 1] = t < 0 ? 0 : t > b->size[1] ? b->size[1] : t;
+    /* Outer loops first, then the holes, as a frame lists them. */
+    for (int pass = 0; pass < 2; pass++)
+        for (int k = 0, at = 0; k < l->n; at = l->end[k++]) {
+            int n = l->end[k] - at;
+            double a = 0;
+            for (int i = 0; i < n; i++) {
+                const double *p = m->pos + 3 * (size_t)l->v[at + i];
+                double d[3] = {p[0] - b->o[0], p[1] - b->o[1], p[2] - b->o[2]};
+                double s = dot3(d, b->u), t = dot3(d, b->v);
+                xy[2 * i] = s < 0 ? 0 : s > b->size[0] ? b->size[0] : s;
+                xy[2 * i + 1] = t < 0 ? 0 : t > b->size[1] ? b->size[1] : t;
+            }
+            for (int i = 0; i < n; i++) a += xy[2 * i] * xy[2 * ((i + 1) % n) + 1] - xy[2 * ((i + 1) % n)] * xy[2 * i + 1];
+            if ((pass == 0) != (a > 0)) continue;
+            if (nn_poly_add_ring(out, xy, (size_t)n)) {
+                free(xy);
+                return -1;
+            }
         }
-        if (nn_poly_add_ring(out, xy, (size_t)n)) {
-            free(xy);
-            return -1;
-        }
-    }
     free(xy);
     return 0;
 }
