@@ -143,6 +143,15 @@ static double shallow_fraction(const nn_hull_mesh *m, const nn_hull_topo *t, con
     return all > 0 ? shallow / all : 0;
 }
 
+/* The outer ring `first` of p and its holes, alone. 0, or -1 out of memory. */
+static int group_of(const nn_poly *p, int first, nn_poly *out)
+{
+    nn_poly_clear(out);
+    for (int r = first; r < nn_poly_group_end(p, first); r++)
+        if (nn_poly_add_ring(out, p->xy + 2 * nn_poly_ring_start(p, r), nn_poly_ring_count(p, r))) return -1;
+    return 0;
+}
+
 /* Region ri laid out in rectangle rect: its polygon, checked; R_SURFACE when
  * it cannot be a node. */
 static int make_node(const nn_hull_mesh *m, const nn_hull_regions *g, const nn_hull_parts *parts, int ri,
@@ -150,14 +159,7 @@ static int make_node(const nn_hull_mesh *m, const nn_hull_regions *g, const nn_h
 {
     if (p->rect.size[0] < MIN_SIDE || p->rect.size[1] < MIN_SIDE) return R_SURFACE;
     if (nn_hull_loops_poly(m, l, &p->rect, &p->poly)) return -1;
-    if (!nn_hull_poly_ok(&p->poly)) {
-        if (getenv("NN_HULL_DEBUG")) {
-            fprintf(stderr, "region %d: poly refused, %d rings:", ri, p->poly.nrings);
-            for (int k = 0; k < p->poly.nrings; k++) fprintf(stderr, " %zu pts area %g;", nn_poly_ring_count(&p->poly, k), nn_poly_ring_area(&p->poly, k));
-            fprintf(stderr, "\n");
-        }
-        return R_SURFACE;
-    }
+    if (!nn_hull_poly_ok(&p->poly)) return R_SURFACE;
     double ra = p->rect.size[0] * p->rect.size[1];
     p->plain = p->poly.nrings == 1 && fabs(g->r[ri].area - ra) <= 1e-7 * ra;
     int cut = 0;
@@ -167,8 +169,16 @@ static int make_node(const nn_hull_mesh *m, const nn_hull_regions *g, const nn_h
      * frame refuses: the region's own faces, hidden parts and all. */
     if (p->poly.nrings == 0 || nn_poly_area(&p->poly) <= 1e-9 * ra) return R_DROP;
     p->plain = 0;
-    if (nn_poly_group_end(&p->poly, 0) != p->poly.nrings || !nn_hull_poly_ok(&p->poly)) return R_SURFACE;
-    return R_NODE;
+    /* A cut may leave pieces: each is a node of its own, and each must be an
+     * outline a frame takes. */
+    nn_poly one = {0};
+    int kind = R_NODE;
+    for (int g0 = 0; g0 < p->poly.nrings && kind == R_NODE; g0 = nn_poly_group_end(&p->poly, g0)) {
+        if (group_of(&p->poly, g0, &one)) kind = -1;
+        else if (!nn_hull_poly_ok(&one)) kind = R_SURFACE;
+    }
+    nn_poly_free(&one);
+    return kind;
 }
 
 int nn_hull_frame(const char *path, const nn_hull_opts *opts, char **json, size_t *len, nn_error *err)
@@ -257,7 +267,6 @@ int nn_hull_frame(const char *path, const nn_hull_opts *opts, char **json, size_
         }
         p->kind = kind;
         nnodes += kind == R_NODE;
-        if (getenv("NN_HULL_DEBUG")) fprintf(stderr, "region %d mate %d kind %d size %g x %g shallow %g\n", i, j, kind, p->rect.size[0], p->rect.size[1], sh);
         nn_hull_loops_free(&li);
     }
     /* Second regions of pairs whose first did not become a node. */
@@ -287,36 +296,65 @@ int nn_hull_frame(const char *path, const nn_hull_opts *opts, char **json, size_
     num(&b, scale);
     puts_(&b, "},\n  \"nodes\": [");
     int first = 1;
+    nn_poly piece = {0};
     for (int i = 0; i < g.n; i++) {
         plan *p = &plans[i];
         if (p->kind != R_NODE) continue;
-        char nm[32];
-        snprintf(nm, sizeof nm, "region-%d", i);
-        puts_(&b, first ? "\n    {\"name\": " : ",\n    {\"name\": ");
-        first = 0;
-        str(&b, nm);
-        puts_(&b, ", \"origin\": ");
-        vec(&b, p->rect.o, 3);
-        puts_(&b, ", \"u\": ");
-        vec(&b, p->rect.u, 3);
-        puts_(&b, ", \"v\": ");
-        vec(&b, p->rect.v, 3);
-        puts_(&b, ", \"size\": ");
-        vec(&b, p->rect.size, 2);
-        if (!p->plain) {
-            puts_(&b, ",\n      \"outline\": ");
-            ring(&b, &p->poly, 0);
-            if (p->poly.nrings > 1) {
-                puts_(&b, ",\n      \"holes\": [");
-                for (int r = 1; r < p->poly.nrings; r++) {
-                    if (r > 1) puts_(&b, ", ");
-                    ring(&b, &p->poly, r);
-                }
-                puts_(&b, "]");
+        int npieces = 0;
+        for (int g0 = 0; g0 < p->poly.nrings; g0 = nn_poly_group_end(&p->poly, g0)) npieces++;
+        for (int g0 = 0, k = 0; g0 < p->poly.nrings; g0 = nn_poly_group_end(&p->poly, g0), k++) {
+            if (group_of(&p->poly, g0, &piece)) {
+                nn_poly_free(&piece);
+                goto oom;
             }
+            nn_hull_rect rect = p->rect;
+            int plain = p->plain;
+            if (npieces > 1) {
+                /* A piece of a cut region: its own rectangle, tight round it. */
+                double s0 = INFINITY, t0 = INFINITY, s1 = -INFINITY, t1 = -INFINITY;
+                for (size_t q = 0; q < nn_poly_ring_count(&piece, 0); q++) {
+                    s0 = fmin(s0, piece.xy[2 * q]), s1 = fmax(s1, piece.xy[2 * q]);
+                    t0 = fmin(t0, piece.xy[2 * q + 1]), t1 = fmax(t1, piece.xy[2 * q + 1]);
+                }
+                for (size_t q = 0; q < piece.npts; q++) {
+                    piece.xy[2 * q] = fmin(fmax(piece.xy[2 * q] - s0, 0), s1 - s0);
+                    piece.xy[2 * q + 1] = fmin(fmax(piece.xy[2 * q + 1] - t0, 0), t1 - t0);
+                }
+                for (int c = 0; c < 3; c++) rect.o[c] += s0 * rect.u[c] + t0 * rect.v[c];
+                rect.size[0] = s1 - s0;
+                rect.size[1] = t1 - t0;
+                plain = piece.nrings == 1 && fabs(nn_poly_area(&piece) - rect.size[0] * rect.size[1]) <= 1e-9 * rect.size[0] * rect.size[1];
+            }
+            char nm[48];
+            if (npieces > 1) snprintf(nm, sizeof nm, "region-%d.%d", i, k + 1);
+            else snprintf(nm, sizeof nm, "region-%d", i);
+            puts_(&b, first ? "\n    {\"name\": " : ",\n    {\"name\": ");
+            first = 0;
+            str(&b, nm);
+            puts_(&b, ", \"origin\": ");
+            vec(&b, rect.o, 3);
+            puts_(&b, ", \"u\": ");
+            vec(&b, rect.u, 3);
+            puts_(&b, ", \"v\": ");
+            vec(&b, rect.v, 3);
+            puts_(&b, ", \"size\": ");
+            vec(&b, rect.size, 2);
+            if (!plain) {
+                puts_(&b, ",\n      \"outline\": ");
+                ring(&b, &piece, 0);
+                if (piece.nrings > 1) {
+                    puts_(&b, ",\n      \"holes\": [");
+                    for (int r = 1; r < piece.nrings; r++) {
+                        if (r > 1) puts_(&b, ", ");
+                        ring(&b, &piece, r);
+                    }
+                    puts_(&b, "]");
+                }
+            }
+            puts_(&b, "}");
         }
-        puts_(&b, "}");
     }
+    nn_poly_free(&piece);
     puts_(&b, "\n  ]");
     /* The surface: every face of a region that is no node, its vertices in
      * the order they are first used. */
