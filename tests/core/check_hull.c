@@ -381,6 +381,59 @@ START_TEST(overlapping_parts_carry_no_hidden_detail)
 }
 END_TEST
 
+START_TEST(a_bulging_pod_leaves_plates_beside_it)
+{
+    make_tmpdir();
+    /* A deck (top at z = 0) with a pod along y: a 24-sided cylinder of
+     * radius 4 whose axis is 2 above the deck, so it meets the deck 3.46
+     * from its axis but bulges to 4 over it. Beside it the deck gets plates
+     * only: hull nodes, within that band. */
+    nn_hull_mesh m = {.path = "m"};
+    add_box(&m, -20, -40, -10, 20, 40, 0, 1);
+    int b = m.nverts;
+    hm_cylinder(&m, 4, 40, 24);
+    for (int i = b; i < m.nverts; i++) {
+        double y = m.pos[3 * i + 1], z = m.pos[3 * i + 2];
+        m.pos[3 * i + 1] = z - 20;
+        m.pos[3 * i + 2] = y + 2;
+    }
+    hm_write_obj(&m, in_tmp("pod.obj"));
+    frame f;
+    frame_of(in_tmp("pod.obj"), &(nn_hull_opts){.symmetry = NN_HULL_SYM_NONE}, &f);
+    const cJSON *n;
+    double quiet = 0, chord = sqrt(16 - 4) * cos(M_PI / 24); /* the 24-gon's side, not the circle */
+    cJSON_ArrayForEach(n, cJSON_GetObjectItem(f.root, "nodes"))
+    {
+        double o[3], u[3], v[3];
+        vec3(n, "origin", o), vec3(n, "u", u), vec3(n, "v", v);
+        if (fabs(o[2]) > 1e-9 || fabs(u[2]) > 1e-9 || fabs(v[2]) > 1e-9) continue; /* not on the deck's plane */
+        const cJSON *size = cJSON_GetObjectItem(n, "size");
+        double x0 = o[0], x1 = o[0] + u[0] * num(size, 0) + v[0] * num(size, 1);
+        (void)x1;
+        if (!cJSON_IsTrue(cJSON_GetObjectItem(n, "hull"))) {
+            /* Detail nowhere under the bulge: the deck's node has a hole
+             * as wide as the pod at its widest. */
+            const cJSON *holes = cJSON_GetObjectItem(n, "holes"), *p;
+            REQUIRE(cJSON_GetArraySize(holes) == 1);
+            double hx0 = INFINITY, hx1 = -INFINITY;
+            cJSON_ArrayForEach(p, cJSON_GetArrayItem(holes, 0))
+            {
+                double x = o[0] + u[0] * num(p, 0) + v[0] * num(p, 1);
+                hx0 = fmin(hx0, x), hx1 = fmax(hx1, x);
+            }
+            REQUIRE_MSG(hx0 <= -4 + 1e-6 && hx1 >= 4 - 1e-6, "hole from x %g to %g", hx0, hx1);
+            continue;
+        }
+        REQUIRE(fmin(fabs(x0), fabs(x1)) >= chord - 1e-3 && fmax(fabs(x0), fabs(x1)) <= 4 + 1e-6);
+        quiet += num(size, 0) * num(size, 1);
+    }
+    ck_assert_double_gt(quiet, 2 * 0.3 * 40 - 1e-6);
+    frame_free(&f);
+    nn_hull_mesh_free(&m);
+    remove_tmpdir();
+}
+END_TEST
+
 START_TEST(same_bytes_and_options)
 {
     make_tmpdir();
@@ -453,6 +506,7 @@ int main(void)
     tcase_add_test(tc, mirror_pairs_are_exact_images);
     tcase_add_test(tc, symmetry_is_found_refused_and_forced);
     tcase_add_test(tc, overlapping_parts_carry_no_hidden_detail);
+    tcase_add_test(tc, a_bulging_pod_leaves_plates_beside_it);
     tcase_add_test(tc, same_bytes_and_options);
     tcase_add_test(tc, bad_meshes_are_one_line);
     suite_add_tcase(s, tc);

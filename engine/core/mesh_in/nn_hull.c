@@ -118,8 +118,9 @@ enum { R_SURFACE = 0, R_NODE, R_DROP };
 typedef struct plan {
     int kind;
     nn_hull_rect rect;
-    nn_poly poly; /* empty for a plain rectangle */
-    int plain;
+    nn_poly poly;  /* the outline (with holes), in pieces when a part cut it */
+    nn_poly quiet; /* where a part bulges over it: hull-only nodes */
+    int plain;     /* poly is the rectangle itself: no outline written */
 } plan;
 
 static double shallow_fraction(const nn_hull_mesh *m, const nn_hull_topo *t, const nn_hull_regions *g, int ri)
@@ -152,6 +153,20 @@ static int group_of(const nn_poly *p, int first, nn_poly *out)
     return 0;
 }
 
+/* 1 when every piece of p (an outer ring and its holes) is an outline a
+ * frame takes, 0 when one is not, -1 out of memory. */
+static int pieces_ok(const nn_poly *p)
+{
+    nn_poly one = {0};
+    int ok = 1;
+    for (int g0 = 0; g0 < p->nrings && ok == 1; g0 = nn_poly_group_end(p, g0)) {
+        if (group_of(p, g0, &one)) ok = -1;
+        else if (!nn_hull_poly_ok(&one)) ok = 0;
+    }
+    nn_poly_free(&one);
+    return ok;
+}
+
 /* Region ri laid out in rectangle rect: its polygon, checked; R_SURFACE when
  * it cannot be a node. */
 static int make_node(const nn_hull_mesh *m, const nn_hull_regions *g, const nn_hull_parts *parts, int ri,
@@ -163,22 +178,97 @@ static int make_node(const nn_hull_mesh *m, const nn_hull_regions *g, const nn_h
     double ra = p->rect.size[0] * p->rect.size[1];
     p->plain = p->poly.nrings == 1 && fabs(g->r[ri].area - ra) <= 1e-7 * ra;
     int cut = 0;
-    if (nn_hull_overlap_cut(parts, g, ri, &p->rect, &p->poly, &cut)) return -1;
-    if (!cut) return R_NODE;
-    /* Wholly inside other parts: invisible. Cut in pieces or into a shape a
-     * frame refuses: the region's own faces, hidden parts and all. */
-    if (p->poly.nrings == 0 || nn_poly_area(&p->poly) <= 1e-9 * ra) return R_DROP;
-    p->plain = 0;
-    /* A cut may leave pieces: each is a node of its own, and each must be an
-     * outline a frame takes. */
-    nn_poly one = {0};
-    int kind = R_NODE;
-    for (int g0 = 0; g0 < p->poly.nrings && kind == R_NODE; g0 = nn_poly_group_end(&p->poly, g0)) {
-        if (group_of(&p->poly, g0, &one)) kind = -1;
-        else if (!nn_hull_poly_ok(&one)) kind = R_SURFACE;
+    nn_poly keep = {0};
+    if (nn_poly_copy(&keep, &p->poly) || nn_hull_overlap_cut(parts, g, ri, &p->rect, &p->poly, &p->quiet, &cut)) {
+        nn_poly_free(&keep);
+        return -1;
     }
-    nn_poly_free(&one);
-    return kind;
+    int quiet_ok = pieces_ok(&p->quiet);
+    if (quiet_ok < 0) {
+        nn_poly_free(&keep);
+        return -1;
+    }
+    if (!quiet_ok) {
+        /* Plates-only stretches a frame would not take: detail there after all. */
+        nn_poly_free(&p->poly);
+        p->poly = keep;
+        keep = (nn_poly){0};
+        nn_poly_free(&p->quiet);
+        if (nn_hull_overlap_cut(parts, g, ri, &p->rect, &p->poly, NULL, &cut)) return -1;
+    }
+    nn_poly_free(&keep);
+    if (!cut) return R_NODE;
+    /* Wholly inside other parts: invisible. Cut into a shape a frame
+     * refuses: the region's own faces, hidden parts and all. */
+    if ((p->poly.nrings == 0 || nn_poly_area(&p->poly) <= 1e-9 * ra) && p->quiet.nrings == 0) return R_DROP;
+    p->plain = 0;
+    int ok = pieces_ok(&p->poly);
+    return ok < 0 ? -1 : ok ? R_NODE : R_SURFACE;
+}
+
+/* The nodes of one region: a node per piece of poly (a region cut by another
+ * part may be in pieces, each then with its own tight rectangle); `hull`
+ * marks plates-only nodes. 0, or -1 out of memory. */
+static int emit(buf *b, int *first, int ri, const nn_poly *poly, const nn_hull_rect *rect0, int plain0, int hull)
+{
+    nn_poly piece = {0};
+    int npieces = 0;
+    for (int g0 = 0; g0 < poly->nrings; g0 = nn_poly_group_end(poly, g0)) npieces++;
+    for (int g0 = 0, k = 0; g0 < poly->nrings; g0 = nn_poly_group_end(poly, g0), k++) {
+        if (group_of(poly, g0, &piece)) {
+            nn_poly_free(&piece);
+            return -1;
+        }
+        nn_hull_rect rect = *rect0;
+        int plain = plain0;
+        if (npieces > 1 || hull) {
+            double s0 = INFINITY, t0 = INFINITY, s1 = -INFINITY, t1 = -INFINITY;
+            for (size_t q = 0; q < nn_poly_ring_count(&piece, 0); q++) {
+                s0 = fmin(s0, piece.xy[2 * q]), s1 = fmax(s1, piece.xy[2 * q]);
+                t0 = fmin(t0, piece.xy[2 * q + 1]), t1 = fmax(t1, piece.xy[2 * q + 1]);
+            }
+            for (size_t q = 0; q < piece.npts; q++) {
+                piece.xy[2 * q] = fmin(fmax(piece.xy[2 * q] - s0, 0), s1 - s0);
+                piece.xy[2 * q + 1] = fmin(fmax(piece.xy[2 * q + 1] - t0, 0), t1 - t0);
+            }
+            for (int c = 0; c < 3; c++) rect.o[c] += s0 * rect.u[c] + t0 * rect.v[c];
+            rect.size[0] = s1 - s0;
+            rect.size[1] = t1 - t0;
+            double ra = rect.size[0] * rect.size[1];
+            plain = piece.nrings == 1 && fabs(nn_poly_area(&piece) - ra) <= 1e-9 * ra;
+        }
+        char nm[48];
+        if (hull) snprintf(nm, sizeof nm, "region-%d.q%d", ri, k + 1);
+        else if (npieces > 1) snprintf(nm, sizeof nm, "region-%d.%d", ri, k + 1);
+        else snprintf(nm, sizeof nm, "region-%d", ri);
+        puts_(b, *first ? "\n    {\"name\": " : ",\n    {\"name\": ");
+        *first = 0;
+        str(b, nm);
+        puts_(b, ", \"origin\": ");
+        vec(b, rect.o, 3);
+        puts_(b, ", \"u\": ");
+        vec(b, rect.u, 3);
+        puts_(b, ", \"v\": ");
+        vec(b, rect.v, 3);
+        puts_(b, ", \"size\": ");
+        vec(b, rect.size, 2);
+        if (hull) puts_(b, ", \"hull\": true");
+        if (!plain) {
+            puts_(b, ",\n      \"outline\": ");
+            ring(b, &piece, 0);
+            if (piece.nrings > 1) {
+                puts_(b, ",\n      \"holes\": [");
+                for (int r = 1; r < piece.nrings; r++) {
+                    if (r > 1) puts_(b, ", ");
+                    ring(b, &piece, r);
+                }
+                puts_(b, "]");
+            }
+        }
+        puts_(b, "}");
+    }
+    nn_poly_free(&piece);
+    return 0;
 }
 
 int nn_hull_frame(const char *path, const nn_hull_opts *opts, char **json, size_t *len, nn_error *err)
@@ -296,65 +386,11 @@ int nn_hull_frame(const char *path, const nn_hull_opts *opts, char **json, size_
     num(&b, scale);
     puts_(&b, "},\n  \"nodes\": [");
     int first = 1;
-    nn_poly piece = {0};
     for (int i = 0; i < g.n; i++) {
         plan *p = &plans[i];
         if (p->kind != R_NODE) continue;
-        int npieces = 0;
-        for (int g0 = 0; g0 < p->poly.nrings; g0 = nn_poly_group_end(&p->poly, g0)) npieces++;
-        for (int g0 = 0, k = 0; g0 < p->poly.nrings; g0 = nn_poly_group_end(&p->poly, g0), k++) {
-            if (group_of(&p->poly, g0, &piece)) {
-                nn_poly_free(&piece);
-                goto oom;
-            }
-            nn_hull_rect rect = p->rect;
-            int plain = p->plain;
-            if (npieces > 1) {
-                /* A piece of a cut region: its own rectangle, tight round it. */
-                double s0 = INFINITY, t0 = INFINITY, s1 = -INFINITY, t1 = -INFINITY;
-                for (size_t q = 0; q < nn_poly_ring_count(&piece, 0); q++) {
-                    s0 = fmin(s0, piece.xy[2 * q]), s1 = fmax(s1, piece.xy[2 * q]);
-                    t0 = fmin(t0, piece.xy[2 * q + 1]), t1 = fmax(t1, piece.xy[2 * q + 1]);
-                }
-                for (size_t q = 0; q < piece.npts; q++) {
-                    piece.xy[2 * q] = fmin(fmax(piece.xy[2 * q] - s0, 0), s1 - s0);
-                    piece.xy[2 * q + 1] = fmin(fmax(piece.xy[2 * q + 1] - t0, 0), t1 - t0);
-                }
-                for (int c = 0; c < 3; c++) rect.o[c] += s0 * rect.u[c] + t0 * rect.v[c];
-                rect.size[0] = s1 - s0;
-                rect.size[1] = t1 - t0;
-                plain = piece.nrings == 1 && fabs(nn_poly_area(&piece) - rect.size[0] * rect.size[1]) <= 1e-9 * rect.size[0] * rect.size[1];
-            }
-            char nm[48];
-            if (npieces > 1) snprintf(nm, sizeof nm, "region-%d.%d", i, k + 1);
-            else snprintf(nm, sizeof nm, "region-%d", i);
-            puts_(&b, first ? "\n    {\"name\": " : ",\n    {\"name\": ");
-            first = 0;
-            str(&b, nm);
-            puts_(&b, ", \"origin\": ");
-            vec(&b, rect.o, 3);
-            puts_(&b, ", \"u\": ");
-            vec(&b, rect.u, 3);
-            puts_(&b, ", \"v\": ");
-            vec(&b, rect.v, 3);
-            puts_(&b, ", \"size\": ");
-            vec(&b, rect.size, 2);
-            if (!plain) {
-                puts_(&b, ",\n      \"outline\": ");
-                ring(&b, &piece, 0);
-                if (piece.nrings > 1) {
-                    puts_(&b, ",\n      \"holes\": [");
-                    for (int r = 1; r < piece.nrings; r++) {
-                        if (r > 1) puts_(&b, ", ");
-                        ring(&b, &piece, r);
-                    }
-                    puts_(&b, "]");
-                }
-            }
-            puts_(&b, "}");
-        }
+        if (emit(&b, &first, i, &p->poly, &p->rect, p->plain, 0) || emit(&b, &first, i, &p->quiet, &p->rect, 0, 1)) goto oom;
     }
-    nn_poly_free(&piece);
     puts_(&b, "\n  ]");
     /* The surface: every face of a region that is no node, its vertices in
      * the order they are first used. */
@@ -411,7 +447,7 @@ oom:
     nn_error_at(err, path, "", "out of memory");
 done:
     if (plans)
-        for (int i = 0; i < g.n; i++) nn_poly_free(&plans[i].poly);
+        for (int i = 0; i < g.n; i++) nn_poly_free(&plans[i].poly), nn_poly_free(&plans[i].quiet);
     free(plans);
     free(mate);
     nn_hull_parts_free(parts);

@@ -173,21 +173,49 @@ static int slice(const nn_hull_parts *P, int c, const double *n, double d, const
     return 0;
 }
 
-int nn_hull_overlap_cut(const nn_hull_parts *P, const nn_hull_regions *g, int ri, const nn_hull_rect *rect, nn_poly *poly,
-                        int *cut)
+/* nn_clip, which Clipper fails when it has no subject: empty operands
+ * answered here. */
+static int clip(const nn_poly *a, const nn_poly *b, enum nn_clip_op op, nn_poly *out)
 {
+    if (a->nrings == 0) {
+        nn_poly_clear(out);
+        if (op == NN_CLIP_AND || op == NN_CLIP_MINUS || b->nrings == 0) return 0;
+        nn_poly none = {0};
+        return nn_clip(b, &none, NN_CLIP_OR, 0, out);
+    }
+    return nn_clip(a, b, op, 0, out);
+}
+
+/* a op b into a (b unchanged). */
+static int apply(nn_poly *a, const nn_poly *b, enum nn_clip_op op)
+{
+    nn_poly out = {0};
+    if (clip(a, b, op, &out)) {
+        nn_poly_free(&out);
+        return -1;
+    }
+    nn_poly_free(a);
+    *a = out;
+    return 0;
+}
+
+int nn_hull_overlap_cut(const nn_hull_parts *P, const nn_hull_regions *g, int ri, const nn_hull_rect *rect, nn_poly *poly,
+                        nn_poly *quiet, int *cut)
+{
+    static const double slab[NN_HULL_SLAB_CUTS] = NN_HULL_SLAB;
     *cut = 0;
+    if (quiet) nn_poly_clear(quiet);
     const nn_hull_region *r = &g->r[ri];
-    double eps = P->t->diag * 1e-5;
-    /* The region's own box, to skip parts nowhere near it. */
+    double eps = P->t->diag * 1e-5, reach = quiet ? slab[NN_HULL_SLAB_CUTS - 1] : 0;
+    /* The region's own box (and the slab over it), to skip parts nowhere near it. */
     double lo[3], hi[3];
     for (int k = 0; k < 3; k++) {
         double c[4] = {rect->o[k], rect->o[k] + rect->size[0] * rect->u[k], rect->o[k] + rect->size[1] * rect->v[k],
                        rect->o[k] + rect->size[0] * rect->u[k] + rect->size[1] * rect->v[k]};
-        lo[k] = fmin(fmin(c[0], c[1]), fmin(c[2], c[3])) - eps;
-        hi[k] = fmax(fmax(c[0], c[1]), fmax(c[2], c[3])) + eps;
+        lo[k] = fmin(fmin(c[0], c[1]), fmin(c[2], c[3])) - eps - reach;
+        hi[k] = fmax(fmax(c[0], c[1]), fmax(c[2], c[3])) + eps + reach;
     }
-    nn_poly sec = {0}, tmp = {0};
+    nn_poly sec = {0}, hid = {0}, over = {0}, none = {0};
     int rc = 0;
     for (int c = 0; c < P->n && !rc; c++) {
         if (c == r->comp || !P->t->closed[c]) continue;
@@ -199,33 +227,43 @@ int nn_hull_overlap_cut(const nn_hull_parts *P, const nn_hull_regions *g, int ri
          * too when the part is the lower-numbered: a face flush with one of
          * its own is the part's to keep. */
         nn_poly_clear(&sec);
-        if (slice(P, c, r->n, r->d + eps, rect, &sec) || (c < r->comp && slice(P, c, r->n, r->d - eps, rect, &sec))) {
+        if (slice(P, c, r->n, r->d + eps, rect, &sec) || (c < r->comp && slice(P, c, r->n, r->d - eps, rect, &sec)) ||
+            clip(&sec, &none, NN_CLIP_OR, &over) || apply(&hid, &over, NN_CLIP_OR)) {
             rc = -1;
             break;
         }
-        if (!sec.nrings) continue;
-        /* The cross-section by the non-zero rule: a union with nothing. */
-        nn_poly none = {0};
-        if (nn_clip(&sec, &none, NN_CLIP_OR, 0, &tmp)) {
-            rc = -1;
-            break;
+        if (!quiet) continue;
+        for (int h = 0; h < NN_HULL_SLAB_CUTS && !rc; h++) {
+            nn_poly_clear(&sec);
+            if (slice(P, c, r->n, r->d + slab[h], rect, &sec) || clip(&sec, &none, NN_CLIP_OR, &over) ||
+                apply(quiet, &over, NN_CLIP_OR))
+                rc = -1;
         }
+    }
+    if (!rc && hid.nrings) {
         double before = nn_poly_area(poly);
-        nn_poly out = {0};
-        if (nn_clip(poly, &tmp, NN_CLIP_MINUS, 0, &out)) {
-            nn_poly_free(&out);
-            rc = -1;
-            break;
-        }
-        if (fabs(nn_poly_area(&out) - before) > 1e-9 * (before > 1 ? before : 1)) {
+        nn_poly left = {0};
+        if (nn_poly_copy(&left, poly) || apply(&left, &hid, NN_CLIP_MINUS)) rc = -1;
+        else if (fabs(nn_poly_area(&left) - before) > 1e-9 * (before > 1 ? before : 1)) {
             *cut = 1;
             nn_poly_free(poly);
-            *poly = out;
+            *poly = left;
+            left = (nn_poly){0};
+        }
+        nn_poly_free(&left);
+    }
+    if (!rc && quiet && quiet->nrings) {
+        /* What is left under the slab's cross-sections: plates only. */
+        if (apply(quiet, poly, NN_CLIP_AND)) rc = -1;
+        else if (nn_poly_area(quiet) > 1e-9 * (nn_poly_area(poly) > 1 ? nn_poly_area(poly) : 1)) {
+            if (apply(poly, quiet, NN_CLIP_MINUS)) rc = -1;
+            *cut = 1;
         } else {
-            nn_poly_free(&out);
+            nn_poly_clear(quiet);
         }
     }
     nn_poly_free(&sec);
-    nn_poly_free(&tmp);
+    nn_poly_free(&hid);
+    nn_poly_free(&over);
     return rc;
 }

@@ -9,7 +9,8 @@
  * so the loops are counter-clockwise seen from outside), and nn_clip's
  * difference. Where two parts have coplanar faces, the lower-numbered
  * component keeps its face: a higher-numbered one is sliced just below the
- * plane (inside it) and a lower-numbered one just above. */
+ * plane (inside it) and a lower-numbered one just above. Parts that bulge
+ * over a region in the slab above it leave that stretch plates only. */
 #ifndef NN_HULL_OVERLAP_H
 #define NN_HULL_OVERLAP_H
 
@@ -22,10 +23,18 @@ typedef struct nn_hull_parts nn_hull_parts;
 nn_hull_parts *nn_hull_parts_new(const nn_hull_mesh *m, const nn_hull_topo *t);
 void nn_hull_parts_free(nn_hull_parts *p);
 
+/* The slab above a region that detail may grow into: parts are sliced at
+ * these heights too, and where one bulges out over the region (a pod half
+ * sunk in the deck is wider above it than where it meets it), the region
+ * gets plates only. */
+#define NN_HULL_SLAB_CUTS 3
+#define NN_HULL_SLAB {1.0, 2.0, 4.0}
+
 /* poly (region ri's outline in rect's (s, t)) less the cross-sections of the
- * other closed parts. *cut is set to 1 when anything was taken away. 0, or -1
- * out of memory. */
+ * other closed parts. With quiet non-NULL, the part of what is left that lies
+ * under the cross-sections in the slab above is moved from poly to quiet.
+ * *cut is set to 1 when anything was taken away. 0, or -1 out of memory. */
 int nn_hull_overlap_cut(const nn_hull_parts *p, const nn_hull_regions *g, int ri, const nn_hull_rect *rect, nn_poly *poly,
-                        int *cut);
+                        nn_poly *quiet, int *cut);
 
 #endif
