@@ -80,3 +80,7 @@ add_subdirectory(tests)
 add_executable(nn_bench bench/nn_bench.c)
 target_link_libraries(nn_bench PRIVATE nn_lua)
 target_compile_definitions(nn_bench PRIVATE NN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# bench/nn_hull_bench: mesh to frame against hull size (`make bench`).
+add_executable(nn_hull_bench bench/nn_hull_bench.c)
+target_link_libraries(nn_hull_bench PRIVATE nn_mesh_in)

@@ -86,6 +86,8 @@ kitbash: build
 bench: build
 	./$(BUILD)/nn_bench
 	@echo
+	./$(BUILD)/nn_hull_bench
+	@echo
 	BENCH_OUT=$(BENCH_OUT) sh bench/scale.sh ./$(BUILD)/nurnie $(BENCH_MAX)
 
 install: build

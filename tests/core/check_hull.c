@@ -434,6 +434,30 @@ START_TEST(a_bulging_pod_leaves_plates_beside_it)
 }
 END_TEST
 
+START_TEST(many_parts_on_a_deck)
+{
+    make_tmpdir();
+    /* 400 cubes of 4 sunk 1 into a slab 200 x 200 x 10: the deck is one
+     * node with 400 holes; the area is the union's visible surface. */
+    nn_hull_mesh m = {.path = "m"};
+    add_box(&m, -100, -100, -10, 100, 100, 0, 1);
+    for (int i = 0; i < 20; i++)
+        for (int j = 0; j < 20; j++) add_box(&m, -95 + 10 * i, -95 + 10 * j, -1, -91 + 10 * i, -91 + 10 * j, 3, 1);
+    hm_write_obj(&m, in_tmp("deck.obj"));
+    frame f;
+    frame_of(in_tmp("deck.obj"), NULL, &f);
+    double c[3] = {0, 0, 0};
+    ck_assert_double_eq_tol(check_frame(&f, c, 0), 88000 - 400 * 16 + 400 * 64, 1e-6);
+    int holes = 0;
+    const cJSON *n;
+    cJSON_ArrayForEach(n, cJSON_GetObjectItem(f.root, "nodes")) holes += cJSON_GetArraySize(cJSON_GetObjectItem(n, "holes"));
+    ck_assert_int_eq(holes, 400);
+    frame_free(&f);
+    nn_hull_mesh_free(&m);
+    remove_tmpdir();
+}
+END_TEST
+
 START_TEST(same_bytes_and_options)
 {
     make_tmpdir();
@@ -507,6 +531,7 @@ int main(void)
     tcase_add_test(tc, symmetry_is_found_refused_and_forced);
     tcase_add_test(tc, overlapping_parts_carry_no_hidden_detail);
     tcase_add_test(tc, a_bulging_pod_leaves_plates_beside_it);
+    tcase_add_test(tc, many_parts_on_a_deck);
     tcase_add_test(tc, same_bytes_and_options);
     tcase_add_test(tc, bad_meshes_are_one_line);
     suite_add_tcase(s, tc);

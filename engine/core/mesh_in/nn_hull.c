@@ -169,7 +169,7 @@ static int pieces_ok(const nn_poly *p)
 
 /* Region ri laid out in rectangle rect: its polygon, checked; R_SURFACE when
  * it cannot be a node. */
-static int make_node(const nn_hull_mesh *m, const nn_hull_regions *g, const nn_hull_parts *parts, int ri,
+static int make_node(const nn_hull_mesh *m, const nn_hull_regions *g, nn_hull_parts *parts, int ri,
                      const nn_hull_loops *l, plan *p)
 {
     if (p->rect.size[0] < MIN_SIDE || p->rect.size[1] < MIN_SIDE) return R_SURFACE;

@@ -22,8 +22,17 @@
 #define MAX_DEPTH 256
 #define MAX_VISITS 1000000 /* node instances; a graph sharing children can multiply them */
 
+/* A top-level list of the JSON, indexed once: cJSON's lists are linked, and
+ * looking an item up by index each time would make a hostile file with many
+ * nodes or accessors quadratic. */
+typedef struct list {
+    const cJSON **item;
+    int n;
+} list;
+
 typedef struct gl {
     cJSON *root;
+    list nodes, meshes, accessors, views, buffers;
     const unsigned char *bin;
     size_t bin_len;
     nn_hull_mesh *m;
@@ -54,12 +63,23 @@ static int num(const cJSON *o, const char *key, double dflt, double *out)
     return 0;
 }
 
-static const cJSON *at(const cJSON *root, const char *list, int i)
+static const cJSON *item(const list *l, int i)
 {
-    const cJSON *a = cJSON_GetObjectItemCaseSensitive(root, list);
-    if (!cJSON_IsArray(a) || i < 0) return NULL;
-    const cJSON *o = cJSON_GetArrayItem(a, i);
-    return cJSON_IsObject(o) ? o : NULL;
+    if (i < 0 || i >= l->n) return NULL;
+    return cJSON_IsObject(l->item[i]) ? l->item[i] : NULL;
+}
+
+static int index_list(const cJSON *root, const char *key, list *l)
+{
+    const cJSON *a = cJSON_GetObjectItemCaseSensitive(root, key), *e;
+    l->n = 0;
+    l->item = NULL;
+    if (!cJSON_IsArray(a)) return 0;
+    int n = cJSON_GetArraySize(a);
+    l->item = malloc(((size_t)n + 1) * sizeof *l->item);
+    if (!l->item) return -1;
+    cJSON_ArrayForEach(e, a) l->item[l->n++] = e;
+    return 0;
 }
 
 static int index_of(const cJSON *o, const char *key, int *out)
@@ -81,7 +101,7 @@ typedef struct view {
 
 static int accessor(gl *g, int ai, view *out)
 {
-    const cJSON *a = at(g->root, "accessors", ai);
+    const cJSON *a = item(&g->accessors, ai);
     if (!a) return gfail(g, "accessor %s%d does not exist", "", ai);
     if (cJSON_GetObjectItemCaseSensitive(a, "sparse")) return gfail(g, "accessor %s%d: sparse accessors are not read", "", ai);
     int bv = -1, ctype = 0;
@@ -97,12 +117,12 @@ static int accessor(gl *g, int ai, view *out)
     if (num(a, "count", -1, &count) || count < 0 || count != floor(count) || count > 3.0 * NN_HULL_MAX_TRIS)
         return gfail(g, "accessor %s%d: bad count", "", ai);
     if (num(a, "byteOffset", 0, &aoff) || aoff < 0 || aoff != floor(aoff)) return gfail(g, "accessor %s%d: bad byteOffset", "", ai);
-    const cJSON *v = at(g->root, "bufferViews", bv);
+    const cJSON *v = item(&g->views, bv);
     if (!v) return gfail(g, "accessor %s%d: its bufferView does not exist", "", ai);
     int buf = 0;
     double voff, vlen, stride;
     if (index_of(v, "buffer", &buf) != 1 || buf != 0) return gfail(g, "accessor %s%d: its buffer is not the BIN chunk", "", ai);
-    const cJSON *b0 = at(g->root, "buffers", 0);
+    const cJSON *b0 = item(&g->buffers, 0);
     if (!b0 || cJSON_GetObjectItemCaseSensitive(b0, "uri")) return gfail(g, "accessor %s%d: buffer 0 is not the BIN chunk", "", ai);
     if (num(v, "byteOffset", 0, &voff) || num(v, "byteLength", -1, &vlen) || num(v, "byteStride", 0, &stride) || voff < 0 ||
         vlen < 0 || stride < 0 || stride > 252 || voff != floor(voff) || vlen != floor(vlen) || stride != floor(stride))
@@ -235,7 +255,7 @@ static int local_matrix(gl *g, const cJSON *node, int ni, double *L)
 
 static int visit(gl *g, int ni, const double *P, int depth)
 {
-    const cJSON *node = at(g->root, "nodes", ni);
+    const cJSON *node = item(&g->nodes, ni);
     if (!node || ni >= g->nnodes) return gfail(g, "node %s%d does not exist", "", ni);
     if (depth > MAX_DEPTH) return gfail(g, "the node graph is nested more than %s%d deep", "", MAX_DEPTH);
     if (g->state[ni]) return gfail(g, "the node graph has a cycle through node %s%d", "", ni);
@@ -246,7 +266,7 @@ static int visit(gl *g, int ni, const double *P, int depth)
     int mi = -1, has = index_of(node, "mesh", &mi);
     if (has < 0) return gfail(g, "node %s%d: bad mesh index", "", ni);
     if (has) {
-        const cJSON *mesh = at(g->root, "meshes", mi);
+        const cJSON *mesh = item(&g->meshes, mi);
         const cJSON *prims = mesh ? cJSON_GetObjectItemCaseSensitive(mesh, "primitives") : NULL;
         if (!cJSON_IsArray(prims)) return gfail(g, "mesh %s%d does not exist or has no primitives", "", mi);
         int pi = 0;
@@ -297,15 +317,20 @@ int nn_hull_read_glb(const unsigned char *data, size_t len, nn_hull_mesh *m, nn_
         cJSON_Delete(g.root);
         return nn_error_at(err, m->path, "", "the JSON chunk is not a JSON object");
     }
-    const cJSON *nodes = cJSON_GetObjectItemCaseSensitive(g.root, "nodes");
-    g.nnodes = cJSON_IsArray(nodes) ? cJSON_GetArraySize(nodes) : 0;
-    g.state = calloc((size_t)g.nnodes + 1, 1);
-    int rc = g.state ? 0 : nn_error_at(err, m->path, "", "out of memory");
+    int rc = index_list(g.root, "nodes", &g.nodes) || index_list(g.root, "meshes", &g.meshes) ||
+             index_list(g.root, "accessors", &g.accessors) || index_list(g.root, "bufferViews", &g.views) ||
+             index_list(g.root, "buffers", &g.buffers);
+    g.nnodes = g.nodes.n;
+    g.state = rc ? NULL : calloc((size_t)g.nnodes + 1, 1);
+    rc = g.state ? 0 : nn_error_at(err, m->path, "", "out of memory");
     static const double I[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     double sc = 0;
     const cJSON *scenes = cJSON_GetObjectItemCaseSensitive(g.root, "scenes");
     if (!rc && num(g.root, "scene", 0, &sc)) rc = gfail(&g, "scene is not a number%s%d", "", 0);
-    const cJSON *scene = !rc ? at(g.root, "scenes", (int)sc) : NULL;
+    list sl = {0};
+    if (!rc && index_list(g.root, "scenes", &sl)) rc = nn_error_at(err, m->path, "", "out of memory");
+    const cJSON *scene = !rc ? item(&sl, sc >= 0 && sc < 1e9 ? (int)sc : -1) : NULL;
+    free(sl.item);
     if (!rc && scene) {
         const cJSON *roots = cJSON_GetObjectItemCaseSensitive(scene, "nodes"), *r;
         if (roots && !cJSON_IsArray(roots)) rc = gfail(&g, "scene %s%d: nodes is not a list", "", (int)sc);
@@ -321,7 +346,7 @@ int nn_hull_read_glb(const unsigned char *data, size_t len, nn_hull_mesh *m, nn_
         char *child = calloc((size_t)g.nnodes + 1, 1);
         if (!child) rc = nn_error_at(err, m->path, "", "out of memory");
         for (int i = 0; !rc && i < g.nnodes; i++) {
-            const cJSON *kids = cJSON_GetObjectItemCaseSensitive(at(g.root, "nodes", i), "children"), *k;
+            const cJSON *kids = cJSON_GetObjectItemCaseSensitive(item(&g.nodes, i), "children"), *k;
             if (cJSON_IsArray(kids)) cJSON_ArrayForEach(k, kids) if (cJSON_IsNumber(k) && k->valuedouble >= 0 && k->valuedouble < g.nnodes) child[k->valueint] = 1;
         }
         for (int i = 0; !rc && i < g.nnodes; i++)
@@ -331,6 +356,7 @@ int nn_hull_read_glb(const unsigned char *data, size_t len, nn_hull_mesh *m, nn_
         rc = gfail(&g, "scene %s%d does not exist", "", (int)sc);
     }
     free(g.state);
+    free(g.nodes.item), free(g.meshes.item), free(g.accessors.item), free(g.views.item), free(g.buffers.item);
     cJSON_Delete(g.root);
     if (rc) return -1;
     return nn_hull_mesh_check(m, err);

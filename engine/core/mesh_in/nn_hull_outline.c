@@ -323,7 +323,7 @@ static int inside_ring(const nn_poly *p, int ring, const double *q)
 
 int nn_hull_poly_ok(const nn_poly *p)
 {
-    if (p->nrings < 1 || p->npts > NN_HULL_OUTLINE_MAX || p->nrings > 257) return 0;
+    if (p->nrings < 1 || p->npts > NN_HULL_OUTLINE_MAX) return 0;
     if (!(nn_poly_ring_area(p, 0) > 0)) return 0;
     for (int r = 0; r < p->nrings; r++) {
         if (nn_poly_ring_count(p, r) < 3) return 0;
@@ -408,13 +408,27 @@ int nn_hull_poly_ok(const nn_poly *p)
                     ok = 0;
                 }
             }
-    /* With nothing crossing, one point tells where a whole ring is. */
+    /* With nothing crossing, one point tells where a whole ring is; a hole
+     * is tested only against holes whose boxes hold that point. */
+    double *rb = ok ? malloc(4 * (size_t)p->nrings * sizeof(double)) : NULL;
+    if (ok && !rb) ok = 0;
+    for (int r = 0; ok && r < p->nrings; r++) {
+        double *b = rb + 4 * r;
+        b[0] = b[1] = INFINITY, b[2] = b[3] = -INFINITY;
+        for (size_t i = nn_poly_ring_start(p, r); i < p->ring_end[r]; i++) {
+            b[0] = fmin(b[0], p->xy[2 * i]), b[2] = fmax(b[2], p->xy[2 * i]);
+            b[1] = fmin(b[1], p->xy[2 * i + 1]), b[3] = fmax(b[3], p->xy[2 * i + 1]);
+        }
+    }
     for (int r = 1; ok && r < p->nrings; r++) {
         const double *q = p->xy + 2 * nn_poly_ring_start(p, r);
         if (!inside_ring(p, 0, q)) ok = 0;
-        for (int k = 1; ok && k < p->nrings; k++)
-            if (k != r && inside_ring(p, k, q)) ok = 0;
+        for (int k = 1; ok && k < p->nrings; k++) {
+            const double *b = rb + 4 * k;
+            if (k != r && q[0] >= b[0] && q[0] <= b[2] && q[1] >= b[1] && q[1] <= b[3] && inside_ring(p, k, q)) ok = 0;
+        }
     }
+    free(rb);
     free(ring_of), free(cnt), free(ent), free(ecell), free(sorted);
     return ok;
 }

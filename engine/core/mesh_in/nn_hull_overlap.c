@@ -13,7 +13,19 @@ struct nn_hull_parts {
     double *box;   /* 6 per component: lo, hi */
     int *start;    /* faces of component c: tris[start[c] .. start[c + 1]) */
     int *tris;
+    /* The closed components by where their boxes are: a grid of G^3 cells
+     * over the mesh's box, cell k's components cell_comp[cell_start[k] ..
+     * cell_start[k + 1]); components too big for the grid (more than
+     * MAX_SPAN cells) in `big`, tried for every region. So a hull of many
+     * parts costs each region only the parts near it. */
+    int G;
+    double lo[3], cell[3];
+    int *cell_start, *cell_comp, *big, nbig;
+    int *stamp, *cand; /* per component: the last query that met it; the candidates of one query */
+    int query;
 };
+
+#define MAX_SPAN 512
 
 void nn_hull_parts_free(nn_hull_parts *p)
 {
@@ -21,7 +33,104 @@ void nn_hull_parts_free(nn_hull_parts *p)
     free(p->box);
     free(p->start);
     free(p->tris);
+    free(p->cell_start);
+    free(p->cell_comp);
+    free(p->big);
+    free(p->stamp);
+    free(p->cand);
     free(p);
+}
+
+/* The cells box b covers (grown by `grow`), clamped to the grid. */
+static long cell_range(const nn_hull_parts *p, const double *b, double grow, int *r)
+{
+    long n = 1;
+    for (int k = 0; k < 3; k++) {
+        double a0 = (b[k] - grow - p->lo[k]) / p->cell[k], a1 = (b[3 + k] + grow - p->lo[k]) / p->cell[k];
+        r[k] = a0 < 0 ? 0 : a0 >= p->G ? p->G - 1 : (int)a0;
+        r[3 + k] = a1 < 0 ? 0 : a1 >= p->G ? p->G - 1 : (int)a1;
+        n *= r[3 + k] - r[k] + 1;
+    }
+    return n;
+}
+
+static int grid_build(nn_hull_parts *p)
+{
+    int nclosed = 0;
+    for (int c = 0; c < p->n; c++) nclosed += p->t->closed[c] != 0;
+    int G = (int)ceil(cbrt((double)nclosed) * 2);
+    p->G = G < 1 ? 1 : G > 64 ? 64 : G;
+    for (int k = 0; k < 3; k++) {
+        p->lo[k] = p->t->lo[k];
+        p->cell[k] = (p->t->hi[k] - p->t->lo[k]) / p->G;
+        if (!(p->cell[k] > 0)) p->cell[k] = 1;
+    }
+    size_t ncell = (size_t)p->G * p->G * p->G;
+    p->cell_start = calloc(ncell + 1, sizeof(int));
+    p->big = malloc(((size_t)p->n + 1) * sizeof(int));
+    p->stamp = calloc((size_t)p->n + 1, sizeof(int));
+    p->cand = malloc(((size_t)p->n + 1) * sizeof(int));
+    if (!p->cell_start || !p->big || !p->stamp || !p->cand) return -1;
+    size_t total = 0;
+    for (int pass = 0; pass < 2; pass++) {
+        for (int c = 0; c < p->n; c++) {
+            if (!p->t->closed[c]) continue;
+            int r[6];
+            long n = cell_range(p, p->box + 6 * c, 0, r);
+            if (n > MAX_SPAN) {
+                if (pass == 0) p->big[p->nbig++] = c;
+                continue;
+            }
+            for (int i = r[0]; i <= r[3]; i++)
+                for (int j = r[1]; j <= r[4]; j++)
+                    for (int k = r[2]; k <= r[5]; k++) {
+                        size_t cell = ((size_t)i * p->G + j) * p->G + k;
+                        if (pass == 0) p->cell_start[cell + 1]++, total++;
+                        else p->cell_comp[p->cell_start[cell]++] = c;
+                    }
+        }
+        if (pass == 0) {
+            for (size_t k = 0; k < ncell; k++) p->cell_start[k + 1] += p->cell_start[k];
+            p->cell_comp = malloc((total + 1) * sizeof(int));
+            if (!p->cell_comp) return -1;
+        }
+    }
+    /* The second pass moved each start to the next cell's: shift back. */
+    memmove(p->cell_start + 1, p->cell_start, ncell * sizeof(int));
+    p->cell_start[0] = 0;
+    return 0;
+}
+
+static int cmp_int(const void *a, const void *b)
+{
+    int x = *(const int *)a, y = *(const int *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* The closed components whose boxes may meet box b (grown by grow), in
+ * increasing order, into p->cand. Their count. */
+static int near(nn_hull_parts *p, const double *b, double grow)
+{
+    int r[6], n = 0;
+    p->query++;
+    long cells = cell_range(p, b, grow, r);
+    if (cells > MAX_SPAN * 8) {
+        for (int c = 0; c < p->n; c++)
+            if (p->t->closed[c]) p->cand[n++] = c;
+        return n;
+    }
+    for (int i = 0; i < p->nbig; i++) p->stamp[p->big[i]] = p->query, p->cand[n++] = p->big[i];
+    for (int i = r[0]; i <= r[3]; i++)
+        for (int j = r[1]; j <= r[4]; j++)
+            for (int k = r[2]; k <= r[5]; k++) {
+                size_t cell = ((size_t)i * p->G + j) * p->G + k;
+                for (int e = p->cell_start[cell]; e < p->cell_start[cell + 1]; e++) {
+                    int c = p->cell_comp[e];
+                    if (p->stamp[c] != p->query) p->stamp[c] = p->query, p->cand[n++] = c;
+                }
+            }
+    qsort(p->cand, (size_t)n, sizeof(int), cmp_int);
+    return n;
 }
 
 nn_hull_parts *nn_hull_parts_new(const nn_hull_mesh *m, const nn_hull_topo *t)
@@ -60,6 +169,10 @@ nn_hull_parts *nn_hull_parts_new(const nn_hull_mesh *m, const nn_hull_topo *t)
     memcpy(fill, p->start, ((size_t)p->n + 1) * sizeof(int));
     for (int f = 0; f < m->ntris; f++) p->tris[fill[t->comp[f]]++] = f;
     free(fill);
+    if (grid_build(p)) {
+        nn_hull_parts_free(p);
+        return NULL;
+    }
     return p;
 }
 
@@ -199,7 +312,7 @@ static int apply(nn_poly *a, const nn_poly *b, enum nn_clip_op op)
     return 0;
 }
 
-int nn_hull_overlap_cut(const nn_hull_parts *P, const nn_hull_regions *g, int ri, const nn_hull_rect *rect, nn_poly *poly,
+int nn_hull_overlap_cut(nn_hull_parts *P, const nn_hull_regions *g, int ri, const nn_hull_rect *rect, nn_poly *poly,
                         nn_poly *quiet, int *cut)
 {
     static const double slab[NN_HULL_SLAB_CUTS] = NN_HULL_SLAB;
@@ -217,7 +330,10 @@ int nn_hull_overlap_cut(const nn_hull_parts *P, const nn_hull_regions *g, int ri
     }
     nn_poly sec = {0}, hid = {0}, over = {0}, none = {0};
     int rc = 0;
-    for (int c = 0; c < P->n && !rc; c++) {
+    double box[6] = {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]};
+    int ncand = near(P, box, 0);
+    for (int ci = 0; ci < ncand && !rc; ci++) {
+        int c = P->cand[ci];
         if (c == r->comp || !P->t->closed[c]) continue;
         const double *b = P->box + 6 * c;
         int apart = 0;

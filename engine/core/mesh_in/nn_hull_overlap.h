@@ -2,7 +2,8 @@
  * object without booleans, an engine pod sunk into the hull): no detail
  * inside another closed part.
  *
- * Owns: the closed components' bounding boxes and faces, and cutting a
+ * Owns: the closed components' bounding boxes and faces (and a grid of the
+ * boxes, so that a region meets only the parts near it), and cutting a
  * region's outline by every other closed component's cross-section in the
  * region's plane: that component's triangles sliced by the plane, the
  * segments chained into loops (each segment runs with the solid on its left,
@@ -34,7 +35,7 @@ void nn_hull_parts_free(nn_hull_parts *p);
  * other closed parts. With quiet non-NULL, the part of what is left that lies
  * under the cross-sections in the slab above is moved from poly to quiet.
  * *cut is set to 1 when anything was taken away. 0, or -1 out of memory. */
-int nn_hull_overlap_cut(const nn_hull_parts *p, const nn_hull_regions *g, int ri, const nn_hull_rect *rect, nn_poly *poly,
+int nn_hull_overlap_cut(nn_hull_parts *p, const nn_hull_regions *g, int ri, const nn_hull_rect *rect, nn_poly *poly,
                         nn_poly *quiet, int *cut);
 
 #endif
