@@ -21,6 +21,7 @@
 #include <string.h>
 
 #include "nn_fmt.h"
+#include "nn_text.h"
 #include "nn_hull_clean.h"
 #include "nn_hull_outline.h"
 #include "nn_hull_overlap.h"
@@ -32,6 +33,7 @@
 #define CURVED_SIDE 8.0
 #define SHALLOW_DEG 25.0
 #define MAX_NODES 100000
+#define MAX_SURFACE 4194304 /* vertices, and triangles, a frame's surface holds (docs/frames.md) */
 
 typedef struct buf {
     char *s;
@@ -73,17 +75,19 @@ static void vec(buf *b, const double *v, int n)
     }
     puts_(b, "]");
 }
-/* A JSON string of plain text (the base name: anything not printable ASCII is escaped). */
+/* A JSON string: text that is clean UTF-8 (nn_text_bad_byte) as it is, with
+ * quotes and backslashes escaped; anything else cleaned to \xNN first. */
 static void str(buf *b, const char *s)
 {
+    char clean[1024];
+    if (nn_text_bad_byte(s, strlen(s)) >= 0) {
+        nn_text_clean(clean, sizeof clean, s, strlen(s), 0);
+        s = clean;
+    }
     puts_(b, "\"");
     for (; *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        char t[8];
-        if (c == '"' || c == '\\') t[0] = '\\', t[1] = (char)c, t[2] = 0;
-        else if (c < 0x20 || c >= 0x7f) snprintf(t, sizeof t, "\\u%04x", c);
-        else t[0] = (char)c, t[1] = 0;
-        puts_(b, t);
+        if (*s == '"' || *s == '\\') puts_(b, "\\");
+        put(b, s, 1);
     }
     puts_(b, "\"");
 }
@@ -99,15 +103,20 @@ static void ring(buf *b, const nn_poly *p, int r)
     puts_(b, "]");
 }
 
-/* The frame name: the base name without its extension, cut to a node name's
- * alphabet (A-Z a-z 0-9 _ . -) so that it names an OBJ object cleanly. */
+/* The file's base name, with its extension (for `source`) or without it
+ * and cut to a node name's alphabet (A-Z a-z 0-9 _ . -, others as _, at most
+ * 63), as frame names are ASCII and name the OBJ's objects. */
 static void base_name(const char *path, char *out, size_t cap, int keep_ext)
 {
     const char *b = strrchr(path, '/');
     b = b ? b + 1 : path;
     size_t n = 0;
     const char *dot = keep_ext ? NULL : strrchr(b, '.');
-    for (const char *s = b; *s && s != dot && n + 1 < cap; s++) out[n++] = *s;
+    for (const char *s = b; *s && s != dot && n + 1 < cap && (keep_ext || n < 63); s++) {
+        char c = *s;
+        int ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.' || c == '-';
+        out[n++] = keep_ext || ok ? c : '_';
+    }
     out[n] = 0;
     if (!n) snprintf(out, cap, "hull");
 }
@@ -406,6 +415,12 @@ int nn_hull_frame(const char *path, const nn_hull_opts *opts, char **json, size_
                 if (remap[v] < 0) remap[v] = nsv++;
             }
         }
+    if (nst > MAX_SURFACE || nsv > MAX_SURFACE) {
+        free(remap);
+        nn_error_at(err, path, "", "%d faces (%d vertices) would be plain surface, more than the %d a frame holds", nst, nsv,
+                    MAX_SURFACE);
+        goto done;
+    }
     if (nst) {
         puts_(&b, ",\n  \"surface\": {\n    \"vertices\": [");
         int *order = malloc((size_t)(nsv ? nsv : 1) * sizeof(int));

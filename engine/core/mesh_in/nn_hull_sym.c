@@ -55,7 +55,10 @@ double nn_hull_sym_match(const nn_hull_regions *g, const nn_hull_topo *t, int ax
                     int64_t w[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
                     for (size_t s = cell_hash(w[0], w[1], w[2]) & (cap - 1); head[s] >= 0; s = (s + 1) & (cap - 1)) {
                         if (memcmp(key + 3 * s, w, sizeof w)) continue;
-                        for (int j = head[s]; j >= 0; j = next[j]) {
+                        /* A few candidates a cell: many regions at one place
+                         * (faces stacked on each other) must not make it quadratic. */
+                        int looked = 0;
+                        for (int j = head[s]; j >= 0 && looked < 64; j = next[j], looked++) {
                             const nn_hull_region *o = &g->r[j];
                             double d2 = 0, dn = 0;
                             for (int k = 0; k < 3; k++) d2 += (o->c[k] - q[k]) * (o->c[k] - q[k]), dn += o->n[k] * qn[k];
