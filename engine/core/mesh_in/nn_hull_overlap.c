@@ -286,17 +286,34 @@ static int slice(const nn_hull_parts *P, int c, const double *n, double d, const
     return 0;
 }
 
-/* nn_clip, which Clipper fails when it has no subject: empty operands
- * answered here. */
-static int clip(const nn_poly *a, const nn_poly *b, enum nn_clip_op op, nn_poly *out)
+/* p without its rings of (next to) no area, which Clipper drops, into out. */
+static int solid_rings(const nn_poly *p, nn_poly *out)
 {
-    if (a->nrings == 0) {
+    nn_poly_clear(out);
+    for (int r = 0; r < p->nrings; r++)
+        if (fabs(nn_poly_ring_area(p, r)) > 1e-10 &&
+            nn_poly_add_ring(out, p->xy + 2 * nn_poly_ring_start(p, r), nn_poly_ring_count(p, r)))
+            return -1;
+    return 0;
+}
+
+/* nn_clip, which Clipper fails when it is left with no subject (none given,
+ * or only rings of no area, as a slice through an edge gives): such operands
+ * answered here. */
+static int clip(const nn_poly *a0, const nn_poly *b0, enum nn_clip_op op, nn_poly *out)
+{
+    nn_poly a = {0}, b = {0};
+    int rc = solid_rings(a0, &a) || solid_rings(b0, &b) ? -1 : 0;
+    if (!rc && a.nrings == 0) {
         nn_poly_clear(out);
-        if (op == NN_CLIP_AND || op == NN_CLIP_MINUS || b->nrings == 0) return 0;
         nn_poly none = {0};
-        return nn_clip(b, &none, NN_CLIP_OR, 0, out);
+        if (op != NN_CLIP_AND && op != NN_CLIP_MINUS && b.nrings) rc = nn_clip(&b, &none, NN_CLIP_OR, 0, out);
+    } else if (!rc) {
+        rc = nn_clip(&a, &b, op, 0, out);
     }
-    return nn_clip(a, b, op, 0, out);
+    nn_poly_free(&a);
+    nn_poly_free(&b);
+    return rc;
 }
 
 /* a op b into a (b unchanged). */
@@ -309,6 +326,93 @@ static int apply(nn_poly *a, const nn_poly *b, enum nn_clip_op op)
     }
     nn_poly_free(a);
     *a = out;
+    return 0;
+}
+
+/* Moves every point of p by (ds, dt). */
+static void shift(nn_poly *p, double ds, double dt)
+{
+    for (size_t i = 0; i < p->npts; i++) p->xy[2 * i] += ds, p->xy[2 * i + 1] += dt;
+}
+
+/* Clipper's results tidied: points within eps of the line through their
+ * neighbours dropped (the quantum leaves near-collinear points where two
+ * cuts meet, and where they fall depends on the sweep, so mirror images
+ * would differ), rings left with no area dropped. In place. */
+static int tidy(nn_poly *p, double eps)
+{
+    nn_poly out = {0};
+    double *xy = malloc(2 * (p->npts + 1) * sizeof(double));
+    if (!xy) return -1;
+    for (int r = 0; r < p->nrings; r++) {
+        size_t s0 = nn_poly_ring_start(p, r), n = nn_poly_ring_count(p, r), k = 0;
+        for (size_t i = 0; i < n + 2; i++) {
+            const double *q = p->xy + 2 * (s0 + i % n);
+            if (i >= n && k < 3) break;
+            for (;;) {
+                if (k < 2) break;
+                const double *a = xy + 2 * (k - 2), *b = xy + 2 * (k - 1);
+                double dx = q[0] - a[0], dy = q[1] - a[1], len = sqrt(dx * dx + dy * dy);
+                double d = len > 0 ? fabs((b[0] - a[0]) * dy - (b[1] - a[1]) * dx) / len
+                                   : sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]));
+                if (d >= eps) break;
+                k--;
+            }
+            if (i < n) xy[2 * k] = q[0], xy[2 * k + 1] = q[1], k++;
+            else {
+                /* Wrapping round: the first points are tested against the last. */
+                if (k >= 3) {
+                    const double *a = xy + 2 * (k - 1), *b = xy, *c = xy + 2;
+                    double dx = c[0] - a[0], dy = c[1] - a[1], len = sqrt(dx * dx + dy * dy);
+                    double d = len > 0 ? fabs((b[0] - a[0]) * dy - (b[1] - a[1]) * dx) / len : 0;
+                    if (d < eps) memmove(xy, xy + 2, 2 * (k - 1) * sizeof(double)), k--;
+                }
+            }
+        }
+        nn_poly one = {0};
+        if (k >= 3 && nn_poly_add_ring(&one, xy, k)) {
+            free(xy);
+            nn_poly_free(&out);
+            return -1;
+        }
+        if (k >= 3 && fabs(nn_poly_ring_area(&one, 0)) > eps * eps && nn_poly_add_ring(&out, xy, k)) {
+            nn_poly_free(&one);
+            free(xy);
+            nn_poly_free(&out);
+            return -1;
+        }
+        nn_poly_free(&one);
+    }
+    free(xy);
+    nn_poly_free(p);
+    *p = out;
+    return 0;
+}
+
+/* Drops the pieces (outer ring and holes) of p thinner than `thin` (twice
+ * the area over the perimeter): slivers where a wall is sliced at two
+ * heights carry nothing. */
+static int drop_thin(nn_poly *p, double thin)
+{
+    nn_poly out = {0};
+    for (int g0 = 0; g0 < p->nrings; g0 = nn_poly_group_end(p, g0)) {
+        size_t s0 = nn_poly_ring_start(p, g0), n = nn_poly_ring_count(p, g0);
+        double per = 0;
+        for (size_t i = 0; i < n; i++) {
+            const double *a = p->xy + 2 * (s0 + i), *b = p->xy + 2 * (s0 + (i + 1) % n);
+            per += sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]));
+        }
+        double area = 0;
+        for (int r = g0; r < nn_poly_group_end(p, g0); r++) area += nn_poly_ring_area(p, r);
+        if (per > 0 && 2 * area / per < thin) continue;
+        for (int r = g0; r < nn_poly_group_end(p, g0); r++)
+            if (nn_poly_add_ring(&out, p->xy + 2 * nn_poly_ring_start(p, r), nn_poly_ring_count(p, r))) {
+                nn_poly_free(&out);
+                return -1;
+            }
+    }
+    nn_poly_free(p);
+    *p = out;
     return 0;
 }
 
@@ -328,10 +432,17 @@ int nn_hull_overlap_cut(nn_hull_parts *P, const nn_hull_regions *g, int ri, cons
         lo[k] = fmin(fmin(c[0], c[1]), fmin(c[2], c[3])) - eps - reach;
         hi[k] = fmax(fmax(c[0], c[1]), fmax(c[2], c[3])) + eps + reach;
     }
-    nn_poly sec = {0}, hid = {0}, over = {0}, none = {0};
-    int rc = 0;
+    /* Clipping is done about the rectangle's centre: rounding to the quantum
+     * is then the same on both sides of a region the mirror plane cuts, so
+     * its two halves stay mirror images. */
+    double hs = rect->size[0] / 2, ht = rect->size[1] / 2;
+    nn_hull_rect cr = *rect;
+    for (int k = 0; k < 3; k++) cr.o[k] += hs * rect->u[k] + ht * rect->v[k];
+    nn_poly sec = {0}, hid = {0}, over = {0}, none = {0}, work = {0}, q = {0};
+    int rc = nn_poly_copy(&work, poly);
+    shift(&work, -hs, -ht);
     double box[6] = {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]};
-    int ncand = near(P, box, 0);
+    int ncand = rc ? 0 : near(P, box, 0);
     for (int ci = 0; ci < ncand && !rc; ci++) {
         int c = P->cand[ci];
         if (c == r->comp || !P->t->closed[c]) continue;
@@ -343,7 +454,7 @@ int nn_hull_overlap_cut(nn_hull_parts *P, const nn_hull_regions *g, int ri, cons
          * too when the part is the lower-numbered: a face flush with one of
          * its own is the part's to keep. */
         nn_poly_clear(&sec);
-        if (slice(P, c, r->n, r->d + eps, rect, &sec) || (c < r->comp && slice(P, c, r->n, r->d - eps, rect, &sec)) ||
+        if (slice(P, c, r->n, r->d + eps, &cr, &sec) || (c < r->comp && slice(P, c, r->n, r->d - eps, &cr, &sec)) ||
             clip(&sec, &none, NN_CLIP_OR, &over) || apply(&hid, &over, NN_CLIP_OR)) {
             rc = -1;
             break;
@@ -351,33 +462,41 @@ int nn_hull_overlap_cut(nn_hull_parts *P, const nn_hull_regions *g, int ri, cons
         if (!quiet) continue;
         for (int h = 0; h < NN_HULL_SLAB_CUTS && !rc; h++) {
             nn_poly_clear(&sec);
-            if (slice(P, c, r->n, r->d + slab[h], rect, &sec) || clip(&sec, &none, NN_CLIP_OR, &over) ||
-                apply(quiet, &over, NN_CLIP_OR))
+            if (slice(P, c, r->n, r->d + slab[h], &cr, &sec) || clip(&sec, &none, NN_CLIP_OR, &over) ||
+                apply(&q, &over, NN_CLIP_OR))
                 rc = -1;
         }
     }
+    double before = nn_poly_area(&work), tol = 1e-9 * (before > 1 ? before : 1);
+    double teps = 1e-5 * fmax(1, fmax(rect->size[0], rect->size[1]));
     if (!rc && hid.nrings) {
-        double before = nn_poly_area(poly);
-        nn_poly left = {0};
-        if (nn_poly_copy(&left, poly) || apply(&left, &hid, NN_CLIP_MINUS)) rc = -1;
-        else if (fabs(nn_poly_area(&left) - before) > 1e-9 * (before > 1 ? before : 1)) {
-            *cut = 1;
-            nn_poly_free(poly);
-            *poly = left;
-            left = (nn_poly){0};
-        }
-        nn_poly_free(&left);
+        if (apply(&work, &hid, NN_CLIP_MINUS) || tidy(&work, teps)) rc = -1;
+        else if (fabs(nn_poly_area(&work) - before) > tol) *cut = 1;
     }
-    if (!rc && quiet && quiet->nrings) {
+    if (!rc && q.nrings) {
         /* What is left under the slab's cross-sections: plates only. */
-        if (apply(quiet, poly, NN_CLIP_AND)) rc = -1;
-        else if (nn_poly_area(quiet) > 1e-9 * (nn_poly_area(poly) > 1 ? nn_poly_area(poly) : 1)) {
-            if (apply(poly, quiet, NN_CLIP_MINUS)) rc = -1;
+        if (apply(&q, &work, NN_CLIP_AND) || tidy(&q, teps) || drop_thin(&q, 0.05)) rc = -1;
+        else if (nn_poly_area(&q) > tol) {
+            if (apply(&work, &q, NN_CLIP_MINUS) || tidy(&work, teps)) rc = -1;
             *cut = 1;
         } else {
-            nn_poly_clear(quiet);
+            nn_poly_clear(&q);
         }
     }
+    if (!rc && *cut) {
+        shift(&work, hs, ht);
+        shift(&q, hs, ht);
+        nn_poly_free(poly);
+        *poly = work;
+        work = (nn_poly){0};
+        if (quiet) {
+            nn_poly_free(quiet);
+            *quiet = q;
+            q = (nn_poly){0};
+        }
+    }
+    nn_poly_free(&work);
+    nn_poly_free(&q);
     nn_poly_free(&sec);
     nn_poly_free(&hid);
     nn_poly_free(&over);

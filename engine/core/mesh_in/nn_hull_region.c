@@ -34,10 +34,12 @@ int nn_hull_regions_find(const nn_hull_mesh *m, const nn_hull_topo *t, double an
     g->tris = malloc((size_t)nt * sizeof(int));
     if (!g->of || !g->tris) goto oom;
     for (int i = 0; i < nt; i++) g->of[i] = -1;
-    /* The plane tolerance grows with the angle, so that --angle merges
-     * what it says (a 24-sided cylinder's strips at 20 degrees); the seed's
-     * normal bounds the drift along a curve. */
-    double cosa = cos(angle * M_PI / 180), ptol = t->diag * (1e-5 + 0.05 * sin(angle * M_PI / 180));
+    /* The plane tolerance is a hundred-thousandth of the diagonal, so that a
+     * node's plane is the hull's within a hair; beyond 1 degree it grows with
+     * the angle, so that --angle merges what it says (a 24-sided cylinder's
+     * strips at 20 degrees). The seed's normal bounds the drift along a curve. */
+    double cosa = cos(angle * M_PI / 180);
+    double ptol = t->diag * (1e-5 + (angle > 1 ? 0.05 * (sin(angle * M_PI / 180) - sin(M_PI / 180)) : 0));
     int qt = 0;
     for (int seed = 0; seed < nt; seed++) {
         if (g->of[seed] >= 0) continue;

@@ -3,8 +3,8 @@
  * Owns: the flood fill over the edge adjacency that grows a region from its
  * lowest-numbered face while the next face's normal is within `angle` of the
  * seed's and its corners are within a tolerance of the seed's plane (a
- * hundred-thousandth of the bounding box's diagonal, plus a twentieth of it
- * times the sine of the angle); each region's plane, area and
+ * hundred-thousandth of the bounding box's diagonal, and for an angle above
+ * 1 degree a twentieth of it times the growth of the angle's sine); each region's plane, area and
  * faces. Regions are numbered in the order of their seeds, so the result
  * depends on the mesh alone. */
 #ifndef NN_HULL_REGION_H
