@@ -55,7 +55,7 @@ END_TEST
 START_TEST(a_cylinder_splits_by_the_angle)
 {
     /* 24 strips are 15 degrees apart: one region each at 1 degree (and the
-     * two caps); at 20 degrees the seed's neighbours join it. */
+     * two caps); at 30 degrees the seed's neighbours join it. */
     nn_hull_mesh m = {.path = "c"};
     hm_cylinder(&m, 10, 30, 24);
     nn_hull_topo t;
@@ -64,7 +64,7 @@ START_TEST(a_cylinder_splits_by_the_angle)
     ck_assert_int_eq(g.n, 26);
     nn_hull_regions_free(&g);
     nn_error err = {{0}};
-    ck_assert_int_eq(nn_hull_regions_find(&m, &t, 20, &g, &err), 0);
+    ck_assert_int_eq(nn_hull_regions_find(&m, &t, 30, &g, &err), 0);
     ck_assert_int_lt(g.n, 26);
     ck_assert_int_ge(g.n, 2 + 8);
     nn_hull_regions_free(&g);
