@@ -381,13 +381,14 @@ START_TEST(overlapping_parts_carry_no_hidden_detail)
 }
 END_TEST
 
-START_TEST(a_bulging_pod_leaves_plates_beside_it)
+START_TEST(a_bulging_pod_leaves_the_deck_bare_beside_it)
 {
     make_tmpdir();
     /* A deck (top at z = 0) with a pod along y: a 24-sided cylinder of
      * radius 4 whose axis is 2 above the deck, so it meets the deck 3.46
-     * from its axis but bulges to 4 over it. Beside it the deck gets plates
-     * only: hull nodes, within that band. */
+     * from its axis but bulges to 4 over it. Beside it the deck is plain
+     * surface (no plate either: it would reach into the pod), within that
+     * band, and its node has a hole as wide as the pod. */
     nn_hull_mesh m = {.path = "m"};
     add_box(&m, -20, -40, -10, 20, 40, 0, 1);
     int b = m.nverts;
@@ -407,9 +408,6 @@ START_TEST(a_bulging_pod_leaves_plates_beside_it)
         double o[3], u[3], v[3];
         vec3(n, "origin", o), vec3(n, "u", u), vec3(n, "v", v);
         if (fabs(o[2]) > 1e-9 || fabs(u[2]) > 1e-9 || fabs(v[2]) > 1e-9) continue; /* not on the deck's plane */
-        const cJSON *size = cJSON_GetObjectItem(n, "size");
-        double x0 = o[0], x1 = o[0] + u[0] * num(size, 0) + v[0] * num(size, 1);
-        (void)x1;
         if (!cJSON_IsTrue(cJSON_GetObjectItem(n, "hull"))) {
             /* Detail nowhere under the bulge: the deck's node has a hole
              * as wide as the pod at its widest. */
@@ -424,10 +422,25 @@ START_TEST(a_bulging_pod_leaves_plates_beside_it)
             REQUIRE_MSG(hx0 <= -4 + 1e-6 && hx1 >= 4 - 1e-6, "hole from x %g to %g", hx0, hx1);
             continue;
         }
-        REQUIRE(fmin(fabs(x0), fabs(x1)) >= chord - 1e-3 && fmax(fabs(x0), fabs(x1)) <= 4 + 1e-6);
-        quiet += num(size, 0) * num(size, 1);
+        REQUIRE_MSG(0, "a hull node %s: the band has no holes, so it is surface", cJSON_GetObjectItem(n, "name")->valuestring);
+    }
+    /* The surface triangles on the deck's plane: all in the band. */
+    const cJSON *S = cJSON_GetObjectItem(f.root, "surface"), *V = cJSON_GetObjectItem(S, "vertices"), *t;
+    cJSON_ArrayForEach(t, cJSON_GetObjectItem(S, "triangles"))
+    {
+        const cJSON *p[3];
+        int flat = 1;
+        for (int k = 0; k < 3; k++) p[k] = cJSON_GetArrayItem(V, (int)num(t, k)), flat &= fabs(num(p[k], 2)) < 1e-9;
+        if (!flat) continue;
+        for (int k = 0; k < 3; k++) REQUIRE(fabs(num(p[k], 0)) >= chord - 1e-3 && fabs(num(p[k], 0)) <= 4 + 1e-6);
+        quiet += 0.5 * fabs((num(p[1], 0) - num(p[0], 0)) * (num(p[2], 1) - num(p[0], 1)) -
+                            (num(p[2], 0) - num(p[0], 0)) * (num(p[1], 1) - num(p[0], 1)));
     }
     ck_assert_double_gt(quiet, 2 * 0.3 * 40 - 1e-6);
+    /* And the whole is still the visible surface: nodes and surface add up
+     * to the deck less the pod's footprint, plus the pod above the deck. */
+    double c0[3] = {0, 0, 0};
+    (void)check_frame(&f, c0, 0);
     frame_free(&f);
     nn_hull_mesh_free(&m);
     remove_tmpdir();
@@ -530,7 +543,7 @@ int main(void)
     tcase_add_test(tc, mirror_pairs_are_exact_images);
     tcase_add_test(tc, symmetry_is_found_refused_and_forced);
     tcase_add_test(tc, overlapping_parts_carry_no_hidden_detail);
-    tcase_add_test(tc, a_bulging_pod_leaves_plates_beside_it);
+    tcase_add_test(tc, a_bulging_pod_leaves_the_deck_bare_beside_it);
     tcase_add_test(tc, many_parts_on_a_deck);
     tcase_add_test(tc, same_bytes_and_options);
     tcase_add_test(tc, bad_meshes_are_one_line);

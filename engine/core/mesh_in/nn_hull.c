@@ -128,7 +128,7 @@ typedef struct plan {
     int kind;
     nn_hull_rect rect;
     nn_poly poly;  /* the outline (with holes), in pieces when a part cut it */
-    nn_poly quiet; /* where a part bulges over it: hull-only nodes */
+    nn_poly quiet; /* where a part bulges over it: plain surface (hull-only nodes where it has holes) */
     int plain;     /* poly is the rectangle itself: no outline written */
 } plan;
 
@@ -215,10 +215,53 @@ static int make_node(const nn_hull_mesh *m, const nn_hull_regions *g, nn_hull_pa
     return ok < 0 ? -1 : ok ? R_NODE : R_SURFACE;
 }
 
+/* Triangles made here for the surface (the bare stretches under a bulging
+ * part), after the mesh's own. */
+typedef struct extra {
+    double *pos;
+    int nverts, cap_verts;
+    int *tri;
+    int ntris, cap_tris;
+} extra;
+
+static int extra_piece(extra *x, const nn_poly *piece, const nn_hull_rect *rect)
+{
+    int n = (int)nn_poly_ring_count(piece, 0);
+    int *tri = malloc(3 * (size_t)n * sizeof(int));
+    if (!tri) return -1;
+    int nt = nn_hull_ear_clip(piece->xy, n, tri);
+    if (nt < 0 || x->nverts > MAX_SURFACE || x->ntris > MAX_SURFACE) {
+        free(tri);
+        return -1;
+    }
+    if (x->nverts + n > x->cap_verts) {
+        int c = x->cap_verts ? 2 * x->cap_verts : 256;
+        while (c < x->nverts + n) c *= 2;
+        double *q = realloc(x->pos, 3 * (size_t)c * sizeof(double));
+        if (!q) return free(tri), -1;
+        x->pos = q, x->cap_verts = c;
+    }
+    if (x->ntris + nt > x->cap_tris) {
+        int c = x->cap_tris ? 2 * x->cap_tris : 256;
+        while (c < x->ntris + nt) c *= 2;
+        int *q = realloc(x->tri, 3 * (size_t)c * sizeof(int));
+        if (!q) return free(tri), -1;
+        x->tri = q, x->cap_tris = c;
+    }
+    for (int i = 0; i < n; i++)
+        for (int k = 0; k < 3; k++)
+            x->pos[3 * (size_t)(x->nverts + i) + k] = rect->o[k] + piece->xy[2 * i] * rect->u[k] + piece->xy[2 * i + 1] * rect->v[k];
+    for (int i = 0; i < 3 * nt; i++) x->tri[3 * (size_t)x->ntris + i] = x->nverts + tri[i];
+    x->nverts += n;
+    x->ntris += nt;
+    free(tri);
+    return 0;
+}
+
 /* The nodes of one region: a node per piece of poly (a region cut by another
  * part may be in pieces, each then with its own tight rectangle); `hull`
  * marks plates-only nodes. 0, or -1 out of memory. */
-static int emit(buf *b, int *first, int ri, const nn_poly *poly, const nn_hull_rect *rect0, int plain0, int hull)
+static int emit(buf *b, int *first, int ri, const nn_poly *poly, const nn_hull_rect *rect0, int plain0, int hull, extra *x)
 {
     nn_poly piece = {0};
     int npieces = 0;
@@ -227,6 +270,15 @@ static int emit(buf *b, int *first, int ri, const nn_poly *poly, const nn_hull_r
         if (group_of(poly, g0, &piece)) {
             nn_poly_free(&piece);
             return -1;
+        }
+        /* A bare stretch with no holes is plain surface: nothing at all, not
+         * even a plate, grows under the part above it. */
+        if (hull && piece.nrings == 1 && nn_poly_ring_count(&piece, 0) <= NN_HULL_EAR2D_MAX) {
+            if (extra_piece(x, &piece, rect0)) {
+                nn_poly_free(&piece);
+                return -1;
+            }
+            continue;
         }
         nn_hull_rect rect = *rect0;
         int plain = plain0;
@@ -291,6 +343,7 @@ int nn_hull_frame(const char *path, const nn_hull_opts *opts, char **json, size_
     nn_hull_topo t = {0};
     nn_hull_regions g = {0};
     plan *plans = NULL;
+    extra ex = {0};
     nn_hull_parts *parts = NULL;
     int *mate = NULL, rc = -1;
     buf b = {0};
@@ -398,7 +451,9 @@ int nn_hull_frame(const char *path, const nn_hull_opts *opts, char **json, size_
     for (int i = 0; i < g.n; i++) {
         plan *p = &plans[i];
         if (p->kind != R_NODE) continue;
-        if (emit(&b, &first, i, &p->poly, &p->rect, p->plain, 0) || emit(&b, &first, i, &p->quiet, &p->rect, 0, 1)) goto oom;
+        /* extra's vertices come after the mesh's in the surface. */
+        if (emit(&b, &first, i, &p->poly, &p->rect, p->plain, 0, &ex) || emit(&b, &first, i, &p->quiet, &p->rect, 0, 1, &ex))
+            goto oom;
     }
     puts_(&b, "\n  ]");
     /* The surface: every face of a region that is no node, its vertices in
@@ -415,13 +470,13 @@ int nn_hull_frame(const char *path, const nn_hull_opts *opts, char **json, size_
                 if (remap[v] < 0) remap[v] = nsv++;
             }
         }
-    if (nst > MAX_SURFACE || nsv > MAX_SURFACE) {
+    if (nst + ex.ntris > MAX_SURFACE || nsv + ex.nverts > MAX_SURFACE) {
         free(remap);
-        nn_error_at(err, path, "", "%d faces (%d vertices) would be plain surface, more than the %d a frame holds", nst, nsv,
-                    MAX_SURFACE);
+        nn_error_at(err, path, "", "%d faces (%d vertices) would be plain surface, more than the %d a frame holds",
+                    nst + ex.ntris, nsv + ex.nverts, MAX_SURFACE);
         goto done;
     }
-    if (nst) {
+    if (nst + ex.ntris) {
         puts_(&b, ",\n  \"surface\": {\n    \"vertices\": [");
         int *order = malloc((size_t)(nsv ? nsv : 1) * sizeof(int));
         if (!order) {
@@ -434,22 +489,31 @@ int nn_hull_frame(const char *path, const nn_hull_opts *opts, char **json, size_
             puts_(&b, i ? ", " : "");
             vec(&b, m.pos + 3 * (size_t)order[i], 3);
         }
+        for (int i = 0; i < ex.nverts; i++) {
+            puts_(&b, nsv + i ? ", " : "");
+            vec(&b, ex.pos + 3 * (size_t)i, 3);
+        }
         free(order);
         puts_(&b, "],\n    \"triangles\": [");
         int k = 0;
+        char t3[80];
         for (int f = 0; f < m.ntris; f++)
             if (plans[g.of[f]].kind == R_SURFACE) {
-                char t3[80];
                 const int *v = m.tri + 3 * (size_t)f;
                 snprintf(t3, sizeof t3, "%s[%d, %d, %d]", k++ ? ", " : "", remap[v[0]], remap[v[1]], remap[v[2]]);
                 puts_(&b, t3);
             }
+        for (int i = 0; i < ex.ntris; i++) {
+            const int *v = ex.tri + 3 * (size_t)i;
+            snprintf(t3, sizeof t3, "%s[%d, %d, %d]", k++ ? ", " : "", nsv + v[0], nsv + v[1], nsv + v[2]);
+            puts_(&b, t3);
+        }
         puts_(&b, "]\n  }");
     }
     free(remap);
     puts_(&b, "\n}\n");
     if (b.oom) goto oom;
-    if (first && !nst) {
+    if (first && !nst && !ex.ntris) {
         nn_error_at(err, path, "", "no surface left once hidden faces are dropped");
         goto done;
     }
@@ -465,6 +529,8 @@ done:
         for (int i = 0; i < g.n; i++) nn_poly_free(&plans[i].poly), nn_poly_free(&plans[i].quiet);
     free(plans);
     free(mate);
+    free(ex.pos);
+    free(ex.tri);
     nn_hull_parts_free(parts);
     free(b.s);
     nn_hull_regions_free(&g);

@@ -289,6 +289,40 @@ int nn_hull_loops_poly(const nn_hull_mesh *m, const nn_hull_loops *l, const nn_h
     return 0;
 }
 
+int nn_hull_ear_clip(const double *xy, int n, int *tri)
+{
+    if (n < 3 || n > NN_HULL_EAR2D_MAX) return -1;
+    int *ring = malloc((size_t)n * sizeof(int));
+    if (!ring) return -1;
+    for (int i = 0; i < n; i++) ring[i] = i;
+    int left = n, nt = 0;
+    while (left > 3) {
+        int found = 0;
+        for (int k = 0; k < left && !found; k++) {
+            int ia = ring[(k + left - 1) % left], ib = ring[k], ic = ring[(k + 1) % left];
+            const double *a = xy + 2 * ia, *b = xy + 2 * ib, *c = xy + 2 * ic;
+            if (cr2(a, b, c) <= 0) continue;
+            int inside = 0;
+            for (int j = 0; j < left && !inside; j++) {
+                int ip = ring[j];
+                if (ip == ia || ip == ib || ip == ic) continue;
+                const double *q = xy + 2 * ip;
+                inside = cr2(a, b, q) >= 0 && cr2(b, c, q) >= 0 && cr2(c, a, q) >= 0;
+            }
+            if (inside) continue;
+            tri[3 * nt] = ia, tri[3 * nt + 1] = ib, tri[3 * nt + 2] = ic, nt++;
+            memmove(ring + k, ring + k + 1, (size_t)(left - k - 1) * sizeof(int));
+            left--;
+            found = 1;
+        }
+        /* No ear (collinear leftovers): a fan of what remains. */
+        if (!found) break;
+    }
+    for (int k = 1; k + 1 < left; k++) tri[3 * nt] = ring[0], tri[3 * nt + 1] = ring[k], tri[3 * nt + 2] = ring[k + 1], nt++;
+    free(ring);
+    return nt;
+}
+
 /* ---- the check ---- */
 
 static double orient(const double *a, const double *b, const double *c) { return cr2(a, b, c); }

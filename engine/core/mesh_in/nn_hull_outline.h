@@ -51,6 +51,12 @@ void nn_hull_rect_fit(const nn_hull_mesh *m, const nn_hull_region *r, const nn_h
  * loops counter-clockwise, holes clockwise. 0, or -1 out of memory. */
 int nn_hull_loops_poly(const nn_hull_mesh *m, const nn_hull_loops *l, const nn_hull_rect *b, nn_poly *out);
 
+/* Ear clipping of the counter-clockwise simple polygon xy (n points, at
+ * most NN_HULL_EAR2D_MAX): n - 2 triangles of point indices into tri (3 each,
+ * counter-clockwise). -1 when n is out of range or out of memory. */
+#define NN_HULL_EAR2D_MAX 1024
+int nn_hull_ear_clip(const double *xy, int n, int *tri);
+
 /* 1 when p is one counter-clockwise outer ring followed by holes strictly
  * inside it, nothing crossing or touching, at most NN_HULL_OUTLINE_MAX
  * points, so a frame loads it; else 0. */

@@ -11,7 +11,7 @@
  * difference. Where two parts have coplanar faces, the lower-numbered
  * component keeps its face: a higher-numbered one is sliced just below the
  * plane (inside it) and a lower-numbered one just above. Parts that bulge
- * over a region in the slab above it leave that stretch plates only. */
+ * over a region in the slab above it leave that stretch bare (plain surface). */
 #ifndef NN_HULL_OVERLAP_H
 #define NN_HULL_OVERLAP_H
 
@@ -28,8 +28,8 @@ void nn_hull_parts_free(nn_hull_parts *p);
  * these heights too, and where one bulges out over the region (a pod half
  * sunk in the deck is wider above it than where it meets it), the region
  * gets plates only. */
-#define NN_HULL_SLAB_CUTS 3
-#define NN_HULL_SLAB {1.0, 2.0, 4.0}
+#define NN_HULL_SLAB_CUTS 5
+#define NN_HULL_SLAB {0.25, 0.5, 1.0, 2.0, 4.0}
 
 /* poly (region ri's outline in rect's (s, t)) less the cross-sections of the
  * other closed parts. With quiet non-NULL, the part of what is left that lies
