@@ -447,6 +447,39 @@ START_TEST(a_bulging_pod_leaves_the_deck_bare_beside_it)
 }
 END_TEST
 
+START_TEST(a_wall_leaning_over_its_deck)
+{
+    make_tmpdir();
+    /* One part, a prism: a deck at y = 2 (x from 0 to 20) and a wall rising
+     * from its end leaning back over it (x = 20 - (y - 2) / 2). Within the
+     * slab (4 up) the wall overhangs x from 18 to 20: bare there. */
+    static const double P[6][2] = {{0, 0}, {40, 0}, {40, 10}, {16, 10}, {20, 2}, {0, 2}};
+    nn_hull_mesh m = {.path = "m"};
+    add_prism(&m, P, 6, -15, 15, 0, 0, 0, 0);
+    hm_write_obj(&m, in_tmp("lean.obj"));
+    frame f;
+    frame_of(in_tmp("lean.obj"), &(nn_hull_opts){.symmetry = NN_HULL_SYM_NONE}, &f);
+    double area = hm_area(&m), c[3] = {0, 0, 0};
+    ck_assert_double_eq_tol(check_frame(&f, c, 0), area, 1e-6 * area);
+    const cJSON *n;
+    int decks = 0;
+    cJSON_ArrayForEach(n, cJSON_GetObjectItem(f.root, "nodes"))
+    {
+        double o[3], u[3], v[3];
+        vec3(n, "origin", o), vec3(n, "u", u), vec3(n, "v", v);
+        if (fabs(o[1] - 2) > 1e-9 || fabs(u[1]) > 1e-9 || fabs(v[1]) > 1e-9) continue;
+        const cJSON *size = cJSON_GetObjectItem(n, "size");
+        double x1 = fmax(o[0], o[0] + u[0] * num(size, 0) + v[0] * num(size, 1));
+        REQUIRE_MSG(x1 <= 18 + 1e-3, "the deck's node reaches x = %g, under the wall", x1);
+        decks++;
+    }
+    ck_assert_int_eq(decks, 1);
+    frame_free(&f);
+    nn_hull_mesh_free(&m);
+    remove_tmpdir();
+}
+END_TEST
+
 START_TEST(many_parts_on_a_deck)
 {
     make_tmpdir();
@@ -544,6 +577,7 @@ int main(void)
     tcase_add_test(tc, symmetry_is_found_refused_and_forced);
     tcase_add_test(tc, overlapping_parts_carry_no_hidden_detail);
     tcase_add_test(tc, a_bulging_pod_leaves_the_deck_bare_beside_it);
+    tcase_add_test(tc, a_wall_leaning_over_its_deck);
     tcase_add_test(tc, many_parts_on_a_deck);
     tcase_add_test(tc, same_bytes_and_options);
     tcase_add_test(tc, bad_meshes_are_one_line);

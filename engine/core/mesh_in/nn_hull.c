@@ -130,6 +130,7 @@ typedef struct plan {
     nn_poly poly;  /* the outline (with holes), in pieces when a part cut it */
     nn_poly quiet; /* where a part bulges over it: plain surface (hull-only nodes where it has holes) */
     int plain;     /* poly is the rectangle itself: no outline written */
+    int cut;       /* another part cut poly (Clipper's points, its own rectangle) */
 } plan;
 
 static double shallow_fraction(const nn_hull_mesh *m, const nn_hull_topo *t, const nn_hull_regions *g, int ri)
@@ -206,6 +207,7 @@ static int make_node(const nn_hull_mesh *m, const nn_hull_regions *g, nn_hull_pa
         if (nn_hull_overlap_cut(parts, g, ri, &p->rect, &p->poly, NULL, &cut)) return -1;
     }
     nn_poly_free(&keep);
+    p->cut = cut;
     if (!cut) return R_NODE;
     /* Wholly inside other parts: invisible. Cut into a shape a frame
      * refuses: the region's own faces, hidden parts and all. */
@@ -261,7 +263,8 @@ static int extra_piece(extra *x, const nn_poly *piece, const nn_hull_rect *rect)
 /* The nodes of one region: a node per piece of poly (a region cut by another
  * part may be in pieces, each then with its own tight rectangle); `hull`
  * marks plates-only nodes. 0, or -1 out of memory. */
-static int emit(buf *b, int *first, int ri, const nn_poly *poly, const nn_hull_rect *rect0, int plain0, int hull, extra *x)
+static int emit(buf *b, int *first, int ri, const nn_poly *poly, const nn_hull_rect *rect0, int plain0, int hull, int cut,
+                extra *x)
 {
     nn_poly piece = {0};
     int npieces = 0;
@@ -282,7 +285,9 @@ static int emit(buf *b, int *first, int ri, const nn_poly *poly, const nn_hull_r
         }
         nn_hull_rect rect = *rect0;
         int plain = plain0;
-        if (npieces > 1 || hull) {
+        if (npieces > 1 || hull || cut) {
+            /* A piece of a cut region: its own rectangle, tight round it
+             * (and Clipper's points clamped into it). */
             double s0 = INFINITY, t0 = INFINITY, s1 = -INFINITY, t1 = -INFINITY;
             for (size_t q = 0; q < nn_poly_ring_count(&piece, 0); q++) {
                 s0 = fmin(s0, piece.xy[2 * q]), s1 = fmax(s1, piece.xy[2 * q]);
@@ -452,7 +457,8 @@ int nn_hull_frame(const char *path, const nn_hull_opts *opts, char **json, size_
         plan *p = &plans[i];
         if (p->kind != R_NODE) continue;
         /* extra's vertices come after the mesh's in the surface. */
-        if (emit(&b, &first, i, &p->poly, &p->rect, p->plain, 0, &ex) || emit(&b, &first, i, &p->quiet, &p->rect, 0, 1, &ex))
+        if (emit(&b, &first, i, &p->poly, &p->rect, p->plain, 0, p->cut, &ex) ||
+            emit(&b, &first, i, &p->quiet, &p->rect, 0, 1, 1, &ex))
             goto oom;
     }
     puts_(&b, "\n  ]");
