@@ -64,7 +64,7 @@ foreach(script ${NN_CLI_TESTS})
   endif()
   add_test(NAME cli/${name} COMMAND sh ${script})
   set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT ${NN_SCRIPT_TIMEOUT} SKIP_RETURN_CODE 77
-    ENVIRONMENT "NURNIE=$<TARGET_FILE:nurnie>;OBJCHECK=$<TARGET_FILE:nn_objcheck>;LAYOUTCHECK=$<TARGET_FILE:nn_layoutcheck>;READBACK=$<TARGET_FILE:nn_readback>;NN_SRC=${CMAKE_SOURCE_DIR};NN_TESTS=${CMAKE_CURRENT_SOURCE_DIR};NN_SANITIZED=${NN_SANITIZE}")
+    ENVIRONMENT "NURNIE=$<TARGET_FILE:nurnie>;OBJCHECK=$<TARGET_FILE:nn_objcheck>;LAYOUTCHECK=$<TARGET_FILE:nn_layoutcheck>;HULLCHECK=$<TARGET_FILE:nn_hullcheck>;READBACK=$<TARGET_FILE:nn_readback>;NN_SRC=${CMAKE_SOURCE_DIR};NN_TESTS=${CMAKE_CURRENT_SOURCE_DIR};NN_SANITIZED=${NN_SANITIZE}")
 endforeach()
 
 # Lua tests: tests/lua/test_*.lua, run in the engine's sandbox by `nurnie test`.
@@ -89,6 +89,12 @@ target_link_libraries(nn_readback PRIVATE PkgConfig::CJSON m)
 # n-ominoes, symmetry, blocked panels along concave seams).
 add_executable(nn_layoutcheck ${CMAKE_CURRENT_SOURCE_DIR}/tools/layoutcheck.c)
 target_link_libraries(nn_layoutcheck PRIVATE nn_core)
+
+# nn_hullcheck: checks a ship against the hull mesh it was grown on (inside
+# the hull's box grown by the tallest nurnie, nothing inside a closed part, the
+# surface covered), reading both through the engine's OBJ read-back.
+add_executable(nn_hullcheck ${CMAKE_CURRENT_SOURCE_DIR}/tools/hullcheck.c)
+target_link_libraries(nn_hullcheck PRIVATE nn_core m)
 
 # The fuzz corpora, replayed: each libFuzzer harness of tests/fuzz (fuzzed by
 # `make fuzz`, which needs clang) is linked here with a plain main,
