@@ -164,7 +164,10 @@ def segments():
     # faces of their own on the +x half to detail.
     bmesh.ops.bisect_plane(bm, geom=bm.verts[:] + bm.edges[:] + bm.faces[:], plane_co=(1.5, 0, 0),
                            plane_no=(1, 0, 0))
-    half = sorted((f for f in bm.faces if min(v.co.x for v in f.verts) > 1e-4), key=lambda f: f.index)
+    # In an order of their own (by centre), not of Blender's memory pools, so
+    # that the seed alone decides which faces get detail.
+    half = sorted((f for f in bm.faces if min(v.co.x for v in f.verts) > 1e-4),
+                  key=lambda f: tuple(round(c, 4) for c in f.calc_center_median()))
     rng.shuffle(half)
     for k, f in enumerate(half[:12]):
         if not f.is_valid:
