@@ -1,7 +1,10 @@
 # nurnie ship importer for Blender: reads the glb files nurnie writes, plain or
 # with EXT_mesh_gpu_instancing, at the size of a whole ship.
 #
-# As an add-on: File > Import > nurnie ship (.glb).
+# As an add-on: File > Import > nurnie ship (.glb); and "nurnie on selection"
+#               (Object menu, edit mode's Face menu, the sidebar's nurnie tab):
+#               the selected faces or objects written as a hull, `nurnie run
+#               STYLE HULL.obj --instances`, and the ship imported.
 # Headless:     blender -b --python nurnie_import.py -- ship.glb [--save ship.blend]
 # As a module:  import_glb(path, context=None) -> summary dict
 #
@@ -13,10 +16,11 @@
 bl_info = {
     "name": "nurnie ship importer",
     "author": "nurnie",
-    "version": (1, 0, 0),
+    "version": (1, 1, 0),
     "blender": (3, 4, 0),
-    "location": "File > Import > nurnie ship (.glb)",
-    "description": "Import nurnie's glb ships, with their instanced shapes as Geometry Nodes instances",
+    "location": "File > Import > nurnie ship (.glb); Object > nurnie on selection; Sidebar > nurnie",
+    "description": "Import nurnie's glb ships, with their instanced shapes as Geometry Nodes instances, "
+                   "and grow a ship on the selection",
     "category": "Import-Export",
 }
 
@@ -755,14 +759,252 @@ def _menu_import(self, context):
     self.layout.operator(IMPORT_SCENE_OT_nurnie_glb.bl_idname, text="nurnie ship (.glb)")
 
 
+# ---- nurnie on selection -------------------------------------------------------
+#
+# The selection (faces in edit mode, else the selected mesh objects with their
+# modifiers) is written as a hull OBJ in world space, `nurnie run STYLE
+# HULL.obj` makes a ship of it (docs/hulls.md), and the ship comes back
+# through import_glb. Blender is Z-up and nurnie's glb Y-up: the hull is
+# written Y-up, (x, y, z) -> (x, z, -y), as Blender's own OBJ exporter does,
+# and import_glb turns the ship back, so it lands on the hull it was grown on.
+
+# Named in Blender's axes, kept as nurnie's words: nurnie's y is Blender's Z,
+# its z Blender's -Y.
+SYMMETRY_ITEMS = [
+    ("auto", "Auto", "The mirror plane nurnie finds in the hull, if any"),
+    ("x", "X (left-right)", "Mirror across Blender's YZ plane (nurnie --symmetry x)"),
+    ("z", "Y (front-back)", "Mirror across Blender's XZ plane (nurnie --symmetry z)"),
+    ("y", "Z (top-bottom)", "Mirror across Blender's XY plane (nurnie --symmetry y)"),
+    ("none", "None", "No mirror plane"),
+]
+
+
+class NurnieError(Exception):
+    """A step of nurnie on selection failed; the message is for the user."""
+
+
+def _hull_faces(context):
+    """The selection as (name, world-space vertices, faces) per object: the
+    selected faces of the objects in edit mode, or every face of the selected
+    mesh objects (modifiers applied) in object mode."""
+    parts = []
+    if context.mode == "EDIT_MESH":
+        import bmesh
+        for ob in context.objects_in_mode or [context.edit_object]:
+            if ob is None or ob.type != "MESH":
+                continue
+            bm = bmesh.from_edit_mesh(ob.data)
+            m = ob.matrix_world
+            index, verts, faces = {}, [], []
+            for f in bm.faces:
+                if not f.select:
+                    continue
+                face = []
+                for v in f.verts:
+                    if v.index not in index:
+                        index[v.index] = len(verts)
+                        verts.append(m @ v.co)
+                    face.append(index[v.index])
+                faces.append(face)
+            if faces:
+                parts.append((ob.name, verts, faces))
+        if not parts:
+            raise NurnieError("no faces selected: select the faces to grow detail on")
+        return parts
+    depsgraph = context.evaluated_depsgraph_get()
+    for ob in context.selected_objects:
+        if ob.type != "MESH":
+            continue
+        ev = ob.evaluated_get(depsgraph)
+        me = ev.to_mesh()
+        try:
+            m = ob.matrix_world
+            verts = [m @ v.co for v in me.vertices]
+            faces = [list(p.vertices) for p in me.polygons]
+        finally:
+            ev.to_mesh_clear()
+        if faces:
+            parts.append((ob.name, verts, faces))
+    if not parts:
+        raise NurnieError("nothing to grow detail on: select a mesh object, or faces in edit mode")
+    return parts
+
+
+def write_hull(context, path):
+    """The selection written to path as a hull OBJ (Y-up, world space);
+    returns (vertices, faces) written."""
+    parts = _hull_faces(context)
+    nv = nf = 0
+    with open(path, "w", encoding="utf-8") as f:
+        f.write("# the selection, written by nurnie_import.py for nurnie\n")
+        for name, verts, faces in parts:
+            safe = "".join(c if c.isalnum() or c in "_.-" else "_" for c in name) or "hull"
+            f.write(f"o {safe}\n")
+            for v in verts:
+                f.write(f"v {v.x:.7g} {v.z:.7g} {-v.y:.7g}\n")
+            for face in faces:
+                f.write("f " + " ".join(str(nv + i + 1) for i in face) + "\n")
+            nv += len(verts)
+            nf += len(faces)
+    return nv, nf
+
+
+def find_program(configured):
+    """The nurnie program: the one configured, else $NURNIE, else nurnie on PATH."""
+    import shutil
+    for cand in (configured, os.environ.get("NURNIE", "")):
+        if cand:
+            path = bpy.path.abspath(cand)
+            if os.path.isfile(path) and os.access(path, os.X_OK):
+                return path
+            raise NurnieError(f"{path}: not an executable nurnie program")
+    path = shutil.which("nurnie")
+    if not path:
+        raise NurnieError("no nurnie program: put it on PATH, or set it in the nurnie panel")
+    return path
+
+
+def nurnie_command(program, style, hull, seed, ship, instances=True, symmetry="auto", scale=1.0):
+    """The `nurnie run` command line for a hull; mesh options only when not the default."""
+    cmd = [program, "run", style, hull, "--seed", str(seed), "-o", ship, "-q"]
+    if instances:
+        cmd.append("--instances")
+    if symmetry != "auto":
+        cmd += ["--symmetry", symmetry]
+    if scale != 1.0:
+        cmd += ["--scale", repr(float(scale))]
+    return cmd
+
+
+def run_on_selection(context, program, style, seed, instances=True, symmetry="auto", scale=1.0):
+    """nurnie on the selection: the hull written, nurnie run, the ship imported.
+    Returns the import's summary dict; raises NurnieError with nurnie's own
+    line when nurnie fails."""
+    import subprocess
+    import tempfile
+    prog = find_program(program)
+    with tempfile.TemporaryDirectory(prefix="nurnie-") as tmp:
+        hull = os.path.join(tmp, "hull.obj")
+        write_hull(context, hull)
+        active = context.active_object
+        stem = "".join(c if c.isalnum() or c in "_.-" else "_" for c in (active.name if active else "ship"))
+        ship = os.path.join(tmp, f"{stem}-{os.path.splitext(os.path.basename(style))[0]}-{seed}.glb")
+        cmd = nurnie_command(prog, style, hull, seed, ship, instances, symmetry, scale)
+        try:
+            r = subprocess.run(cmd, capture_output=True, text=True, errors="replace")
+        except OSError as e:
+            raise NurnieError(f"{prog}: cannot run it: {e.strerror or e}") from None
+        if r.returncode != 0:
+            lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
+            line = lines[0] if lines else f"exit status {r.returncode}, and no message"
+            # The temporary folder means nothing to the user: the hull is the selection.
+            raise NurnieError(line.replace(tmp + os.sep, ""))
+        if not os.path.isfile(ship):
+            raise NurnieError(f"{prog} wrote no ship")
+        return import_glb(ship, context)
+
+
+def _setting_props():
+    """The settings, as properties: fresh ones for each class that has them."""
+    return {
+        "program": bpy.props.StringProperty(name="Program", subtype="FILE_PATH",
+                                            description="The nurnie program (empty: $NURNIE, or nurnie on PATH)"),
+        "style": bpy.props.StringProperty(name="Style", default="imperial",
+                                          description="A built-in style (imperial, borg, steampunk, plates) "
+                                                      "or a style's .lua file"),
+        "seed": bpy.props.IntProperty(name="Seed", default=1, min=0),
+        "instances": bpy.props.BoolProperty(name="Instances", default=True,
+                                            description="Keep solids as instances (Geometry Nodes): far smaller"),
+        "symmetry": bpy.props.EnumProperty(name="Symmetry", items=SYMMETRY_ITEMS, default="auto"),
+        "scale": bpy.props.FloatProperty(name="Scale", default=1.0, min=1e-6,
+                                         description="Hull units to nurnie's metres (nurnie's --scale)"),
+    }
+
+
+_SETTINGS = tuple(_setting_props())
+
+
+class NurnieSettings(bpy.types.PropertyGroup):
+    """What nurnie on selection last ran with, kept in the scene (and the .blend)."""
+    __annotations__ = _setting_props()
+
+
+class OBJECT_OT_nurnie_on_selection(bpy.types.Operator):
+    """Grow nurnie's detail on the selected faces (edit mode) or objects, and import the ship"""
+
+    bl_idname = "object.nurnie_on_selection"
+    bl_label = "nurnie on selection"
+    bl_options = {"REGISTER", "UNDO"}
+    __annotations__ = _setting_props()
+
+    @classmethod
+    def poll(cls, context):
+        return context.mode in ("OBJECT", "EDIT_MESH")
+
+    def invoke(self, context, event):
+        settings = context.scene.nurnie
+        for k in _SETTINGS:
+            setattr(self, k, getattr(settings, k))
+        return context.window_manager.invoke_props_dialog(self)
+
+    def execute(self, context):
+        settings = context.scene.nurnie
+        # Called from a script with some options: the rest as last time.
+        for k in _SETTINGS:
+            if not self.properties.is_property_set(k):
+                setattr(self, k, getattr(settings, k))
+        try:
+            s = run_on_selection(context, self.program, self.style, self.seed, self.instances, self.symmetry,
+                                 self.scale)
+        except (NurnieError, NurnieImportError) as e:
+            self.report({"ERROR"}, str(e))
+            return {"CANCELLED"}
+        for k in _SETTINGS:
+            setattr(settings, k, getattr(self, k))
+        self.report({"INFO"}, summary_line(s))
+        return {"FINISHED"}
+
+
+class VIEW3D_PT_nurnie(bpy.types.Panel):
+    """The sidebar's nurnie tab: the settings and the button."""
+    bl_space_type = "VIEW_3D"
+    bl_region_type = "UI"
+    bl_category = "nurnie"
+    bl_label = "nurnie"
+
+    def draw(self, context):
+        layout = self.layout
+        settings = context.scene.nurnie
+        for k in _SETTINGS:
+            layout.prop(settings, k)
+        # Straight to execute, which takes the settings shown above.
+        layout.operator_context = "EXEC_DEFAULT"
+        layout.operator(OBJECT_OT_nurnie_on_selection.bl_idname)
+
+
+def _menu_on_selection(self, context):
+    self.layout.operator(OBJECT_OT_nurnie_on_selection.bl_idname)
+
+
+_CLASSES = (IMPORT_SCENE_OT_nurnie_glb, NurnieSettings, OBJECT_OT_nurnie_on_selection, VIEW3D_PT_nurnie)
+_MENUS = (("TOPBAR_MT_file_import", _menu_import), ("VIEW3D_MT_object", _menu_on_selection),
+          ("VIEW3D_MT_edit_mesh_faces", _menu_on_selection))
+
+
 def register():
-    bpy.utils.register_class(IMPORT_SCENE_OT_nurnie_glb)
-    bpy.types.TOPBAR_MT_file_import.append(_menu_import)
+    for c in _CLASSES:
+        bpy.utils.register_class(c)
+    bpy.types.Scene.nurnie = bpy.props.PointerProperty(type=NurnieSettings)
+    for menu, fn in _MENUS:
+        getattr(bpy.types, menu).append(fn)
 
 
 def unregister():
-    bpy.types.TOPBAR_MT_file_import.remove(_menu_import)
-    bpy.utils.unregister_class(IMPORT_SCENE_OT_nurnie_glb)
+    for menu, fn in _MENUS:
+        getattr(bpy.types, menu).remove(fn)
+    del bpy.types.Scene.nurnie
+    for c in reversed(_CLASSES):
+        bpy.utils.unregister_class(c)
 
 
 def _main(argv):

@@ -1,6 +1,8 @@
 # Blender import: scripts/blender/nurnie_import.py reads nurnie's glb, plain and
 # --instances, and what Blender's scene shows after an instanced import is the
-# plain file of the same run (tests/blender/check_import.py, run inside Blender).
+# plain file of the same run (tests/blender/check_import.py, run inside Blender);
+# its "nurnie on selection" writes the selection as a hull, runs nurnie and
+# imports the ship (tests/blender/check_on_selection.py).
 # Skipped (77) without a blender on PATH, or one whose Python lacks numpy.
 . "$(dirname "$0")/lib.sh"
 
@@ -54,6 +56,42 @@ if bl --python-expr "$empty" --python "$ADDON" --python-expr "$op" >"$WORK/out" 
   pass "the registered operator imports: $(grep -o "operator:.*" "$WORK/out")"
 else
   fail "the registered operator: $(grep -E 'operator:|rror' "$WORK/out" | head -3)"
+fi
+
+# nurnie on selection, the operator: the hull it writes of the selection,
+# nurnie's errors, a run and its import through a stand-in nurnie (which runs
+# the real one on a plate); the real nurnie on a modelled hull too once nurnie
+# reads meshes (`nurnie frame`).
+cat > "$WORK/fake-nurnie" <<'EOF'
+#!/bin/sh
+# A stand-in nurnie for check_on_selection.py: run STYLE HULL OPTIONS...
+printf '%s\n' "$@" > "$FAKE_LOG"
+cp "$3" "$FAKE_HULL"
+if [ "$FAKE_MODE" = fail ]; then
+  echo "nurnie: $3: has no faces" >&2
+  echo "second line" >&2
+  exit 2
+fi
+style=$2
+shift 3
+set -- "$@" end
+while [ "$1" != end ]; do
+  case $1 in
+    --symmetry | --scale) shift 2 ;; # options of a mesh, not of the plate's frame
+    *) set -- "$@" "$1"; shift ;;
+  esac
+done
+shift
+exec "$REAL_NURNIE" run "$style" "$PLATE" "$@"
+EOF
+chmod +x "$WORK/fake-nurnie"
+real=1
+"$NURNIE" frame --help 2>&1 | grep -q "unknown command 'frame'" && real=0
+if bl --python "$NN_TESTS/blender/check_on_selection.py" -- "$ADDON" "$WORK/fake-nurnie" "$NURNIE" \
+  "$FRAMES/plate.json" "$real" >"$WORK/sel" 2>&1; then
+  pass "nurnie on selection: $(grep -c '^check_on_selection: ' "$WORK/sel") steps; $(grep 'real nurnie' "$WORK/sel" | head -1 | cut -c21-)"
+else
+  fail "nurnie on selection: $(grep -E 'FAIL|Error|rror:' "$WORK/sel" | head -5)"
 fi
 
 # A file that is not whole: exit 2, the file named, nothing saved.
