@@ -2,7 +2,8 @@
 # byte for byte: each is a whole, well-formed file but for its one defect, so
 # that the reader's message is about that defect.
 #
-#   python3 make_bad.py DIR           cyclic.glb, huge-faces.ply, png.obj, png.glb
+#   python3 make_bad.py DIR           cyclic.glb, huge-faces.ply (10^8 faces declared),
+#                                     short-faces.ply (10^6), png.obj, png.glb
 #   python3 make_bad.py --deep FILE   a glb whose nodes nest 10^4 deep (some 190 KB,
 #                                     so tests/cli/test_catalogue.sh makes it)
 import json
@@ -44,11 +45,11 @@ def deep(n=10000):
     return glb({"scene": 0, "scenes": [{"nodes": [0]}], "nodes": nodes})
 
 
-def huge_faces():
-    # Its header declares 10^8 faces; the file holds one.
+def many_faces(n):
+    # Its header declares n faces; the file holds one.
     header = ("ply\nformat binary_little_endian 1.0\ncomment made by make_bad.py\n"
               "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-              "element face 100000000\nproperty list uchar uint vertex_indices\nend_header\n").encode()
+              f"element face {n}\nproperty list uchar uint vertex_indices\nend_header\n").encode()
     return header + TRIANGLE + struct.pack("<B3I", 3, 0, 1, 2)
 
 
@@ -70,8 +71,8 @@ def main(args):
         return
     if len(args) != 1:
         sys.exit("usage: make_bad.py DIR | make_bad.py --deep FILE")
-    for name, data in (("cyclic.glb", cyclic()), ("huge-faces.ply", huge_faces()), ("png.obj", png()),
-                       ("png.glb", png())):
+    for name, data in (("cyclic.glb", cyclic()), ("huge-faces.ply", many_faces(10**8)),
+                       ("short-faces.ply", many_faces(10**6)), ("png.obj", png()), ("png.glb", png())):
         with open(os.path.join(args[0], name), "wb") as f:
             f.write(data)
 
