@@ -66,10 +66,15 @@ ship() {
   return 0
 }
 
-# hullcheck HULL.obj SHIP.obj STYLE: nn_hullcheck passes. Reports its own
-# failure (lint: self-reporting).
+# hullcheck HULL.obj SHIP.obj STYLE: nn_hullcheck passes. A plate may meet
+# the next face at a valley inside the hull by up to its depth (0.2 at most,
+# in plates), and a region's plane may stand off the faces merged into it by
+# a little (up to --angle): hence an inside tolerance of 0.25, which a nurnie
+# or a part grown into the hull still exceeds. Reports its own failure (lint:
+# self-reporting).
 hullcheck() {
-  "$HULLCHECK" "$1" "$2" --height "$(height "$3")" --max-uncovered 0.01 >"$WORK/hc" 2>&1 && return 0
+  "$HULLCHECK" "$1" "$2" --height "$(height "$3")" --inside-tol 0.25 --max-uncovered 0.01 >"$WORK/hc" 2>&1 &&
+    return 0
   fail "hullcheck $(basename "$2") on $(basename "$1"): $(head -c 600 "$WORK/hc")"
   return 1
 }
@@ -130,11 +135,27 @@ def unit(v):
     return [c / n for c in v]
 
 
+def simplified(pts):
+    """The outline without its collinear points: the engine pairs outlines by
+    area, so a point in the middle of an edge on one side only is no matter."""
+    pts = [list(p) for p in pts]
+    k = 0
+    while len(pts) > 3 and k < len(pts):
+        a, b, c = pts[k - 1], pts[k], pts[(k + 1) % len(pts)]
+        ab, ac = [b[0] - a[0], b[1] - a[1]], [c[0] - a[0], c[1] - a[1]]
+        length = (ac[0] ** 2 + ac[1] ** 2) ** 0.5 or 1
+        if abs(ab[0] * ac[1] - ab[1] * ac[0]) / length <= tol:
+            del pts[k]
+        else:
+            k += 1
+    return pts
+
+
 def points(n, mirror):
     """The node's corners (or outline) and a point off its detail side, in the world."""
     u, v = unit(n["u"]), unit(n["v"])
     w, h = n["size"]
-    pts = n.get("outline") or [[0, 0], [w, 0], [w, h], [0, h]]
+    pts = simplified(n["outline"]) if n.get("outline") else [[0, 0], [w, 0], [w, h], [0, h]]
     nrm = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
     world = [[n["origin"][k] + p[0] * u[k] + p[1] * v[k] for k in range(3)] for p in pts]
     c = [sum(p[k] for p in world) / len(world) for k in range(3)]

@@ -359,6 +359,32 @@ static int near_part(const grid3 *g, const mesh *m, const parts *ps, int part, c
     return 0;
 }
 
+/* The distance from p to the nearest triangle of `part`, for a vertex found
+ * inside it: searched within r, 2r, 4r, ... up to `most`; `most` if none. */
+static double part_dist(const grid3 *g, const mesh *m, const parts *ps, int part, const double *p, double r,
+                        double most)
+{
+    for (; r < most; r *= 2) {
+        double lo[3] = {p[0] - r, p[1] - r, p[2] - r}, hi[3] = {p[0] + r, p[1] + r, p[2] + r}, best = INFINITY;
+        int a[3], b[3];
+        cell_range(g, lo, hi, a, b);
+        for (int z = a[2]; z <= b[2]; z++)
+            for (int y = a[1]; y <= b[1]; y++)
+                for (int x = a[0]; x <= b[0]; x++) {
+                    size_t c = ((size_t)z * g->dim[1] + y) * g->dim[0] + x;
+                    for (uint32_t i = g->start[c]; i < g->start[c + 1]; i++) {
+                        uint32_t t = g->items[i];
+                        if (ps->of_tri[t] != part) continue;
+                        const uint32_t *v = m->t + 3 * (size_t)t;
+                        best = fmin(best, dist2_tri(p, vtx(m, v[0]), vtx(m, v[1]), vtx(m, v[2])));
+                    }
+                }
+        /* Only a triangle within r is sure to be the nearest of all. */
+        if (best <= r * r) return sqrt(best);
+    }
+    return most;
+}
+
 /* ---- ray parity ------------------------------------------------------------------ */
 
 /* A ray p + s d (s > 0) with d[axis] = 1 and small skews on the other two
@@ -709,7 +735,7 @@ int main(int argc, char **argv)
     inside_q iq;
     inside_init(&iq, &hull, &ps);
     size_t inside = 0;
-    double ex_in[3] = {0};
+    double ex_in[3] = {0}, deepest = 0;
     int ex_part = -1;
     if (nclosed)
         for (size_t i = 0; i < ship.nv; i++) {
@@ -717,15 +743,17 @@ int main(int argc, char **argv)
             int n = inside_parts(&iq, p);
             for (int j = 0; j < n; j++)
                 if (!near_part(&hg, &hull, &ps, iq.in[j], p, o.inside_tol)) {
-                    if (!inside) memcpy(ex_in, p, sizeof ex_in), ex_part = iq.in[j];
+                    double d = part_dist(&hg, &hull, &ps, iq.in[j], p, 2 * o.inside_tol, diag);
+                    if (d > deepest) deepest = d, memcpy(ex_in, p, sizeof ex_in), ex_part = iq.in[j];
                     inside++;
                     break;
                 }
         }
     if (inside) {
         fprintf(stderr, "hullcheck: %s: inside: %zu of %zu vertices deeper than %g inside a closed part of %s "
-                        "(e.g. (%g, %g, %g) in part %d of %d)\n",
-                o.ship, inside, ship.nv, o.inside_tol, o.hull, ex_in[0], ex_in[1], ex_in[2], ex_part, ps.n);
+                        "(the deepest %.3g, at (%g, %g, %g) in part %d of %d)\n",
+                o.ship, inside, ship.nv, o.inside_tol, o.hull, deepest, ex_in[0], ex_in[1], ex_in[2], ex_part,
+                ps.n);
         failed++;
     }
 
