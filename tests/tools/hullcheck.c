@@ -691,15 +691,16 @@ int main(int argc, char **argv)
     mesh hull, ship;
     int rc = read_mesh(o.hull, o.scale, &hull);
     if (rc == 1) fprintf(stderr, "hullcheck: %s: the hull has no faces\n", o.hull);
-    if (rc) return 2;
+    if (rc) return mesh_free(&hull), 2;
     rc = read_mesh(o.ship, 1, &ship);
-    if (rc == 2) return 2;
-    long failed = 0;
-    if (rc == 1) {
+    if (rc) {
         /* Nothing else can be checked against an empty ship. */
-        fprintf(stderr, "hullcheck: %s: empty: the ship has no triangles\n", o.ship);
-        return 1;
+        if (rc == 1) fprintf(stderr, "hullcheck: %s: empty: the ship has no triangles\n", o.ship);
+        mesh_free(&hull);
+        mesh_free(&ship);
+        return rc == 1 ? 1 : 2;
     }
+    long failed = 0;
 
     parts ps;
     find_parts(&hull, &ps);
