@@ -818,7 +818,7 @@ def _hull_faces(context):
         ev = ob.evaluated_get(depsgraph)
         me = ev.to_mesh()
         try:
-            m = ob.matrix_world
+            m = ev.matrix_world.copy()  # the evaluated one: current even just after a script moved the object
             verts = [m @ v.co for v in me.vertices]
             faces = [list(p.vertices) for p in me.polygons]
         finally:

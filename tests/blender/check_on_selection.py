@@ -72,7 +72,8 @@ def imported_box(new_collections):
     for inst in bpy.context.evaluated_depsgraph_get().object_instances:
         ob = inst.object
         owner = inst.parent.original.name if inst.is_instance and inst.parent else ob.original.name
-        if owner not in names or ob.type != "MESH":
+        # An instancer's own mesh is its points, with no faces: only what it instances counts.
+        if owner not in names or ob.type != "MESH" or not len(ob.data.polygons):
             continue
         m = inst.matrix_world
         pts += [m @ Vector(c) for c in ob.bound_box]
@@ -225,6 +226,28 @@ def main(argv):
             f"{[round(x, 2) for x in hi]}")
         if mode == "EDIT":
             bpy.ops.object.mode_set(mode="OBJECT")
+
+    # -- the corvette of the hull fixtures, modelled here by make_hulls.py: seven
+    # boxes pushed into one another, as a user leaves them
+    spec = importlib.util.spec_from_file_location(
+        "make_hulls", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "hulls", "make_hulls.py"))
+    make_hulls = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(make_hulls)
+    corvette = make_hulls.corvette()
+    corvette.location = (0, 100, 0)  # away from the other hull, so that the two cannot be confused
+    select([corvette], corvette)
+    before = collections_now()
+    r, err = operator(program=real_nurnie, style="imperial", seed=3)
+    if r != {"FINISHED"}:
+        fail(f"the real nurnie on the corvette: {r} {err}")
+    (lo, hi), n = imported_box(collections_now() - before)
+    want_lo, want_hi = (-11, 67, -3), (11, 130, 15)
+    grown = 5
+    inside = all(want_lo[k] - grown <= lo[k] and hi[k] <= want_hi[k] + grown for k in range(3))
+    covers = all(lo[k] <= want_lo[k] + 1 and hi[k] >= want_hi[k] - 1 for k in range(3))
+    if not inside or not covers:
+        fail(f"the real nurnie on the corvette: the ship's box {lo} .. {hi} is not on the hull's {want_lo} .. {want_hi}")
+    say(f"the real nurnie on the corvette: {n} meshes, box {[round(x, 2) for x in lo]} .. {[round(x, 2) for x in hi]}")
 
 
 main(sys.argv)

@@ -263,4 +263,5 @@ def main(argv):
         print(f"make_hulls: {name}: {len(me.vertices)} vertices, {len(me.polygons)} faces")
 
 
-main(sys.argv)
+if __name__ == "__main__":  # not when tests/blender/check_on_selection.py borrows a hull
+    main(sys.argv)
