@@ -17,6 +17,8 @@ truncate -s 104857600 "$WORK/big.json"
 mkdir -p "$WORK/huge-part" "$WORK/garbage-part"
 truncate -s 70000000 "$WORK/huge-part/huge.obj"
 printf '\211PNG\r\n\032\n\000\000\000\rIHDR\000\000\000\020\377\376 v f \000' > "$WORK/garbage-part/garbage.obj"
+# A glb whose nodes nest 10^4 deep (some 190 KB).
+python3 "$DATA/meshes/bad/make_bad.py" --deep "$WORK/deep.glb" || fail "make_bad.py --deep"
 
 # A path of the table: @NAME an example frame, @work/F a generated file,
 # @data/P or anything without an @ under tests/data, @dir:P a folder holding
