@@ -29,15 +29,15 @@ state() {
   if ls -l "/proc/$1/fd" 2>/dev/null | grep -q " -> $WORK/out/"; then echo write; else echo run; fi
 }
 
-# interrupt SIGNAL POINT [ENV]: starts the big run, waits for POINT (jobs:
+# interrupt SIGNAL POINT [ENV [OPTION]]: starts the big run, waits for POINT (jobs:
 # half a second in; write: an output open; preview: ship.obj replaced while
 # the run goes on), sends SIGNAL, and checks what is left.
 interrupt() {
-  sig=$1 point=$2 env=${3:-} since=$(failures)
+  sig=$1 point=$2 env=${3:-} opt=${4:-} since=$(failures)
   ( [ -n "$env" ] && export $env; exec python3 -c 'import os, signal, sys
 signal.signal(signal.SIGINT, signal.SIG_DFL)
 signal.signal(signal.SIGTERM, signal.SIG_DFL)
-os.execvp(sys.argv[1], sys.argv[1:])' "$NURNIE" run imperial "$FRAME" --set cell=$CELL -o ship.obj --preview ship.png -q ) 2>"$ERR" &
+os.execvp(sys.argv[1], sys.argv[1:])' "$NURNIE" run imperial "$FRAME" --set cell=$CELL -o ship.obj --preview ship.png -q $opt ) 2>"$ERR" &
   pid=$!
   reached=""
   for _ in $(seq 1 6000); do
@@ -53,7 +53,7 @@ os.execvp(sys.argv[1], sys.argv[1:])' "$NURNIE" run imperial "$FRAME" --set cell
   [ -n "$reached" ] && kill -"$sig" $pid 2>/dev/null
   wait $pid; rc=$?
   want=130; [ "$sig" = TERM ] && want=143
-  what="SIG$sig during the $point${env:+ ($env)}"
+  what="SIG$sig during the $point${env:+ ($env)}${opt:+ ($opt)}"
   if [ -z "$reached" ]; then fail "$what: the run ended (exit $rc) before the point was reached"; return; fi
   [ $rc -eq $want ] || fail "$what: exit $rc, not $want: $(head -2 "$ERR")"
   [ "$(wc -l < "$ERR")" -eq 1 ] || fail "$what: stderr is not one line: $(head -3 "$ERR")"
@@ -80,4 +80,6 @@ interrupt TERM write
 interrupt INT write NURNIE_NAMED_TEMPS=1
 interrupt TERM jobs NURNIE_NAMED_TEMPS=1
 interrupt INT preview
+# --watch: a Ctrl-C in the middle of a run ends it as it ends any run.
+interrupt INT write "" --watch
 cd / && finish
