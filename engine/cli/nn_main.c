@@ -12,9 +12,11 @@
 
 #include "nn_bake.h"
 #include "nn_cmd_check.h"
+#include "nn_cmd_frames.h"
 #include "nn_cmd_packs.h"
 #include "nn_cmd_styles.h"
 #include "nn_frame.h"
+#include "nn_framesrc.h"
 #include "nn_job.h"
 #include "nn_layout.h"
 #include "nn_out.h"
@@ -43,6 +45,9 @@ enum { EXIT_BAD_INPUT = 2, EXIT_INTERNAL = 1 };
 
 static const char USAGE[] =
     "usage: nurnie run STYLE FRAME.json [options]   grow detail on a frame, write a mesh\n"
+    "       nurnie frame FRAME.lua|GENERATOR [--seed N] -o OUT.json\n"
+    "                                              write the frame a frame script builds\n"
+    "       nurnie frames                          list the built-in frame generators\n"
     "       nurnie test SCRIPT.lua ...             run Lua test scripts in the sandbox\n"
     "       nurnie render MESH.obj -o OUT.png [--size WxH] [--view iso|top|front|side|closeup]\n"
     "                     [--samples N]          an ambient-occlusion preview of a mesh\n"
@@ -56,7 +61,9 @@ static const char USAGE[] =
     "\n"
     "STYLE is a style file (path/to/style.lua), the name of a built-in style (imperial,\n"
     "plates, ...) or of a style a pack provides (PACK.STYLE, or STYLE when no other has\n"
-    "the name; see nurnie styles). FRAME.json is a frame file (see docs/frames.md).\n"
+    "the name; see nurnie styles). FRAME.json is a frame file (see docs/frames.md); FRAME\n"
+    "may also be a frame script, FRAME.lua, or the name of a built-in generator (destroyer,\n"
+    "...; see nurnie frames), which build a new frame from each seed (docs/frame-scripts.md).\n"
     "\n"
     "options of run:\n"
     "  -o, --output OUT       where to write, in the format of OUT's extension (default:\n"
@@ -322,6 +329,7 @@ static void default_output(const char *frame, const char *ext, char *out, size_t
     base = base ? base + 1 : frame;
     size_t len = strlen(base);
     if (ends_with(base, ".json")) len -= 5;
+    else if (ends_with(base, ".lua")) len -= 4;
     snprintf(out, n, "%.*s%s", (int)len, base, ext);
 }
 
@@ -440,6 +448,15 @@ static void fill_config(nn_run_config *cfg, const options *o, const char *style,
     cfg->max_triangles = (long long)o->max_triangles;
 }
 
+/* The frame: a file, or a frame script run under the run's limits. */
+static nn_framesrc frame_source(const options *o, const nn_run_config *cfg)
+{
+    return (nn_framesrc){.path = o->frame, .scripts_dir = cfg->scripts_dir, .max_steps = cfg->max_steps,
+                         .max_memory = cfg->max_memory, .max_seconds = cfg->max_seconds, .tile = (double)o->tile};
+}
+
+static nn_frame *frame_of_seed(void *src, uint64_t seed, nn_error *err) { return nn_framesrc_load(src, seed, err); }
+
 /* The layouts of the nodes that have one, in frame order. */
 static int write_layouts(const options *o, const nn_frame *f, nn_layout **layouts, nn_error *err)
 {
@@ -522,7 +539,8 @@ static int preview(const options *o, const char *output)
 static int generate(const options *o, const nn_run_config *cfg, const char *output)
 {
     nn_error err = {{0}};
-    nn_frame *f = nn_frame_load_tiled(o->frame, (double)o->tile, &err);
+    nn_framesrc src = frame_source(o, cfg);
+    nn_frame *f = nn_framesrc_load(&src, cfg->seed, &err);
     if (!f) {
         fprintf(stderr, "nurnie: %s\n", err.msg);
         return EXIT_BAD_INPUT;
@@ -543,14 +561,18 @@ static int contact_sheet(const options *o, const nn_run_config *cfg)
     nn_error err = {{0}};
     int n = nn_sheet_parse_seeds(o->seeds ? o->seeds : "1-16", seeds, &err);
     if (n < 0) return fprintf(stderr, "nurnie: %s (see nurnie --help)\n", err.msg), EXIT_BAD_INPUT;
-    nn_frame *f = nn_frame_load_tiled(o->frame, (double)o->tile, &err);
-    if (!f) return fprintf(stderr, "nurnie: %s\n", err.msg), EXIT_BAD_INPUT;
+    nn_framesrc src = frame_source(o, cfg);
+    int scripted = nn_framesrc_is_script(&src); /* then each seed builds its own frame */
+    nn_frame *f = scripted ? NULL : nn_framesrc_load(&src, cfg->seed, &err);
+    if (!f && !scripted) return fprintf(stderr, "nurnie: %s\n", err.msg), EXIT_BAD_INPUT;
     nn_sheet_opts so = {.threads = o->threads ? (int)o->threads : nn_pool_cores(),
                         .quiet = o->quiet,
                         .thumb_w = 320,
                         .thumb_h = 240,
                         .samples = 8,
-                        .report = report};
+                        .report = report,
+                        .frame_for = scripted ? frame_of_seed : NULL,
+                        .frame_ctx = &src};
     int rc = nn_sheet_run(cfg, f, seeds, n, o->sheet, &so);
     nn_frame_free(f);
     if (rc == 0 && !o->quiet) fprintf(stderr, "nurnie: wrote %s: %d seeds\n", o->sheet, n);
@@ -670,8 +692,11 @@ static int cmd_run(int argc, char **argv)
 {
     options o;
     char data[PATH_MAX], style[PATH_MAX], output[PATH_MAX], scripts[PATH_MAX + 16], rules[PATH_MAX + 16];
+    char frame[PATH_MAX];
     int rc = parse_run(argc, argv, &o);
     if (rc || (rc = find_data(data, sizeof data))) return rc;
+    nn_framesrc_resolve(data, o.frame, frame, sizeof frame); /* a generator's name: its script */
+    o.frame = frame;
     snprintf(scripts, sizeof scripts, "%s/scripts", data);
     snprintf(rules, sizeof rules, "%s/rules", data);
     char path_copy[4096];
@@ -766,5 +791,7 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "styles")) return nn_cmd_styles(argc, argv);
     if (!strcmp(cmd, "packs")) return nn_cmd_packs(argc, argv);
     if (!strcmp(cmd, "check")) return nn_cmd_check(argc, argv);
+    if (!strcmp(cmd, "frame")) return nn_cmd_frame(argc, argv);
+    if (!strcmp(cmd, "frames")) return nn_cmd_frames(argc, argv);
     return usage_error("unknown command '%s'", cmd);
 }

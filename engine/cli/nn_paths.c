@@ -63,3 +63,11 @@ int nn_builtin_style(const char *data_dir, const char *name, char *out, size_t n
     snprintf(out, n, "%s/scripts/styles/%s.lua", data_dir, name);
     return is_file(out);
 }
+
+int nn_builtin_frame(const char *data_dir, const char *name, char *out, size_t n)
+{
+    for (const char *p = name; *p; p++)
+        if (*p == '/' || *p == '.') return 0;
+    snprintf(out, n, "%s/scripts/frames/%s.lua", data_dir, name);
+    return *name && is_file(out);
+}

@@ -13,4 +13,8 @@ int nn_find_data_dir(char *out, size_t n);
 /* The path of a built-in style given by name ("plates"), if it exists. */
 int nn_builtin_style(const char *data_dir, const char *name, char *out, size_t n);
 
+/* The path of a built-in frame generator given by name ("destroyer"):
+ * scripts/frames/NAME.lua, if it exists. */
+int nn_builtin_frame(const char *data_dir, const char *name, char *out, size_t n);
+
 #endif

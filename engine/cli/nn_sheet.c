@@ -124,12 +124,12 @@ typedef struct seed_out {
     char *trace;
 } seed_out;
 
-static int run_nodes(const sheet *s, const nn_run_config *cfg, gather *g, seed_out *out)
+static int run_nodes(const nn_frame *f, const nn_run_config *cfg, gather *g, seed_out *out)
 {
-    for (int i = 0; i < s->f->nnodes; i++) {
-        if (!s->f->nodes[i].primary) continue;
+    for (int i = 0; i < f->nnodes; i++) {
+        if (!f->nodes[i].primary) continue;
         nn_job_result r;
-        out->rc = nn_job_run(cfg, s->f, i, &r, &out->err, &out->trace);
+        out->rc = nn_job_run(cfg, f, i, &r, &out->err, &out->trace);
         for (int k = 0; out->rc == 0 && k < 2; k++)
             if (r.mesh[k] && gather_mesh(g, r.mesh[k]) != 0) out->rc = 1, nn_error_set(&out->err, "out of memory");
         nn_job_result_free(&r);
@@ -147,7 +147,9 @@ static int work_seed(void *ctx, int job, void *result)
     cfg.seed = s->seeds[job];
     cfg.tally = &tally;
     gather g = {0};
-    if (run_nodes(s, &cfg, &g, out) == 0) {
+    nn_frame *own = s->o->frame_for ? s->o->frame_for(s->o->frame_ctx, cfg.seed, &out->err) : NULL;
+    if (s->o->frame_for && !own) out->rc = 2;
+    else if (run_nodes(own ? own : s->f, &cfg, &g, out) == 0) {
         nn_render_opts ro = {.width = s->o->thumb_w, .height = s->o->thumb_h, .samples = s->o->samples, .view = "iso",
                              .threads = 1, .quiet = 1};
         out->thumb = malloc((size_t)s->o->thumb_w * (size_t)s->o->thumb_h * 3);
@@ -157,6 +159,7 @@ static int work_seed(void *ctx, int job, void *result)
             out->rc = 2;
     }
     gather_free(&g);
+    nn_frame_free(own);
     return 0;
 }
 

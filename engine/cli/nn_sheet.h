@@ -23,9 +23,14 @@ typedef struct nn_sheet_opts {
     int quiet;
     int thumb_w, thumb_h, samples;
     void (*report)(const nn_error *err, const char *trace); /* how a failure is shown */
+    /* When set, each seed's own frame (a frame script's), freed after its
+     * seed; f is then not used. NULL with err set: the seed fails (exit 2). */
+    nn_frame *(*frame_for)(void *ctx, uint64_t seed, nn_error *err);
+    void *frame_ctx;
 } nn_sheet_opts;
 
-/* Runs cfg (its seed replaced by each of seeds) on f and writes the sheet.
+/* Runs cfg (its seed replaced by each of seeds) on f (or o->frame_for's
+ * frame of each seed) and writes the sheet.
  * Returns the exit status: 0, 2 (the style or frame failed on a seed: the
  * first failing seed in the list is reported on stderr), 1 internal. */
 int nn_sheet_run(const nn_run_config *cfg, const nn_frame *f, const uint64_t *seeds, int nseeds, const char *png,
