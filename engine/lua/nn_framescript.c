@@ -142,8 +142,9 @@ static void put_vector(lua_State *L, text *t, int i, const char *name, const cha
         double x = lua_tonumber(L, -1);
         lua_pop(L, 1);
         if (type != LUA_TNUMBER) node_error(L, i, name, field, what);
-        if (!isfinite(x) || fabs(x) > NN_FRAMESCRIPT_MAX_COORD) {
-            snprintf(what, sizeof what, "%g is not a finite number of at most %g", x, NN_FRAMESCRIPT_MAX_COORD);
+        if (!isfinite(x)) node_error(L, i, name, field, "must be finite numbers");
+        if (fabs(x) > NN_FRAMESCRIPT_MAX_COORD) {
+            snprintf(what, sizeof what, "%g is beyond the limit of %g", x, NN_FRAMESCRIPT_MAX_COORD);
             node_error(L, i, name, field, what);
         }
         if (k > 1) put(t, ", ", 2);
@@ -305,7 +306,7 @@ static void put_frame(lua_State *L, script_args *a)
     if (lua_getfield(L, -2, "nodes") != LUA_TTABLE) luaL_error(L, "nodes: must be a list of nodes");
     lua_Unsigned n = lua_rawlen(L, -1);
     /* Counted before a single node is read: a list of 10^7 is refused here. */
-    if (n > MAX_NODES) luaL_error(L, "nodes: %llu nodes is more than the limit of %d", (unsigned long long)n, MAX_NODES);
+    if (n > MAX_NODES) luaL_error(L, "nodes: %I nodes is more than the limit of %d", (lua_Integer)n, MAX_NODES);
     if (n == 0) luaL_error(L, "nodes: the frame has no nodes");
     char name[160];
     snprintf(name, sizeof name, "%s-%llu", a->base, (unsigned long long)a->seed);

@@ -1,0 +1,86 @@
+-- description: a destroyer: a stepped wedge with a superstructure, a bridge tower and an engine block
+-- proportions: x/z 0.25-0.50 y/z 0.15-0.38
+--
+-- The long axis is z, the nose towards +z; "proportions" bound the bounding
+-- box's width (x) and height (y) as fractions of its length (z), for every
+-- seed (tests/core/check_framescript.c reads them).
+local hull = require "nurnie.hull"
+
+-- The hull: a wedge narrowing to the nose in steps, and an upper deck, a
+-- shorter wedge standing on its rear.
+local function hull_body(ship, rng, d)
+  local body = ship:wedge { name = "hull", size = { d.width, d.height, d.length }, at = { 0, d.height / 2, 0 },
+                            scale = { rng:range(0.1, 0.18), 1 }, steps = d.steps }
+  for _, seg in ipairs(body) do seg:face("bottom"):tag("quiet") end
+  local deck_len = d.length * rng:range(0.45, 0.65)
+  local deck = ship:wedge { name = "deck", size = { d.width * rng:range(0.55, 0.7), d.height * rng:range(0.5, 0.8), deck_len },
+                            at = { 0, d.height + d.height * 0.35, -d.length / 2 + deck_len / 2 },
+                            scale = { rng:range(0.2, 0.35), 1 }, steps = math.max(2, d.steps - rng:int(1, 3)),
+                            anchor = "centre" }
+  return body, deck
+end
+
+-- Tiers of superstructure on the deck's rear, each narrower, then the bridge
+-- tower and its bar across the top, windows all round.
+local function superstructure(ship, rng, d, deck)
+  local base = deck[1]
+  local top = base:face("top")
+  local w, l = top:extent()
+  local tiers = rng:int(1, 3)
+  local part, tw, tl = base, w * rng:range(0.45, 0.6), l * rng:range(0.6, 0.9)
+  for t = 1, tiers do
+    local th = d.height * rng:range(0.35, 0.6)
+    part = part:face("top"):stack { name = "tier", size = { tw, th, tl }, at = { 0, 0 } }
+    part:face("right"):tag("quiet")
+    tw, tl = tw * rng:range(0.65, 0.8), tl * rng:range(0.6, 0.8)
+  end
+  local tower_h = d.height * rng:range(0.8, 1.5)
+  local tower_w = math.max(6, tw * rng:range(0.35, 0.55))
+  local tower = part:face("top"):stack { name = "tower", size = { tower_w, tower_h, math.max(6, tl * 0.45) },
+                                          at = { 0, -tl * 0.1 } }
+  local bar_w = tower_w * rng:range(2.2, 3.5)
+  local bar = tower:face("top"):stack { name = "bridge", size = { bar_w, rng:range(5, 8), math.max(6, tl * 0.4) },
+                                        at = { 0, 0 } }
+  for _, f in ipairs { "front", "right", "left", "back" } do bar:face(f):tag("bridge") end
+  tower:face("front"):tag("bridge")
+  -- sensor domes: a pair of small blocks either side of the bar
+  if rng:chance(0.7) then
+    bar:face("top"):stack { name = "dome", size = { 5, 4, 5 }, at = { bar_w / 2 - 4, 0 } }
+  end
+end
+
+-- The engine block across the stern, with a row of nozzles (their backs
+-- tagged engine) and often a second, smaller row.
+local function engines(ship, rng, d, body)
+  local stern = body[1]:face("back")
+  local bw, bh = d.width * rng:range(0.55, 0.8), d.height * rng:range(1.1, 1.6)
+  local block = stern:stack { name = "engines", size = { bw, bh, d.length * rng:range(0.08, 0.14) },
+                              at = { 0, bh / 2 - d.height / 2 } }
+  block:face("right"):tag("quiet")
+  local n = rng:pick { 3, 3, 4, 5, 5, 7 }
+  block:face("back"):inset { 2, 2 }:array(n, function(slot)
+    local nozzle = slot:extrude(rng:range(4, 8), { name = "nozzle", inset = 1 })
+    nozzle:face("back"):tag("engine")
+    return nozzle
+  end, { along = "x", gap = 2 })
+end
+
+-- A keel under the hull: quiet plating the busy decks stand out against.
+local function keel(ship, rng, d)
+  local kl = d.length * rng:range(0.4, 0.7)
+  local kh = d.height * rng:range(0.25, 0.5)
+  ship:box { name = "keel", size = { d.width * rng:range(0.15, 0.3), kh, kl },
+             at = { 0, -kh / 2, -d.length / 2 + kl / 2 + d.length * 0.05 }, tags = { "quiet" } }
+end
+
+return function(seed, rng)
+  local ship = hull.new()
+  local length = rng:range(220, 320)
+  local d = { length = length, width = length * rng:range(0.34, 0.5), height = length * rng:range(0.05, 0.08),
+              steps = rng:int(5, 9) }
+  local body, deck = hull_body(ship, rng, d)
+  superstructure(ship, rng, d, deck)
+  engines(ship, rng, d, body)
+  if rng:chance(0.6) then keel(ship, rng, d) end
+  return ship:frame()
+end

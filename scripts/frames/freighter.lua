@@ -1,0 +1,72 @@
+-- description: a freighter: a long spine carrying cargo pods, a command module forward and engines aft
+-- proportions: x/z 0.11-0.30 y/z 0.06-0.24
+--
+-- The long axis is z, the nose towards +z (see destroyer.lua).
+local hull = require "nurnie.hull"
+
+-- The spine: a long girder of square section.
+local function spine(ship, rng, d)
+  local s = ship:box { name = "spine", size = { d.spine, d.spine, d.length }, at = { 0, 0, 0 } }
+  s:face("bottom"):tag("quiet")
+  return s
+end
+
+-- Cargo: rings of pods along the spine, each ring the same pods either side
+-- and often above and below; the containers' flanks are quiet.
+local function cargo(ship, rng, d, s)
+  local rings = rng:int(3, 7)
+  local pod_l = d.length * rng:range(0.45, 0.6) / rings
+  local pod_w, pod_h = d.spine * rng:range(1.2, 2.2), d.spine * rng:range(1.0, 2.0)
+  local above = rng:chance(0.6)
+  local gap = pod_l * rng:range(0.12, 0.3)
+  local z0 = -d.length * 0.3
+  for r = 1, rings do
+    local z = z0 + (r - 1) * (pod_l + gap)
+    local side = s:face("right"):stack { name = "pod", size = { pod_w, pod_h, pod_l }, at = { 0, z } }
+    side:face("right"):tag("quiet")
+    if rng:chance(0.5) then
+      side:face("right"):stack { name = "clamp", size = { 2, pod_h * 0.5, pod_l * 0.5 }, at = { 0, 0 } }
+    end
+    if above then
+      local top = s:face("top"):stack { name = "podtop", size = { d.spine * 0.9, pod_h * 0.8, pod_l }, at = { 0, z } }
+      top:tag("quiet")
+    end
+  end
+end
+
+-- The command module: a block on the nose, a bridge deck on top of it.
+local function command(ship, rng, d, s)
+  local cl = d.length * rng:range(0.1, 0.18)
+  local cw, ch = d.spine * rng:range(2, 3.2), d.spine * rng:range(1.5, 2.4)
+  local c = s:face("front"):stack { name = "command", size = { cw, ch, cl }, at = { 0, (ch - d.spine) / 2 } }
+  c:face("front"):tag("bridge")
+  local b = c:face("top"):stack { name = "bridge", size = { cw * rng:range(0.5, 0.8), ch * rng:range(0.3, 0.5), cl * rng:range(0.4, 0.7) },
+                                  at = { 0, cl * 0.1 } }
+  for _, f in ipairs { "front", "right", "left" } do b:face(f):tag("bridge") end
+end
+
+-- The drive section: a wide block on the stern and a row of nozzles.
+local function drive(ship, rng, d, s)
+  local ew, eh = d.spine * rng:range(2.5, 4), d.spine * rng:range(1.5, 2.5)
+  local e = s:face("back"):stack { name = "drive", size = { ew, eh, d.length * rng:range(0.08, 0.14) }, at = { 0, 0 } }
+  local n = rng:pick { 2, 3, 4 }
+  e:face("back"):inset { 1.5, 1.5 }:array(n, function(slot)
+    local nz = slot:extrude(rng:range(5, 10), { name = "nozzle", inset = 1 })
+    nz:face("back"):tag("engine")
+    return nz
+  end, { along = "x", gap = 2 })
+  if rng:chance(0.6) then
+    e:face("top"):stack { name = "radiator", size = { 2, eh * rng:range(0.6, 1.2), d.length * 0.06 }, at = { ew * 0.3, 0 } }
+  end
+end
+
+return function(seed, rng)
+  local ship = hull.new()
+  local length = rng:range(220, 340)
+  local d = { length = length, spine = length * rng:range(0.04, 0.06) }
+  local s = spine(ship, rng, d)
+  cargo(ship, rng, d, s)
+  command(ship, rng, d, s)
+  drive(ship, rng, d, s)
+  return ship:frame()
+end
