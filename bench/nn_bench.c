@@ -9,6 +9,7 @@
 
 #include "nn_chunks.h"
 #include "nn_frame.h"
+#include "nn_framescript.h"
 #include "nn_job.h"
 #include "nn_part.h"
 #include "nn_planar.h"
@@ -210,9 +211,52 @@ static void place_rows(nn_run_config *cfg, int quick)
     nn_kitbash_free(kb);
 }
 
+/* Building each generator's frame (the script in a fresh sandbox, the frame
+ * table checked and written as JSON text) over many seeds, beside the
+ * baseline of reading the same texts back as a frame file is read. */
+static void frame_script_rows(int quick)
+{
+    static const char *const gens[] = {"destroyer", "corvette", "freighter", "station", "fighter"};
+    char scripts[4096];
+    snprintf(scripts, sizeof scripts, "%s/scripts", NN_SOURCE_DIR);
+    int seeds = quick ? 5 : 50;
+    printf("\nframe scripts: building a generator's frame, %d seeds, 1 thread; baseline: parsing its text\n", seeds);
+    printf("%-24s %6s %10s %12s %12s %8s\n", "generator", "nodes", "seconds", "ms/frame", "parse ms", "ratio");
+    for (size_t g = 0; g < sizeof gens / sizeof gens[0]; g++) {
+        char path[4200];
+        snprintf(path, sizeof path, "%s/frames/%s.lua", scripts, gens[g]);
+        nn_framescript_opts o = {.scripts_dir = scripts};
+        double build = 0, parse = 0;
+        long nodes = 0;
+        for (int s = 1; s <= seeds; s++) {
+            nn_error err = {{0}};
+            char *json = NULL;
+            size_t len = 0;
+            double t0 = now();
+            if (nn_framescript_frame(path, (uint64_t)s, &o, &json, &len, &err) != 0) {
+                fprintf(stderr, "nn_bench: %s\n", err.msg);
+                return;
+            }
+            double t1 = now();
+            nn_frame *f = nn_frame_parse(json, len, path, &err);
+            parse += now() - t1;
+            build += t1 - t0;
+            nodes += f ? f->nnodes : 0;
+            nn_frame_free(f);
+            free(json);
+        }
+        printf("%-24s %6ld %10.3f %12.2f %12.2f %7.1fx\n", gens[g], nodes / seeds, build, 1e3 * build / seeds,
+               1e3 * parse / seeds, build / parse);
+    }
+}
+
 int main(int argc, char **argv)
 {
     int quick = argc > 1 && !strcmp(argv[1], "--quick");
+    if (argc > 1 && !strcmp(argv[1], "--frames")) { /* the frame scripts' rows alone */
+        frame_script_rows(0);
+        return 0;
+    }
     char style[4096], scripts[4096], rules[4096];
     snprintf(style, sizeof style, "%s/bench/layout.lua", NN_SOURCE_DIR);
     snprintf(scripts, sizeof scripts, "%s/scripts", NN_SOURCE_DIR);
@@ -225,5 +269,6 @@ int main(int argc, char **argv)
     layout_row(&cfg, "many nodes (pairs)", quick ? 40 : 400, 96);
     place_rows(&cfg, quick);
     pipes_rows(quick);
+    frame_script_rows(quick);
     return 0;
 }
