@@ -17,7 +17,7 @@ local function cargo(ship, rng, d, s)
   local rings = rng:int(3, 7)
   local pod_l = d.length * rng:range(0.45, 0.6) / rings
   local pod_w, pod_h = d.spine * rng:range(1.2, 2.2), d.spine * rng:range(1.0, 2.0)
-  local above = rng:chance(0.6)
+  local above, below = rng:chance(0.6), rng:chance(0.35)
   local gap = pod_l * rng:range(0.12, 0.3)
   local z0 = -d.length * 0.3
   for r = 1, rings do
@@ -30,6 +30,9 @@ local function cargo(ship, rng, d, s)
     if above then
       local top = s:face("top"):stack { name = "podtop", size = { d.spine * 0.9, pod_h * 0.8, pod_l }, at = { 0, z } }
       top:tag("quiet")
+    end
+    if below then
+      s:face("bottom"):stack { name = "podlow", size = { d.spine * 0.9, pod_h * 0.6, pod_l }, at = { 0, z } }
     end
   end
 end

@@ -261,6 +261,7 @@ int main(void)
     tcase_add_loop_test(tc, generator_seeds, 0, (int)(sizeof GENERATORS / sizeof GENERATORS[0]));
     suite_add_tcase(s, tc);
     TCase *bad = tcase_create("refused");
+    tcase_set_timeout(bad, 300); /* 10^7 nodes are made before they are refused */
     tcase_add_test(bad, bad_tables);
     tcase_add_test(bad, params_sorted);
     suite_add_tcase(s, bad);
