@@ -23,10 +23,11 @@ end
 -- A ring of boxes around a circle in the x-z plane, each overlapping the
 -- next; angles mirrored in pairs across x = 0.
 local function ring(ship, rng, r, h)
-  local n = rng:pick { 12, 16, 20, 24 }
-  -- a quarter longer than the chord, so that neighbours overlap
-  local seg = 2 * r * math.sin(math.pi / n) * rng:range(1.2, 1.4)
-  local width = math.max(seg, r * rng:range(0.12, 0.2))
+  -- as many boxes as a ring this thick needs for neighbours to overlap by a
+  -- quarter of the chord; an even count, so that two sit on the plane
+  local width = r * rng:range(0.1, 0.2)
+  local n = math.ceil(math.pi / math.asin(width / (2.5 * r)))
+  n = math.min(72, n + n % 2)
   for k = 0, n - 1 do
     local a = 2 * math.pi * k / n
     local x, z = r * math.sin(a), r * math.cos(a)
@@ -49,6 +50,18 @@ local function ring_station(ship, rng)
   ship:box { name = "spoke", size = { sw, sw, reach }, at = { 0, 0, hub_s / 2 + reach / 2 - 2 } }
   ship:box { name = "spoke", size = { sw, sw, reach }, at = { 0, 0, -hub_s / 2 - reach / 2 + 2 } }
   ship:box { name = "spoke", size = { reach, sw, sw }, at = { hub_s / 2 + reach / 2 - 2, 0, 0 } }
+  -- modules where the spokes meet the ring, and sometimes an inner ring above
+  if rng:chance(0.6) then
+    local m = r * rng:range(0.18, 0.28)
+    local mh = h * rng:range(1.3, 2)
+    for _, at in ipairs { { 0, 0, r }, { 0, 0, -r }, { r, 0, 0 } } do
+      ship:box { name = "module", size = { m, mh, m }, at = at }
+    end
+  end
+  if rng:chance(0.35) then
+    local inner = ship:box { name = "collar", size = { hub_s * 1.6, h * 0.6, hub_s * 1.6 }, at = { 0, h * 0.5, 0 } }
+    inner:face("top"):tag("quiet")
+  end
   local tower = hub:face("top"):stack { name = "tower", size = { hub_s * 0.45, r * rng:range(0.25, 0.6), hub_s * 0.45 },
                                         at = { 0, 0 } }
   control(tower, rng, hub_s * rng:range(0.7, 1.0))

@@ -240,10 +240,16 @@ function Face:stack(opts)
   return b
 end
 
--- A box over the face (inset by opts.inset), depth outwards.
+-- A box over the face (inset by opts.inset, at most a quarter of each side,
+-- so that a slot too small for the inset still gets its part), depth outwards.
 function Face:extrude(depth, opts)
   opts = opts or {}
-  local f = opts.inset and self:inset(opts.inset) or self
+  if type(depth) ~= "number" or not (depth > 0) then fail(2, "extrude: depth must be a positive number") end
+  local f = self
+  if opts.inset then
+    local a, b = self:extent()
+    f = self:inset { math.min(opts.inset, a / 4), math.min(opts.inset, b / 4) }
+  end
   local min, max = { f.min[1], f.min[2], f.min[3] }, { f.max[1], f.max[2], f.max[3] }
   if self.sign > 0 then max[self.axis] = max[self.axis] + depth else min[self.axis] = min[self.axis] - depth end
   local b = self.box.ship:add(min, max, opts, 2)
