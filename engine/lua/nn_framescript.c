@@ -88,12 +88,21 @@ static void put_string(text *t, const char *s, size_t n)
 
 /* ---- checking the frame table --------------------------------------------- */
 
-/* Raised while a node is read: the node's index (1-based, as the script
- * wrote it) and name, as nn_frame's messages name a node. */
+/* Raised while a node is read: the node as the script wrote it, nodes[i]
+ * (1-based) and its name, then the field. */
 static int node_error(lua_State *L, int i, const char *name, const char *field, const char *what)
 {
-    if (name) return luaL_error(L, "node %d '%s': %s: %s", i, name, field, what);
-    return luaL_error(L, "node %d: %s: %s", i, field, what);
+    if (name) return luaL_error(L, "nodes[%d] '%s': %s: %s", i, name, field, what);
+    return luaL_error(L, "nodes[%d]: %s: %s", i, field, what);
+}
+
+/* t[key] of the table at idx without metamethods: a script's __index runs
+ * no code here. Pushes the value; returns its type. */
+static int rawfield(lua_State *L, int idx, const char *key)
+{
+    idx = lua_absindex(L, idx);
+    lua_pushstring(L, key);
+    return lua_rawget(L, idx);
 }
 
 /* The smallest key of the table at idx not in `known` (NULL-terminated), or
@@ -191,7 +200,7 @@ static void put_table(lua_State *L, text *t, int i, const char *name, int depth)
         if (k) put(t, ", ", 2);
         put_string(t, keys[k], strlen(keys[k]));
         put(t, ": ", 2);
-        lua_getfield(L, idx, keys[k]);
+        rawfield(L, idx, keys[k]);
         put_value(L, t, i, name, depth + 1);
         lua_pop(L, 1);
     }
@@ -202,6 +211,9 @@ static void put_table(lua_State *L, text *t, int i, const char *name, int depth)
 static void put_value(lua_State *L, text *t, int i, const char *name, int depth)
 {
     size_t n;
+    /* Every value writes a byte or more: the text's cap bounds the walk,
+     * however often one table is shared. */
+    if (t->full) luaL_error(L, "the frame's text is more than the limit of %d MiB", (int)(NN_FRAMESCRIPT_MAX_TEXT >> 20));
     switch (lua_type(L, -1)) {
     case LUA_TBOOLEAN: puts_(t, lua_toboolean(L, -1) ? "true" : "false"); return;
     case LUA_TNUMBER: {
@@ -247,15 +259,15 @@ static const char *const FRAME_KEYS[] = {"nurnie_frame", "symmetry", "nodes", NU
 static void put_node(lua_State *L, text *t, int i)
 {
     char key[80];
-    if (!lua_istable(L, -1)) luaL_error(L, "node %d: must be a table, got %s", i, luaL_typename(L, -1));
+    if (!lua_istable(L, -1)) luaL_error(L, "nodes[%d]: must be a table, got %s", i, luaL_typename(L, -1));
     size_t n;
-    const char *name = lua_getfield(L, -1, "name") == LUA_TSTRING ? lua_tolstring(L, -1, &n) : NULL;
+    const char *name = rawfield(L, -1, "name") == LUA_TSTRING ? lua_tolstring(L, -1, &n) : NULL;
     lua_pop(L, 1); /* the node table holds the string */
     if (!name) node_error(L, i, NULL, "name", "must be a string");
     const char *bad = valid_name(name, n);
     if (bad) node_error(L, i, NULL, "name", bad);
     const char *unknown = unknown_key(L, -1, NODE_KEYS, key, sizeof key);
-    if (unknown) luaL_error(L, "node %d '%s': unknown key '%s'", i, name, unknown);
+    if (unknown) luaL_error(L, "nodes[%d] '%s': unknown key '%s'", i, name, unknown);
     puts_(t, i > 1 ? ",\n    {\"name\": " : "\n    {\"name\": ");
     put_string(t, name, n);
     static const struct {
@@ -263,18 +275,18 @@ static void put_node(lua_State *L, text *t, int i)
         int count;
     } vectors[] = {{"origin", 3}, {"u", 3}, {"v", 3}, {"size", 2}};
     for (int k = 0; k < 4; k++) {
-        lua_getfield(L, -1, vectors[k].key);
+        rawfield(L, -1, vectors[k].key);
         put(t, ", \"", 3), puts_(t, vectors[k].key), put(t, "\": ", 3);
         put_vector(L, t, i, name, vectors[k].key, vectors[k].count);
         lua_pop(L, 1);
     }
-    if (lua_getfield(L, -1, "params") != LUA_TNIL) {
+    if (rawfield(L, -1, "params") != LUA_TNIL) {
         if (!lua_istable(L, -1)) node_error(L, i, name, "params", "must be a table");
         puts_(t, ", \"params\": ");
         put_value(L, t, i, name, 0);
     }
     lua_pop(L, 1);
-    if (lua_getfield(L, -1, "tags") != LUA_TNIL) {
+    if (rawfield(L, -1, "tags") != LUA_TNIL) {
         puts_(t, ", \"tags\": ");
         put_tags(L, t, i, name);
     }
@@ -292,18 +304,18 @@ static void put_frame(lua_State *L, script_args *a)
                    luaL_typename(L, -1));
     const char *unknown = unknown_key(L, -1, FRAME_KEYS, key, sizeof key);
     if (unknown) luaL_error(L, "unknown key '%s' in the frame table", unknown);
-    if (lua_getfield(L, -1, "nurnie_frame") != LUA_TNIL && !(lua_isinteger(L, -1) && lua_tointeger(L, -1) == 1))
+    if (rawfield(L, -1, "nurnie_frame") != LUA_TNIL && !(lua_isinteger(L, -1) && lua_tointeger(L, -1) == 1))
         luaL_error(L, "nurnie_frame: a frame script makes version 1 frames");
     lua_pop(L, 1);
     const char *sym = "none";
-    if (lua_getfield(L, -1, "symmetry") != LUA_TNIL) {
+    if (rawfield(L, -1, "symmetry") != LUA_TNIL) {
         sym = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "?";
         if (strcmp(sym, "x") && strcmp(sym, "y") && strcmp(sym, "z") && strcmp(sym, "none"))
             luaL_error(L, "symmetry: must be \"x\", \"y\", \"z\" or \"none\"");
     }
     lua_pushstring(L, sym);
     lua_replace(L, -2); /* kept on the stack while it is written */
-    if (lua_getfield(L, -2, "nodes") != LUA_TTABLE) luaL_error(L, "nodes: must be a list of nodes");
+    if (rawfield(L, -2, "nodes") != LUA_TTABLE) luaL_error(L, "nodes: must be a list of nodes");
     lua_Unsigned n = lua_rawlen(L, -1);
     /* Counted before a single node is read: a list of 10^7 is refused here. */
     if (n > MAX_NODES) luaL_error(L, "nodes: %I nodes is more than the limit of %d", (lua_Integer)n, MAX_NODES);

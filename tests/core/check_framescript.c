@@ -210,13 +210,13 @@ START_TEST(bad_tables)
     refused("return { nodes = {} }", "no nodes");
     refused("return { nodes = { " NODE " }, colour = 1 }", "unknown key 'colour'");
     refused("return { symmetry = 'w', nodes = { " NODE " } }", "symmetry");
-    refused("return { nodes = { 5 } }", "node 1: must be a table");
+    refused("return { nodes = { 5 } }", "nodes[1]: must be a table");
     refused("return { nodes = { { name = 'a b', origin = {0,0,0}, u = {1,0,0}, v = {0,1,0}, size = {1,1} } } }",
-            "node 1: name");
+            "nodes[1]: name");
     refused("return { nodes = { { name = 'a', origin = {0,0}, u = {1,0,0}, v = {0,1,0}, size = {1,1} } } }",
-            "node 1 'a': origin: must be a list of 3 numbers");
+            "nodes[1] 'a': origin: must be a list of 3 numbers");
     refused("return { nodes = { { name = 'a', origin = {0,0,0}, u = {1,0,0}, v = {0,1,0}, size = {1e12,1} } } }",
-            "node 1 'a': size: 1e+12 is beyond the limit of 1e+06");
+            "nodes[1] 'a': size: 1e+12 is beyond the limit of 1e+06");
     refused("return { nodes = { { name = 'a', origin = {0,0/0,0}, u = {1,0,0}, v = {0,1,0}, size = {1,1} } } }",
             "origin");
     refused("return { nodes = { { name = 'a', origin = {0,0,0}, u = {1,0,0}, v = {0,1,0}, size = {1,1}, tags = {1} } } }",
