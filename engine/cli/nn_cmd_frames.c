@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "nn_file.h"
 #include "nn_framesrc.h"
@@ -115,16 +116,24 @@ static int parse_frame(int argc, char **argv, frame_args *a)
     return 0;
 }
 
+/* 0 written; 2 the output cannot be made there (bad input, as for a run's
+ * outputs); 1 it failed on the way. */
 static int write_text(const char *path, const char *text, size_t len, nn_error *err)
 {
     if (!path) {
         fwrite(text, 1, len, stdout);
-        return fflush(stdout) == 0 ? 0 : nn_error_set(err, "cannot write the standard output");
+        return fflush(stdout) == 0 ? 0 : (nn_error_set(err, "cannot write the standard output"), EXIT_INTERNAL);
     }
     nn_file *f = nn_file_open(path, err);
-    if (!f) return -1;
+    if (!f) return EXIT_BAD_INPUT;
     nn_file_put(f, text, len);
-    return nn_file_commit(f, err);
+    return nn_file_commit(f, err) ? EXIT_INTERNAL : 0;
+}
+
+static int same_file(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
 int nn_cmd_frame(int argc, char **argv)
@@ -142,6 +151,8 @@ int nn_cmd_frame(int argc, char **argv)
         return fprintf(stderr, "nurnie: %s: not a frame script (FRAME.lua) or a generator (see nurnie frames)\n",
                        a.frame),
                EXIT_BAD_INPUT;
+    if (a.output && same_file(a.output, path))
+        return fprintf(stderr, "nurnie: %s: refusing to overwrite an input file\n", a.output), EXIT_BAD_INPUT;
     nn_error err = {{0}};
     char *text = NULL;
     size_t len = 0;
@@ -150,7 +161,7 @@ int nn_cmd_frame(int argc, char **argv)
     nn_frame *f = rc ? NULL : nn_frame_parse(text, len, path, &err);
     if (!rc && !f) rc = EXIT_BAD_INPUT;
     nn_frame_free(f);
-    if (!rc && write_text(a.output, text, len, &err) != 0) rc = EXIT_INTERNAL;
+    if (!rc) rc = write_text(a.output, text, len, &err);
     if (rc) fprintf(stderr, "nurnie: %s\n", err.msg);
     free(text);
     return rc;

@@ -58,6 +58,15 @@ expect_exit 2 "unknown generator" -- "$NURNIE" run plates nosuchship -o "$WORK/x
 expect_exit 2 "frame of a json" -- "$NURNIE" frame "$FRAMES/plate.json" &&
   stderr_has "not a frame script" "frame of a json" && pass "nurnie frame wants a script or a generator"
 
+cp "$NN_SRC/scripts/frames/fighter.lua" "$WORK/own.lua"
+cp "$WORK/own.lua" "$WORK/own.orig"
+expect_exit 2 "-o onto the script" -- "$NURNIE" frame "$WORK/own.lua" -o "$WORK/own.lua" &&
+  stderr_has "refusing to overwrite an input file" "-o onto the script" &&
+  { cmp -s "$WORK/own.lua" "$WORK/own.orig" && pass "nurnie frame will not write over its script" ||
+      fail "the script was overwritten"; }
+expect_exit 2 "-o in no folder" -- "$NURNIE" frame fighter -o "$WORK/none/x.json" &&
+  one_line "-o in no folder" && pass "an output in a missing folder: exit 2"
+
 # ---- hostile scripts ----------------------------------------------------------
 printf 'an earlier frame\n' > "$WORK/keep.json"
 cp "$WORK/keep.json" "$WORK/keep.orig"
