@@ -23,7 +23,12 @@ local function hull_body(ship, rng, d)
     body = ship:wedge { name = "hull", size = { d.width, d.height, d.length }, at = { 0, d.height / 2, 0 },
                         scale = { kind == "blunt" and rng:range(0.3, 0.5) or rng:range(0.1, 0.18), 1 }, steps = d.steps }
   end
-  for _, seg in ipairs(body) do seg:face("bottom"):tag("quiet") end
+  -- calm flanks on some ships, so that the busy decks above them read
+  local calm = rng:chance(0.5)
+  for _, seg in ipairs(body) do
+    seg:face("bottom"):tag("quiet")
+    if calm then seg:face("right"):tag("quiet") end
+  end
   return body
 end
 
