@@ -2,6 +2,7 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/stat.h>
 
 #include "nn_framescript.h"
@@ -25,8 +26,17 @@ int nn_framesrc_text(const nn_framesrc *s, uint64_t seed, char **text, size_t *l
     return nn_framescript_frame(s->path, seed, &o, text, len, err);
 }
 
+/* A bare word that names no file was meant as a generator. */
+static int unknown_generator(const char *path)
+{
+    struct stat st;
+    return !strpbrk(path, "/.") && stat(path, &st) != 0;
+}
+
 nn_frame *nn_framesrc_load(const nn_framesrc *s, uint64_t seed, nn_error *err)
 {
+    if (unknown_generator(s->path))
+        return nn_error_set(err, "%s: no such frame file or generator (see nurnie frames)", s->path), NULL;
     if (!nn_framesrc_is_script(s)) return nn_frame_load_tiled(s->path, s->tile, err);
     char *text;
     size_t len;

@@ -54,7 +54,8 @@ expect_image "$WORK/s12.png" 664x280 "sheet of a generator" &&
       pass "--seeds --sheet with a generator ($(cat "$WORK/image"))"; }
 
 expect_exit 2 "unknown generator" -- "$NURNIE" run plates nosuchship -o "$WORK/x.obj" &&
-  one_line "unknown generator" && pass "an unknown generator is a missing frame file: $(cat "$WORK/err")"
+  one_line "unknown generator" && stderr_has "no such frame file or generator (see nurnie frames)" "unknown generator" &&
+  pass "an unknown generator: $(cat "$WORK/err")"
 expect_exit 2 "frame of a json" -- "$NURNIE" frame "$FRAMES/plate.json" &&
   stderr_has "not a frame script" "frame of a json" && pass "nurnie frame wants a script or a generator"
 
