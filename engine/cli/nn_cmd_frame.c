@@ -4,24 +4,34 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <stddef.h>
 #include <string.h>
+#include <limits.h>
+#include <sys/stat.h>
 
 #include "nn_file.h"
-#include "nn_node_tiles.h"
+#include "nn_framesrc.h"
+#include "nn_paths.h"
 
 enum { EXIT_BAD_INPUT = 2, EXIT_INTERNAL = 1 };
 
 static const char FRAME_USAGE[] =
-    "usage: nurnie frame HULL.obj|HULL.glb|HULL.ply -o FRAME.json [--angle DEG]\n"
-    "                    [--symmetry auto|x|y|z|none] [--scale S]\n"
-    "Makes a hull mesh into a frame (docs/frames.md, version 2): its flat regions become\n"
-    "nodes, outlined where they are not rectangles; curved and small parts are kept as\n"
-    "the plain surface. `nurnie run STYLE HULL.obj` does the same in memory.\n"
-    "  -o, --output FRAME.json  where to write the frame\n"
-    "  --angle DEG              faces within DEG degrees are one flat region (default 1)\n"
-    "  --symmetry WHICH         the mirror plane through the bounding box's centre: auto\n"
-    "                           (the default: x, y or z when the mesh matches), or none\n"
-    "  --scale S                every coordinate multiplied by S first (default 1)\n";
+    "usage: nurnie frame FRAME.lua|GENERATOR|HULL.obj [-o OUT.json] [--seed N]\n"
+    "                    [--angle DEG] [--symmetry auto|x|y|z|none] [--scale S]\n"
+    "                    [--max-steps N] [--max-memory MB] [--max-seconds N]\n"
+    "Writes the frame a frame script or a built-in generator (see nurnie frames) builds\n"
+    "for the seed (default 1), or the frame a hull mesh (.obj, .glb, .ply) makes, as a\n"
+    "frame file: to OUT.json, or to the standard output. `nurnie run STYLE FRAME` runs\n"
+    "the same frame in memory.\n"
+    "  -o, --output OUT.json  where to write the frame (default: the standard output)\n"
+    "  --seed N               the seed a frame script builds for (default 1)\n"
+    "  --angle DEG            a mesh's faces within DEG degrees are one flat region\n"
+    "                         (default 1)\n"
+    "  --symmetry WHICH       a mesh's mirror plane through its bounding box's centre:\n"
+    "                         auto (the default: x, y or z when the mesh matches), or none\n"
+    "  --scale S              a mesh's coordinates multiplied by S first (default 1)\n"
+    "  --max-steps, --max-memory, --max-seconds   a script's limits, as a style's\n"
+    "                         (see nurnie --help)\n";
 
 static const char *value_of(int argc, char **argv, int *i, const char *name)
 {
@@ -67,57 +77,120 @@ int nn_hull_flag(int argc, char **argv, int *i, nn_hull_opts *o, int *matched)
     return 0;
 }
 
-nn_frame *nn_cli_frame_load(const char *path, double tile, const nn_hull_opts *opts, nn_error *err)
+static int parse_count(const char *flag, const char *v, unsigned long long hi, unsigned long long *out)
 {
-    if (!nn_hull_is_mesh(path)) return nn_frame_load_tiled(path, tile, err);
-    char *json = NULL;
-    size_t len = 0;
-    if (nn_hull_frame(path, opts, &json, &len, err)) return NULL;
-    nn_frame *f = nn_frame_parse_tiled(json, len, path, tile, err);
-    free(json);
-    return f;
+    char *end;
+    errno = 0;
+    unsigned long long x = *v ? strtoull(v, &end, 10) : 0;
+    if (!*v || *end || *v == '-' || errno || x > hi) {
+        fprintf(stderr, "nurnie: %s: '%s' is not an integer from 0 to %llu (see nurnie frame --help)\n", flag, v, hi);
+        return EXIT_BAD_INPUT;
+    }
+    *out = x;
+    return 0;
+}
+
+typedef struct frame_args {
+    const char *frame, *output;
+    unsigned long long seed, max_steps, max_memory_mb, max_seconds;
+    nn_hull_opts hull;
+} frame_args;
+
+static int parse_args(int argc, char **argv, frame_args *a)
+{
+    *a = (frame_args){.seed = 1};
+    for (int i = 2; i < argc; i++) {
+        const char *arg = argv[i], *v;
+        if (!strcmp(arg, "-h") || !strcmp(arg, "--help")) return fputs(FRAME_USAGE, stdout), -1;
+        if ((v = value_of(argc, argv, &i, "-o")) || (v = value_of(argc, argv, &i, "--output"))) {
+            if (!*v) return fprintf(stderr, "nurnie: -o needs a file name (see nurnie frame --help)\n"), EXIT_BAD_INPUT;
+            a->output = v;
+            continue;
+        }
+        static const struct {
+            const char *flag;
+            size_t at;
+            unsigned long long hi;
+        } counts[] = {
+            {"--seed", offsetof(frame_args, seed), ~0ULL},
+            {"--max-steps", offsetof(frame_args, max_steps), ~0ULL},
+            {"--max-memory", offsetof(frame_args, max_memory_mb), 1u << 20},
+            {"--max-seconds", offsetof(frame_args, max_seconds), 1000000},
+        };
+        int matched = 0;
+        for (size_t k = 0; k < sizeof counts / sizeof counts[0] && !matched; k++) {
+            if (!(v = value_of(argc, argv, &i, counts[k].flag))) continue;
+            matched = 1;
+            int rc = parse_count(counts[k].flag, v, counts[k].hi, (unsigned long long *)((char *)a + counts[k].at));
+            if (rc) return rc;
+        }
+        if (matched) continue;
+        if (arg[0] == '-' && arg[1]) {
+            int rc = nn_hull_flag(argc, argv, &i, &a->hull, &matched);
+            if (rc) return rc;
+            if (!matched)
+                return fprintf(stderr, "nurnie: unknown option '%s' (see nurnie frame --help)\n", arg), EXIT_BAD_INPUT;
+            continue;
+        }
+        if (a->frame)
+            return fprintf(stderr, "nurnie: unexpected argument '%s' (see nurnie frame --help)\n", arg), EXIT_BAD_INPUT;
+        a->frame = arg;
+    }
+    if (!a->frame)
+        return fprintf(stderr, "nurnie: frame needs a FRAME.lua, a GENERATOR (see nurnie frames) or a HULL mesh\n"),
+               EXIT_BAD_INPUT;
+    return 0;
+}
+
+static int same_file(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+/* 0 written; 2 the output cannot be made there (bad input, as for a run's
+ * outputs); 1 it failed on the way. */
+static int write_text(const char *path, const char *text, size_t len, nn_error *err)
+{
+    if (!path) {
+        fwrite(text, 1, len, stdout);
+        return fflush(stdout) == 0 ? 0 : (nn_error_set(err, "cannot write the standard output"), EXIT_INTERNAL);
+    }
+    nn_file *f = nn_file_open(path, err);
+    if (!f) return EXIT_BAD_INPUT;
+    nn_file_put(f, text, len);
+    return nn_file_commit(f, err) ? EXIT_INTERNAL : 0;
 }
 
 int nn_cmd_frame(int argc, char **argv)
 {
-    nn_hull_opts o = {0};
-    const char *in = NULL, *out = NULL;
-    for (int i = 2; i < argc; i++) {
-        const char *arg = argv[i], *v;
-        int matched = 0;
-        if (!strcmp(arg, "-h") || !strcmp(arg, "--help")) {
-            fputs(FRAME_USAGE, stdout);
-            return 0;
-        }
-        if ((v = value_of(argc, argv, &i, "-o")) || (v = value_of(argc, argv, &i, "--output"))) {
-            if (!*v) return fprintf(stderr, "nurnie: -o needs a file name (see nurnie frame --help)\n"), EXIT_BAD_INPUT;
-            out = v;
-            continue;
-        }
-        if (arg[0] == '-' && arg[1]) {
-            int rc = nn_hull_flag(argc, argv, &i, &o, &matched);
-            if (rc) return rc;
-            if (!matched) return fprintf(stderr, "nurnie: unknown option '%s' (see nurnie frame --help)\n", arg), EXIT_BAD_INPUT;
-            continue;
-        }
-        if (in) return fprintf(stderr, "nurnie: unexpected argument '%s' (see nurnie frame --help)\n", arg), EXIT_BAD_INPUT;
-        in = arg;
-    }
-    if (!in || !out) return fprintf(stderr, "nurnie: frame needs a HULL mesh and -o FRAME.json (see nurnie frame --help)\n"), EXIT_BAD_INPUT;
-    if (!nn_hull_is_mesh(in))
-        return fprintf(stderr, "nurnie: %s: not a hull mesh (.obj, .glb or .ply)\n", in), EXIT_BAD_INPUT;
+    frame_args a;
+    int rc = parse_args(argc, argv, &a);
+    if (rc) return rc < 0 ? 0 : rc;
+    char data[PATH_MAX], scripts[PATH_MAX + 16], path[PATH_MAX];
+    if (nn_find_data_dir(data, sizeof data) != 0)
+        return fprintf(stderr, "nurnie: cannot find the engine's scripts (set NURNIE_HOME)\n"), EXIT_INTERNAL;
+    snprintf(scripts, sizeof scripts, "%s/scripts", data);
+    nn_framesrc_resolve(data, a.frame, path, sizeof path);
+    nn_framesrc src = {.path = path, .scripts_dir = scripts, .max_steps = a.max_steps,
+                       .max_memory = (size_t)a.max_memory_mb << 20, .max_seconds = (double)a.max_seconds,
+                       .hull = a.hull};
+    if (!strcmp(nn_framesrc_kind(&src), "frame file"))
+        return fprintf(stderr, "nurnie: %s: not a frame script (FRAME.lua), a generator (see nurnie frames) or a "
+                               "hull mesh (.obj, .glb, .ply)\n", a.frame),
+               EXIT_BAD_INPUT;
+    if (a.output && same_file(a.output, path))
+        return fprintf(stderr, "nurnie: %s: refusing to overwrite an input file\n", a.output), EXIT_BAD_INPUT;
     nn_error err = {{0}};
-    char *json = NULL;
+    char *text = NULL;
     size_t len = 0;
-    if (nn_hull_frame(in, &o, &json, &len, &err)) return fprintf(stderr, "nurnie: %s\n", err.msg), EXIT_BAD_INPUT;
-    nn_file *file = nn_file_open(out, &err);
-    int rc = 0;
-    if (!file) rc = EXIT_BAD_INPUT;
-    else {
-        nn_file_put(file, json, len);
-        if (nn_file_commit(file, &err)) rc = EXIT_BAD_INPUT;
-    }
-    free(json);
-    if (rc) return fprintf(stderr, "nurnie: %s\n", err.msg), rc;
-    return 0;
+    rc = nn_framesrc_text(&src, a.seed, &text, &len, &err);
+    /* What is written must read back as a frame: the same check as a run's. */
+    nn_frame *f = rc ? NULL : nn_frame_parse(text, len, path, &err);
+    if (!rc && !f) rc = EXIT_BAD_INPUT;
+    nn_frame_free(f);
+    if (!rc) rc = write_text(a.output, text, len, &err);
+    if (rc) fprintf(stderr, "nurnie: %s\n", err.msg);
+    free(text);
+    return rc;
 }

@@ -13,9 +13,11 @@
 #include "nn_bake.h"
 #include "nn_cmd_check.h"
 #include "nn_cmd_frame.h"
+#include "nn_cmd_frames.h"
 #include "nn_cmd_packs.h"
 #include "nn_cmd_styles.h"
 #include "nn_frame.h"
+#include "nn_framesrc.h"
 #include "nn_job.h"
 #include "nn_layout.h"
 #include "nn_out.h"
@@ -45,8 +47,10 @@ enum { EXIT_BAD_INPUT = 2, EXIT_INTERNAL = 1 };
 
 static const char USAGE[] =
     "usage: nurnie run STYLE FRAME.json [options]   grow detail on a frame, write a mesh\n"
-    "       nurnie frame HULL.obj -o FRAME.json [--angle DEG] [--symmetry auto|x|y|z|none]\n"
-    "                    [--scale S]              make a hull mesh (.obj, .glb, .ply) a frame\n"
+    "       nurnie frame FRAME.lua|GENERATOR|HULL.obj [--seed N] [-o OUT.json]\n"
+    "                    [--angle DEG] [--symmetry auto|x|y|z|none] [--scale S]\n"
+    "                                              write the frame a script or a hull mesh makes\n"
+    "       nurnie frames                          list the built-in frame generators\n"
     "       nurnie test SCRIPT.lua ...             run Lua test scripts in the sandbox\n"
     "       nurnie render MESH.obj -o OUT.png [--size WxH] [--view iso|top|front|side|closeup]\n"
     "                     [--samples N]          an ambient-occlusion preview of a mesh\n"
@@ -60,9 +64,11 @@ static const char USAGE[] =
     "\n"
     "STYLE is a style file (path/to/style.lua), the name of a built-in style (imperial,\n"
     "plates, ...) or of a style a pack provides (PACK.STYLE, or STYLE when no other has\n"
-    "the name; see nurnie styles). FRAME.json is a frame file (see docs/frames.md), or a\n"
-    "hull mesh (.obj, .glb, .ply) made into a frame as nurnie frame does, with its\n"
-    "--angle, --symmetry and --scale.\n"
+    "the name; see nurnie styles). FRAME.json is a frame file (see docs/frames.md); FRAME\n"
+    "may also be a hull mesh (.obj, .glb, .ply) made into a frame as nurnie frame does,\n"
+    "with its --angle, --symmetry and --scale (docs/hulls.md); a frame script, FRAME.lua,\n"
+    "or the name of a built-in generator (destroyer, ...; see nurnie frames), which build\n"
+    "a new frame from each seed (docs/frame-scripts.md).\n"
     "\n"
     "options of run:\n"
     "  -o, --output OUT       where to write, in the format of OUT's extension (default:\n"
@@ -330,6 +336,7 @@ static void default_output(const char *frame, const char *ext, char *out, size_t
     base = base ? base + 1 : frame;
     size_t len = strlen(base);
     if (ends_with(base, ".json")) len -= 5;
+    else if (ends_with(base, ".lua")) len -= 4;
     snprintf(out, n, "%.*s%s", (int)len, base, ext);
 }
 
@@ -450,6 +457,17 @@ static void fill_config(nn_run_config *cfg, const options *o, const char *style,
     cfg->max_triangles = (long long)o->max_triangles;
 }
 
+/* The frame: a file, a hull mesh made into one with the run's --angle,
+ * --symmetry and --scale, or a frame script run under the run's limits. */
+static nn_framesrc frame_source(const options *o, const nn_run_config *cfg)
+{
+    return (nn_framesrc){.path = o->frame, .scripts_dir = cfg->scripts_dir, .max_steps = cfg->max_steps,
+                         .max_memory = cfg->max_memory, .max_seconds = cfg->max_seconds, .tile = (double)o->tile,
+                         .hull = o->hull};
+}
+
+static nn_frame *frame_of_seed(void *src, uint64_t seed, nn_error *err) { return nn_framesrc_load(src, seed, err); }
+
 /* The layouts of the nodes that have one, in frame order. */
 static int write_layouts(const options *o, const nn_frame *f, nn_layout **layouts, nn_error *err)
 {
@@ -532,7 +550,8 @@ static int preview(const options *o, const char *output)
 static int generate(const options *o, const nn_run_config *cfg, const char *output)
 {
     nn_error err = {{0}};
-    nn_frame *f = nn_cli_frame_load(o->frame, (double)o->tile, &o->hull, &err);
+    nn_framesrc src = frame_source(o, cfg);
+    nn_frame *f = nn_framesrc_load(&src, cfg->seed, &err);
     if (!f) {
         fprintf(stderr, "nurnie: %s\n", err.msg);
         return EXIT_BAD_INPUT;
@@ -553,14 +572,18 @@ static int contact_sheet(const options *o, const nn_run_config *cfg)
     nn_error err = {{0}};
     int n = nn_sheet_parse_seeds(o->seeds ? o->seeds : "1-16", seeds, &err);
     if (n < 0) return fprintf(stderr, "nurnie: %s (see nurnie --help)\n", err.msg), EXIT_BAD_INPUT;
-    nn_frame *f = nn_cli_frame_load(o->frame, (double)o->tile, &o->hull, &err);
-    if (!f) return fprintf(stderr, "nurnie: %s\n", err.msg), EXIT_BAD_INPUT;
+    nn_framesrc src = frame_source(o, cfg);
+    int scripted = nn_framesrc_is_script(&src); /* then each seed builds its own frame */
+    nn_frame *f = scripted ? NULL : nn_framesrc_load(&src, cfg->seed, &err);
+    if (!f && !scripted) return fprintf(stderr, "nurnie: %s\n", err.msg), EXIT_BAD_INPUT;
     nn_sheet_opts so = {.threads = o->threads ? (int)o->threads : nn_pool_cores(),
                         .quiet = o->quiet,
                         .thumb_w = 320,
                         .thumb_h = 240,
                         .samples = 8,
-                        .report = report};
+                        .report = report,
+                        .frame_for = scripted ? frame_of_seed : NULL,
+                        .frame_ctx = &src};
     int rc = nn_sheet_run(cfg, f, seeds, n, o->sheet, &so);
     nn_frame_free(f);
     if (rc == 0 && !o->quiet) fprintf(stderr, "nurnie: wrote %s: %d seeds\n", o->sheet, n);
@@ -680,8 +703,11 @@ static int cmd_run(int argc, char **argv)
 {
     options o;
     char data[PATH_MAX], style[PATH_MAX], output[PATH_MAX], scripts[PATH_MAX + 16], rules[PATH_MAX + 16];
+    char frame[PATH_MAX];
     int rc = parse_run(argc, argv, &o);
     if (rc || (rc = find_data(data, sizeof data))) return rc;
+    nn_framesrc_resolve(data, o.frame, frame, sizeof frame); /* a generator's name: its script */
+    o.frame = frame;
     snprintf(scripts, sizeof scripts, "%s/scripts", data);
     snprintf(rules, sizeof rules, "%s/rules", data);
     char path_copy[4096];
@@ -771,12 +797,13 @@ int main(int argc, char **argv)
         return 0;
     }
     if (!strcmp(cmd, "run")) return cmd_run(argc, argv);
-    if (!strcmp(cmd, "frame")) return nn_cmd_frame(argc, argv);
     if (!strcmp(cmd, "test")) return cmd_test(argc, argv);
     if (!strcmp(cmd, "bake")) return cmd_bake(argc, argv);
     if (!strcmp(cmd, "render")) return nn_cmd_render(argc, argv);
     if (!strcmp(cmd, "styles")) return nn_cmd_styles(argc, argv);
     if (!strcmp(cmd, "packs")) return nn_cmd_packs(argc, argv);
     if (!strcmp(cmd, "check")) return nn_cmd_check(argc, argv);
+    if (!strcmp(cmd, "frame")) return nn_cmd_frame(argc, argv);
+    if (!strcmp(cmd, "frames")) return nn_cmd_frames(argc, argv);
     return usage_error("unknown command '%s'", cmd);
 }

@@ -50,7 +50,7 @@ expect_exit 2 "a bad mesh" -- "$NURNIE" frame "$WORK/bad.obj" -o "$WORK/keep.jso
 expect_exit 2 "an empty ply" -- "$NURNIE" frame "$WORK/empty.ply" -o "$WORK/e.json" && one_line "an empty ply" &&
   [ ! -e "$WORK/e.json" ] && pass "an empty ply: refused" || fail "an empty ply wrote $WORK/e.json"
 
-for args in "frame" "frame $WORK/box.obj" "frame $WORK/box.json -o $WORK/x.json" "frame $WORK/box.obj -o $WORK/x.json --angle 0" \
+for args in "frame" "frame $WORK/box.json -o $WORK/x.json" "frame $WORK/box.obj -o $WORK/x.json --angle 0" \
   "frame $WORK/box.obj -o $WORK/x.json --angle 90" "frame $WORK/box.obj -o $WORK/x.json --symmetry w" \
   "frame $WORK/box.obj -o $WORK/x.json --scale -1" "frame $WORK/box.obj -o $WORK/x.json --frobnicate" \
   "frame $WORK/box.obj $WORK/box.obj -o $WORK/x.json" "frame $WORK/box.obj -o $WORK/no/such/dir/x.json"; do
@@ -59,7 +59,7 @@ for args in "frame" "frame $WORK/box.obj" "frame $WORK/box.json -o $WORK/x.json"
 done
 [ ! -e "$WORK/x.json" ] && pass "bad arguments exit 2 with one line" || fail "bad arguments wrote x.json"
 
-expect_exit 0 "--help" -- "$NURNIE" --help && grep -q 'nurnie frame HULL.obj' "$WORK/out" &&
+expect_exit 0 "--help" -- "$NURNIE" --help && grep -q 'nurnie frame FRAME.lua|GENERATOR|HULL.obj' "$WORK/out" &&
   pass "--help lists nurnie frame" || fail "--help lacks nurnie frame"
 expect_exit 0 "frame --help" -- "$NURNIE" frame --help && grep -q -- '--symmetry' "$WORK/out" &&
   pass "nurnie frame --help" || fail "nurnie frame --help lacks --symmetry"
