@@ -3,13 +3,13 @@
  * its holes) is detailed as usual, a cell the outline crosses becomes a hull
  * plate clipped to it, a cell outside carries nothing.
  *
- * Owns: the classification of every cell, row by row: the outline is clipped
- * once to each row's strip; only the cells an edge of the strip passes over
- * are clipped again (and keep their part of the outline, as the crossing
- * cell's piece); each run of cells between them lies wholly on one side of
- * the outline and is classified by parity at one cell's centre. Cost: one
- * clip per row and per cell near the outline; 10^6 cells in well under a
- * second for a simple outline. */
+ * Owns: the classification of every cell, by halving blocks of cells: a
+ * block the outline's part in which is nothing, or all of it, is outside or
+ * inside as a whole; a single cell the outline crosses keeps its part of the
+ * outline as its piece. Cost: about the outline's points times log2(cells),
+ * plus a clip per cell near the outline: 10^6 cells of a 64-point circle in
+ * 0.12 s, of a 16384-point one in 0.39 s. An outline that crosses most
+ * cells (a star of thin spikes) costs a clip per cell crossed. */
 #ifndef NN_COVER_H
 #define NN_COVER_H
 
@@ -19,8 +19,9 @@
 struct nn_poly;
 
 /* Fills g->cover and g->piece from `outline` (nn_clip.h form, in the node's
- * (s, t)); areas within tol of a cell's (or of nothing) count as whole (or
- * none). 0, or -1 with err set (out of memory). */
+ * (s, t)); an area within rounding (the smaller of tol and a few clipping
+ * quanta, along the block's sides) of a block's, or of nothing, counts as
+ * whole, or none. 0, or -1 with err set (out of memory). */
 int nn_cover_classify(nn_grid *g, const struct nn_poly *outline, double tol, nn_error *err);
 
 /* The part of the outline in rectangle r (nn_clip AND), into out. 0 or -1. */
