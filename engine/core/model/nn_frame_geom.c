@@ -525,15 +525,20 @@ static int room_for_seam(seams *out)
     return 0;
 }
 
-/* A node's sides: its rectangle's four, or its outline's edges. */
-static side *node_sides(const nn_node *n, side four[4], int *count)
+/* Room for a small outline's sides on the stack: most outlines (a mesh's
+ * triangles and quads) need no allocation per pair of nodes. */
+#define LOCAL_SIDES 64
+
+/* A node's sides: its rectangle's four, or its outline's edges; into `local`
+ * (LOCAL_SIDES of them) when they fit, else malloc'd. */
+static side *node_sides(const nn_node *n, side *local, int *count)
 {
     if (!n->outline) {
-        for (int k = 0; k < 4; k++) four[k] = node_side(n, k);
+        for (int k = 0; k < 4; k++) local[k] = node_side(n, k);
         *count = 4;
-        return four;
+        return local;
     }
-    side *e = malloc((n->outline->npts ? n->outline->npts : 1) * sizeof *e);
+    side *e = n->outline->npts <= LOCAL_SIDES ? local : malloc((n->outline->npts ? n->outline->npts : 1) * sizeof *e);
     if (!e) return NULL;
     int m = 0;
     for (int r = 0; r < n->outline->nrings; r++)
@@ -595,7 +600,7 @@ static int edge_pairs(const nn_frame *f, int a, const side *sa, int na, int b, c
 
 static int push_seams(const nn_frame *f, int a, int b, double tol, seams *out)
 {
-    side fa[4], fb[4];
+    side fa[LOCAL_SIDES], fb[LOCAL_SIDES];
     int na = 0, nb = 0, rc = 0;
     if (a > b) {
         int t = a;
