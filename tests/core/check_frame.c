@@ -1333,6 +1333,71 @@ START_TEST(test_v2_diagonal_seam)
 }
 END_TEST
 
+/* Random outlines and holes, valid or not: no crash, one line when refused,
+ * and when accepted the rings are turned the nn_clip way and no two edges of
+ * the accepted polygon cross (checked by brute force here). */
+static int seg_cross(const double *a, const double *b, const double *c, const double *d)
+{
+    double d1 = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    double d2 = (b[0] - a[0]) * (d[1] - a[1]) - (b[1] - a[1]) * (d[0] - a[0]);
+    double d3 = (d[0] - c[0]) * (a[1] - c[1]) - (d[1] - c[1]) * (a[0] - c[0]);
+    double d4 = (d[0] - c[0]) * (b[1] - c[1]) - (d[1] - c[1]) * (b[0] - c[0]);
+    return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
+START_TEST(test_v2_random_outlines)
+{
+    srand(11);
+    char *text = malloc(1 << 16);
+    int accepted = 0, refused = 0;
+    for (int trial = 0; trial < 400; trial++) {
+        int n = rand() % 12, holes = rand() % 3;
+        size_t len = (size_t)sprintf(text, "{\"nurnie_frame\": 2, \"nodes\": [{\"name\": \"r\", \"origin\": [0, 0, 0], "
+                                           "\"u\": [1, 0, 0], \"v\": [0, 1, 0], \"size\": [10, 10], \"outline\": [");
+        for (int k = 0; k < n; k++) {
+            double a = 2 * M_PI * k / (n ? n : 1) + (trial % 3 ? 0.4 * rand() / RAND_MAX : 3.0 * rand() / RAND_MAX);
+            double r = 1 + 4.0 * rand() / RAND_MAX;
+            len += (size_t)sprintf(text + len, "%s[%.6f, %.6f]", k ? ", " : "", 5 + r * cos(a), 5 + r * sin(a));
+        }
+        len += (size_t)sprintf(text + len, "]");
+        if (holes) {
+            len += (size_t)sprintf(text + len, ", \"holes\": [");
+            for (int h = 0; h < holes; h++) {
+                double cx = 3 + 4.0 * rand() / RAND_MAX, cy = 3 + 4.0 * rand() / RAND_MAX, q = 0.2 + 0.8 * rand() / RAND_MAX;
+                len += (size_t)sprintf(text + len, "%s[[%.6f, %.6f], [%.6f, %.6f], [%.6f, %.6f]]", h ? ", " : "", cx, cy,
+                                       cx + q, cy, cx, cy + q);
+            }
+            len += (size_t)sprintf(text + len, "]");
+        }
+        len += (size_t)sprintf(text + len, "}]}");
+        nn_error err = {{0}};
+        nn_frame *f = nn_frame_parse(text, len, PATH, &err);
+        if (!f) {
+            refused++;
+            ck_assert_msg(strchr(err.msg, '\n') == NULL && strstr(err.msg, "node 0 'r'"), "%s", err.msg);
+            continue;
+        }
+        accepted++;
+        const nn_poly *p = f->nodes[0].outline;
+        ck_assert(nn_poly_ring_area(p, 0) > 0);
+        for (int r = 1; r < p->nrings; r++) ck_assert(nn_poly_ring_area(p, r) < 0);
+        for (int ra = 0; ra < p->nrings; ra++)
+            for (int rb = 0; rb < p->nrings; rb++) {
+                size_t ca = nn_poly_ring_count(p, ra), cb = nn_poly_ring_count(p, rb);
+                const double *xa = p->xy + 2 * nn_poly_ring_start(p, ra), *xb = p->xy + 2 * nn_poly_ring_start(p, rb);
+                for (size_t i = 0; i < ca; i++)
+                    for (size_t j = 0; j < cb; j++)
+                        ck_assert_msg(!seg_cross(xa + 2 * i, xa + 2 * ((i + 1) % ca), xb + 2 * j, xb + 2 * ((j + 1) % cb)),
+                                      "accepted with crossing edges: %s", text);
+            }
+        nn_frame_free(f);
+    }
+    ck_assert_int_gt(accepted, 20);
+    ck_assert_int_gt(refused, 20);
+    free(text);
+}
+END_TEST
+
 static Suite *frame_suite(void)
 {
     Suite *s = suite_create("frame");
@@ -1397,6 +1462,7 @@ static Suite *frame_suite(void)
     tcase_add_test(f, test_v2_outline_fast);
     tcase_add_test(f, test_v2_bisect_and_pair);
     tcase_add_test(f, test_v2_diagonal_seam);
+    tcase_add_test(f, test_v2_random_outlines);
     tcase_set_timeout(f, 120);
     suite_add_tcase(s, f);
     return s;
