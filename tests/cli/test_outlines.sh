@@ -6,7 +6,7 @@
 # plates come out mirror-symmetric; the frame's surface is written as its own
 # object; and the output is the same bytes whatever the thread count.
 . "$(dirname "$0")/lib.sh"
-: "${OUTLINECHECK:?}"
+: "${OUTLINECHECK:?}" "${OBJCHECK:?}"
 
 GOOD="$NN_TESTS/data/frames/good"
 EPS=0.001
@@ -36,6 +36,10 @@ for style in imperial borg steampunk plates; do
       else
         fail "$style $name seed $seed: detail outside the outline: $(head -c 600 "$WORK/check")"
       fi
+      # Clipped plates are sound faces, wound outward (tinyobjloader reads them).
+      [ "$seed" = 1 ] || continue
+      "$OBJCHECK" "$WORK/o.obj" > "$WORK/objcheck" 2>&1 ||
+        fail "$style $name: objcheck: $(head -c 400 "$WORK/objcheck")"
     done
   done
   pass_since "$before" "$style: every vertex inside its node's outline, $(ls "$GOOD"/v2-*.json | wc -l) frames x 3 seeds"
