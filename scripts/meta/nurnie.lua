@@ -59,8 +59,26 @@ function nurnie.frame(json, name) end
 ---@param width number
 ---@param height number
 ---@param cell number the target cell size
+---@param node? nurnie.Node an outlined node: the grid learns which cells its outline covers
 ---@return nurnie.Grid
-function nurnie.grid(width, height, cell) end
+function nurnie.grid(width, height, cell, node) end
+
+---The part of a node's outline (frame format 2) in a rectangle; the rectangle itself for a node
+---without an outline.
+---@param node nurnie.Node
+---@param r nurnie.Rect
+---@return nurnie.Poly
+function nurnie.clip_rect(node, r) end
+
+---A polygon with holes: outer rings counter-clockwise, each followed by its holes (clockwise).
+---@class nurnie.Poly
+local Poly = {}
+
+---@return number
+function Poly:area() end
+
+---@return number[][] rings, each {s1, t1, s2, t2, ...}
+function Poly:rings() end
 
 ---The sub-panels of `rect` by T-junction splits (paper §3.1).
 ---@param rect nurnie.Rect
@@ -142,6 +160,12 @@ local Mesh = {}
 ---@param r nurnie.Rect
 ---@param opts? nurnie.MeshOpts inset=, depth=, material=
 function Mesh:plate(r, opts) end
+
+---A hull plate over a polygon (a crossing cell's piece of an outline): its top inset by `inset`
+---at `depth`, a step down to the panel line at 0.
+---@param poly nurnie.Poly
+---@param opts? nurnie.MeshOpts inset=, depth=, material=
+function Mesh:poly_plate(poly, opts) end
 
 ---A box from `base` up by `height`.
 ---@param r nurnie.Rect
@@ -240,7 +264,14 @@ function Mesh:name() end
 ---@field partner string|nil the name of its mirror partner
 ---@field primary boolean whether it runs the job of its pair
 ---@field half integer +1 / -1 for the halves of a node split by the mirror plane, else 0
+---@field outlined boolean whether it has an outline (frame format 2)
+---@field hull boolean whether the frame marks it "hull": plates only
 local Node = {}
+
+---Its outline's rings (outer counter-clockwise, holes clockwise), each {s1, t1, s2, t2, ...};
+---nil for a plain rectangle.
+---@return number[][]|nil
+function Node:outline() end
 
 ---@param tag string
 ---@return boolean
@@ -335,6 +366,18 @@ function Grid:mask(i, j) end
 ---@return integer rotation
 function Grid:class(i, j) end
 
+---How the node's outline covers the cell ("inside" everywhere on a plain node).
+---@param i integer
+---@param j integer
+---@return "inside"|"crossing"|"outside"
+function Grid:cover(i, j) end
+
+---A crossing cell's part of the outline, or nil.
+---@param i integer
+---@param j integer
+---@return nurnie.Poly|nil
+function Grid:piece(i, j) end
+
 ---A side's layout record, for --layout and --dump-layout.
 ---@class nurnie.Layout
 local Layout = {}
@@ -353,6 +396,11 @@ function Layout:panel(rect, blocked) end
 ---A routed pipe.
 ---@param points nurnie.Point[]
 function Layout:pipe(points) end
+
+---A cell an outline crosses, with its piece of the outline.
+---@param rect nurnie.Rect
+---@param piece nurnie.Poly
+function Layout:hull_cell(rect, piece) end
 
 ---@return integer cells
 ---@return integer panels
@@ -383,6 +431,10 @@ function PlanarMap:edges_of(i) end
 ---@param i integer
 ---@param j integer
 function PlanarMap:exclude_between(i, j) end
+
+---Pipes never run along any side of rectangle k (from 1), or with k = 0 along the map's border.
+---@param k integer
+function PlanarMap:exclude_face(k) end
 
 ---@param e integer
 ---@return boolean
