@@ -1220,7 +1220,7 @@ START_TEST(test_v2_bad_outlines)
 {
     char buf[1024];
     EXPECT_BAD(v2_node(buf, sizeof buf, ", \"outline\": [[0, 0], [10, 10], [10, 0], [0, 6]]"),
-               PATH ": node 0 'wing': outline: outline: edges");
+               PATH ": node 0 'wing': outline: edges");
     EXPECT_BAD(v2_node(buf, sizeof buf, ", \"outline\": [[0, 0], [10, 0], [10, 10], [5, 0], [0, 10]]"),
                "cross or touch");
     EXPECT_BAD(v2_node(buf, sizeof buf, ", \"outline\": [[0, 0], [10, 0], [5, 1e-9]]"), "has no area");
@@ -1231,7 +1231,7 @@ START_TEST(test_v2_bad_outlines)
     nn_frame_free(f);
     EXPECT_BAD(v2_node(buf, sizeof buf, ", \"outline\": [[0, 0], [10, 0], [10, 10], [0, 10]], "
                        "\"holes\": [[[1, 1], [3, 1], [3, 3], [1, 3]], [[3, 1], [5, 1], [5, 3]]]"),
-               "hole 0 edge");
+               "hole 0's edge 0 and hole 1's edge");
     EXPECT_BAD(v2_node(buf, sizeof buf, ", \"holes\": []"), "holes: a node has holes only in an outline");
     /* a version 1 frame names the key it does not know */
     EXPECT_BAD("{\"nurnie_frame\": 1, \"nodes\": [{\"name\": \"a\", \"origin\": [0, 0, 0], \"u\": [1, 0, 0], "

@@ -164,10 +164,20 @@ static const double *pt(const nn_poly *p, int ring, size_t i)
     return p->xy + 2 * (nn_poly_ring_start(p, ring) + i % nn_poly_ring_count(p, ring));
 }
 
+/* "hole 2: " before what is wrong with a hole; nothing for the outline
+ * itself, which the caller's field names. */
 static const char *ring_name(int ring, char *buf, size_t n)
 {
-    if (ring == 0) snprintf(buf, n, "outline");
-    else snprintf(buf, n, "hole %d", ring - 1);
+    if (ring == 0) buf[0] = '\0';
+    else snprintf(buf, n, "hole %d: ", ring - 1);
+    return buf;
+}
+
+/* "the outline" or "hole 2", for a message naming two rings. */
+static const char *ring_noun(int ring, char *buf, size_t n)
+{
+    if (ring == 0) snprintf(buf, n, "the outline's");
+    else snprintf(buf, n, "hole %d's", ring - 1);
     return buf;
 }
 
@@ -181,12 +191,12 @@ static int check_corners(const nn_poly *p, char *why, size_t n)
         for (size_t i = 0; i < c; i++) {
             const double *a = pt(p, r, i), *q = pt(p, r, i + 1), *z = pt(p, r, i + 2);
             if (a[0] == q[0] && a[1] == q[1]) {
-                snprintf(why, n, "%s: point %zu repeats point %zu", ring_name(r, b, sizeof b), (i + 1) % c, i);
+                snprintf(why, n, "%spoint %zu repeats point %zu", ring_name(r, b, sizeof b), (i + 1) % c, i);
                 return -1;
             }
             if (orient(a[0], a[1], q[0], q[1], z[0], z[1]) == 0 &&
                 (a[0] - q[0]) * (z[0] - q[0]) + (a[1] - q[1]) * (z[1] - q[1]) > 0) {
-                snprintf(why, n, "%s: the edges at point %zu fold back on each other", ring_name(r, b, sizeof b),
+                snprintf(why, n, "%sthe edges at point %zu fold back on each other", ring_name(r, b, sizeof b),
                          (i + 1) % c);
                 return -1;
             }
@@ -217,11 +227,11 @@ static int check_edges(const nn_poly *p, char *why, size_t n)
         const edge *x = &e[hit[0]], *y = &e[hit[1]];
         char bx[24], by[24];
         if (x->ring == y->ring)
-            snprintf(why, n, "%s: edges %d and %d cross or touch (an outline must be a simple polygon)",
+            snprintf(why, n, "%sedges %d and %d cross or touch (an outline must be a simple polygon)",
                      ring_name(x->ring, bx, sizeof bx), x->index, y->index);
         else
-            snprintf(why, n, "%s edge %d and %s edge %d cross or touch", ring_name(x->ring, bx, sizeof bx), x->index,
-                     ring_name(y->ring, by, sizeof by), y->index);
+            snprintf(why, n, "%s edge %d and %s edge %d cross or touch", ring_noun(x->ring, bx, sizeof bx), x->index,
+                     ring_noun(y->ring, by, sizeof by), y->index);
     } else if (r < 0) {
         snprintf(why, n, "out of memory");
     }
@@ -237,7 +247,7 @@ static int check_bounds(nn_poly *p, double w, double h, double tol, char *why, s
         for (size_t i = 0; i < c; i++) {
             double *q = p->xy + 2 * (a + i);
             if (q[0] < -tol || q[0] > w + tol || q[1] < -tol || q[1] > h + tol) {
-                snprintf(why, n, "%s: point %zu [%g, %g] is outside the node's size [%g, %g]",
+                snprintf(why, n, "%spoint %zu [%g, %g] is outside the node's size [%g, %g]",
                          ring_name(r, b, sizeof b), i, q[0], q[1], w, h);
                 return -1;
             }
@@ -323,12 +333,12 @@ int nn_outline_check(nn_poly *p, double width, double height, double tol, char *
     for (int r = 0; r < p->nrings; r++) {
         size_t c = nn_poly_ring_count(p, r);
         if (c < 3) {
-            snprintf(why, n, "%s: has %zu points, a polygon needs at least 3", ring_name(r, b, sizeof b), c);
+            snprintf(why, n, "%shas %zu points, a polygon needs at least 3", ring_name(r, b, sizeof b), c);
             return -1;
         }
         double area = fabs(nn_poly_ring_area(p, r));
         if (!(area > tol * fmax(width, height))) {
-            snprintf(why, n, "%s: has no area (%g)", ring_name(r, b, sizeof b), area);
+            snprintf(why, n, "%shas no area (%g)", ring_name(r, b, sizeof b), area);
             return -1;
         }
     }
