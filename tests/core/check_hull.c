@@ -437,6 +437,10 @@ START_TEST(a_bulging_pod_leaves_the_deck_bare_beside_it)
                             (num(p[2], 0) - num(p[0], 0)) * (num(p[1], 1) - num(p[0], 1)));
     }
     ck_assert_double_gt(quiet, 2 * 0.3 * 40 - 1e-6);
+    /* The pod's strips below the deck are hidden: none of the surface is
+     * inside the deck (z < 0 within it). */
+    const cJSON *pt;
+    cJSON_ArrayForEach(pt, V) REQUIRE_MSG(num(pt, 2) >= -1e-6 || fabs(num(pt, 0)) >= 20 - 1e-6, "a surface point inside the deck at z %g", num(pt, 2));
     /* And the whole is still the visible surface: nodes and surface add up
      * to the deck less the pod's footprint, plus the pod above the deck. */
     double c0[3] = {0, 0, 0};

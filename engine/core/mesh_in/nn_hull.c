@@ -122,7 +122,9 @@ static void base_name(const char *path, char *out, size_t cap, int keep_ext)
 }
 
 /* What becomes of a region. */
-enum { R_SURFACE = 0, R_NODE, R_DROP };
+/* R_BARE: surface, but as the triangles of what another part leaves of it
+ * (poly), not the region's own faces. */
+enum { R_SURFACE = 0, R_NODE, R_DROP, R_BARE };
 
 typedef struct plan {
     int kind;
@@ -430,6 +432,42 @@ int nn_hull_frame(const char *path, const nn_hull_opts *opts, char **json, size_
     for (int i = 0; i < g.n; i++)
         if (plans[i].kind == R_NODE && mate[i] >= 0 && mate[i] != i && mate[mate[i]] == i && plans[mate[i]].kind == R_SURFACE)
             plans[i].kind = R_SURFACE;
+    /* Surface regions inside other parts: hidden faces dropped, and a region
+     * another part cuts becomes the triangles of what is left. A region whose
+     * outline a frame would not take, or whose remains have holes, keeps its
+     * own faces (hidden parts and all). */
+    for (int i = 0; i < g.n; i++) {
+        plan *p = &plans[i];
+        if (p->kind != R_SURFACE || t.ncomp < 2) continue;
+        nn_hull_loops l = {0};
+        if (nn_hull_loops_find(&m, &t, &g, i, &l)) goto oom;
+        nn_hull_rect_find(&m, &g.r[i], &l, NULL, &p->rect);
+        int rc2 = nn_hull_loops_poly(&m, &l, &p->rect, &p->poly);
+        nn_hull_loops_free(&l);
+        if (rc2) goto oom;
+        int cut = 0;
+        if (!nn_hull_poly_ok(&p->poly)) continue;
+        if (nn_hull_overlap_cut(parts, &g, i, &p->rect, &p->poly, NULL, &cut)) goto oom;
+        if (!cut) continue;
+        if (p->poly.nrings == 0) {
+            p->kind = R_DROP;
+            continue;
+        }
+        int bare = 1;
+        for (int g0 = 0; g0 < p->poly.nrings && bare; g0 = nn_poly_group_end(&p->poly, g0))
+            bare = nn_poly_group_end(&p->poly, g0) == g0 + 1 && nn_poly_ring_count(&p->poly, g0) <= NN_HULL_EAR2D_MAX;
+        if (bare) p->kind = R_BARE;
+    }
+    for (int i = 0; i < g.n; i++) {
+        if (plans[i].kind != R_BARE) continue;
+        nn_poly piece = {0};
+        for (int g0 = 0; g0 < plans[i].poly.nrings; g0 = nn_poly_group_end(&plans[i].poly, g0))
+            if (group_of(&plans[i].poly, g0, &piece) || extra_piece(&ex, &piece, &plans[i].rect)) {
+                nn_poly_free(&piece);
+                goto oom;
+            }
+        nn_poly_free(&piece);
+    }
     char name[256], file[256];
     base_name(path, name, sizeof name, 0);
     base_name(path, file, sizeof file, 1);
