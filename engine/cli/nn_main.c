@@ -66,7 +66,7 @@ static const char USAGE[] =
     "options of run:\n"
     "  -o, --output OUT       where to write, in the format of OUT's extension (default:\n"
     "                         the frame's name with that of --format, in the current\n"
-    "                         folder); every format has UVs:\n"
+    "                         folder; HULL-ship.obj for a hull mesh); every format has UVs:\n"
     "@FORMATS@"
     "  @FORMATFLAG@ the format when there is no -o (default @FIRST@); with -o it\n"
     "                         must agree with the extension\n"
@@ -329,6 +329,12 @@ static void default_output(const char *frame, const char *ext, char *out, size_t
     base = base ? base + 1 : frame;
     size_t len = strlen(base);
     if (ends_with(base, ".json")) len -= 5;
+    /* A hull mesh's ship is not written over the hull: hull.obj gives hull-ship.obj. */
+    const char *dot = strrchr(base, '.');
+    if (nn_hull_is_mesh(base) && dot) {
+        snprintf(out, n, "%.*s-ship%s", (int)(dot - base), base, ext);
+        return;
+    }
     snprintf(out, n, "%.*s%s", (int)len, base, ext);
 }
 
