@@ -455,8 +455,10 @@ START_TEST(a_wall_leaning_over_its_deck)
 {
     make_tmpdir();
     /* One part, a prism: a deck at y = 2 (x from 0 to 20) and a wall rising
-     * from its end leaning back over it (x = 20 - (y - 2) / 2). Within the
-     * slab (4 up) the wall overhangs x from 18 to 20: bare there. */
+     * from its end leaning back over it (x = 20 - (y - 2) / 2). The deck
+     * keeps its whole outline, to x = 20, so that it shares its edge with
+     * the wall and the engine finds the seam (a part's own overhang is left
+     * to the seams; another part's would leave it bare). */
     static const double P[6][2] = {{0, 0}, {40, 0}, {40, 10}, {16, 10}, {20, 2}, {0, 2}};
     nn_hull_mesh m = {.path = "m"};
     add_prism(&m, P, 6, -15, 15, 0, 0, 0, 0);
@@ -474,7 +476,7 @@ START_TEST(a_wall_leaning_over_its_deck)
         if (fabs(o[1] - 2) > 1e-9 || fabs(u[1]) > 1e-9 || fabs(v[1]) > 1e-9) continue;
         const cJSON *size = cJSON_GetObjectItem(n, "size");
         double x1 = fmax(o[0], o[0] + u[0] * num(size, 0) + v[0] * num(size, 1));
-        REQUIRE_MSG(x1 <= 18 + 1e-3, "the deck's node reaches x = %g, under the wall", x1);
+        REQUIRE_MSG(fabs(x1 - 20) < 1e-9, "the deck's node reaches x = %g, not the wall", x1);
         decks++;
     }
     ck_assert_int_eq(decks, 1);

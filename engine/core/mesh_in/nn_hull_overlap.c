@@ -444,19 +444,22 @@ int nn_hull_overlap_cut(nn_hull_parts *P, const nn_hull_regions *g, int ri, cons
     double box[6] = {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]};
     int ncand = rc ? 0 : near(P, box, 0);
     for (int ci = 0; ci < ncand && !rc; ci++) {
-        int c = P->cand[ci], own = c == r->comp;
-        if (!P->t->closed[c] || (own && !quiet)) continue;
+        int c = P->cand[ci];
+        /* The region's own part may lean over it too (a wall at an acute
+         * angle to its deck), but there the two regions share an edge, whose
+         * seam the engine finds and keeps detail apart along: cutting a bare
+         * strip would lose the seam. */
+        if (c == r->comp || !P->t->closed[c]) continue;
         const double *b = P->box + 6 * c;
         int apart = 0;
         for (int k = 0; k < 3; k++) apart |= b[k] > hi[k] || b[3 + k] < lo[k];
         if (apart) continue;
         /* Just above the plane: where the part covers the face. Just below
          * too when the part is the lower-numbered: a face flush with one of
-         * its own is the part's to keep. The region's own part covers none of
-         * it, but may lean over it (a wall at an acute angle): the slab only. */
+         * its own is the part's to keep. */
         nn_poly_clear(&sec);
-        if (!own && (slice(P, c, r->n, r->d + eps, &cr, &sec) || (c < r->comp && slice(P, c, r->n, r->d - eps, &cr, &sec)) ||
-                     clip(&sec, &none, NN_CLIP_OR, &over) || apply(&hid, &over, NN_CLIP_OR))) {
+        if (slice(P, c, r->n, r->d + eps, &cr, &sec) || (c < r->comp && slice(P, c, r->n, r->d - eps, &cr, &sec)) ||
+            clip(&sec, &none, NN_CLIP_OR, &over) || apply(&hid, &over, NN_CLIP_OR)) {
             rc = -1;
             break;
         }

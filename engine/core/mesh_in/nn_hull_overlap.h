@@ -10,9 +10,9 @@
  * so the loops are counter-clockwise seen from outside), and nn_clip's
  * difference. Where two parts have coplanar faces, the lower-numbered
  * component keeps its face: a higher-numbered one is sliced just below the
- * plane (inside it) and a lower-numbered one just above. Parts that bulge
- * over a region in the slab above it, the region's own included (a wall
- * leaning over a deck), leave that stretch bare (plain surface). */
+ * plane (inside it) and a lower-numbered one just above. Other parts that
+ * bulge over a region in the slab above it leave that stretch bare (plain
+ * surface); the region's own part is left to the seams. */
 #ifndef NN_HULL_OVERLAP_H
 #define NN_HULL_OVERLAP_H
 
