@@ -287,7 +287,15 @@ static int emit(buf *b, int *first, int ri, const nn_poly *poly, const nn_hull_r
         }
         nn_hull_rect rect = *rect0;
         int plain = plain0;
-        if (npieces > 1 || hull || cut) {
+        if (cut && npieces == 1 && !hull) {
+            /* A region another part cut keeps its rectangle (the row of cells
+             * along the cut is then plates, which keeps nurnies off the part
+             * it meets); Clipper's points are clamped into it. */
+            for (size_t q = 0; q < piece.npts; q++) {
+                piece.xy[2 * q] = fmin(fmax(piece.xy[2 * q], 0), rect.size[0]);
+                piece.xy[2 * q + 1] = fmin(fmax(piece.xy[2 * q + 1], 0), rect.size[1]);
+            }
+        } else if (npieces > 1 || hull) {
             /* A piece of a cut region: its own rectangle, tight round it
              * (and Clipper's points clamped into it). */
             double s0 = INFINITY, t0 = INFINITY, s1 = -INFINITY, t1 = -INFINITY;
