@@ -89,6 +89,7 @@ bench: build
 	./$(BUILD)/nn_hull_bench
 	@echo
 	BENCH_OUT=$(BENCH_OUT) sh bench/scale.sh ./$(BUILD)/nurnie $(BENCH_MAX)
+	sh bench/hostile.sh ./$(BUILD)/nurnie .
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
