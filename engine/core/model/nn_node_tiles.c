@@ -30,10 +30,25 @@ static void read_vec(const cJSON *node, const char *key, double out[3])
 
 static cJSON *vec_json(const double v[3]) { return cJSON_CreateDoubleArray(v, 3); }
 
+/* The node without its outline and holes: a tile gets its own piece of them,
+ * and copying 16384 points for every tile and piece would cost their product. */
+static cJSON *copy_but_outline(const cJSON *node)
+{
+    cJSON *t = cJSON_CreateObject();
+    for (const cJSON *k = node->child; t && k; k = k->next) {
+        if (!strcmp(k->string, "outline") || !strcmp(k->string, "holes")) continue;
+        cJSON *v = cJSON_Duplicate(k, 1);
+        if (!v || !cJSON_AddItemToObject(t, k->string, v)) cJSON_Delete(v), cJSON_Delete(t), t = NULL;
+    }
+    if (t && cJSON_GetObjectItemCaseSensitive(node, "outline") && !cJSON_AddArrayToObject(t, "outline"))
+        cJSON_Delete(t), t = NULL;
+    return t;
+}
+
 /* Tile (i, j) of a node cut into nu x nv: its own name, corner and size. */
 static cJSON *make_tile(const cJSON *node, long i, long j, long nu, long nv)
 {
-    cJSON *t = cJSON_Duplicate(node, 1);
+    cJSON *t = copy_but_outline(node);
     if (!t) return NULL;
     double o[3], u[3], v[3];
     read_vec(node, "origin", o), read_vec(node, "u", u), read_vec(node, "v", v);
@@ -140,7 +155,8 @@ static int add_outlined_tile(cJSON *out, const cJSON *node, const nn_poly *outli
     int piece = 0;
     for (int g = 0; !rc && g < part.nrings; piece++) {
         int end = nn_poly_group_end(&part, g);
-        if (nn_poly_ring_area(&part, g) <= 1e-9 * w * h) {
+        /* What the loader would refuse as no area is dropped here (with room to spare). */
+        if (nn_poly_ring_area(&part, g) <= 2 * tol * fmax(w, h)) {
             g = end;
             continue;
         }
