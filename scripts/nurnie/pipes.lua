@@ -36,15 +36,15 @@ local function build_map(ctx, side)
     if cell.pattern then cells[#cells + 1] = cell end
   end
   for _, cell in ipairs(cells) do rects[#rects + 1] = cell.rect end
-  -- On an outlined node the cells not wholly inside fill the map out to its
-  -- rectangle, and no pipe runs along them, nor along the map's border.
+  -- No pipe runs along the node's border (the map's outer face): half of it
+  -- would hang outside the node, into whatever stands beyond a valley. On an
+  -- outlined node the cells not wholly inside fill the map out to its
+  -- rectangle, and no pipe runs along them either.
   local first_outside = #rects + 1
   for _, r in ipairs(ctx.outside_rects or {}) do rects[#rects + 1] = r end
   local map = nurnie.planar_map(rects)
-  if ctx.node.outlined then
-    map:exclude_face(0)
-    for k = first_outside, #rects do map:exclude_face(k) end
-  end
+  map:exclude_face(0)
+  for k = first_outside, #rects do map:exclude_face(k) end
   for _, panel in ipairs(side.panels) do
     local n = panel.nurnie
     if n and n.against then map:exclude_between(index[panel], index[n.against]) end

@@ -11,9 +11,9 @@ mkdir ref out
 RUNS="imperial:1 imperial:2 borg:1 borg:2 steampunk:1 steampunk:2 plates:1 plates:2"
 for r in $RUNS; do
   style=${r%:*} seed=${r#*:}
-  "$NURNIE" run $style "$FRAMES/cube.json" --seed $seed -o ref/$style-$seed.obj -q 2>err ||
+  "$NURNIE" run $style "$FRAMES/plate.json" --seed $seed -o ref/$style-$seed.obj -q 2>err ||
     fail "reference $r: $(head -1 err)"
-  "$NURNIE" run $style "$FRAMES/cube.json" --seed $seed -o ref/$style-$seed.glb -q 2>err ||
+  "$NURNIE" run $style "$FRAMES/plate.json" --seed $seed -o ref/$style-$seed.glb -q 2>err ||
     fail "reference $r glb: $(head -1 err)"
 done
 
@@ -37,9 +37,9 @@ for round in 1 2 3; do
   pids=""
   for r in $RUNS; do
     style=${r%:*} seed=${r#*:}
-    "$NURNIE" run $style "$FRAMES/cube.json" --seed $seed -o out/ship.obj -q 2>>err.obj &
+    "$NURNIE" run $style "$FRAMES/plate.json" --seed $seed -o out/ship.obj -q 2>>err.obj &
     pids="$pids $!"
-    "$NURNIE" run $style "$FRAMES/cube.json" --seed $seed -o out/ship.glb -q 2>>err.glb &
+    "$NURNIE" run $style "$FRAMES/plate.json" --seed $seed -o out/ship.glb -q 2>>err.glb &
     pids="$pids $!"
   done
   bad=0
