@@ -1,6 +1,7 @@
 /* nn_hull_bench: what `make bench` prints for mesh to frame. Generates hulls
  * of 10^2 to 10^6 triangles (subdivided boxes: a few large flat regions;
- * UV spheres: every face its own curved region), writes each as OBJ in a
+ * UV domes: every face of the dome its own curved region, on a flat base, as
+ * a hull that is curved all over has nothing to carry detail and is refused), writes each as OBJ in a
  * scratch folder as a user's tool would, and times nn_hull_frame on it beside
  * a baseline measured in the same run: reading the same file into a mesh
  * (nn_hull_read), which is linear. Prints the growth exponent between sizes
@@ -51,14 +52,15 @@ static int write_box(FILE *f, int n)
     return tris;
 }
 
-/* A UV sphere of radius 100: nu around, nv pole to pole. */
+/* A UV sphere of radius 100, nu around and nv pole to pole, with its lower
+ * half pressed flat into a disc at z = 0: a dome. */
 static int write_sphere(FILE *f, int nu, int nv)
 {
     int tris = 0;
     for (int j = 0; j <= nv; j++)
         for (int i = 0; i < nu; i++) {
             double th = M_PI * j / nv, ph = 2 * M_PI * i / nu;
-            fprintf(f, "v %.9g %.9g %.9g\n", 100 * sin(th) * cos(ph), 100 * sin(th) * sin(ph), 100 * cos(th));
+            fprintf(f, "v %.9g %.9g %.9g\n", 100 * sin(th) * cos(ph), 100 * sin(th) * sin(ph), fmax(0, 100 * cos(th)));
         }
     for (int j = 0; j < nv; j++)
         for (int i = 0; i < nu; i++) {
@@ -124,7 +126,7 @@ int main(int argc, char **argv)
             if (measure(path, &r)) break;
             char ex[16] = "";
             if (prev.tris) snprintf(ex, sizeof ex, "%.2f", log(r.frame / prev.frame) / log((double)r.tris / prev.tris));
-            printf("%-8s %9d %10.4f %10.4f %7.1fx %10.2f %10.2f %9s\n", kind ? "sphere" : "box", r.tris, r.read, r.frame,
+            printf("%-8s %9d %10.4f %10.4f %7.1fx %10.2f %10.2f %9s\n", kind ? "dome" : "box", r.tris, r.read, r.frame,
                    r.frame / r.read, 1e6 * r.frame / r.tris, r.bytes / 1e6, ex);
             fflush(stdout);
             prev = r;

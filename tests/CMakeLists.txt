@@ -112,18 +112,24 @@ target_link_libraries(nn_hullcheck PRIVATE nn_core m)
 # and the sanitized one. A broken rule or a crash fails it, and so does a
 # corpus with fewer inputs than are committed (the counts below), so that an
 # emptied or moved corpus does not pass as a clean one. The part harness also
-# takes the refused parts of the kitbash tests (tests/data/kitbash/bad).
+# takes the refused parts of the kitbash tests (tests/data/kitbash/bad), the
+# hull harness the test hulls and the bad meshes of the catalogue.
 set(NN_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
 file(GLOB NN_FUZZ_BAD_PARTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/kitbash/bad/*.obj)
 set(NN_FUZZ_INPUTS_frame ${NN_FUZZ_CORPUS}/frame)
 set(NN_FUZZ_INPUTS_part ${NN_FUZZ_CORPUS}/part ${NN_FUZZ_BAD_PARTS})
 set(NN_FUZZ_INPUTS_style ${NN_FUZZ_CORPUS}/style)
+file(GLOB NN_FUZZ_HULLS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/hulls/*.obj ${CMAKE_CURRENT_SOURCE_DIR}/data/hulls/*.glb
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/hulls/*.ply ${CMAKE_CURRENT_SOURCE_DIR}/data/meshes/bad/*.obj
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/meshes/bad/*.glb ${CMAKE_CURRENT_SOURCE_DIR}/data/meshes/bad/*.ply)
+set(NN_FUZZ_INPUTS_hull ${NN_FUZZ_CORPUS}/hull ${NN_FUZZ_HULLS})
 set(NN_FUZZ_MIN_frame 15)
 set(NN_FUZZ_MIN_part 21)
 set(NN_FUZZ_MIN_style 30)
-foreach(h frame part style)
+set(NN_FUZZ_MIN_hull 35)
+foreach(h frame part style hull)
   add_executable(replay_${h} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay.c ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${h}.c)
-  target_link_libraries(replay_${h} PRIVATE nn_lua)
+  target_link_libraries(replay_${h} PRIVATE nn_lua nn_mesh_in)
   target_compile_definitions(replay_${h} PRIVATE NN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_test(NAME fuzz/fuzz_${h} COMMAND replay_${h} --min ${NN_FUZZ_MIN_${h}} ${NN_FUZZ_INPUTS_${h}})
   set_tests_properties(fuzz/fuzz_${h} PROPERTIES LABELS fuzz TIMEOUT ${NN_SCRIPT_TIMEOUT})

@@ -193,6 +193,18 @@ START_TEST(every_face_is_a_node_or_surface)
             char name[32];
             snprintf(name, sizeof name, "s%d.%s", shape, EXT[fmt]);
             write_as(&m, fmt, name);
+            if (shape == 2) {
+                /* The sphere is curved all over: no node, so no frame, and a
+                 * message that says why. */
+                nn_error err = {{0}};
+                char *text = NULL;
+                size_t len = 0;
+                ck_assert_int_eq(nn_hull_frame(in_tmp(name), NULL, &text, &len, &err), -1);
+                ck_assert_ptr_null(text);
+                ck_assert_msg(strstr(err.msg, "no flat part of the hull is large enough") != NULL, "%s", err.msg);
+                nn_hull_mesh_free(&m);
+                continue;
+            }
             frame f;
             frame_of(in_tmp(name), NULL, &f);
             double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY}, c[3];
@@ -213,7 +225,7 @@ START_TEST(every_face_is_a_node_or_surface)
             const cJSON *surf = cJSON_GetObjectItem(f.root, "surface");
             int ntri = surf ? cJSON_GetArraySize(cJSON_GetObjectItem(surf, "triangles")) : 0;
             /* Boxes: six nodes. The cylinder: its caps; the strips are
-             * curved. The sphere: all curved. The T prism: two outlined
+             * curved. (The sphere, all curved, is refused above.) The T prism: two outlined
              * caps and eight sides. */
             static const int want_nodes[5] = {6, 2, 0, 10, 6}, want_tris[5] = {0, 48, -1, 0, 0};
             REQUIRE_MSG(nodes == want_nodes[shape], "%s: %d nodes", name, nodes);

@@ -11,7 +11,7 @@ BUILD=${1:?usage: tests/fuzz/run.sh BUILD_DIR [SECONDS] [HARNESS...]}
 SECONDS_EACH=${2:-60}
 shift 2 2>/dev/null || shift $#
 HERE=$(cd "$(dirname "$0")" && pwd)
-HARNESSES=${*:-frame part style}
+HARNESSES=${*:-frame part style hull}
 mkdir -p "$BUILD/artifacts"
 failed=""
 for h in $HARNESSES; do
@@ -25,6 +25,7 @@ for h in $HARNESSES; do
   max_len=8192; [ "$h" = style ] && max_len=600
   # the part harness starts from the kitbash tests' refused parts too
   seeds=""; [ "$h" = part ] && seeds="$HERE/../data/kitbash/bad"
+  [ "$h" = hull ] && seeds="$HERE/../data/hulls $HERE/../data/meshes/bad"
   if "$bin" -max_total_time="$SECONDS_EACH" -timeout=25 -rss_limit_mb=3072 -max_len=$max_len -len_control=10 \
       -dict="$HERE/$h.dict" -artifact_prefix="$BUILD/artifacts/$h-" -print_final_stats=1 \
       "$BUILD/corpus/$h" "$HERE/corpus/$h" $seeds >"$BUILD/fuzz_$h.log" 2>&1; then

@@ -476,6 +476,20 @@ int nn_hull_frame(const char *path, const nn_hull_opts *opts, char **json, size_
             }
         nn_poly_free(&piece);
     }
+    /* A frame must have a node: a hull all of whose faces stay plain (curved
+     * all over, or modelled at a scale where no face is a couple of metres
+     * across) has nothing for a style to do, and says so. */
+    int nodes = 0;
+    for (int i = 0; i < g.n; i++) nodes += plans[i].kind == R_NODE;
+    if (nodes == 0) {
+        double size = fmax(t.hi[0] - t.lo[0], fmax(t.hi[1] - t.lo[1], t.hi[2] - t.lo[2]));
+        nn_error_at(err, path, "",
+                    "no flat part of the hull is large enough to carry detail (one must be %g units across "
+                    "both ways; the hull is %.3g units long, and one unit is about a metre: model it at ship "
+                    "scale, or pass --scale)",
+                    MIN_SIDE, size);
+        goto done;
+    }
     char name[256], file[256];
     base_name(path, name, sizeof name, 0);
     base_name(path, file, sizeof file, 1);
