@@ -17,6 +17,7 @@
 #include "nn_cmd_packs.h"
 #include "nn_cmd_styles.h"
 #include "nn_frame.h"
+#include "nn_fleet.h"
 #include "nn_framesrc.h"
 #include "nn_job.h"
 #include "nn_layout.h"
@@ -29,6 +30,7 @@
 #include "nn_render.h"
 #include "nn_render_cmd.h"
 #include "nn_runner.h"
+#include "nn_seeds.h"
 #include "nn_sheet.h"
 #include "nn_stats.h"
 #include "nn_node_tiles.h"
@@ -95,6 +97,9 @@ static const char USAGE[] =
     "  --sheet OUT.png        instead of a mesh, a contact sheet: one labelled thumbnail\n"
     "                         per seed, to choose a seed by eye\n"
     "  --seeds LIST           the sheet's seeds, e.g. 1-16 (the default) or 3,7,20-23\n"
+    "  --out-dir DIR          instead of one mesh, a fleet: a ship per seed of --seeds,\n"
+    "                         DIR/FRAME-SEED.glb (or --format's); a ship already there\n"
+    "                         is skipped, so the same command resumes (docs/fleets.md)\n"
     "  --stats                print what was made: triangles, sub-panels, shapes by kind\n"
     "  --stats-json OUT.json  write the same, and per node, as JSON\n"
     "  --max-steps N          Lua instructions a job may run (default 500000000)\n"
@@ -150,6 +155,7 @@ static void print_usage(FILE *out)
 
 typedef struct options {
     const char *style, *frame, *output, *layout_svg, *layout_json, *stats_json, *preview, *sheet, *seeds;
+    const char *out_dir; /* --out-dir: a fleet, a ship per seed */
     const char *sets[MAX_SETS];
     const char *kitbash[MAX_KITBASH];
     const char *packs[MAX_PACK_DIRS];
@@ -241,6 +247,9 @@ static int parse_flag(int argc, char **argv, int *i, options *o)
     } else if ((v = flag_value(argc, argv, i, arg, "--sheet"))) {
         if (!*v) return usage_error("%s needs a file name", arg);
         o->sheet = v;
+    } else if ((v = flag_value(argc, argv, i, arg, "--out-dir"))) {
+        if (!*v) return usage_error("%s needs a folder", arg);
+        o->out_dir = v;
     } else if ((v = flag_value(argc, argv, i, arg, "--seeds"))) {
         if (!*v) return usage_error("%s needs seeds, such as 1-16", arg);
         o->seeds = v;
@@ -300,7 +309,11 @@ static int parse_run(int argc, char **argv, options *o)
         else return usage_error("unexpected argument '%s'", arg);
     }
     if (npos < 2) return usage_error("%s", "run needs a STYLE and a FRAME.json");
-    if (o->seeds && !o->sheet) return usage_error("%s", "--seeds needs --sheet OUT.png");
+    if (o->seeds && !o->sheet && !o->out_dir) return usage_error("%s", "--seeds needs --sheet OUT.png or --out-dir DIR");
+    if (o->out_dir && !o->seeds) return usage_error("%s", "--out-dir needs --seeds, such as 1-100");
+    if (o->out_dir && (o->sheet || o->output || o->preview || o->layout_svg || o->layout_json || o->stats_json || o->watch))
+        return usage_error("%s", "--out-dir writes only the fleet's ships (drop -o, --sheet, --preview, --layout, "
+                                 "--dump-layout, --stats-json, --watch; --format picks their format)");
     if (o->sheet && (o->output || o->preview || o->layout_svg || o->layout_json || o->stats_json))
         return usage_error("%s", "--sheet writes only the contact sheet (drop -o, --preview, --layout, --dump-layout, --stats-json)");
     return 0;
@@ -657,6 +670,45 @@ static nn_kitbash *load_kitbash(const char *data, const nn_strs *pack_parts, con
 }
 
 /* What one run needs, for run_once and --watch. */
+/* A fleet: generate() once per seed into the fleet's folder, each ship with
+ * a tally of its own and its own seed; nothing else of the run changes. */
+typedef struct fleet_ship {
+    const options *o;
+    const nn_run_config *cfg;
+} fleet_ship;
+
+static int make_ship(void *arg, uint64_t seed, const char *output)
+{
+    const fleet_ship *fs = arg;
+    options o = *fs->o;
+    o.quiet = 1; /* the fleet's bar and summary speak for the ships */
+    nn_run_config cfg = *fs->cfg;
+    nn_run_tally tally = {0};
+    cfg.seed = seed;
+    cfg.tally = &tally;
+    return generate(&o, &cfg, output);
+}
+
+static int fleet(const options *o, const nn_run_config *cfg)
+{
+    nn_error err = {{0}};
+    uint64_t *seeds = NULL;
+    long n = nn_seeds_parse(o->seeds, 0, &seeds, &err);
+    if (n < 0) return fprintf(stderr, "nurnie: %s (see nurnie --help)\n", err.msg), EXIT_BAD_INPUT;
+    const nn_format *fmt = o->format ? nn_format_by_name(o->format) : nn_format_by_name("glb");
+    char name[256];
+    const char *base = strrchr(o->frame, '/');
+    snprintf(name, sizeof name, "%s", base ? base + 1 : o->frame);
+    char *dot = strrchr(name, '.');
+    if (dot && dot != name) *dot = '\0';
+    nn_fleet_opts fo = {.dir = o->out_dir, .name = name, .ext = fmt->ext, .seeds = seeds, .nseeds = (size_t)n,
+                        .quiet = o->quiet};
+    fleet_ship fs = {.o = o, .cfg = cfg};
+    int rc = nn_fleet_run(&fo, make_ship, &fs);
+    free(seeds);
+    return rc;
+}
+
 typedef struct run_args {
     options *o;
     const char *data, *style, *output, *scripts;
@@ -692,7 +744,7 @@ static int run_once(const run_args *r, nn_strs *files)
         cfg.kitbash = kb;
         cfg.chunks = chunks;
         cfg.tally = &tally;
-        rc = o->sheet ? contact_sheet(o, &cfg) : generate(o, &cfg, r->output);
+        rc = o->sheet ? contact_sheet(o, &cfg) : o->out_dir ? fleet(o, &cfg) : generate(o, &cfg, r->output);
     }
     nn_chunks_free(chunks);
     nn_kitbash_free(kb);
@@ -720,7 +772,8 @@ static int cmd_run(int argc, char **argv)
     const char *packs[MAX_PACK_DIRS + 1];
     int npacks = pack_path(&o, rules, path_copy, sizeof path_copy, packs, &rc);
     if (rc || (rc = resolve_style(data, packs, npacks, o.style, style, sizeof style))) return rc;
-    if ((rc = resolve_output(&o, output, sizeof output)) || (rc = check_output(&o, output, style))) return rc;
+    if ((rc = resolve_output(&o, output, sizeof output)) || (!o.out_dir && (rc = check_output(&o, output, style))))
+        return rc;
     run_args r = {.o = &o,
                   .data = data,
                   .style = style,
