@@ -22,27 +22,52 @@
 #include "nn_node_tiles.h"
 #include "nn_outline.h"
 
-typedef struct verts {
-    double *xyz;
-    char **obj; /* per vertex, the object it was written under (shared strings) */
-    size_t n, cap;
-} verts;
-
 static void die(const char *what, const char *detail)
 {
     fprintf(stderr, "nn_outlinecheck: %s%s%s\n", what, detail ? ": " : "", detail ? detail : "");
     exit(1);
 }
 
+typedef struct verts {
+    double *xyz;
+    char **obj; /* per vertex, the object it was written under (shared strings) */
+    size_t n, cap;
+    char **names; /* every object name read, each once, to free */
+    size_t nnames, cap_names;
+} verts;
+
+/* Frees what read_obj made: the sanitizer build runs this tool too, and a
+ * leak report there fails the test that called it. */
+static void verts_free(verts *v)
+{
+    for (size_t i = 0; i < v->nnames; i++) free(v->names[i]);
+    free(v->names);
+    free(v->xyz);
+    free(v->obj);
+}
+
+static char *keep_name(verts *v, const char *name)
+{
+    if (v->nnames == v->cap_names) {
+        v->cap_names = v->cap_names ? 2 * v->cap_names : 64;
+        v->names = realloc(v->names, v->cap_names * sizeof *v->names);
+        if (!v->names) die("out of memory", NULL);
+    }
+    char *s = strdup(name);
+    if (!s) die("out of memory", NULL);
+    return v->names[v->nnames++] = s;
+}
+
+
 static void read_obj(const char *path, verts *v)
 {
     FILE *fp = fopen(path, "r");
     if (!fp) die("cannot open", path);
-    char line[4096], *obj = strdup("");
+    char line[4096], *obj = keep_name(v, "");
     while (fgets(line, sizeof line, fp)) {
         if (line[0] == 'o' && line[1] == ' ') {
             line[strcspn(line, "\r\n")] = '\0';
-            obj = strdup(line + 2);
+            obj = keep_name(v, line + 2);
         } else if (line[0] == 'v' && line[1] == ' ') {
             if (v->n == v->cap) {
                 v->cap = v->cap ? 2 * v->cap : 1024;
@@ -85,6 +110,10 @@ static int inside(const char *frame_path, const char *obj_path, double eps, doub
                     v.obj[k], k + 1, v.xyz[3 * k], v.xyz[3 * k + 1], v.xyz[3 * k + 2], s, t);
     }
     printf("vertices %zu outside %zu objects %d\n", checked, outside, objects);
+    for (int i = 0; i < f->nnodes; i++) nn_poly_free(&grown[i]);
+    free(grown);
+    verts_free(&v);
+    nn_frame_free(f);
     return outside ? 1 : 0;
 }
 
@@ -129,6 +158,8 @@ static int mirror(const char *obj_path, int axis, double at, double tol)
                     v.xyz[3 * i + 1], v.xyz[3 * i + 2], v.obj[i]);
     }
     printf("vertices %zu unmatched %zu\n", v.n, unmatched);
+    free(k);
+    verts_free(&v);
     return unmatched ? 1 : 0;
 }
 
