@@ -23,28 +23,56 @@ local function new_side(node, mesh, record)
   return { node = node, mesh = mesh, record = record, panels = {} }
 end
 
+-- A cell the outline crosses is split in four, and each quarter it crosses
+-- again, outline_split times at most, while a quarter stays outline_min_cell
+-- across: quarters wholly inside are cells of the layout (edge cells,
+-- detailed as any), quarters still crossed at the end are hull cells, and
+-- quarters outside carry nothing. Detail then follows a slanting outline in
+-- steps, rather than leaving a band of plain plates a cell wide along it.
+local function split_crossing(ctx, rect, piece, depth, i, j)
+  local p, node = ctx.params, ctx.node
+  local w, h = rect[3] - rect[1], rect[4] - rect[2]
+  if depth >= p.outline_split or math.min(w, h) / 2 < p.outline_min_cell then
+    ctx.hull_cells[#ctx.hull_cells + 1] = { i = i, j = j, rect = rect, piece = piece }
+    ctx.outside_rects[#ctx.outside_rects + 1] = rect
+    return
+  end
+  local sm, tm = rect[1] + w / 2, rect[2] + h / 2
+  for _, q in ipairs {
+    { rect[1], rect[2], sm, tm }, { sm, rect[2], rect[3], tm }, { rect[1], tm, sm, rect[4] }, { sm, tm, rect[3], rect[4] },
+  } do
+    local part = nurnie.clip_rect(node, q)
+    local area, full = part:area(), (q[3] - q[1]) * (q[4] - q[2])
+    if area >= full * (1 - 1e-9) then
+      ctx.cells[#ctx.cells + 1] = { i = i, j = j, rect = q, edge = true, pattern = false, quarter = true }
+    elseif area > full * 1e-9 then
+      split_crossing(ctx, q, part, depth + 1, i, j)
+    else
+      ctx.outside_rects[#ctx.outside_rects + 1] = q
+    end
+  end
+end
+
 --- Phase: the node's grid of cells, as square as the node allows; on an
 --- outlined node, the cells inside it, and the hull cells it crosses.
 function layout.grid(ctx)
   local node = ctx.node
   local grid = nurnie.grid(node.width, node.height, ctx.params.cell, node.outlined and node or nil)
   local nu, nv = grid:size()
-  local cells, hull = {}, {}
+  ctx.grid, ctx.cells, ctx.hull_cells = grid, {}, {}
   ctx.outside_rects = {} -- cells not wholly inside the outline, for the pipes' map
   for j = 1, nv do
     for i = 1, nu do
       local cover = node.outlined and grid:cover(i, j) or "inside"
       if cover == "inside" then
-        cells[#cells + 1] = { i = i, j = j, rect = grid:cell(i, j), edge = grid:is_edge(i, j), pattern = false }
+        ctx.cells[#ctx.cells + 1] = { i = i, j = j, rect = grid:cell(i, j), edge = grid:is_edge(i, j), pattern = false }
       elseif cover == "crossing" then
-        hull[#hull + 1] = { i = i, j = j, rect = grid:cell(i, j), piece = grid:piece(i, j) }
-        ctx.outside_rects[#ctx.outside_rects + 1] = grid:cell(i, j)
+        split_crossing(ctx, grid:cell(i, j), grid:piece(i, j), 0, i, j)
       else
         ctx.outside_rects[#ctx.outside_rects + 1] = grid:cell(i, j)
       end
     end
   end
-  ctx.grid, ctx.cells, ctx.hull_cells = grid, cells, hull
   ctx.sides = { new_side(ctx.node, ctx.mesh, ctx.layout) }
   if ctx.partner then ctx.sides[2] = new_side(ctx.partner, ctx.partner_mesh, ctx.partner_layout) end
 end

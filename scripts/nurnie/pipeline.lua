@@ -116,7 +116,7 @@ end
 pipeline.ranges = {
   pattern_density = { 0, 1 }, cuboid_fraction = { 0, 1 }, wedge_chance = { 0, 1 }, kitbash_chance = { 0, 1 },
   rule_chance = { 0, 1 }, connector_chance = { 0, 1 }, rule_depth = { 0, 16 }, pipe_destinations = { 0, 1000 },
-  pipe_bend_penalty = { 0, math.huge },
+  pipe_bend_penalty = { 0, math.huge }, outline_split = { 0, 6 }, outline_min_cell = { 0.01, math.huge },
 }
 
 --- The paper's parameter values (§3.1) and the hull's.
@@ -155,6 +155,8 @@ pipeline.params = {
   kitbash_exclude = "steampunk", -- parts with any of these tags (commas between) are left out
   rivet_spacing = 0,       -- rivets along the edges of every free plate, this far apart (0: none)
   rivet_size = 0.09,       -- a rivet head's width
+  outline_split = 2,       -- outlined nodes: times a cell the outline crosses is split in four (0: never)
+  outline_min_cell = 1.5,  -- ... while a quarter stays this wide
   engine_tag = "engine",   -- `engine` nodes: the tag of the parts they carry
   engine_chance = 0.9,     -- share of an engine node's cells given one engine part
   window_pitch = 0.7,      -- `bridge` nodes: spacing of the windows along a row

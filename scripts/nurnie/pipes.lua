@@ -45,6 +45,11 @@ local function build_map(ctx, side)
   local map = nurnie.planar_map(rects)
   map:exclude_face(0)
   for k = first_outside, #rects do map:exclude_face(k) end
+  -- Nor along the quarters of cells an outline crosses: they come close to
+  -- its corners, where a pipe's bend would reach past it.
+  for _, panel in ipairs(side.panels) do
+    if panel.cell.quarter then map:exclude_face(index[panel]) end
+  end
   for _, panel in ipairs(side.panels) do
     local n = panel.nurnie
     if n and n.against then map:exclude_between(index[panel], index[n.against]) end
