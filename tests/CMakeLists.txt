@@ -67,6 +67,12 @@ foreach(script ${NN_CLI_TESTS})
   if(NN_SANITIZE AND name STREQUAL "test_memory")
     continue()
   endif()
+  # The Blender add-on's test spends its time in Blender, not in nurnie, whose
+  # every path it takes the other CLI tests run under the sanitizers: only the
+  # plain build runs it.
+  if(NN_SANITIZE AND name STREQUAL "test_blender")
+    continue()
+  endif()
   add_test(NAME cli/${name} COMMAND sh ${script})
   set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT ${NN_SCRIPT_TIMEOUT} SKIP_RETURN_CODE 77
     ENVIRONMENT "NURNIE=$<TARGET_FILE:nurnie>;OBJCHECK=$<TARGET_FILE:nn_objcheck>;LAYOUTCHECK=$<TARGET_FILE:nn_layoutcheck>;READBACK=$<TARGET_FILE:nn_readback>;OUTLINECHECK=$<TARGET_FILE:nn_outlinecheck>;HULLCHECK=$<TARGET_FILE:nn_hullcheck>;NN_SRC=${CMAKE_SOURCE_DIR};NN_TESTS=${CMAKE_CURRENT_SOURCE_DIR};NN_SANITIZED=${NN_SANITIZE}")
