@@ -24,11 +24,14 @@ if expect_exit 0 "the triangle's rectangle" -- "$NURNIE" run plates "$WORK/rect.
   fi
 fi
 
+# Three seeds; one under the sanitizers, where each run is several times slower
+# (the plain build covers the seeds, the sanitized one the memory).
+SEEDS="1 2 3"; [ "${NN_SANITIZED:-OFF}" = ON ] && SEEDS=1
 for style in imperial borg steampunk plates; do
   before=$(failures)
   for frame in "$GOOD"/v2-*.json; do
     name=$(basename "$frame" .json)
-    for seed in 1 2 3; do
+    for seed in $SEEDS; do
       expect_exit 0 "$style $name seed $seed" -- "$NURNIE" run "$style" "$frame" --seed "$seed" -o "$WORK/o.obj" || continue
       if "$OUTLINECHECK" inside "$frame" "$WORK/o.obj" "$EPS" > "$WORK/check" 2>&1; then
         grep -q '^vertices [1-9][0-9]* outside 0 objects [1-9]' "$WORK/check" ||
@@ -42,7 +45,7 @@ for style in imperial borg steampunk plates; do
         fail "$style $name: objcheck: $(head -c 400 "$WORK/objcheck")"
     done
   done
-  pass_since "$before" "$style: every vertex inside its node's outline, $(ls "$GOOD"/v2-*.json | wc -l) frames x 3 seeds"
+  pass_since "$before" "$style: every vertex inside its node's outline, $(ls "$GOOD"/v2-*.json | wc -l) frames x seeds $SEEDS"
 done
 
 # --dump-layout and --layout: the cells inside and the pieces of the cells the
