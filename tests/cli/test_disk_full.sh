@@ -41,7 +41,8 @@ big() { "$NURNIE" run imperial "$FRAME" --set cell=$CELL -q "$@" 2>"$WORK/err"; 
 # A full file system.
 mkdir small
 if mount -t tmpfs -o size=30m tmpfs small 2>/dev/null; then
-  trap 'umount "$WORK/small" 2>/dev/null' EXIT INT TERM
+  # Unmounted however the script ends, then lib.sh's own end (with the status).
+  trap '_s=$?; umount "$WORK/small" 2>/dev/null; (exit $_s); _nn_exit' EXIT
   earlier small
   for ext in obj glb ply; do
     big -o small/ship.$ext
