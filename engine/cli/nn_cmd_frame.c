@@ -142,12 +142,6 @@ static int parse_args(int argc, char **argv, frame_args *a)
     return 0;
 }
 
-static int same_file(const char *a, const char *b)
-{
-    struct stat sa, sb;
-    return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
-}
-
 /* 0 written; 2 the output cannot be made there (bad input, as for a run's
  * outputs); 1 it failed on the way. */
 static int write_text(const char *path, const char *text, size_t len, nn_error *err)
@@ -179,7 +173,7 @@ int nn_cmd_frame(int argc, char **argv)
         return fprintf(stderr, "nurnie: %s: not a frame script (FRAME.lua), a generator (see nurnie frames) or a "
                                "hull mesh (.obj, .glb, .ply)\n", a.frame),
                EXIT_BAD_INPUT;
-    if (a.output && same_file(a.output, path))
+    if (a.output && nn_same_file(a.output, path))
         return fprintf(stderr, "nurnie: %s: refusing to overwrite an input file\n", a.output), EXIT_BAD_INPUT;
     nn_error err = {{0}};
     char *text = NULL;

@@ -386,12 +386,6 @@ static int resolve_output(const options *o, char *out, size_t n)
     return 0;
 }
 
-static int same_file(const char *a, const char *b)
-{
-    struct stat sa, sb;
-    return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
-}
-
 /* Where an output goes must be there before the run, not found missing after
  * minutes of work. */
 static int check_place(const char *path)
@@ -428,7 +422,7 @@ static int check_one_output(const options *o, const char *path, const char *ext,
         fprintf(stderr, "nurnie: %s: this output must be a %s file\n", path, ext);
         return EXIT_BAD_INPUT;
     }
-    if (same_file(path, o->frame) || same_file(path, style)) {
+    if (nn_same_file(path, o->frame) || nn_same_file(path, style)) {
         fprintf(stderr, "nurnie: %s: refusing to overwrite an input file\n", path);
         return EXIT_BAD_INPUT;
     }

@@ -71,3 +71,9 @@ int nn_builtin_frame(const char *data_dir, const char *name, char *out, size_t n
     snprintf(out, n, "%s/scripts/frames/%s.lua", data_dir, name);
     return *name && is_file(out);
 }
+
+int nn_same_file(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}

@@ -17,4 +17,8 @@ int nn_builtin_style(const char *data_dir, const char *name, char *out, size_t n
  * scripts/frames/NAME.lua, if it exists. */
 int nn_builtin_frame(const char *data_dir, const char *name, char *out, size_t n);
 
+/* 1 when a and b are the same existing file (device and inode), so that an
+ * output never replaces an input given under another name. */
+int nn_same_file(const char *a, const char *b);
+
 #endif

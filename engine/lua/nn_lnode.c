@@ -6,6 +6,7 @@
 #include <lauxlib.h>
 
 #include "nn_clip.h"
+#include "nn_lpoly.h"
 #include "nn_lua.h"
 
 typedef struct lnode {
@@ -156,16 +157,7 @@ static int node_outline(lua_State *L)
         lua_pushnil(L);
         return 1;
     }
-    lua_createtable(L, p->nrings, 0);
-    for (int r = 0; r < p->nrings; r++) {
-        size_t a = nn_poly_ring_start(p, r), c = nn_poly_ring_count(p, r);
-        lua_createtable(L, (int)(2 * c), 0);
-        for (size_t i = 0; i < 2 * c; i++) {
-            lua_pushnumber(L, p->xy[2 * a + i]);
-            lua_rawseti(L, -2, (lua_Integer)i + 1);
-        }
-        lua_rawseti(L, -2, r + 1);
-    }
+    nn_push_poly_rings(L, p);
     return 1;
 }
 

@@ -28,9 +28,8 @@ static int poly_area(lua_State *L)
 }
 
 /* poly:rings() -> { {s1, t1, s2, t2, ...}, ... }: outer rings counter-clockwise, each followed by its holes */
-static int poly_rings(lua_State *L)
+void nn_push_poly_rings(lua_State *L, const nn_poly *p)
 {
-    const nn_poly *p = nn_check_poly(L, 1);
     lua_createtable(L, p->nrings, 0);
     for (int r = 0; r < p->nrings; r++) {
         size_t a = nn_poly_ring_start(p, r), c = nn_poly_ring_count(p, r);
@@ -41,6 +40,11 @@ static int poly_rings(lua_State *L)
         }
         lua_rawseti(L, -2, r + 1);
     }
+}
+
+static int poly_rings(lua_State *L)
+{
+    nn_push_poly_rings(L, nn_check_poly(L, 1));
     return 1;
 }
 

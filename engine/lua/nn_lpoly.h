@@ -14,6 +14,10 @@
 void nn_push_poly(lua_State *L, const nn_poly *p);
 /* The polygon of the Poly at idx, raising when it is not one. */
 const nn_poly *nn_check_poly(lua_State *L, int idx);
+/* Pushes p's rings as { {s1, t1, s2, t2, ...}, ... } (outer rings
+ * counter-clockwise, each followed by its holes): poly:rings() and
+ * node:outline() alike. */
+void nn_push_poly_rings(lua_State *L, const nn_poly *p);
 /* The metatable, and nurnie.clip_rect on the module table at module_index. */
 void nn_lpoly_register(lua_State *L, int module_index);
 
