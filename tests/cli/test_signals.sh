@@ -18,6 +18,9 @@ BEFORE="$WORK/before"
 mkdir "$BEFORE" && cp ship.obj ship.mtl ship.png "$BEFORE"/
 listing() { ls -A | sort; }
 listing > "$WORK/ls.before"
+TMPFILE_OK=$(python3 -c 'import os, sys
+try: os.close(os.open(sys.argv[1], os.O_TMPFILE | os.O_WRONLY)); print(1)
+except OSError: pass' "$WORK/out")
 
 # The state of pid: "start" until it is nurnie (python3 before its exec),
 # then "write" while it holds a file open in the output folder (its output,
@@ -50,6 +53,9 @@ os.execvp(sys.argv[1], sys.argv[1:])' "$NURNIE" run imperial "$FRAME" --set cell
     esac
     sleep 0.02
   done
+  # Where the folder takes an O_TMPFILE, the output being written has no name.
+  anon=""
+  [ "$point" = write ] && ls -l "/proc/$pid/fd" 2>/dev/null | grep -q " -> $WORK/out/#[0-9]* (deleted)" && anon=1
   [ -n "$reached" ] && kill -"$sig" $pid 2>/dev/null
   wait $pid; rc=$?
   want=130; [ "$sig" = TERM ] && want=143
@@ -70,6 +76,10 @@ os.execvp(sys.argv[1], sys.argv[1:])' "$NURNIE" run imperial "$FRAME" --set cell
     for f in ship.obj ship.mtl ship.png; do
       cmp -s $f "$BEFORE"/$f || fail "$what: $f changed"
     done
+  fi
+  if [ "$point" = write ] && [ -n "$TMPFILE_OK" ]; then
+    if [ -z "$env" ]; then [ -n "$anon" ] || fail "$what: the output was written under a name, not as an O_TMPFILE"
+    else [ -z "$anon" ] || fail "$what: the output was an O_TMPFILE despite $env"; fi
   fi
   pass_since "$since" "$what: exit $want, the folder as it was"
 }

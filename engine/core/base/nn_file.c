@@ -1,3 +1,5 @@
+/* O_TMPFILE is a Linux flag: <fcntl.h> declares it for _GNU_SOURCE only. */
+#define _GNU_SOURCE
 #include "nn_file.h"
 
 #include <errno.h>
@@ -39,9 +41,11 @@ struct nn_file {
 
 int nn_file_error(nn_error *err, const char *path, int e)
 {
-    char msg[256];
-    if (strerror_r(e, msg, sizeof msg) != 0) snprintf(msg, sizeof msg, "error %d", e);
-    return nn_error_set(err, "%s: %s", path, msg);
+    char buf[256];
+    /* The GNU strerror_r (this file is _GNU_SOURCE): it returns the message,
+     * in buf or in static storage. */
+    const char *msg = strerror_r(e, buf, sizeof buf);
+    return nn_error_set(err, "%s: %s", path, msg ? msg : "unknown error");
 }
 
 /* ---- temporary names ----------------------------------------------------- */
@@ -129,14 +133,16 @@ static int create_temp(nn_file *f, nn_error *err)
     for (int attempt = 0; attempt < NN_TEMP_TRIES; attempt++) {
         char *s = temp_name(f->path, f, attempt);
         if (!s) return nn_error_set(err, "%s: out of memory", f->path);
+        nn_signal_hold(); /* no signal between the file and its place on the list */
         int fd = open(s, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        int e = errno;
+        if (fd >= 0) f->slot = nn_signal_track(s);
+        nn_signal_release();
         if (fd >= 0) {
             f->tmp = s;
             f->fd = fd;
-            f->slot = nn_signal_track(s);
             return 0;
         }
-        int e = errno;
         free(s);
         if (e != EEXIST) return nn_file_error(err, f->path, e);
     }
@@ -322,6 +328,7 @@ static int link_anonymous(nn_file *f, nn_error *err)
         if (!s) return nn_error_set(err, "%s: out of memory", f->path);
         if (linkat(AT_FDCWD, proc, AT_FDCWD, s, AT_SYMLINK_FOLLOW) == 0) {
             f->tmp = s;
+            f->slot = nn_signal_track(s); /* in case the rename fails and a signal comes before the abort */
             break;
         }
         int e = errno;

@@ -89,6 +89,13 @@ void nn_signal_hold(void)
     sigaddset(&block, SIGHUP);
     pthread_sigmask(SIG_BLOCK, &block, &saved);
     atomic_fetch_add(&holding, 1);
+    /* A handler on another thread may have looked at `holding` before we
+     * raised it: it is removing the temporaries and will _exit, so nothing
+     * may be created or renamed from here on. */
+    if (atomic_load(&dying)) {
+        atomic_fetch_sub(&holding, 1);
+        pause_forever();
+    }
 }
 
 void nn_signal_release(void)
