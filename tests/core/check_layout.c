@@ -1,5 +1,7 @@
 /* Check suite for nn_layout (cells, sub-panels, mirroring, the JSON dump and
  * the SVG drawing) and nn_file (the atomic output both share with nn_obj). */
+/* _GNU_SOURCE: O_TMPFILE, for temps_way (scratch.h). */
+#define _GNU_SOURCE
 #include <check.h>
 #include <cjson/cJSON.h>
 #include <dirent.h>
@@ -749,6 +751,7 @@ END_TEST
 
 START_TEST(file_commit_and_abort)
 {
+    int hidden = temps_way(_i);
     spit(in_tmp("t"), "old\n");
     nn_error err = {{0}};
     nn_file *o = nn_file_open(in_tmp("t"), &err);
@@ -757,7 +760,7 @@ START_TEST(file_commit_and_abort)
     nn_file_puts(o, "new ");
     nn_file_fixed(o, 2.0 / 3, 3);
     nn_file_putc(o, '\n');
-    ck_assert_int_eq(count_hidden(), 1);
+    ck_assert_int_eq(count_hidden(), hidden);
     assert_file(in_tmp("t"), "old\n"); /* nothing shows until the commit */
     ck_assert_int_eq(nn_file_check(o, &err), 0);
     ck_assert_int_eq(nn_file_commit(o, &err), 0);
@@ -920,7 +923,7 @@ static Suite *layout_suite(void)
     suite_add_tcase(s, tc);
     TCase *tf = tcase_create("file");
     tcase_add_checked_fixture(tf, make_tmpdir, remove_tmpdir);
-    tcase_add_test(tf, file_commit_and_abort);
+    tcase_add_loop_test(tf, file_commit_and_abort, 0, 2); /* named, then O_TMPFILE */
     tcase_add_test(tf, file_large_writes);
     tcase_add_test(tf, file_two_step_install);
     tcase_add_test(tf, file_open_failures);

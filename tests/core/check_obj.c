@@ -1,4 +1,6 @@
 /* Check suite for nn_obj: the OBJ + MTL writer, read back line by line. */
+/* _GNU_SOURCE: O_TMPFILE, for temps_way (scratch.h). */
+#define _GNU_SOURCE
 #include <check.h>
 #include <dirent.h>
 #include <errno.h>
@@ -385,13 +387,14 @@ END_TEST
 
 START_TEST(abort_keeps_existing)
 {
+    int hidden = temps_way(_i);
     spit(in_tmp("ship.obj"), "old obj\n");
     spit(in_tmp("ship.mtl"), "old mtl\n");
     nn_mesh *a = mesh_a();
     nn_obj_writer *w = nn_obj_open(in_tmp("ship.obj"), PREC, NULL);
     ck_assert_ptr_nonnull(w);
     ck_assert_int_eq(nn_obj_write_mesh(w, a, NULL), 0);
-    ck_assert_int_eq(count_hidden(), 1); /* the temporary, beside the output */
+    ck_assert_int_eq(count_hidden(), hidden); /* a named temporary, beside the output */
     nn_obj_abort(w);
     assert_file(in_tmp("ship.obj"), "old obj\n");
     assert_file(in_tmp("ship.mtl"), "old mtl\n");
@@ -586,7 +589,7 @@ static Suite *obj_suite(void)
     tcase_add_test(tc, header_and_mtl_name);
     tcase_add_test(tc, output_mode_follows_umask);
     tcase_add_test(tc, commit_replaces_existing);
-    tcase_add_test(tc, abort_keeps_existing);
+    tcase_add_loop_test(tc, abort_keeps_existing, 0, 2); /* named, then O_TMPFILE */
     tcase_add_test(tc, open_failures);
     tcase_add_test(tc, failed_write_leaves_nothing);
     tcase_add_test(tc, failed_flush_in_commit);

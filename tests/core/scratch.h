@@ -1,11 +1,13 @@
 /* scratch.h: a scratch directory per test, and small file helpers, for the
  * Check suites of the writers. Header only (static inline functions): include it in
- * one suite file; make_tmpdir and remove_tmpdir are a checked fixture. */
+ * one suite file; make_tmpdir and remove_tmpdir are a checked fixture. A suite
+ * that uses temps_way defines _GNU_SOURCE first, for O_TMPFILE. */
 #ifndef NN_TEST_SCRATCH_H
 #define NN_TEST_SCRATCH_H
 
 #include <check.h>
 #include <dirent.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -52,6 +54,28 @@ static inline int count_hidden(void)
         if (e->d_name[0] == '.' && strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) n++;
     closedir(d);
     return n;
+}
+
+/* For a loop test over nn_file's two ways of writing: way 0 named
+ * temporaries (NURNIE_NAMED_TEMPS, as on a file system without O_TMPFILE),
+ * way 1 the default. Returns the hidden names an output being written shows
+ * beside its target: 1 for a named temporary, 0 for an O_TMPFILE (where the
+ * scratch directory takes one). */
+static inline int temps_way(int way)
+{
+    if (way == 0) {
+        setenv("NURNIE_NAMED_TEMPS", "1", 1);
+        return 1;
+    }
+    unsetenv("NURNIE_NAMED_TEMPS");
+#ifdef O_TMPFILE
+    int fd = open(tmpdir, O_TMPFILE | O_WRONLY, 0600);
+    if (fd >= 0) {
+        close(fd);
+        return 0;
+    }
+#endif
+    return 1;
 }
 
 static inline char *slurp(const char *path, size_t *len)
