@@ -116,7 +116,8 @@ end
 pipeline.ranges = {
   pattern_density = { 0, 1 }, cuboid_fraction = { 0, 1 }, wedge_chance = { 0, 1 }, kitbash_chance = { 0, 1 },
   rule_chance = { 0, 1 }, connector_chance = { 0, 1 }, rule_depth = { 0, 16 }, pipe_destinations = { 0, 1000 },
-  pipe_bend_penalty = { 0, math.huge }, outline_split = { 0, 6 }, outline_min_cell = { 0.01, math.huge },
+  pipe_bend_penalty = { 0, math.huge },
+  symmetric_nurnie = { 0, 1 }, symmetric_size_bias = { 0, math.huge }, outline_split = { 0, 6 }, outline_min_cell = { 0.01, math.huge },
 }
 
 --- The paper's parameter values (§3.1) and the hull's.
@@ -131,6 +132,8 @@ pipeline.params = {
   min_panel = 0.5,         -- no sub-panel side shorter than this
   symmetric_split = 0.7,   -- chance a split is mirrored on the partner
   symmetric_bias = 0,      -- > 0: larger panels more likely mirrored than small ones
+  symmetric_nurnie = 0.8,  -- chance a decision on the primary (nurnie, rules, tile, pipes) is copied to its twin
+  symmetric_size_bias = 1.5, -- > 0: larger things more likely mirrored (nurnie.symmetry)
   plate_inset = 0.06,      -- half the width of a panel line
   plate_depth = 0.12,      -- plate thickness
   cuboid_fraction = 0.3,   -- share of the sub-panels given a cuboid ("30%")
