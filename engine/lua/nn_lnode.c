@@ -116,22 +116,33 @@ static int node_mirror_point(lua_State *L)
     return 2;
 }
 
+/* The lower of a node's order and its mirror partner's (its own order when
+ * unpaired): the same for both nodes of a pair, so that a rule comparing these
+ * decides the same on both sides of the mirror plane. */
+static lua_Integer pair_order(const nn_frame *f, int idx)
+{
+    int partner = f->nodes[idx].partner;
+    return (lua_Integer)(partner >= 0 && partner < idx ? partner : idx) + 1;
+}
+
 static void push_seam(lua_State *L, const nn_frame *f, const nn_seam *s, int self)
 {
     int mine_a = s->a == self;
     int other = mine_a ? s->b : s->a;
-    lua_createtable(L, 0, 4);
+    lua_createtable(L, 0, 5);
     lua_pushstring(L, f->nodes[other].name);
     lua_setfield(L, -2, "other");
     lua_pushinteger(L, other + 1);
     lua_setfield(L, -2, "other_order");
+    lua_pushinteger(L, pair_order(f, other));
+    lua_setfield(L, -2, "other_pair_order");
     lua_pushnumber(L, s->angle);
     lua_setfield(L, -2, "angle");
     push_numbers(L, mine_a ? s->a_seg : s->b_seg, 4);
     lua_setfield(L, -2, "segment");
 }
 
-/* node:seams() -> { {other=name, other_order=, angle=degrees, segment={s0, t0, s1, t1}}, ... }
+/* node:seams() -> { {other=name, other_order=, other_pair_order=, angle=degrees, segment={s0, t0, s1, t1}}, ... }
  * in this node's local coordinates. */
 static int node_seams(lua_State *L)
 {
@@ -175,6 +186,7 @@ static int push_field(lua_State *L, const nn_frame *f, const nn_node *n, const c
     if (!strcmp(key, "name")) lua_pushstring(L, n->name);
     else if (!strcmp(key, "index")) lua_pushinteger(L, n->src_index + 1);
     else if (!strcmp(key, "order")) lua_pushinteger(L, (lua_Integer)(n - f->nodes) + 1);
+    else if (!strcmp(key, "pair_order")) lua_pushinteger(L, pair_order(f, (int)(n - f->nodes)));
     else if (!strcmp(key, "width")) lua_pushnumber(L, n->size[0]);
     else if (!strcmp(key, "height")) lua_pushnumber(L, n->size[1]);
     else if (!strcmp(key, "size")) push_numbers(L, n->size, 2);

@@ -253,6 +253,7 @@ function Mesh:name() end
 ---@field name string
 ---@field index integer its position in the frame file, from 1
 ---@field order integer its position among the nodes after halving, from 1
+---@field pair_order integer the lower of its order and its mirror partner's (its order when unpaired)
 ---@field width number its extent along u
 ---@field height number its extent along v
 ---@field size number[] {width, height}
@@ -293,7 +294,7 @@ function Node:point(s, t, h) end
 ---@return number t
 function Node:mirror_point(s, t) end
 
----The seams with other nodes: {other=, other_order=, angle= (degrees), segment={s0, t0, s1, t1}}.
+---The seams with other nodes: {other=, other_order=, other_pair_order=, angle= (degrees), segment={s0, t0, s1, t1}}.
 ---@return table[]
 function Node:seams() end
 

@@ -138,12 +138,25 @@ local function job_segment(side, seg, mirrored)
   return { s0, t0, s1, t1 }
 end
 
--- The concave seams on which this side gives way: the node later in the frame
--- yields, so that only one side of a valley receives geometry.
+-- Whether a node gives way to the other node of a concave seam. The node
+-- later in the frame yields, compared by pair_order (the lower of a node's
+-- order and its mirror partner's) so that the mirror image of a seam is
+-- decided the same way: both walls of a symmetric valley win, or both floors.
+-- Without a mirror pair pair_order is the order, as before. The two nodes of
+-- one pair tie; on a seam between them (a valley on the mirror plane) no
+-- choice of one side can be its own mirror image, and the twin (the later)
+-- yields.
+local function yields(node, seam)
+  local mine, other = node.pair_order, seam.other_pair_order
+  if mine ~= other then return mine > other end
+  return node.order > seam.other_order
+end
+
+-- The concave seams on which this side gives way, in the job's coordinates.
 local function yielding_seams(side, mirrored)
   local list = {}
   for _, seam in ipairs(side.node:seams()) do
-    if seam.angle < 180 - EPS and side.node.order > seam.other_order then
+    if seam.angle < 180 - EPS and yields(side.node, seam) then
       list[#list + 1] = job_segment(side, seam.segment, mirrored)
     end
   end
@@ -182,12 +195,15 @@ function layout.touches(r, seg, reach)
   return reach ~= nil and rect_distance(r, seg) <= reach
 end
 
---- Phase: sub-panels along a concave seam are blocked on the side that yields.
+--- Phase: sub-panels along a concave seam are blocked on the side that
+--- yields; side.yielding lists the segments {s0, t0, s1, t1} (job
+--- coordinates) on which that side yields, for later phases to keep clear of.
 function layout.seams(ctx)
   local du, dv = ctx.grid:cell_size()
   local reach = ctx.node.outlined and 1.5 * math.sqrt(du * du + dv * dv) or nil
   for k, side in ipairs(ctx.sides) do
     local seams = yielding_seams(side, k == 2)
+    side.yielding = seams
     if #seams > 0 then
       for _, panel in ipairs(side.panels) do
         for _, seg in ipairs(seams) do
