@@ -33,8 +33,8 @@ pipeline.phases = {
   wedges = busy(nurnies.wedges), -- §3.3: complementary geometry beside cuboids
   fill = busy(nurnies.fill),     -- §3.3: primitives and kitbash parts everywhere else
   rules = grammar.phase,         -- §3.4: substitution rules, recursively
-  pipes = busy(pipes.phase),     -- §3.5: planar map, spanning tree, room for the pipes
-  connectors = connectors.phase, -- §3.4: square pipes between kitbash parts
+  connectors = connectors.phase, -- §3.4: square pipes between kitbash parts (before the pipes, as in the paper)
+  pipes = busy(pipes.phase),     -- §3.5: planar map (never along a connector's edge), spanning tree, room for the pipes
   paint = paint.phase,           -- the materials of plates, nurnies and pipes
   plates = surface.plates,       -- the hull plates (riveted, if the style says so)
   tiles = busy(tiles.pattern),   -- §3.2: the six pattern-cell models
@@ -44,7 +44,7 @@ pipeline.phases = {
 local P = pipeline.phases
 pipeline.default = {
   P.grid, P.pattern, P.subpanels, P.seams, P.engines, P.windows, P.record,
-  P.cuboids, P.wedges, P.fill, P.rules, P.pipes, P.connectors, P.paint, P.plates, P.tiles, P.emit,
+  P.cuboids, P.wedges, P.fill, P.rules, P.connectors, P.pipes, P.paint, P.plates, P.tiles, P.emit,
 }
 
 ---------------------------------------------------------------------------
@@ -88,7 +88,7 @@ local function position(list, phase, caller)
 end
 
 --- A copy of `list` with `fn` run right after the phase `after` (its name in
---- pipeline.phases, such as "connectors", or a function of the list); `list`
+--- pipeline.phases, such as "pipes", or a function of the list); `list`
 --- itself (pipeline.default, usually) is left as it is.
 function pipeline.insert(list, after, fn)
   local at = position(list, after, "insert")

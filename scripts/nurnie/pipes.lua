@@ -2,10 +2,19 @@
 -- each side of a job: the planar map of its sub-panels (and pattern cells), one
 -- source edge and pipe_destinations destination edges at random, the spanning
 -- tree of the modified Dijkstra with a bend penalty, and the traced paths as
--- tubes with collars. Nurnies beside a pipe are squeezed away from it.
+-- tubes with collars. Nurnies beside a pipe are squeezed away from it, and
+-- the connectors (§3.4, placed before) stood again on what was squeezed.
+--
+-- The source and destinations are distinct edges. On a mirror pair the whole
+-- network is one large decision (nurnie.symmetry, share 1): mirrored, the
+-- twin takes the primary's edges, found in its own map by their end points
+-- (each one it lacks, or may not use, is a draw of its own), and so, on the
+-- same panels, the same tree: then it shares the primary's very runs, which
+-- the paint phase and the collars treat once.
 
 local nurnie = require "nurnie"
 local connectors = require "nurnie.connectors"
+local symmetry = require "nurnie.symmetry"
 
 local pipes = {}
 
@@ -54,17 +63,49 @@ local function build_map(ctx, side)
     local n = panel.nurnie
     if n and n.against then map:exclude_between(index[panel], index[n.against]) end
   end
+  -- Nor along the edge two parts a connector joins share: its run crosses it.
+  for _, c in ipairs(ctx.connectors or {}) do
+    if c.side == side then map:exclude_between(index[c.a], index[c.b]) end
+  end
   exclude_pattern_joins(map, #side.panels + 1, cells)
   return map
 end
 
-local function random_edges(map, rng, count)
+-- Up to `count` more edges drawn at random, none excluded and none in
+-- `taken` (which they join), appended to list.
+local function random_edges(map, rng, count, list, taken)
   local _, nedges = map:counts()
-  local list, tries = {}, 0
-  while #list < count and tries < 20 * count do
+  local want, tries = #list + count, 0
+  while #list < want and tries < 20 * count do
     local e = rng:int(1, nedges)
-    if not map:is_excluded(e) then list[#list + 1] = e end
+    if not map:is_excluded(e) and not taken[e] then
+      list[#list + 1], taken[e] = e, true
+    end
     tries = tries + 1
+  end
+  return list
+end
+
+local function edge_key(map, e)
+  local x0, y0, x1, y1 = map:edge(e)
+  return string.format("%.6f,%.6f,%.6f,%.6f", x0, y0, x1, y1)
+end
+
+-- The twin's edges for the primary's `ends` (source first): the edge of the
+-- twin's map with the same end points, where it has one it may use; else one
+-- of its own, at random.
+local function twin_edges(from, ends, map, rng)
+  local _, nedges = map:counts()
+  local by_ends = {}
+  for e = 1, nedges do by_ends[edge_key(map, e)] = e end
+  local list, taken = {}, {}
+  for _, e in ipairs(ends) do
+    local t = by_ends[edge_key(from, e)]
+    if t and not map:is_excluded(t) and not taken[t] then
+      list[#list + 1], taken[t] = t, true
+    else
+      random_edges(map, rng, 1, list, taken)
+    end
   end
   return list
 end
@@ -206,6 +247,31 @@ local function squeeze(panel, to)
   panel.squeezed = true
 end
 
+local function same_runs(a, b)
+  if #a ~= #b then return false end
+  for i = 1, #a do
+    if #a[i] ~= #b[i] then return false end
+    for k = 1, #a[i] do
+      if a[i][k][1] ~= b[i][k][1] or a[i][k][2] ~= b[i][k][2] then return false end
+    end
+  end
+  return true
+end
+
+-- A test for the connectors' bars (connectors.refit): clear of every pipe and
+-- its collars, in plan or above them.
+local function clear_of(ctx, segs)
+  local p = ctx.params
+  local list, top = corridors(segs, 1.3 * p.pipe_radius), p.plate_depth + 2.3 * p.pipe_radius
+  return function(s)
+    if s.base >= top then return true end
+    for _, c in ipairs(list) do
+      if overlaps(s.rect, c) then return false end
+    end
+    return true
+  end
+end
+
 local function make_room(ctx, side, segs)
   local list = corridors(segs, 1.15 * ctx.params.pipe_radius)
   for _, panel in ipairs(side.panels) do
@@ -220,27 +286,49 @@ local function make_room(ctx, side, segs)
   end
 end
 
+-- The tubes of the tree from source ends[1] to the rest.
+local function network(map, ends, p)
+  local list = {}
+  local dests = table.move(ends, 2, #ends, 1, {})
+  for _, run in ipairs(runs(map:pipe_tree(ends[1], dests, p.pipe_bend_penalty))) do
+    for _, piece in ipairs(splittable(simplify(run), p.pipe_radius)) do
+      piece = trim(piece, p.pipe_radius)
+      if #piece > 2 or seg_len(piece[1], piece[2]) > 2 * p.pipe_radius then list[#list + 1] = piece end
+    end
+  end
+  return list
+end
+
 --- Phase: a pipe network per side, from one source to pipe_destinations
---- destinations, with room made for it.
+--- destinations (distinct edges), with room made for it; on a mirror pair,
+--- the twin's network the primary's mirror image with chance symmetric_nurnie.
 function pipes.phase(ctx)
   local p = ctx.params
   ctx.pipe_stats = { count = 0, length = 0 }
   if p.pipe_destinations < 1 then return end
   local rng = ctx:stream("pipes")
-  for _, side in ipairs(ctx.sides) do
-    local map = build_map(ctx, side)
-    local ends = random_edges(map, rng, 1 + p.pipe_destinations)
+  local first -- the primary side's map, edges and runs
+  for i, side in ipairs(ctx.sides) do
+    local map, ends = build_map(ctx, side)
+    local mirrored = i > 1 and symmetry.mirrored(p, rng, 1)
+    if mirrored and first then
+      ends = twin_edges(first.map, first.ends, map, rng)
+    else
+      ends = random_edges(map, rng, 1 + p.pipe_destinations, {}, {})
+    end
+    side.pipe_ends = ends
+    local list
     if #ends >= 2 then
-      local source = table.remove(ends, 1)
-      local list = {}
-      for _, run in ipairs(runs(map:pipe_tree(source, ends, p.pipe_bend_penalty))) do
-        for _, piece in ipairs(splittable(simplify(run), p.pipe_radius)) do
-          piece = trim(piece, p.pipe_radius)
-          if #piece > 2 or seg_len(piece[1], piece[2]) > 2 * p.pipe_radius then list[#list + 1] = piece end
-        end
-      end
+      list = network(map, ends, p)
+      -- The same tubes as the primary's: its runs themselves.
+      if mirrored and first and first.list and same_runs(list, first.list) then list = first.list end
+    end
+    first = first or { map = map, ends = ends, list = list }
+    if list then
       side.pipes = list
-      make_room(ctx, side, segments(list))
+      local segs = segments(list)
+      make_room(ctx, side, segs)
+      connectors.refit(ctx, side, clear_of(ctx, segs))
       for _, run in ipairs(list) do
         ctx.pipe_stats.count = ctx.pipe_stats.count + 1
         ctx.pipe_stats.length = ctx.pipe_stats.length + length(run)
@@ -249,21 +337,21 @@ function pipes.phase(ctx)
   end
 end
 
-local function collars(ctx, mesh, run, rng, height)
-  local p = ctx.params
+-- Where the collars of a run stand, {s, t, ds, dt} each: drawn once per run,
+-- so a twin sharing the primary's runs gets the same collars.
+local function collars(ctx, run, rng)
+  local p, list = ctx.params, {}
   for i = 2, #run do
     local a, b = run[i - 1], run[i]
     local l = math.abs(b[1] - a[1]) + math.abs(b[2] - a[2])
     local ds, dt = (b[1] - a[1]) / l, (b[2] - a[2]) / l
     local x = p.pipe_collar_spacing * rng:range(0.5, 1)
     while x < l - 2 * p.pipe_radius do
-      if rng:chance(0.6) then
-        mesh:collar(a[1] + ds * x, a[2] + dt * x, ds, dt, p.pipe_radius * 1.3, p.pipe_radius * 0.8,
-          { height = height, material = p.collar_material })
-      end
+      if rng:chance(0.6) then list[#list + 1] = { a[1] + ds * x, a[2] + dt * x, ds, dt } end
       x = x + p.pipe_collar_spacing * rng:range(0.6, 1.4)
     end
   end
+  return list
 end
 
 --- Draws the pipes (called by the emit phase): tubes laid just above the
@@ -275,7 +363,11 @@ function pipes.emit(ctx)
   for _, side in ipairs(ctx.sides) do
     for _, run in ipairs(side.pipes or {}) do
       side.mesh:tube(run, p.pipe_radius, { height = height, material = run.material })
-      collars(ctx, side.mesh, run, rng, height)
+      run.collars = run.collars or collars(ctx, run, rng)
+      for _, c in ipairs(run.collars) do
+        side.mesh:collar(c[1], c[2], c[3], c[4], p.pipe_radius * 1.3, p.pipe_radius * 0.8,
+          { height = height, material = p.collar_material })
+      end
       if side.record.pipe then side.record:pipe(run) end
     end
   end

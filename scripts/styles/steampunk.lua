@@ -76,5 +76,5 @@ return {
   },
   -- The paper's pipeline, with the metals chosen before the paint phase
   -- (which keeps them) picks the rest.
-  phases = pipeline.insert(pipeline.default, "connectors", metal_by_tag),
+  phases = pipeline.insert(pipeline.default, "pipes", metal_by_tag),
 }

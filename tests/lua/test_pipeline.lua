@@ -25,11 +25,11 @@ assert(pipeline.name(mine) == nil)
 local before = table.move(default, 1, #default, 1, {})
 
 -- insert: right after the phase named, the rest shifted along.
-local list = pipeline.insert(default, "connectors", mine)
+local list = pipeline.insert(default, "pipes", mine)
 assert(#list == #default + 1)
 local at
 for i, fn in ipairs(list) do if fn == mine then at = i end end
-assert(list[at - 1] == P.connectors and list[at + 1] == P.paint, "not right after connectors")
+assert(list[at - 1] == P.pipes and list[at + 1] == P.paint, "not right after pipes")
 assert(same(pipeline.without(list, mine), default), "without(insert(...)) is not the list again")
 -- ... after the last phase, and after a function of the style's own
 assert(pipeline.insert(default, "emit", mine)[#default + 1] == mine)
@@ -43,6 +43,13 @@ assert(#no_rules == #default - 1)
 for _, fn in ipairs(no_rules) do assert(fn ~= P.rules) end
 assert(same(pipeline.insert(no_rules, "fill", P.rules), default), "rules back after fill: the default again")
 assert(#pipeline.without(default, "grid") == #default - 1 and pipeline.without(default, "grid")[1] == P.pattern)
+
+-- The paper's order: the connectors (§3.4) before the pipes (§3.5), whose map
+-- leaves out the edges the connectors cross.
+local where = {}
+for i, fn in ipairs(default) do where[fn] = i end
+assert(where[P.rules] < where[P.connectors] and where[P.connectors] < where[P.pipes] and where[P.pipes] < where[P.paint],
+  "connectors do not run between the rules and the pipes")
 
 -- The list given is never changed (pipeline.default is every style's).
 assert(same(default, before), "pipeline.default changed")
@@ -62,7 +69,7 @@ assert(msg:find("test_pipeline.lua:%d+:"), "the error does not name the calling 
 
 -- The steampunk style is the default pipeline with its metals before paint.
 local steampunk = require "styles.steampunk"
-assert(same(steampunk.phases, pipeline.insert(default, "connectors", steampunk.phases[14])))
+assert(same(steampunk.phases, pipeline.insert(default, "pipes", steampunk.phases[14])))
 assert(pipeline.name(steampunk.phases[14]) == nil and steampunk.phases[15] == P.paint)
 
 print("pipeline: ok")
