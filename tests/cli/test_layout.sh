@@ -15,7 +15,11 @@ for frame in plate trench cube; do
   "$NURNIE" run imperial "$FRAMES/$frame.json" -o "$WORK/i.obj" -q --seed 3 --dump-layout "$WORK/i.json" &&
     "$NURNIE" run "$WORK/layout.lua" "$FRAMES/$frame.json" -o "$WORK/o.obj" -q --seed 3 --dump-layout "$WORK/o.json" ||
     fail "$frame: a run for the layout comparison failed"
-  cmp -s "$WORK/i.json" "$WORK/o.json" && pass "$frame: imperial's layout is that of the layout phases alone" ||
+  # imperial routes pipes, which the layout phases alone do not: all else is the same.
+  python3 -c 'import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:])
+for n in a["nodes"] + b["nodes"]: n.pop("pipes")
+sys.exit(a != b)' "$WORK/i.json" "$WORK/o.json" && pass "$frame: imperial's layout is that of the layout phases alone" ||
     fail "$frame: imperial's layout differs from the layout phases'"
 done
 
@@ -68,8 +72,11 @@ else fail "the plate's layout has no sub-panels: $(head -c 200 "$WORK/p.json")";
 # The SVG draws and labels every node.
 before=$(failures)
 head -c 200 "$WORK/t.svg" | grep -q '<svg' || fail "t.svg is not an SVG"
-for name in floor+x floor-x wall-l wall-r deck-l deck-r; do
-  grep -q ">$name" "$WORK/t.svg" || fail "t.svg has no label $name"
+# Every node the dump names.
+names=$(sed -n 's/^{"name": "\([^"]*\)".*/\1/p' "$WORK/t.json")
+[ "$(echo "$names" | wc -l)" -eq 6 ] || fail "the trench's dump has not its 6 nodes: $names"
+for name in $names; do
+  grep -q ">$name[ <]" "$WORK/t.svg" || fail "t.svg has no label $name"
 done
 pass_since "$before" "the SVG labels every node"
 
@@ -78,6 +85,34 @@ pass_since "$before" "the SVG labels every node"
   fail "the second trench run"
 cmp -s "$WORK/t.json" "$WORK/t2.json" && cmp -s "$WORK/t.svg" "$WORK/t2.svg" && pass "layout is deterministic" ||
   fail "the same seed gave a different layout"
+
+# The dump holds the pipes the drawing draws (Figure 1g), node by node and
+# point by point, mirror partners included; pipe_destinations=0 leaves every
+# node's "pipes" empty. Each run must have some pipes, so that a dump and a
+# drawing both without any cannot pass.
+pipes_match() {
+  label=$1; shift
+  "$NURNIE" run "$@" -o "$WORK/pp.obj" -q --dump-layout "$WORK/pp.json" --layout "$WORK/pp.svg" ||
+    { fail "$label: run failed"; return 1; }
+  python3 "$NN_TESTS/tools/layout_pipes.py" "$WORK/pp.json" "$WORK/pp.svg" > "$WORK/pp.out" 2>&1 ||
+    { fail "$label: $(cat "$WORK/pp.out")"; return 1; }
+}
+before=$(failures)
+for run in "imperial trench 1" "imperial trench 4" "borg cube 2" "steampunk destroyer 3" "imperial destroyer 5"; do
+  set -- $run
+  pipes_match "$1 on $2 seed $3" "$1" "$FRAMES/$2.json" --seed "$3" || continue
+  grep -q ' 0 pipes' "$WORK/pp.out" && fail "$1 on $2 seed $3: no pipes at all ($(cat "$WORK/pp.out"))"
+  "$LAYOUTCHECK" "$WORK/pp.json" "$FRAMES/$2.json" > "$WORK/check" 2>&1 ||
+    fail "$1 on $2 seed $3: layoutcheck: $(head -3 "$WORK/check")"
+done
+pass_since "$before" "the dump's pipes are the drawing's, and pass layoutcheck ($(cat "$WORK/pp.out"))"
+if pipes_match "pipe_destinations=0" borg "$FRAMES/cube.json" --seed 2 --set pipe_destinations=0; then
+  if grep -q ' 0 pipes' "$WORK/pp.out" && [ "$(grep -c '"pipes": \[\]' "$WORK/pp.json")" -eq "$(grep -c '"name"' "$WORK/pp.json")" ]; then
+    pass "pipe_destinations=0: every node's pipes are []"
+  else
+    fail "pipe_destinations=0 left pipes: $(cat "$WORK/pp.out")"
+  fi
+fi
 
 # Bad layout parameters are named.
 expect_exit 2 "bad split_scale" -- "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/x.obj" --set split_scale=0 &&

@@ -275,6 +275,8 @@ static nn_layout *trio_wall(void)
     ck_assert_int_eq(nn_layout_add_cell(l, R(1, 0, 2, 1), 1, 1, 0x3), 0);
     ck_assert_int_eq(nn_layout_add_cell(l, R(2, 0, 3, 1), 0, 1, 0), 0);
     ck_assert_int_eq(nn_layout_add_panel(l, R(2, 0, 3, 1), 0), 0);
+    static const double pipe[] = {0, 0.5, 1.5, 0.5, 1.5, 1}; /* along u, then up v */
+    ck_assert_int_eq(nn_layout_add_pipe(l, pipe, 3), 0);
     return l;
 }
 
@@ -367,9 +369,23 @@ static void assert_json_cell(const cJSON *j, const nn_layout *l, const nn_layout
     }
 }
 
+/* "pipes": the layout's polylines, point for point, each a list of [s, t]. */
+static void assert_json_pipes(const cJSON *pipes, const nn_layout *l)
+{
+    ck_assert(cJSON_IsArray(pipes));
+    ck_assert_int_eq(cJSON_GetArraySize(pipes), (int)l->npipes);
+    for (size_t k = 0, start = 0; k < l->npipes; start = l->pipe_end[k++]) {
+        const cJSON *pipe = cJSON_GetArrayItem(pipes, (int)k);
+        ck_assert(cJSON_IsArray(pipe));
+        ck_assert_int_eq(cJSON_GetArraySize(pipe), (int)(l->pipe_end[k] - start));
+        for (size_t i = start; i < l->pipe_end[k]; i++)
+            assert_nums(cJSON_GetArrayItem(pipe, (int)(i - start)), l->pipe_pts + 2 * i, 2);
+    }
+}
+
 static void assert_json_node(const cJSON *j, const nn_frame *f, const nn_layout *l)
 {
-    static const char *const keys[] = {"name", "origin", "u", "v", "size", "partner", "cells", NULL};
+    static const char *const keys[] = {"name", "origin", "u", "v", "size", "partner", "cells", "pipes", NULL};
     const nn_node *nd = &f->nodes[l->node];
     assert_keys(j, keys);
     ck_assert_str_eq(get(j, "name")->valuestring, nd->name);
@@ -384,6 +400,7 @@ static void assert_json_node(const cJSON *j, const nn_frame *f, const nn_layout 
     ck_assert(cJSON_IsArray(cells));
     ck_assert_int_eq(cJSON_GetArraySize(cells), (int)l->ncells);
     for (size_t i = 0; i < l->ncells; i++) assert_json_cell(cJSON_GetArrayItem(cells, (int)i), l, &l->cells[i]);
+    assert_json_pipes(get(j, "pipes"), l);
 }
 
 static cJSON *read_json(const char *path)
@@ -430,6 +447,12 @@ START_TEST(json_round_trips)
     ck_assert_str_eq(get(get(cJSON_GetArrayItem(fc, 1), "class"), "type")->valuestring, "one");
     ck_assert_int_eq(get(get(cJSON_GetArrayItem(fc, 1), "class"), "rotation")->valueint, 3);
     ck_assert_str_eq(get(cJSON_GetArrayItem(nodes, 0), "partner")->valuestring, "wall-r");
+    /* The pipe by hand, on wall-l and through the mirror map on wall-r; fin has none. */
+    ck_assert_int_eq(cJSON_GetArraySize(get(cJSON_GetArrayItem(nodes, 0), "pipes")), 1);
+    ck_assert_int_eq(cJSON_GetArraySize(get(cJSON_GetArrayItem(nodes, 1), "pipes")), 0);
+    ck_assert_int_eq(mirror->npipes, 1);
+    const double lp[] = {1.5, 1};
+    assert_nums(cJSON_GetArrayItem(cJSON_GetArrayItem(get(cJSON_GetArrayItem(nodes, 0), "pipes"), 0), 2), lp, 2);
     cJSON_Delete(root);
 
     /* Only the layouts given; none at all is still a valid dump. */

@@ -2,14 +2,18 @@
  * the frame it was made from, for the CLI tests.
  *
  *   layoutcheck DUMP.json FRAME.json [--min-panel X] [--nomino N]
- *               [--mirror-exact] [--mirror-differs]
+ *               [--mirror-exact] [--mirror-differs] [--tile N]
+ *
+ * The frame is tiled as `nurnie run` tiles it (--tile N, NN_DEFAULT_TILE
+ * unless given, 0 for none), so that the dump's nodes are the frame's.
  *
  * Checks the dump's shape; that the cells tile each node and the sub-panels
  * tile each non-pattern cell; the edge marks and pattern classes; with the
  * options, the smallest sub-panel side and the size of every cluster of
  * pattern cells; that pattern cells (and with --mirror-exact every sub-panel)
  * are mirror images on paired nodes; and that blocked sub-panels sit on one
- * side only of concave seams. Prints the first violations on stderr and a
+ * side only of concave seams; that each pipe is a polyline of two or more
+ * points inside its node, each step along u or v. Prints the first violations on stderr and a
  * summary on stdout. Exit status: 0 all good, 1 violations, 2 a file cannot be
  * read (or bad usage). */
 #include <cjson/cJSON.h>
@@ -22,6 +26,7 @@
 
 #include "nn_clip.h"
 #include "nn_frame.h"
+#include "nn_node_tiles.h"
 #include "nn_grid.h"
 #include "nn_layout.h"
 
@@ -40,6 +45,7 @@ typedef struct opts {
     double min_panel; /* 0: not checked */
     int nomino;       /* 0: not checked */
     int mirror_exact, mirror_differs;
+    double tile;      /* as nurnie run's --tile */
 } opts;
 
 /* A node of the dump, read into an nn_layout. */
@@ -427,11 +433,39 @@ static void read_hull_cells(checker *c, const cJSON *a, dnode *d, const char *wh
     }
 }
 
+/* The routed pipes: polylines of two or more [s, t], each inside the node,
+ * each step along u or along v (pipes run on sub-panel edges, paper §3.5). */
+static void read_pipes(checker *c, const cJSON *a, dnode *d, const char *where)
+{
+    char w[240];
+    size_t i = 0;
+    if (!cJSON_IsArray(a)) return bad(c, "%s: pipes is not an array", where);
+    for (const cJSON *pipe = a->child; pipe; pipe = pipe->next, i++) {
+        snprintf(w, sizeof w, "%s pipe %zu", where, i);
+        int n = cJSON_IsArray(pipe) ? cJSON_GetArraySize(pipe) : 0, k = 0;
+        if (n < 2) {
+            bad(c, "%s: not a list of 2 or more points", w);
+            continue;
+        }
+        double *xy = xcalloc(2 * (size_t)n, sizeof *xy);
+        for (const cJSON *pt = pipe->child; pt; pt = pt->next, k++) {
+            if (read_nums(c, pt, 2, xy + 2 * k, w)) break;
+            double s = xy[2 * k], t = xy[2 * k + 1];
+            if (s < -EPS || t < -EPS || s > d->size[0] + EPS || t > d->size[1] + EPS)
+                bad(c, "%s: point %d (%g, %g) is outside the node", w, k, s, t);
+            if (k && fabs(s - xy[2 * k - 2]) > EPS && fabs(t - xy[2 * k - 1]) > EPS)
+                bad(c, "%s: step %d runs along neither u nor v", w, k);
+        }
+        if (k == n && nn_layout_add_pipe(d->l, xy, (size_t)n)) exit(2);
+        free(xy);
+    }
+}
+
 static void read_node(checker *c, const cJSON *j, int k, int *last_fi)
 {
-    static const char *const keys[] = {"name", "origin", "u", "v", "size", "partner", "cells", NULL};
+    static const char *const keys[] = {"name", "origin", "u", "v", "size", "partner", "cells", "pipes", NULL};
     static const char *const outlined_keys[] = {"name", "origin", "u", "v", "size", "partner", "outline",
-                                                "hull_cells", "cells", NULL};
+                                                "hull_cells", "cells", "pipes", NULL};
     char where[160], cw[224];
     snprintf(where, sizeof where, "node %d", k);
     const cJSON *name = cJSON_IsObject(j) ? key(j, "name") : NULL;
@@ -465,6 +499,7 @@ static void read_node(checker *c, const cJSON *j, int k, int *last_fi)
         snprintf(cw, sizeof cw, "%s cell %zu", where, i);
         read_cell(c, cell, d, &cap, cw);
     }
+    read_pipes(c, key(j, "pipes"), d, where);
 }
 
 /* 0, 1 for a dump that is not a layout at all, 2 when it cannot be read. */
@@ -957,13 +992,14 @@ static int usage(const char *why)
 {
     if (why) fprintf(stderr, "layoutcheck: %s\n", why);
     fprintf(stderr, "usage: layoutcheck DUMP.json FRAME.json [--min-panel X] [--nomino N] [--mirror-exact] "
-                    "[--mirror-differs]\n");
+                    "[--mirror-differs] [--tile N]\n");
     return 2;
 }
 
 static int parse_args(int argc, char **argv, opts *o)
 {
     memset(o, 0, sizeof *o);
+    o->tile = NN_DEFAULT_TILE;
     int pos = 0;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
@@ -976,6 +1012,9 @@ static int parse_args(int argc, char **argv, opts *o)
             long n = strtol(argv[++i], &end, 10);
             if (*end || n < 1 || n > 1000000) return usage("--nomino wants a positive whole number");
             o->nomino = (int)n;
+        } else if (!strcmp(a, "--tile") && i + 1 < argc) {
+            o->tile = strtod(argv[++i], &end);
+            if (*end || !(o->tile >= 0) || !isfinite(o->tile)) return usage("--tile wants a number, 0 or more");
         } else if (!strcmp(a, "--mirror-exact")) {
             o->mirror_exact = 1;
         } else if (!strcmp(a, "--mirror-differs")) {
@@ -1010,7 +1049,7 @@ int main(int argc, char **argv)
     opts o;
     if (parse_args(argc, argv, &o)) return 2;
     nn_error err;
-    nn_frame *f = nn_frame_load(o.frame, &err);
+    nn_frame *f = nn_frame_load_tiled(o.frame, o.tile, &err);
     if (!f) {
         fprintf(stderr, "layoutcheck: %s\n", err.msg);
         return 2;

@@ -363,6 +363,22 @@ static void json_outline(nn_file *o, const nn_node *nd, const nn_layout *l)
     nn_file_puts(o, l->nhull ? "\n]" : "]");
 }
 
+/* The routed pipes, one per line, each the polyline the SVG draws (Figure
+ * 1g) as a list of [s, t]: "the same as data" holds for pipes too. */
+static void json_pipes(nn_file *o, const nn_layout *l)
+{
+    nn_file_puts(o, ", \"pipes\": [");
+    for (size_t k = 0, start = 0; k < l->npipes; start = l->pipe_end[k++]) {
+        nn_file_puts(o, k ? ",\n  [" : "\n  [");
+        for (size_t i = start; i < l->pipe_end[k]; i++) {
+            if (i > start) nn_file_puts(o, ", ");
+            json_nums(o, l->pipe_pts + 2 * i, 2);
+        }
+        nn_file_putc(o, ']');
+    }
+    nn_file_puts(o, l->npipes ? "\n]" : "]");
+}
+
 /* One node per block, one cell per line: diffable, and greppable by name. */
 static void json_node(nn_file *o, const nn_frame *f, const nn_layout *l)
 {
@@ -386,7 +402,9 @@ static void json_node(nn_file *o, const nn_frame *f, const nn_layout *l)
         nn_file_puts(o, i ? ",\n  " : "\n  ");
         json_cell(o, l, &l->cells[i]);
     }
-    nn_file_puts(o, l->ncells ? "\n]}" : "]}");
+    nn_file_puts(o, l->ncells ? "\n]" : "]");
+    json_pipes(o, l);
+    nn_file_putc(o, '}');
 }
 
 /* Streams node after node and gives up at the first node that failed to go

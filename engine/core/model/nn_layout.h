@@ -61,10 +61,12 @@ nn_layout *nn_layout_mirror(const nn_layout *in_primary, const nn_frame *f, int 
 /* Writes every layout (in frame node order) atomically, like the OBJ writer:
  * {"nurnie_layout": 1, "nodes": [{"name", "origin", "u", "v", "size",
  *  "partner": name-or-null, "cells": [{"rect": [u0, v0, u1, v1], "pattern",
- *  "edge", "class": null-or-{"type", "rotation"}, "panels": [{"rect", "blocked"}]}]}]}
- * and for an outlined node also "outline": [ring, ...] (a ring a list of
+ *  "edge", "class": null-or-{"type", "rotation"}, "panels": [{"rect", "blocked"}]}],
+ *  "pipes": [[[s, t], ...], ...]}]}
+ * ("pipes": the routed pipes as the SVG draws them, each a polyline of two or
+ * more points; [] on a node without any), and for an outlined node also "outline": [ring, ...] (a ring a list of
  * [s, t]; the outer counter-clockwise, holes clockwise) and "hull_cells":
- * [{"rect", "piece": [ring, ...]}], the cells the outline crosses. 
+ * [{"rect", "piece": [ring, ...]}], the cells the outline crosses.
  * 0, or -1 with err set. */
 int nn_layout_write_json(const char *path, const nn_frame *f, nn_layout *const *layouts, int n, nn_error *err);
 
