@@ -38,8 +38,10 @@ cmp -s "$WORK/trench.obj" "$WORK/by-path/trench.obj" && pass "style by name = by
 # One object per node, materials per kind, quads kept.
 grep -q '^mtllib trench.mtl$' "$WORK/trench.obj" || fail "no mtllib line"
 objects=$(grep -c '^o ' "$WORK/trench.obj")
-[ "$objects" -eq 6 ] && pass "an o per node, the floor's halves included: $objects" || fail "expected 6 objects, got $objects"
-grep -q '^o floor+x$' "$WORK/trench.obj" && grep -q '^o floor-x$' "$WORK/trench.obj" || fail "the floor's halves are not objects"
+# The trench's nodes are 400 long: at the default --tile 128 each is 4 tiles,
+# and the floor's tiles are halved by the mirror plane.
+[ "$objects" -eq 24 ] && pass "an o per node, the floor's halves included: $objects" || fail "expected 24 objects, got $objects"
+grep -q '^o floor.0.0+x$' "$WORK/trench.obj" && grep -q '^o floor.0.0-x$' "$WORK/trench.obj" || fail "the floor's halves are not objects"
 grep -q '^usemtl plate$' "$WORK/trench.obj" || fail "no usemtl plate"
 grep -q '^newmtl plate$' "$WORK/trench.mtl" || fail "no newmtl plate"
 awk '/^f / && NF == 5 { q++ } END { exit !(q > 0) }' "$WORK/trench.obj" || fail "no quads in the OBJ"

@@ -72,9 +72,10 @@ else fail "the plate's layout has no sub-panels: $(head -c 200 "$WORK/p.json")";
 # The SVG draws and labels every node.
 before=$(failures)
 head -c 200 "$WORK/t.svg" | grep -q '<svg' || fail "t.svg is not an SVG"
-# Every node the dump names.
+# The trench's nodes are 400 long, so tiled at the default --tile 128: the
+# dump names them (floor.0.0+x ... deck-r.3.0).
 names=$(sed -n 's/^{"name": "\([^"]*\)".*/\1/p' "$WORK/t.json")
-[ "$(echo "$names" | wc -l)" -eq 6 ] || fail "the trench's dump has not its 6 nodes: $names"
+[ "$(echo "$names" | wc -l)" -eq 24 ] || fail "the trench's dump has not its 24 tiles: $names"
 for name in $names; do
   grep -q ">$name[ <]" "$WORK/t.svg" || fail "t.svg has no label $name"
 done

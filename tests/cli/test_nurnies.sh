@@ -20,7 +20,7 @@ for frame in plate trench cube; do
   grep -q "\"panels\": $panels," "$WORK/$frame-stats.json" && pass "$frame: statistics count the $panels sub-panels" ||
     fail "$frame: the statistics do not count $panels sub-panels: $(head -2 "$WORK/$frame-stats.json")"
 done
-grep -q '"nodes": \[' "$WORK/trench-stats.json" && grep -q '"name": "floor+x"' "$WORK/trench-stats.json" ||
+grep -q '"nodes": \[' "$WORK/trench-stats.json" && grep -q '"name": "floor.0.0+x"' "$WORK/trench-stats.json" ||
   fail "statistics lack the nodes"
 
 expect_exit 0 "--stats" -- "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/s.obj" --stats &&

@@ -21,6 +21,27 @@ want="deck.0.0 deck.0.1 deck.0.2 deck.1.0 deck.1.1 deck.1.2 deck.2.0 deck.2.1 de
 "$NURNIE" run plates "$WORK/deck.json" -o "$WORK/d.obj" --tile 400 -q || fail "--tile 400"
 [ "$(grep -c '^o ' "$WORK/d.obj")" -eq 2 ] && pass "--tile 400: no cut" || fail "--tile 400 cut the node"
 
+# A node is cut when a side is longer than --tile, whatever its area: a strip
+# of 400 x 40 (area 16000, under the default's 128 x 128) becomes 4 x 1 tiles
+# of 100 x 40 at the default as at --tile 100, and 2 x 1 at --tile 200.
+cat > "$WORK/strip.json" <<'JSON'
+{ "nurnie_frame": 1, "nodes": [
+  { "name": "strip", "origin": [0, 0, 0], "u": [1, 0, 0], "v": [0, 0, -1], "size": [400, 40] } ] }
+JSON
+before=$(failures)
+for case in "default strip.0.0 strip.1.0 strip.2.0 strip.3.0" "100 strip.0.0 strip.1.0 strip.2.0 strip.3.0" \
+  "200 strip.0.0 strip.1.0" "400 strip"; do
+  tile=${case%% *}; want="${case#* } "
+  if [ "$tile" = default ]; then set --; else set -- --tile "$tile"; fi
+  "$NURNIE" run plates "$WORK/strip.json" -o "$WORK/s.obj" -q --dump-layout "$WORK/s.json" "$@" ||
+    { fail "strip, --tile $tile: run failed"; continue; }
+  names=$(grep '^o ' "$WORK/s.obj" | sed 's/^o //' | tr '\n' ' ')
+  [ "$names" = "$want" ] || fail "strip, --tile $tile: got $names, wanted $want"
+done
+sizes=$(grep -o '"size": \[[^]]*\]' "$WORK/s.json" | sort -u)
+[ "$sizes" = '"size": [400, 40]' ] || fail "strip, --tile 400: sizes $sizes"
+pass_since "$before" "400 x 40 is cut along its length: 4 x 1 tiles at the default and 100, 2 x 1 at 200, whole at 400"
+
 echo "earlier" > "$WORK/keep.obj"
 expect_exit 2 "too many tiles" -- "$NURNIE" run plates "$WORK/deck.json" -o "$WORK/keep.obj" --tile 1 &&
   stderr_has "node 0 'deck': cut into tiles of 1, the frame has more than 100000 nodes (raise --tile)" "too many tiles" &&

@@ -3,6 +3,7 @@
  * plane, and meet each other at flat seams; small nodes stay as they are. */
 #include <check.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -48,6 +49,44 @@ START_TEST(cuts_only_what_is_too_big)
     for (int i = 0; i < f->nseams; i++)
         if (f->seams[i].a < 6 && f->seams[i].b < 6) flat += fabs(f->seams[i].angle - 180) < 1e-6;
     ck_assert_int_ge(flat, 7); /* 3 across v, 4 across u (corner contacts may add more) */
+    nn_frame_free(f);
+}
+END_TEST
+
+/* The rule is a side longer than the tile, not an area larger than its
+ * square: a 400 x 40 strip (area 16000) is cut along its length only, at 128
+ * (16384, the default) and 200 as at 100, and one of 40 x 400 the other way.
+ * Each tile is as long as the fewest tiles of at most `tile` make it. */
+START_TEST(a_long_thin_node_is_cut_along_its_length)
+{
+    const char *text =
+        "{\"nurnie_frame\": 1, \"nodes\": [{\"name\": \"strip\", \"origin\": [0, 0, 0], \"u\": [1, 0, 0],"
+        " \"v\": [0, 1, 0], \"size\": [400, 40]}, {\"name\": \"mast\", \"origin\": [0, 0, 0], \"u\": [1, 0, 0],"
+        " \"v\": [0, 0, 1], \"size\": [40, 400]}]}";
+    static const struct { double tile; int n; } cases[] = {{100, 4}, {128, 4}, {200, 2}, {399, 2}};
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        nn_frame *f = parse(text, cases[c].tile);
+        int n = cases[c].n;
+        double len = 400.0 / n;
+        ck_assert_msg(f->nnodes == 2 * n, "tile %g: %d nodes", cases[c].tile, f->nnodes);
+        char name[32];
+        for (int i = 0; i < n; i++) {
+            snprintf(name, sizeof name, "strip.%d.0", i);
+            ck_assert_str_eq(f->nodes[i].name, name);
+            ck_assert_double_eq_tol(f->nodes[i].size[0], len, 1e-9);
+            ck_assert_double_eq_tol(f->nodes[i].size[1], 40, 1e-9);
+            ck_assert_double_eq_tol(f->nodes[i].origin.x, i * len, 1e-9);
+            snprintf(name, sizeof name, "mast.0.%d", i);
+            ck_assert_str_eq(f->nodes[n + i].name, name);
+            ck_assert_double_eq_tol(f->nodes[n + i].size[0], 40, 1e-9);
+            ck_assert_double_eq_tol(f->nodes[n + i].size[1], len, 1e-9);
+            ck_assert_double_eq_tol(f->nodes[n + i].origin.z, i * len, 1e-9);
+        }
+        nn_frame_free(f);
+    }
+    nn_frame *f = parse(text, 400); /* no side longer than the tile: whole */
+    ck_assert_int_eq(f->nnodes, 2);
+    ck_assert_str_eq(f->nodes[0].name, "strip");
     nn_frame_free(f);
 }
 END_TEST
@@ -98,6 +137,7 @@ int main(void)
     TCase *tc = tcase_create("tiles");
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, cuts_only_what_is_too_big);
+    tcase_add_test(tc, a_long_thin_node_is_cut_along_its_length);
     tcase_add_test(tc, zero_and_large_tiles_cut_nothing);
     tcase_add_test(tc, mirror_pairs_stay_paired);
     tcase_add_test(tc, too_many_tiles_is_an_error);

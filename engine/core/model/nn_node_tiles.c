@@ -9,17 +9,24 @@
 #include "nn_clip.h"
 #include "nn_frame_geom.h"
 
-/* Tiles along one side: as few as keep each at most `tile` long. */
-static long tiles_along(double side, double tile) { return side > tile ? (long)ceil(side / tile) : 1; }
+/* Tiles along one side: as few as keep each at most `tile` long. Past
+ * NN_MAX_TILES the count is capped (the cut is refused anyway), so that a
+ * vast side never reaches a conversion to long that would overflow. */
+static long tiles_along(double side, double tile)
+{
+    if (!(side > tile)) return 1;
+    return side / tile > NN_MAX_TILES ? NN_MAX_TILES + 1 : (long)ceil(side / tile);
+}
 
+/* A node is cut when either side is longer than `tile` (what --tile promises:
+ * no tile longer than that on a side), so a long thin strip is cut along its
+ * length only. 1 when it is cut. */
 static int tile_counts(const cJSON *node, double tile, long *nu, long *nv)
 {
     const cJSON *size = cJSON_GetObjectItemCaseSensitive(node, "size");
     double w = cJSON_GetArrayItem(size, 0)->valuedouble, h = cJSON_GetArrayItem(size, 1)->valuedouble;
-    *nu = *nv = 1;
-    if (w * h <= tile * tile) return 0;
     *nu = tiles_along(w, tile), *nv = tiles_along(h, tile);
-    return 1;
+    return *nu > 1 || *nv > 1;
 }
 
 static void read_vec(const cJSON *node, const char *key, double out[3])

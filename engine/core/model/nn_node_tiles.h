@@ -1,7 +1,8 @@
 /* nn_node_tiles: nodes too large for one job, cut into tiles.
  *
- * Owns: the rule that a node whose area exceeds tile x tile is cut into a
- * grid of equal tiles, each at most `tile` on a side, named "<name>.<i>.<j>"
+ * Owns: the rule that a node with a side longer than `tile` is cut into a
+ * grid of equal tiles, as few along each side as keep each tile at most
+ * `tile` on a side (a 400 x 40 node at 100: 4 x 1), named "<name>.<i>.<j>"
  * (i along u, j along v, from 0), keeping the node's params and tags. Each
  * tile is a node of its own, so a job of its own: one huge node no longer
  * serialises a run nor holds its whole mesh in memory at once. Equal tiles
