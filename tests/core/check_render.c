@@ -104,15 +104,12 @@ START_TEST(size_and_background)
 END_TEST
 
 /* Seen from the top the floor maps linearly to pixels, so the test can find
- * world x on the row through z = 0: the camera fits the bounding sphere of the
- * bbox with a 35 degree vertical field of view (the image is wider than tall). */
+ * world x on the row through z = 0: the floor's far corners are the extreme
+ * points of the view, and the camera fits them to the image's height (it is
+ * wider than tall) less a margin of 3% on each side. */
 static int column_of(double x)
 {
-    double lo[3] = {-2, 0, -2}, hi[3] = {2, 0.5, 2};
-    double r = 0.5 * sqrt(pow(hi[0] - lo[0], 2) + pow(hi[1] - lo[1], 2) + pow(hi[2] - lo[2], 2));
-    double half = 17.5 * M_PI / 180, ty = tan(half);
-    double depth = r / sin(half) + 0.5 * (lo[1] + hi[1]); /* eye to floor */
-    double sx = x / (depth * ty * W / H);
+    double sx = x * 0.94 / (2.0 * W / H);
     return (int)floor((sx + 1) * W / 2);
 }
 
@@ -288,6 +285,115 @@ START_TEST(bad_obj)
 }
 END_TEST
 
+/* The box of the pixels that are not background, in *w x *h. */
+static void drawn_box(const unsigned char *img, int w, int h, int *bw, int *bh)
+{
+    int x0 = w, x1 = -1, y0 = h, y1 = -1;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            const unsigned char *p = img + 3 * ((size_t)y * (size_t)w + (size_t)x);
+            if (p[0] == BG && p[1] == BG && p[2] == BG) continue;
+            x0 = x < x0 ? x : x0, x1 = x > x1 ? x : x1, y0 = y < y0 ? y : y0, y1 = y > y1 ? y : y1;
+        }
+    *bw = x1 < 0 ? 0 : x1 - x0 + 1;
+    *bh = y1 < 0 ? 0 : y1 - y0 + 1;
+}
+
+/* A box of size sx x sy x sz with its corner at the origin, as 12 triangles. */
+static void box_mesh(float sx, float sy, float sz, float pos[24], uint32_t tri[36])
+{
+    for (int i = 0; i < 8; i++)
+        pos[3 * i] = (i & 1) ? sx : 0, pos[3 * i + 1] = (i & 2) ? sy : 0, pos[3 * i + 2] = (i & 4) ? sz : 0;
+    static const uint32_t faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (int f = 0; f < 6; f++) {
+        const uint32_t *q = faces[f];
+        uint32_t *t = tri + 6 * f;
+        t[0] = q[0], t[1] = q[1], t[2] = q[2], t[3] = q[0], t[4] = q[2], t[5] = q[3];
+    }
+}
+
+/* Every view of every shape (a flat floor with a box, a long ship, a tall
+ * tower, a wide slab) fills 85% of the image's width or height: the camera
+ * used to fit the bounding sphere, which left an iso view more than half
+ * empty. */
+START_TEST(views_fill_the_image)
+{
+    static const char *const views[] = {"iso", "top", "front", "side", "closeup"};
+    static const float shapes[][3] = {{8, 1, 2}, {1, 6, 1}, {5, 0.3f, 4}, {2, 2, 9}};
+    enum { FW = 120, FH = 80 };
+    static unsigned char img[FW * FH * 3];
+    for (int k = 0; k <= (int)(sizeof shapes / sizeof *shapes); k++) {
+        float bpos[24];
+        uint32_t btri[36];
+        if (k > 0) box_mesh(shapes[k - 1][0], shapes[k - 1][1], shapes[k - 1][2], bpos, btri);
+        for (size_t v = 0; v < sizeof views / sizeof *views; v++) {
+            nn_render_opts o = {.width = FW, .height = FH, .samples = 2, .view = views[v], .quiet = 1};
+            nn_error err = {{0}};
+            int rc = k == 0 ? nn_render_rgb(POS, NVERTS, TRI, NULL, NTRIS, NULL, 0, img, &o, &err)
+                            : nn_render_rgb(bpos, 8, btri, NULL, 12, NULL, 0, img, &o, &err);
+            ck_assert_msg(rc == 0, "%s", err.msg);
+            int bw, bh;
+            drawn_box(img, FW, FH, &bw, &bh);
+            ck_assert_msg(bw >= 0.85 * FW || bh >= 0.85 * FH, "shape %d, view %s: drawn %dx%d of %dx%d", k, views[v],
+                          bw, bh, FW, FH);
+        }
+    }
+}
+END_TEST
+
+/* Hue in degrees and saturation (HSV) of an 8-bit colour. */
+static void hue_sat(const unsigned char *p, double *hue, double *sat)
+{
+    double r = p[0] / 255.0, g = p[1] / 255.0, b = p[2] / 255.0;
+    double mx = fmax(r, fmax(g, b)), mn = fmin(r, fmin(g, b)), d = mx - mn;
+    *sat = mx > 0 ? d / mx : 0;
+    if (d <= 0) *hue = 0;
+    else if (mx == r) *hue = 60 * fmod((g - b) / d + 6, 6);
+    else if (mx == g) *hue = 60 * ((b - r) / d + 2);
+    else *hue = 60 * ((r - g) / d + 4);
+}
+
+/* A plate of an orange material reads orange: every pixel inside it (its
+ * 3x3 neighbourhood drawn, so no silhouette blended with the background)
+ * within 15 degrees of the material's hue, with a saturation of 0.4 or more.
+ * Materials were a fifth of a grey, a pale peach of saturation 0.2. A grey
+ * material and an untinted model stay grey. */
+START_TEST(material_colours_read_true)
+{
+    static const float plate[] = {-2, 0, -1, 2, 0, -1, 2, 0, 1, -2, 0, 1};
+    static const uint32_t tri[] = {0, 2, 1, 0, 3, 2};
+    static const uint16_t mat[] = {1, 1};
+    static const float rgb[2][3] = {{0.8f, 0.8f, 0.8f}, {0.9f, 0.45f, 0.1f}};
+    static const float greys[2][3] = {{0.8f, 0.8f, 0.8f}, {0.5f, 0.5f, 0.5f}};
+    double want, unused;
+    hue_sat((const unsigned char[]){230, 115, 26}, &want, &unused); /* (0.9, 0.45, 0.1) */
+    static unsigned char img[W * H * 3], grey[W * H * 3], plain[W * H * 3];
+    nn_render_opts o = {.width = W, .height = H, .samples = 8, .quiet = 1};
+    nn_error err = {{0}};
+    ck_assert_msg(nn_render_rgb(plate, 4, tri, mat, 2, rgb, 2, img, &o, &err) == 0, "%s", err.msg);
+    ck_assert_msg(nn_render_rgb(plate, 4, tri, mat, 2, greys, 2, grey, &o, &err) == 0, "%s", err.msg);
+    ck_assert_msg(nn_render_rgb(plate, 4, tri, NULL, 2, NULL, 0, plain, &o, &err) == 0, "%s", err.msg);
+    int inside = 0;
+    for (int y = 1; y < H - 1; y++)
+        for (int x = 1; x < W - 1; x++) {
+            int drawn = 1;
+            for (int dy = -1; dy <= 1; dy++)
+                for (int dx = -1; dx <= 1; dx++) drawn &= !is_bg(img, x + dx, y + dy);
+            if (!drawn) continue;
+            inside++;
+            const unsigned char *p = img + 3 * (y * W + x);
+            double hue, sat;
+            hue_sat(p, &hue, &sat);
+            ck_assert_msg(fabs(hue - want) <= 15 && sat >= 0.4, "pixel (%d, %d) is %d %d %d: hue %.1f (want %.1f), "
+                          "saturation %.2f", x, y, p[0], p[1], p[2], hue, want, sat);
+            const unsigned char *g = grey + 3 * (y * W + x), *q = plain + 3 * (y * W + x);
+            ck_assert_msg(g[0] == g[1] && g[1] == g[2], "a grey material stays grey (%d %d %d)", g[0], g[1], g[2]);
+            ck_assert_msg(q[0] == q[1] && q[1] == q[2], "an untinted model is grey (%d %d %d)", q[0], q[1], q[2]);
+        }
+    ck_assert_msg(inside > W * H / 4, "the plate covers %d pixels", inside);
+}
+END_TEST
+
 static Suite *render_suite(void)
 {
     Suite *s = suite_create("render");
@@ -298,6 +404,8 @@ static Suite *render_suite(void)
     tcase_add_test(tc, bad_inputs);
     tcase_add_test(tc, obj_from_disk);
     tcase_add_test(tc, bad_obj);
+    tcase_add_test(tc, views_fill_the_image);
+    tcase_add_test(tc, material_colours_read_true);
     tcase_set_timeout(tc, 120);
     suite_add_tcase(s, tc);
     return s;

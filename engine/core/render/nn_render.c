@@ -39,8 +39,7 @@
 #define DEFAULT_SAMPLES 16
 #define FOV_Y_DEG 35.0f
 #define AO_REACH 0.02f    /* occlusion ray length, of the bbox diagonal */
-#define BASE_GREY 0.80f   /* the model's albedo before tinting */
-#define TINT 0.20f        /* share of a material's Kd mixed into the grey */
+#define BASE_GREY 0.80f   /* an untinted model's colour, in display values */
 #define AMBIENT 0.82f     /* weight of the occlusion term */
 #define KEY 0.25f         /* weight of the Lambert key light */
 #define PROGRESS_WORK 250000.0 /* pixels x samples above which progress shows */
@@ -122,13 +121,25 @@ static int check_mesh(const float *pos, size_t nverts, const uint32_t *tri, cons
 
 typedef struct camera {
     v3 eye, fwd, right, up; /* right and up scaled to the image plane at distance 1 */
+    v3 shift;               /* the image's centre on that plane, off the axis */
     v3 key;                 /* unit direction towards the key light */
     float reach, eps;       /* occlusion ray length; offset off the surface */
 } camera;
 
-/* Fits the bounding sphere of the bbox into the narrower field of view. The key
- * light sits above and to the left of the camera so that every view shows the
- * faces of a box in three different tones. */
+/* The share of the image's width or height left free on each side, so that
+ * the silhouette does not touch the border. */
+#define FIT_MARGIN 0.03f
+
+/* The eye stands on the view's direction at the distance that fits the
+ * bounding sphere into the narrower field of view: far enough that the whole
+ * mesh is in front of it, with the perspective of a 35 degree lens. The image
+ * is then a window on the plane at distance 1 around the mesh's own projected
+ * points (a shifted lens, so that the picture is not recentred by moving the
+ * eye), so the ship fills the width or the height whatever its shape; fitting
+ * the sphere instead left most of an iso view empty. The closeup stays the old
+ * dolly: a third of the distance, the centred 35 degree lens. The key light
+ * sits above and to the left of the camera so that every view shows the faces
+ * of a box in three different tones. */
 static camera make_camera(const float *pos, size_t nverts, const params *p)
 {
     v3 lo = mk(pos[0], pos[1], pos[2]), hi = lo;
@@ -151,8 +162,23 @@ static camera make_camera(const float *pos, size_t nverts, const params *p)
     c.eye = add(centre, scale(back, dist));
     c.fwd = scale(back, -1);
     v3 r = norm(cross(c.fwd, world_up)), u = cross(r, c.fwd);
-    c.right = scale(r, ty * aspect);
-    c.up = scale(u, ty);
+    float cx = 0, cy = 0, hy = ty;
+    if (p->view != VIEW_CLOSEUP) {
+        float x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+        for (size_t i = 0; i < nverts; i++) {
+            v3 d = sub(mk(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]), c.eye);
+            float z = dot(d, c.fwd); /* > 0: the eye is outside the bounding sphere */
+            float x = dot(d, r) / z, y = dot(d, u) / z;
+            x0 = fminf(x0, x), x1 = fmaxf(x1, x), y0 = fminf(y0, y), y1 = fmaxf(y1, y);
+        }
+        float fit = fmaxf(0.5f * (y1 - y0), 0.5f * (x1 - x0) / aspect) / (1.0f - 2.0f * FIT_MARGIN);
+        if (fit > 1e-6f * ty) { /* else a point or a segment seen end on: the plain lens */
+            cx = 0.5f * (x0 + x1), cy = 0.5f * (y0 + y1), hy = fit;
+        }
+    }
+    c.shift = add(scale(r, cx), scale(u, cy));
+    c.right = scale(r, hy * aspect);
+    c.up = scale(u, hy);
     c.key = norm(add(add(scale(r, -0.45f), scale(u, 0.8f)), scale(back, 0.55f)));
     c.reach = AO_REACH * diag;
     c.eps = 1e-5f * (diag + dist);
@@ -209,7 +235,8 @@ static v3 cosine_dir(v3 n, float u1, float u2)
 typedef struct scene {
     RTCScene rtc;
     const uint16_t *mat;
-    const float (*rgb)[3];
+    v3 *albedo; /* per material, linear; NULL for an untinted model */
+    v3 grey;    /* BASE_GREY, linear */
     camera cam;
 } scene;
 
@@ -234,16 +261,28 @@ static int occluded(const scene *s, v3 org, v3 dir)
     return r.tfar < 0; /* Embree marks a blocked ray with tfar = -inf */
 }
 
-static v3 albedo(const scene *s, unsigned prim)
+/* ---- colour -------------------------------------------------------------- */
+
+/* Material colours (an MTL's Kd, a style's `materials`) are display values,
+ * sRGB; light adds up in linear values, so shading happens there and only the
+ * pixel is encoded. Mixing display values (and a material as a fifth of a
+ * grey, as the paper's figures do) showed an orange plate pale peach. */
+static float srgb_to_linear(float c)
 {
-    v3 g = mk(BASE_GREY, BASE_GREY, BASE_GREY);
-    if (!s->mat) return g;
-    const float *kd = s->rgb[s->mat[prim]];
-    return add(scale(g, 1.0f - TINT), scale(mk(kd[0], kd[1], kd[2]), TINT));
+    c = fminf(fmaxf(c, 0.0f), 1.0f);
+    return c <= 0.04045f ? c / 12.92f : powf((c + 0.055f) / 1.055f, 2.4f);
 }
 
-/* One sample's colour: tinted grey lit by (occlusion + key), or 0 on a miss.
- * Faces are two-sided: the normal turns to the viewer. */
+static float linear_to_srgb(float c)
+{
+    c = fminf(fmaxf(c, 0.0f), 1.0f);
+    return c <= 0.0031308f ? 12.92f * c : 1.055f * powf(c, 1.0f / 2.4f) - 0.055f;
+}
+
+static v3 albedo(const scene *s, unsigned prim) { return s->albedo ? s->albedo[s->mat[prim]] : s->grey; }
+
+/* One sample's colour, linear: the albedo lit by (occlusion + key), or 0 on a
+ * miss. Faces are two-sided: the normal turns to the viewer. */
 static int shade_sample(const scene *s, v3 dir, const float u[4], v3 *col)
 {
     const camera *c = &s->cam;
@@ -264,11 +303,7 @@ static int shade_sample(const scene *s, v3 dir, const float u[4], v3 *col)
     return 1;
 }
 
-static unsigned char to_byte(float v)
-{
-    v = fminf(fmaxf(v, 0.0f), 1.0f);
-    return (unsigned char)(v * 255.0f + 0.5f);
-}
+static unsigned char to_byte(float linear) { return (unsigned char)(linear_to_srgb(linear) * 255.0f + 0.5f); }
 
 /* Misses count as background, so silhouettes blend into it; a pixel that all
  * samples missed is exactly the background, free of rounding. */
@@ -276,7 +311,8 @@ static void shade_pixel(const scene *s, const params *p, int x, int y, unsigned 
 {
     const camera *c = &s->cam;
     uint32_t index = (uint32_t)y * (uint32_t)p->w + (uint32_t)x;
-    const v3 bg = mk(NN_RENDER_BG / 255.0f, NN_RENDER_BG / 255.0f, NN_RENDER_BG / 255.0f);
+    float bg_linear = srgb_to_linear(NN_RENDER_BG / 255.0f);
+    const v3 bg = mk(bg_linear, bg_linear, bg_linear);
     v3 sum = mk(0, 0, 0);
     int hits = 0;
     for (int i = 0; i < p->samples; i++) {
@@ -284,7 +320,7 @@ static void shade_pixel(const scene *s, const params *p, int x, int y, unsigned 
         sample4(index, i, p->samples, u);
         float sx = 2.0f * ((float)x + u[0]) / (float)p->w - 1.0f;
         float sy = 1.0f - 2.0f * ((float)y + u[1]) / (float)p->h;
-        v3 dir = norm(add(c->fwd, add(scale(c->right, sx), scale(c->up, sy))));
+        v3 dir = norm(add(add(c->fwd, c->shift), add(scale(c->right, sx), scale(c->up, sy))));
         v3 col = bg;
         hits += shade_sample(s, dir, u, &col);
         sum = add(sum, col);
@@ -396,7 +432,10 @@ static int render_into(const float *pos, size_t nverts, const uint32_t *tri, siz
                        const params *p, unsigned char *img, const char *png, nn_error *err)
 {
     RTCDevice dev = rtcNewDevice(NULL);
-    if (!dev) return nn_error_set(err, "%s: embree: no device", png);
+    if (!dev) {
+        free(s->albedo);
+        return nn_error_set(err, "%s: embree: no device", png);
+    }
     int rc = -1;
     s->rtc = build_scene(dev, pos, nverts, tri, ntris);
     if (!s->rtc) nn_error_set(err, "%s: embree: out of memory building the scene", png);
@@ -406,16 +445,29 @@ static int render_into(const float *pos, size_t nverts, const uint32_t *tri, siz
     }
     if (s->rtc) rtcReleaseScene(s->rtc);
     rtcReleaseDevice(dev);
+    free(s->albedo);
+    s->albedo = NULL;
     return rc;
 }
 
+/* Checks the input and sets up the camera and the linear albedos (freed by
+ * render_into). */
 static int prepare(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *tri_material,
                    size_t ntris, const float (*material_rgb)[3], int nmaterials, const char *name,
                    const nn_render_opts *o, params *p, scene *s, nn_error *err)
 {
     if (get_params(o, name, p, err)) return -1;
     if (check_mesh(pos, nverts, tri, tri_material, ntris, material_rgb, nmaterials, name, err)) return -1;
-    *s = (scene){.mat = tri_material, .rgb = material_rgb, .cam = make_camera(pos, nverts, p)};
+    float grey = srgb_to_linear(BASE_GREY);
+    *s = (scene){.mat = tri_material, .grey = mk(grey, grey, grey), .cam = make_camera(pos, nverts, p)};
+    if (tri_material) {
+        if (!(s->albedo = malloc(sizeof *s->albedo * (size_t)nmaterials)))
+            return nn_error_set(err, "%s: out of memory", name);
+        for (int i = 0; i < nmaterials; i++) {
+            const float *kd = material_rgb[i];
+            s->albedo[i] = mk(srgb_to_linear(kd[0]), srgb_to_linear(kd[1]), srgb_to_linear(kd[2]));
+        }
+    }
     return 0;
 }
 
@@ -439,7 +491,10 @@ int nn_render_mesh(const float *pos, size_t nverts, const uint32_t *tri, const u
     if (prepare(pos, nverts, tri, tri_material, ntris, material_rgb, nmaterials, png_path, o, &p, &s, err))
         return -1;
     unsigned char *img = malloc((size_t)p.w * (size_t)p.h * 3);
-    if (!img) return nn_error_set(err, "%s: out of memory", png_path);
+    if (!img) {
+        free(s.albedo);
+        return nn_error_set(err, "%s: out of memory", png_path);
+    }
     int rc = render_into(pos, nverts, tri, ntris, &s, &p, img, png_path, err);
     if (!rc) rc = nn_png_write(png_path, img, p.w, p.h, err);
     free(img);

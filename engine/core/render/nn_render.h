@@ -2,7 +2,10 @@
  *
  * The look of the figures in the paper: a light grey model on a very light
  * background, soft occlusion in the creases, a faint key light so that faces
- * read, materials as faint tints. Rendering is deterministic (each pixel's
+ * read; a material is shown in its own colour (its Kd, a display value, taken
+ * as the albedo; shading is done in linear light and encoded to sRGB). Every
+ * view but the closeup fits the mesh to the image: it spans the width or the
+ * height, less a small margin. Rendering is deterministic (each pixel's
  * samples are seeded from its index) and keeps no global state; it uses
  * Embree 3 for the rays, one device per call.
  *
@@ -39,7 +42,7 @@ int nn_render_view_ok(const char *view);
 int nn_render_check(const nn_render_opts *o, const char *png_path, nn_error *err);
 
 /* Renders triangles `tri` (3 indices into `pos`, xyz per vertex). tri_material
- * (one per triangle, < nmaterials) and material_rgb (Kd, 0..1) may be NULL for
+ * (one per triangle, < nmaterials) and material_rgb (Kd, sRGB 0..1) may be NULL for
  * an untinted model. The PNG is written atomically. 0, or -1 with err set. */
 int nn_render_mesh(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *tri_material, size_t ntris,
                    const float (*material_rgb)[3], int nmaterials, const char *png_path, const nn_render_opts *o,

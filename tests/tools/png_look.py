@@ -1,0 +1,83 @@
+"""What a preview PNG shows, for tests/cli/test_preview_look.sh.
+
+  png_look.py span PNG          the share of the width and of the height that the
+                                pixels other than the background (250, 250, 250) span
+  png_look.py hue PNG H S       every pixel inside the drawing (its 3x3 neighbourhood
+                                drawn) within 15 degrees of hue H with saturation >= S;
+                                exit 1 naming the first that is not
+
+The renderer writes plain 8-bit RGB PNGs (colour type 2, no interlace), so zlib
+and the five filters are all it takes: there is no PIL on the test machines."""
+import colorsys
+import struct
+import sys
+import zlib
+
+BG = (250, 250, 250)
+
+
+def read_png(path):
+    data = open(path, "rb").read()
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        sys.exit(f"{path}: not a PNG")
+    at, idat, w = 8, b"", 0
+    while at < len(data):
+        n, kind = struct.unpack(">I4s", data[at:at + 8])
+        body = data[at + 8:at + 8 + n]
+        if kind == b"IHDR":
+            w, h, depth, ctype, _, _, lace = struct.unpack(">IIBBBBB", body)
+            if (depth, ctype, lace) != (8, 2, 0):
+                sys.exit(f"{path}: not 8-bit RGB without interlace")
+        elif kind == b"IDAT":
+            idat += body
+        at += 12 + n
+    raw, stride, rows, prev = zlib.decompress(idat), 3 * w, [], bytearray(3 * w)
+    for y in range(h):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - 3] if i >= 3 else 0
+            b, c = prev[i], prev[i - 3] if i >= 3 else 0
+            if f == 1:
+                line[i] = (line[i] + a) & 255
+            elif f == 2:
+                line[i] = (line[i] + b) & 255
+            elif f == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append([tuple(line[3 * x:3 * x + 3]) for x in range(w)])
+        prev = line
+    return w, h, rows
+
+
+def main():
+    what, path = sys.argv[1], sys.argv[2]
+    w, h, rows = read_png(path)
+    drawn = [(x, y) for y in range(h) for x in range(w) if rows[y][x] != BG]
+    if what == "span":
+        if not drawn:
+            print("0 0")
+            return
+        xs, ys = [p[0] for p in drawn], [p[1] for p in drawn]
+        print(f"{(max(xs) - min(xs) + 1) / w:.3f} {(max(ys) - min(ys) + 1) / h:.3f}")
+        return
+    want, min_sat, inside = float(sys.argv[3]), float(sys.argv[4]), 0
+    for x, y in drawn:
+        if not all(0 <= x + dx < w and 0 <= y + dy < h and rows[y + dy][x + dx] != BG
+                   for dx in (-1, 0, 1) for dy in (-1, 0, 1)):
+            continue
+        inside += 1
+        r, g, b = rows[y][x]
+        hue, sat, _ = colorsys.rgb_to_hsv(r / 255, g / 255, b / 255)
+        off = abs((hue * 360 - want + 180) % 360 - 180)
+        if off > 15 or sat < min_sat:
+            sys.exit(f"{path}: pixel ({x}, {y}) is {r} {g} {b}: hue {hue * 360:.1f} (want {want:.1f}), "
+                     f"saturation {sat:.2f}")
+    if inside < w * h // 20:
+        sys.exit(f"{path}: only {inside} pixels inside the drawing")
+    print(f"{inside} pixels inside")
+
+
+main()
