@@ -91,6 +91,7 @@ bench: build
 	BENCH_OUT=$(BENCH_OUT) sh bench/scale.sh ./$(BUILD)/nurnie $(BENCH_MAX)
 	sh bench/hostile.sh ./$(BUILD)/nurnie .
 	sh bench/fleet.sh ./$(BUILD)/nurnie
+	sh bench/preview.sh ./$(BUILD)/nurnie
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

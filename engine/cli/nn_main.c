@@ -547,12 +547,18 @@ static int generate_into(const options *o, const nn_run_config *cfg, const nn_fr
     return rc;
 }
 
-/* --preview: the written mesh, rendered as `nurnie render` would. */
-static int preview(const options *o, const char *output)
+/* --preview: the written mesh, rendered as `nurnie render` would render the
+ * file: from the triangles kept as it was written (kept: the same triangles
+ * in the same order as the file gives back, so the same image), else from the
+ * file read back. Rendered after the commit, so the output is in place first. */
+static int preview(const options *o, const char *output, const nn_tris *kept)
 {
     nn_render_opts ro = {.width = 1200, .height = 800, .samples = 16, .view = "iso", .quiet = o->quiet};
     nn_error err = {{0}};
-    if (nn_preview_file(output, o->preview, &ro, &err) == 0) {
+    int rc = kept ? nn_render_mesh(kept->pos, kept->nverts, kept->tri, kept->mat, kept->ntris,
+                                   (const float(*)[3])kept->rgb, kept->nmaterials, o->preview, &ro, &err)
+                  : nn_preview_file(output, o->preview, &ro, &err);
+    if (rc == 0) {
         if (!o->quiet) fprintf(stderr, "nurnie: wrote %s\n", o->preview);
         return 0;
     }
@@ -571,10 +577,13 @@ static int generate(const options *o, const nn_run_config *cfg, const char *outp
     }
     nn_format_opts fo = {.precision = o->precision, .instances = o->instances};
     nn_out_writer *w = nn_out_open(output, nn_format_by_path(output), &fo, &err);
+    nn_tris_acc kept = {0};
+    int keeping = w && o->preview && nn_out_keep_tris(w, &kept) == 0;
     int rc = w ? generate_into(o, cfg, f, w, output) : EXIT_BAD_INPUT;
     if (!w) fprintf(stderr, "nurnie: %s\n", err.msg);
     nn_frame_free(f);
-    if (rc == 0 && o->preview) rc = preview(o, output);
+    if (rc == 0 && o->preview) rc = preview(o, output, keeping ? &kept.t : NULL);
+    nn_tris_acc_free(&kept);
     return rc;
 }
 

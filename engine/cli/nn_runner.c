@@ -94,7 +94,7 @@ static int work_job(void *ctx, int job, void *out)
  * job formatted it. */
 static int write_mesh(run_state *s, job_out *o, int k, nn_error *err)
 {
-    if (s->relay) return s->chunks->account(s->cw, o->r.mesh[k], o->counts[k], err);
+    if (s->relay) return nn_out_account(s->w, o->r.mesh[k], o->counts[k], err);
     double t0 = nn_progress_now();
     int rc = nn_out_write_mesh(s->w, o->r.mesh[k], err);
     s->st->write_seconds += nn_progress_now() - t0;

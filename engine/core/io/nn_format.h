@@ -52,6 +52,11 @@ typedef struct nn_format {
     void (*abort)(void *writer);                /* drops everything, frees the writer */
     /* Triangles back from a file (for previews); NULL: not readable. */
     int (*read)(const char *path, nn_tris *t, nn_error *err);
+    /* Chunk m's triangles as `read` will get them back from the file written
+     * at `precision` (without instances), appended to a: what --preview
+     * renders, so that it need not read the file. NULL: the preview reads the
+     * file back. 0, or -1 when out of memory. */
+    int (*keep)(nn_tris_acc *a, const nn_mesh *m, int precision);
     const nn_format_chunks *chunks; /* NULL: written on one thread */
     int instances;                  /* 1: honours nn_format_opts.instances */
 } nn_format;

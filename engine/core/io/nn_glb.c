@@ -763,5 +763,6 @@ const nn_format nn_format_glb = {
     .commit = row_commit,
     .abort = row_abort,
     .read = nn_glb_read,
+    .keep = nn_glb_keep,
     .instances = 1,
 };

@@ -57,4 +57,9 @@ void nn_glb_abort(nn_glb_writer *w);
  * indices, baseColorFactor) into t, for a preview. 0, or -1 with err set. */
 int nn_glb_read(const char *path, nn_tris *t, nn_error *err);
 
+/* Chunk m's triangles as nn_glb_read will read them back from a glb written
+ * without instances, appended to a (the row's keep; precision is unused).
+ * 0, or -1 out of memory. */
+int nn_glb_keep(nn_tris_acc *a, const nn_mesh *m, int precision);
+
 #endif

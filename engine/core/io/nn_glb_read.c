@@ -3,6 +3,7 @@
 #include "nn_glb.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -298,4 +299,51 @@ int nn_glb_read(const char *path, nn_tris *t, nn_error *err)
     nn_tris_unmap(p, len);
     if (rc) nn_tris_free(t);
     return rc;
+}
+
+/* ---- the same triangles, from a chunk in memory --------------------------- */
+
+/* A colour channel as the reader gets it back from the JSON's linear value. */
+static float colour_back(float display)
+{
+    char buf[32];
+    snprintf(buf, sizeof buf, "%.6g", nn_srgb_to_linear(fmin(1, fmax(0, display))));
+    return (float)nn_linear_to_srgb(fmin(1, fmax(0, strtod(buf, NULL))));
+}
+
+/* What nn_glb_read gives back for chunk m written without instances: its
+ * faces grouped by material (a primitive each, in the chunk's material order),
+ * the positions as they are, quads split as nn_glb.c's put_prim splits them
+ * (a mirrored chunk's along the other diagonal). The vertices stay shared:
+ * the file's copies per corner hold the same numbers. */
+int nn_glb_keep(nn_tris_acc *a, const nn_mesh *m, int precision)
+{
+    (void)precision;
+    size_t ntris = 0;
+    for (size_t i = 0; i < m->nfaces; i++) ntris += m->faces[i].count - 2u;
+    uint32_t base;
+    float *pos = nn_tris_acc_verts(a, m->nverts, &base);
+    uint16_t *mat;
+    uint32_t *tri = pos ? nn_tris_acc_tris(a, ntris, &mat) : NULL;
+    if (!tri) return -1;
+    memcpy(pos, m->pos, 3 * sizeof(float) * m->nverts);
+    for (int k = 0; k < m->nmaterials; k++) {
+        int id = -1;
+        for (size_t i = 0; i < m->nfaces; i++) {
+            const nn_face *f = &m->faces[i];
+            if (f->material != k) continue;
+            if (id < 0) {
+                float rgb[3];
+                nn_mesh_color(m, k, rgb);
+                for (int c = 0; c < 3; c++) rgb[c] = colour_back(rgb[c]);
+                if ((id = nn_tris_acc_material(a, m->materials[k], rgb)) < 0) return -1;
+            }
+            const uint32_t *ix = m->index + f->first;
+            uint32_t d = f->count == 4 && m->xf.flip;
+            uint32_t c[6] = {0, 1, 2 + d, d, 2, 3};
+            for (int t = 0; t < (f->count == 4 ? 6 : 3); t++) *tri++ = base + ix[c[t]];
+            for (int t = 0; t < f->count - 2; t++) *mat++ = (uint16_t)id;
+        }
+    }
+    return 0;
 }

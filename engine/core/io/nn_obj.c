@@ -421,5 +421,6 @@ const nn_format nn_format_obj = {
     .commit = row_commit,
     .abort = row_abort,
     .read = nn_obj_read,
+    .keep = nn_obj_keep,
     .chunks = &OBJ_CHUNKS,
 };

@@ -62,4 +62,8 @@ void nn_obj_abort(nn_obj_writer *w);
  * only nurnie's. An OBJ without faces is an error. 0, or -1 with err set. */
 int nn_obj_read(const char *path, nn_tris *t, nn_error *err);
 
+/* Chunk m's triangles as nn_obj_read will read them back from an OBJ written
+ * at `precision`, appended to a (the row's keep). 0, or -1 out of memory. */
+int nn_obj_keep(nn_tris_acc *a, const nn_mesh *m, int precision);
+
 #endif

@@ -1,6 +1,7 @@
 /* nn_obj_read: an OBJ read back into triangles (nn_tris.h), for previews —
  * what nurnie writes and what other tools write alike: v and f lines
- * (polygons as fans), usemtl names matched to Kd in the file's mtllib. */
+ * (polygons as fans), usemtl names matched to Kd in the file's mtllib; and
+ * the same triangles from a chunk in memory, as they will read back. */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -8,6 +9,7 @@
 #include <string.h>
 
 #include "nn_file.h"
+#include "nn_fmt.h"
 #include "nn_obj.h"
 
 /* An unnamed material, and one its MTL leaves out: the renderer's grey. */
@@ -293,5 +295,52 @@ int nn_obj_read(const char *path, nn_tris *t, nn_error *err)
         d.pos = NULL, d.tri = NULL, d.tmat = NULL, d.rgb = NULL;
     }
     obj_free(&d);
+    return rc;
+}
+
+/* ---- the same triangles, from a chunk in memory --------------------------- */
+
+/* A number as the file has it and strtof reads it back. */
+static float as_written(float x, int prec)
+{
+    char buf[32];
+    nn_fmt_fixed(buf, x, prec);
+    return strtof(buf, NULL);
+}
+
+/* What nn_obj_read gives back for chunk m written at `precision`: material
+ * 0 the unnamed default, then the usemtl names in first-seen order with the
+ * MTL's Kd (4 decimals), every vertex as its v line reads, faces as fans in
+ * file order. */
+int nn_obj_keep(nn_tris_acc *a, const nn_mesh *m, int precision)
+{
+    static const float grey[3] = {BASE_GREY, BASE_GREY, BASE_GREY};
+    if (a->t.nmaterials == 0 && nn_tris_acc_material(a, "", grey) < 0) return -1;
+    int *ids = malloc(sizeof *ids * (size_t)(m->nmaterials + 1));
+    if (!ids) return -1;
+    for (int i = 0; i < m->nmaterials; i++) ids[i] = -1; /* noted on first use, as the writer does */
+    size_t ntris = 0;
+    for (size_t i = 0; i < m->nfaces; i++) ntris += m->faces[i].count - 2u;
+    uint32_t base;
+    float *pos = nn_tris_acc_verts(a, m->nverts, &base);
+    uint16_t *mat;
+    uint32_t *tri = pos ? nn_tris_acc_tris(a, ntris, &mat) : NULL;
+    int rc = tri ? 0 : -1;
+    for (size_t i = 0; !rc && i < 3 * m->nverts; i++) pos[i] = as_written(m->pos[i], precision);
+    for (size_t i = 0; !rc && i < m->nfaces; i++) {
+        const nn_face *f = &m->faces[i];
+        if (ids[f->material] < 0) {
+            float rgb[3];
+            nn_mesh_color(m, f->material, rgb);
+            for (int k = 0; k < 3; k++) rgb[k] = fminf(fmaxf(as_written(rgb[k], 4), 0.0f), 1.0f);
+            if ((ids[f->material] = nn_tris_acc_material(a, m->materials[f->material], rgb)) < 0) rc = -1;
+        }
+        const uint32_t *ix = m->index + f->first;
+        for (int k = 2; !rc && k < f->count; k++, tri += 3) {
+            tri[0] = base + ix[0], tri[1] = base + ix[k - 1], tri[2] = base + ix[k];
+            *mat++ = (uint16_t)ids[f->material];
+        }
+    }
+    free(ids);
     return rc;
 }

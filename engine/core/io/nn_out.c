@@ -5,6 +5,8 @@
 struct nn_out_writer {
     const nn_format *f;
     void *inner;
+    int precision, instances;
+    nn_tris_acc *keep; /* NULL: no triangles kept */
 };
 
 nn_out_writer *nn_out_open(const char *path, const nn_format *f, const nn_format_opts *o, nn_error *err)
@@ -24,6 +26,7 @@ nn_out_writer *nn_out_open(const char *path, const nn_format *f, const nn_format
     nn_out_writer *w = calloc(1, sizeof *w);
     if (!w) return nn_error_set(err, "%s: out of memory", name), NULL;
     w->f = f;
+    w->precision = o->precision, w->instances = o->instances;
     if (!(w->inner = f->open(path, o, err))) {
         free(w);
         return NULL;
@@ -37,7 +40,30 @@ const nn_format_chunks *nn_out_chunks(nn_out_writer *w, void **writer)
     return w->f->chunks;
 }
 
-int nn_out_write_mesh(nn_out_writer *w, const nn_mesh *m, nn_error *err) { return w->f->write_mesh(w->inner, m, err); }
+int nn_out_keep_tris(nn_out_writer *w, nn_tris_acc *a)
+{
+    if (!w->f->keep || w->instances) return -1;
+    w->keep = a;
+    return 0;
+}
+
+static int keep(nn_out_writer *w, const nn_mesh *m, nn_error *err)
+{
+    if (!w->keep || w->f->keep(w->keep, m, w->precision) == 0) return 0;
+    return nn_error_set(err, "out of memory keeping the triangles for the preview");
+}
+
+int nn_out_write_mesh(nn_out_writer *w, const nn_mesh *m, nn_error *err)
+{
+    if (w->f->write_mesh(w->inner, m, err)) return -1;
+    return keep(w, m, err);
+}
+
+int nn_out_account(nn_out_writer *w, const nn_mesh *m, const uint64_t counts[NN_RELAY_COUNTS], nn_error *err)
+{
+    if (w->f->chunks->account(w->inner, m, counts, err)) return -1;
+    return keep(w, m, err);
+}
 
 int nn_out_commit(nn_out_writer *w, nn_error *err)
 {

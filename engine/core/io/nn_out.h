@@ -3,7 +3,9 @@
  *
  * Owns: opening a row's writer with the run's options (refusing what the row
  * cannot do, such as instances), passing chunks on, the commit and abort, and
- * handing out the row's parallel chunk formatter when it has one. */
+ * handing out the row's parallel chunk formatter when it has one; and, when
+ * asked, keeping the triangles of every chunk as the file will give them back
+ * (the row's keep), for a preview rendered from memory. */
 #ifndef NN_OUT_H
 #define NN_OUT_H
 
@@ -23,6 +25,15 @@ int nn_out_write_mesh(nn_out_writer *w, const nn_mesh *m, nn_error *err);
 /* The format's parallel chunk formatter and the writer it works on, or NULL
  * for a format that is written on one thread. */
 const nn_format_chunks *nn_out_chunks(nn_out_writer *w, void **writer);
+
+/* From now on every chunk written (or accounted for) is also kept in a, as
+ * the row's reader would get it back. 0, or -1 when the row cannot (it has
+ * no keep, or instances are on): then the file is to be read back. */
+int nn_out_keep_tris(nn_out_writer *w, nn_tris_acc *a);
+
+/* What a chunk formatted by the jobs (nn_out_chunks) adds besides its bytes,
+ * in file order: the row's account, and the kept triangles. */
+int nn_out_account(nn_out_writer *w, const nn_mesh *m, const uint64_t counts[NN_RELAY_COUNTS], nn_error *err);
 
 /* Finishes and renames into place. Frees w whatever happens; on failure
  * nothing is left. */

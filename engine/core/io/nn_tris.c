@@ -37,6 +37,65 @@ void nn_tris_free(nn_tris *t)
     memset(t, 0, sizeof *t);
 }
 
+static int grow(void *p, size_t *cap, size_t need, size_t elem)
+{
+    if (need <= *cap) return 0;
+    size_t c = *cap ? *cap : 1024;
+    while (c < need) c *= 2;
+    void *q = realloc(*(void **)p, c * elem);
+    if (!q) return -1;
+    *(void **)p = q;
+    *cap = c;
+    return 0;
+}
+
+float *nn_tris_acc_verts(nn_tris_acc *a, size_t n, uint32_t *first)
+{
+    if (n > UINT32_MAX - a->t.nverts || grow(&a->t.pos, &a->cap_verts, a->t.nverts + n, 12)) return NULL;
+    *first = (uint32_t)a->t.nverts;
+    a->t.nverts += n;
+    return a->t.pos + 3 * (size_t)*first;
+}
+
+uint32_t *nn_tris_acc_tris(nn_tris_acc *a, size_t n, uint16_t **mat)
+{
+    size_t cap = a->cap_tris;
+    if (n > UINT32_MAX - a->t.ntris || grow(&a->t.tri, &a->cap_tris, a->t.ntris + n, 12) ||
+        grow(&a->t.mat, &cap, a->t.ntris + n, 2))
+        return NULL;
+    *mat = a->t.mat + a->t.ntris;
+    uint32_t *t = a->t.tri + 3 * a->t.ntris;
+    a->t.ntris += n;
+    return t;
+}
+
+int nn_tris_acc_material(nn_tris_acc *a, const char *name, const float rgb[3])
+{
+    for (int i = 0; i < a->t.nmaterials; i++)
+        if (strcmp(a->names[i], name) == 0) return i;
+    if (a->t.nmaterials >= UINT16_MAX) return -1;
+    if (a->t.nmaterials == a->cap_materials) {
+        int cap = a->cap_materials ? 2 * a->cap_materials : 16;
+        char **names = realloc(a->names, sizeof *names * (size_t)cap);
+        if (names) a->names = names;
+        float(*c)[3] = names ? realloc(a->t.rgb, sizeof *c * (size_t)cap) : NULL;
+        if (!c) return -1;
+        a->t.rgb = c;
+        a->cap_materials = cap;
+    }
+    if (!(a->names[a->t.nmaterials] = strdup(name))) return -1;
+    memcpy(a->t.rgb[a->t.nmaterials], rgb, sizeof(float[3]));
+    return a->t.nmaterials++;
+}
+
+void nn_tris_acc_free(nn_tris_acc *a)
+{
+    for (int i = 0; i < a->t.nmaterials; i++) free(a->names[i]);
+    free(a->names);
+    nn_tris_free(&a->t);
+    memset(a, 0, sizeof *a);
+}
+
 const unsigned char *nn_tris_map(const char *path, size_t *len, nn_error *err)
 {
     int fd = open(path, O_RDONLY | O_CLOEXEC);

@@ -1,0 +1,33 @@
+# --preview renders the run from the triangles it kept as it wrote them: it
+# never reads the output back, and it draws the same picture, byte for byte,
+# as nurnie render of the written file.
+. "$(dirname "$0")/lib.sh"
+command -v strace >/dev/null 2>&1 || skip "no strace"
+strace -f -o /dev/null true 2>/dev/null || skip "strace cannot trace here"
+
+# cube.json has a mirror pair: a mirrored chunk's quads are split the other way in a glb.
+for fmt in obj glb; do
+  strace -f -e trace=open,openat -o "$WORK/trace-$fmt" \
+    "$NURNIE" run imperial "$FRAMES/cube.json" -o "$WORK/s.$fmt" --seed 3 -q --preview "$WORK/s-$fmt.png" ||
+    fail "$fmt: run --preview"
+  grep -F "/s.$fmt\"" "$WORK/trace-$fmt" | grep -q "O_RDONLY" &&
+    fail "$fmt: --preview read s.$fmt back: $(grep -F "/s.$fmt\"" "$WORK/trace-$fmt" | grep O_RDONLY | head -1)" ||
+    pass "$fmt: --preview does not read the output back"
+  [ "$fmt" = obj ] && grep -F "/s.mtl\"" "$WORK/trace-$fmt" | grep -q "O_RDONLY" && fail "obj: --preview read s.mtl back"
+  "$NURNIE" render "$WORK/s.$fmt" -o "$WORK/r-$fmt.png" -q || fail "$fmt: render"
+  cmp -s "$WORK/s-$fmt.png" "$WORK/r-$fmt.png" && pass "$fmt: the preview is nurnie render of the file, byte for byte" ||
+    fail "$fmt: the preview differs from nurnie render of the file"
+done
+# A coarser OBJ (--precision 1 moves the vertices) and formats the preview
+# still reads back (ply, an instanced glb) give render's picture too.
+for case in "obj --precision 1" "ply" "glb --instances"; do
+  set -- $case
+  fmt=$1
+  shift
+  "$NURNIE" run imperial "$FRAMES/cube.json" -o "$WORK/c.$fmt" --seed 3 -q "$@" --preview "$WORK/c.png" ||
+    fail "$case: run --preview"
+  "$NURNIE" render "$WORK/c.$fmt" -o "$WORK/c-render.png" -q || fail "$case: render"
+  cmp -s "$WORK/c.png" "$WORK/c-render.png" && pass "$case: the preview is nurnie render of the file" ||
+    fail "$case: the preview differs from nurnie render of the file"
+done
+finish
