@@ -67,6 +67,22 @@ static int param_splits(lua_State *L, int arg)
     return (int)n;
 }
 
+/* split_pick: a string, "percentile" when missing (the paper's reading, so a
+ * table written before the field existed keeps working). */
+static nn_split_pick param_pick(lua_State *L, int arg)
+{
+    nn_split_pick pick = NN_SPLIT_PERCENTILE;
+    int t = lua_getfield(L, arg, "split_pick");
+    if (t != LUA_TNIL) {
+        if (t != LUA_TSTRING)
+            luaL_error(L, "split_pick must be \"percentile\" or \"top\", got %s", luaL_typename(L, -1));
+        nn_error err = {{0}};
+        if (nn_split_pick_parse(lua_tostring(L, -1), &pick, &err)) luaL_error(L, "%s", err.msg);
+    }
+    lua_pop(L, 1);
+    return pick;
+}
+
 static nn_split_params check_params(lua_State *L, int arg, int pair)
 {
     static const lua_Number zero = 0;
@@ -79,6 +95,7 @@ static nn_split_params check_params(lua_State *L, int arg, int pair)
     p.min_panel = param_number(L, arg, "min_panel", NULL);
     p.symmetric = pair ? param_number(L, arg, "symmetric_split", NULL) : 0;
     p.symmetric_bias = pair ? param_number(L, arg, "symmetric_bias", &zero) : 0;
+    p.pick = param_pick(L, arg);
     nn_error err = {{0}};
     if (nn_split_check(&p, &err)) luaL_error(L, "%s", err.msg);
     return p;
@@ -102,7 +119,8 @@ static void charge_split(lua_State *L, const nn_split_params *p)
 }
 
 /* nurnie.split(rect, params, rng) -> { rect, ... }
- * params: split_scale, split_aspect, split_k, splits, min_panel */
+ * params: split_scale, split_aspect, split_k, splits, min_panel, and (optional,
+ * default "percentile") split_pick */
 static int nurnie_split(lua_State *L)
 {
     nn_rect cell = nn_check_rect(L, 1);

@@ -82,7 +82,7 @@ function Poly:rings() end
 
 ---The sub-panels of `rect` by T-junction splits (paper §3.1).
 ---@param rect nurnie.Rect
----@param params table split_scale, split_aspect, split_k, splits, min_panel (ctx.params will do)
+---@param params table split_scale, split_aspect, split_k, splits, min_panel, split_pick (optional, "percentile") (ctx.params will do)
 ---@param rng nurnie.Rng
 ---@return nurnie.Rect[]
 function nurnie.split(rect, params, rng) end

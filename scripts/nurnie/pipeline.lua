@@ -111,8 +111,9 @@ end
 --- The values the pipeline's parameters may take: shares and chances lie in
 --- [0, 1], counts and sizes are not negative. A value outside is refused
 --- before anything runs, naming the parameter (job.lua checks it).
---- (The split's own parameters, cell, nomino and the primitives' sizes are
---- checked where they are used, by nn_split, the grid and the mesh.)
+--- (The split's own parameters, split_pick among them, cell, nomino and the
+--- primitives' sizes are checked where they are used, by nn_split, the grid
+--- and the mesh.)
 pipeline.ranges = {
   pattern_density = { 0, 1 }, cuboid_fraction = { 0, 1 }, wedge_chance = { 0, 1 }, kitbash_chance = { 0, 1 },
   rule_chance = { 0, 1 }, connector_chance = { 0, 1 }, rule_depth = { 0, 16 }, pipe_destinations = { 0, 1000 },
@@ -127,7 +128,9 @@ pipeline.params = {
   pattern_density = 0.08,  -- share of cells reserved as pattern cells
   split_scale = 0.6,       -- split points lie in the centred copy scaled by this
   split_aspect = 2.5,      -- above this aspect ratio, one line across ("2.5 times")
-  split_k = 0.2,           -- split a panel among the top 20% by area
+  split_k = 0.2,           -- the share by area split_pick leaves out, or keeps ("k = 20%")
+  split_pick = "percentile", -- "percentile": split any panel but the smallest split_k share by area
+                           -- ("in the kth percentile of area or higher"); "top": only the largest split_k share
   splits = 6,              -- splits per cell
   min_panel = 0.5,         -- no sub-panel side shorter than this
   symmetric_split = 0.7,   -- chance a split is mirrored on the partner

@@ -14,7 +14,7 @@ return {
     nomino = 5,
     pattern_density = 0.12,
     splits = 7,
-    split_k = 0.35,
+    split_k = 0.35,         -- with the paper's pick (split_pick "percentile"): any panel but the smallest 35%, so sizes scatter
     min_panel = 0.35,
     symmetric_split = 0.1,
     plate_inset = 0.04,

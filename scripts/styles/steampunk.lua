@@ -34,6 +34,7 @@ return {
     pattern_density = 0.05,
     splits = 3,
     split_k = 0.3,
+    split_pick = "top", -- always among the largest 30%: plates of even size in courses, as riveted iron is laid (not the paper's pick)
     min_panel = 1.4,
     symmetric_split = 0.85,
     plate_inset = 0.05,

@@ -79,7 +79,22 @@ pass_since "$before" "the SVG labels every node"
 cmp -s "$WORK/t.json" "$WORK/t2.json" && cmp -s "$WORK/t.svg" "$WORK/t2.svg" && pass "layout is deterministic" ||
   fail "the same seed gave a different layout"
 
+# split_pick: either pick passes the invariants; the default is the paper's
+# reading ("percentile"), and "top" lays the cells out differently.
+before=$(failures)
+for pick in top percentile default; do
+  set --; [ "$pick" = default ] || set -- --set split_pick="$pick"
+  if check trench 4 --min-panel 0.5 -- "$@"; then cp "$WORK/l.json" "$WORK/pick-$pick.json"; fi
+done
+pass_since "$before" "split_pick top, percentile and the default pass the layout checks"
+cmp -s "$WORK/pick-percentile.json" "$WORK/pick-default.json" && pass "split_pick defaults to percentile" ||
+  fail "the default layout is not split_pick=percentile's"
+cmp -s "$WORK/pick-percentile.json" "$WORK/pick-top.json" && fail "split_pick=top lays out as percentile does" ||
+  pass "split_pick=top and percentile differ"
+
 # Bad layout parameters are named.
+expect_exit 2 "bad split_pick" -- "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/x.obj" --set split_pick=largest &&
+  stderr_has 'split_pick must be "percentile" or "top", got "largest"' "bad split_pick" && pass "split_pick=largest is refused"
 expect_exit 2 "bad split_scale" -- "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/x.obj" --set split_scale=0 &&
   stderr_has "split_scale" "bad split_scale" && pass "split_scale=0 is refused"
 expect_exit 2 "bad output kind" -- "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/x.obj" --layout "$WORK/x.png" &&

@@ -1,8 +1,11 @@
 /* nn_split: the paper's T-junction split (§3.1), checked as invariants over
  * many seeds: panels tile their cell, respect min_panel and the scaled centred
  * region, follow the aspect rule, form T junctions (never crosses), come from
- * the top-k share by area, and repeat for a seed; mirror pairs share splits in
- * proportion to symmetric_split and symmetric_bias. */
+ * picked share by area (split_pick: all but the smallest k share, or the top k
+ * share, which splits exactly as before the choice existed), and repeat for a
+ * seed; mirror pairs share splits in proportion to symmetric_split and
+ * symmetric_bias, with either pick. */
+#include <stdint.h>
 #include <check.h>
 #include <math.h>
 #include <stdlib.h>
@@ -16,6 +19,12 @@
 static nn_split_params params(double scale, double aspect, double k, int splits, double min_panel)
 {
     nn_split_params p = {.scale = scale, .aspect = aspect, .k = k, .splits = splits, .min_panel = min_panel};
+    return p;
+}
+
+static nn_split_params with_pick(nn_split_params p, nn_split_pick pick)
+{
+    p.pick = pick;
     return p;
 }
 
@@ -94,11 +103,20 @@ static const nn_rect cells[] = {
 };
 #define NCELLS (sizeof cells / sizeof cells[0])
 
+/* Both picks; the top sets are the ones the recorded hashes below were made with. */
+#define P NN_SPLIT_PERCENTILE
+#define T NN_SPLIT_TOP
 static const nn_split_params sets[] = {
-    {0.8, 2.5, 0.2, 12, 0, 0, 0},   {0.5, 2.5, 0.2, 30, 0, 0, 0},  {1.0, 2.5, 1.0, 20, 0, 0, 0},
-    {0.9, 1.0, 0.5, 8, 0.3, 0, 0},  {0.6, 4.0, 0.05, 40, 0.1, 0, 0}, {0.3, 2.5, 0.2, 6, 1.5, 0, 0},
-    {1.0, 2.5, 0.2, 200, 0.5, 0, 0},
+    {0.8, 2.5, 0.2, 12, 0, 0, 0, T},   {0.5, 2.5, 0.2, 30, 0, 0, 0, T},  {1.0, 2.5, 1.0, 20, 0, 0, 0, T},
+    {0.9, 1.0, 0.5, 8, 0.3, 0, 0, T},  {0.6, 4.0, 0.05, 40, 0.1, 0, 0, T}, {0.3, 2.5, 0.2, 6, 1.5, 0, 0, T},
+    {1.0, 2.5, 0.2, 200, 0.5, 0, 0, T},
+    {0.8, 2.5, 0.2, 12, 0, 0, 0, P},   {0.5, 2.5, 0.2, 30, 0, 0, 0, P},  {1.0, 2.5, 1.0, 20, 0, 0, 0, P},
+    {0.9, 1.0, 0.5, 8, 0.3, 0, 0, P},  {0.6, 4.0, 0.05, 40, 0.1, 0, 0, P}, {0.3, 2.5, 0.2, 6, 1.5, 0, 0, P},
+    {1.0, 2.5, 0.2, 200, 0.5, 0, 0, P},
 };
+#define NTOPSETS 7
+#undef P
+#undef T
 #define NSETS (sizeof sets / sizeof sets[0])
 
 START_TEST(panels_tile_the_cell)
@@ -317,8 +335,8 @@ static size_t area_rank(const nn_panels *ps, size_t k)
     return rank;
 }
 
-/* Each step splits a panel among the first max(1, ceil(k * count)) by area:
- * with a tiny k always the largest; with k = 1 sometimes others. */
+/* "top": each step splits a panel among the first max(1, ceil(k * count)) by
+ * area: with a tiny k always the largest; with k = 1 sometimes others. */
 START_TEST(the_split_panel_is_in_the_top_share)
 {
     static const double ks[] = {1e-9, 0.2, 0.5, 1.0};
@@ -327,8 +345,8 @@ START_TEST(the_split_panel_is_in_the_top_share)
         int not_largest = 0;
         for (unsigned long seed = 0; seed < SEEDS; seed++)
             for (int n = 1; n <= 12; n += 3) {
-                split(cells[1], params(0.8, 2.5, ks[ki], n, 0), seed, &before);
-                split(cells[1], params(0.8, 2.5, ks[ki], n + 1, 0), seed, &after);
+                split(cells[1], with_pick(params(0.8, 2.5, ks[ki], n, 0), NN_SPLIT_TOP), seed, &before);
+                split(cells[1], with_pick(params(0.8, 2.5, ks[ki], n + 1, 0), NN_SPLIT_TOP), seed, &after);
                 size_t rank = area_rank(&before, split_panel(&before, &after));
                 double top = fmax(1, ceil(ks[ki] * (double)before.n - 1e-9));
                 REQUIRE_MSG((double)rank < top, "k %g: split the panel of rank %zu of %zu", ks[ki], rank, before.n);
@@ -338,6 +356,115 @@ START_TEST(the_split_panel_is_in_the_top_share)
     }
     nn_panels_free(&before);
     nn_panels_free(&after);
+}
+END_TEST
+
+/* "percentile" (the paper's, §3.1: "a random panel in the kth percentile of
+ * area or higher"): each step splits a panel at or above the k-th percentile,
+ * i.e. one with fewer than count - floor(k * count) panels larger than it (all
+ * panels can be split here: min_panel is 0), and each of those alike: every
+ * rank allowed turns up, the largest panel is often passed over, and (k < 0.5)
+ * a panel outside the top k share is split many times. With k = 1 only the
+ * largest. */
+START_TEST(the_split_panel_is_at_or_above_the_percentile)
+{
+    enum { MAXN = 40 };
+    static const double ks[] = {0.2, 0.35, 0.5, 1.0};
+    nn_panels before = {0}, after = {0};
+    for (size_t ki = 0; ki < 4; ki++) {
+        double k = ks[ki];
+        int seen[MAXN][MAXN] = {{0}}, samples[MAXN] = {0};
+        int outside_top = 0, not_largest = 0, steps = 0;
+        for (unsigned long seed = 0; seed < SEEDS; seed++)
+            for (int n = 1; n <= 13; n += 2) {
+                split(cells[1], params(0.8, 2.5, k, n, 0), seed, &before);
+                split(cells[1], params(0.8, 2.5, k, n + 1, 0), seed, &after);
+                size_t count = before.n, rank = area_rank(&before, split_panel(&before, &after));
+                size_t allowed = count - (size_t)floor(k * (double)count + 1e-9);
+                if (allowed < 1) allowed = 1;
+                REQUIRE_MSG(rank < allowed, "k %g: split the panel of rank %zu of %zu (ranks below %zu allowed)", k,
+                            rank, count, allowed);
+                double top = fmax(1, ceil(k * (double)count - 1e-9));
+                outside_top += (double)rank >= top;
+                not_largest += rank > 0;
+                steps++;
+                REQUIRE_LT(count, MAXN);
+                seen[count][rank]++;
+                samples[count]++;
+            }
+        for (size_t count = 1; count < MAXN; count++) {
+            if (samples[count] < 100) continue; /* too few to expect every rank */
+            size_t allowed = count - (size_t)floor(k * (double)count + 1e-9);
+            if (allowed < 1) allowed = 1;
+            for (size_t r = 0; r < allowed; r++)
+                REQUIRE_MSG(seen[count][r] > 0, "k %g: of %zu panels, rank %zu never split in %d steps", k, count, r,
+                            samples[count]);
+        }
+        if (k == 1.0) {
+            REQUIRE_EQ(not_largest, 0);
+        } else if (k < 0.5) { /* from k = 0.5 on, all but the smallest k share is within the top k share */
+            /* what tells the paper's reading from the top share's */
+            REQUIRE_MSG(outside_top > steps / 4, "k %g: only %d of %d splits outside the top share", k, outside_top,
+                        steps);
+            REQUIRE_GT(not_largest, steps / 2);
+        }
+    }
+    nn_panels_free(&before);
+    nn_panels_free(&after);
+}
+END_TEST
+
+static void split_pair(nn_rect cell, nn_split_params p, unsigned long seed, nn_panels *a, nn_panels *b);
+
+static uint64_t fnv(uint64_t h, const void *data, size_t n)
+{
+    const unsigned char *b = data;
+    for (size_t i = 0; i < n; i++) h = (h ^ b[i]) * 1099511628211ull;
+    return h;
+}
+
+static uint64_t fnv_panels(uint64_t h, const nn_panels *ps)
+{
+    return fnv(fnv(h, ps->r, ps->n * sizeof *ps->r), &ps->n, sizeof ps->n);
+}
+
+/* "top" splits exactly as the code did before split_pick existed (commit
+ * cd1a19a): the hashes of its panels over the cells, the top sets and 100 seeds,
+ * alone and as pairs, and one cell's panels in full, were recorded from it. */
+START_TEST(top_pick_splits_as_before)
+{
+    uint64_t h = 1469598103934665603ull, hp = h;
+    nn_panels a = {0}, b = {0};
+    for (unsigned long seed = 0; seed < 100; seed++)
+        for (size_t c = 0; c < NCELLS; c++)
+            for (size_t s = 0; s < NTOPSETS; s++) {
+                REQUIRE_EQ(sets[s].pick, NN_SPLIT_TOP);
+                split(cells[c], sets[s], seed, &a);
+                h = fnv_panels(h, &a);
+                nn_split_params p = sets[s];
+                p.symmetric = 0.6;
+                p.symmetric_bias = (double)(seed % 3);
+                split_pair(cells[c], p, seed, &a, &b);
+                hp = fnv_panels(fnv_panels(hp, &a), &b);
+            }
+    REQUIRE_MSG(h == 0x788575ebf273d42cull, "cells hash to %#llx", (unsigned long long)h);
+    REQUIRE_MSG(hp == 0xa4701bfef15409b7ull, "pairs hash to %#llx", (unsigned long long)hp);
+    static const nn_rect want[] = {
+        {0x1.76d3b59c06b19p+1, 0x0p+0, 0x1.d335a3e69cfep+1, 0x1.8p+2},
+        {0x1.d335a3e69cfep+1, 0x0p+0, 0x1.8p+2, 0x1.36627edc1351p+1},
+        {0x1.d335a3e69cfep+1, 0x1.36627edc1351p+1, 0x1.8p+2, 0x1.1aeca7254b0aap+2},
+        {0x0p+0, 0x0p+0, 0x1.76d3b59c06b19p+1, 0x1.c7670115062ddp+0},
+        {0x1.a5cc075df75d6p+0, 0x1.c7670115062ddp+0, 0x1.76d3b59c06b19p+1, 0x1.8p+2},
+        {0x0p+0, 0x1.c7670115062ddp+0, 0x1.a5cc075df75d6p+0, 0x1.574a15db20dc2p+1},
+        {0x0p+0, 0x1.574a15db20dc2p+1, 0x1.a5cc075df75d6p+0, 0x1.8p+2},
+        {0x1.d335a3e69cfep+1, 0x1.1aeca7254b0aap+2, 0x1.1647d615363d4p+2, 0x1.8p+2},
+        {0x1.1647d615363d4p+2, 0x1.1aeca7254b0aap+2, 0x1.8p+2, 0x1.8p+2},
+    };
+    split(cells[1], with_pick(params(0.8, 2.5, 0.2, 4, 0), NN_SPLIT_TOP), 5, &a);
+    REQUIRE_EQ(a.n, sizeof want / sizeof want[0]);
+    for (size_t i = 0; i < a.n; i++) REQUIRE_MSG(same_rect(a.r[i], want[i]), "panel %zu differs", i);
+    nn_panels_free(&a);
+    nn_panels_free(&b);
 }
 END_TEST
 
@@ -402,15 +529,18 @@ static nn_split_params pair_params(double symmetric, double bias)
     return p;
 }
 
+static const nn_split_pick picks[] = {NN_SPLIT_PERCENTILE, NN_SPLIT_TOP};
+
 START_TEST(fully_symmetric_pairs_are_identical)
 {
     nn_panels a = {0}, b = {0};
-    for (unsigned long seed = 0; seed < SEEDS; seed++)
-        for (size_t c = 0; c < NCELLS; c++) {
-            split_pair(cells[c], pair_params(1, 0), seed, &a, &b);
-            REQUIRE(same_panels(&a, &b));
-            assert_tiles(cells[c], &a);
-        }
+    for (size_t pk = 0; pk < 2; pk++)
+        for (unsigned long seed = 0; seed < SEEDS; seed++)
+            for (size_t c = 0; c < NCELLS; c++) {
+                split_pair(cells[c], with_pick(pair_params(1, 0), picks[pk]), seed, &a, &b);
+                REQUIRE(same_panels(&a, &b));
+                assert_tiles(cells[c], &a);
+            }
     nn_panels_free(&a);
     nn_panels_free(&b);
 }
@@ -440,9 +570,10 @@ END_TEST
 START_TEST(partly_symmetric_pairs_share_some_panels)
 {
     nn_panels a = {0}, b = {0};
+    for (size_t pk = 0; pk < 2; pk++) {
     int some = 0, all = 0;
     for (unsigned long seed = 0; seed < SEEDS; seed++) {
-        split_pair(cells[1], pair_params(0.6, 0), seed, &a, &b);
+        split_pair(cells[1], with_pick(pair_params(0.6, 0), picks[pk]), seed, &a, &b);
         assert_tiles(cells[1], &a);
         assert_tiles(cells[1], &b);
         /* a mirrored split counts for both cells, so each gets exactly one per step */
@@ -456,6 +587,7 @@ START_TEST(partly_symmetric_pairs_share_some_panels)
     }
     REQUIRE_GT(some, SEEDS / 3);
     REQUIRE_LT(all, SEEDS / 2);
+    }
     nn_panels_free(&a);
     nn_panels_free(&b);
 }
@@ -489,6 +621,38 @@ START_TEST(bias_mirrors_small_panels_less)
                   shared_plain);
     nn_panels_free(&a);
     nn_panels_free(&b);
+}
+END_TEST
+
+/* In a pair the primary's every step, mirrored or not, splits one of its own
+ * panels picked as split_pick says: with "percentile" one at or above the k-th
+ * percentile and often outside the top k share; with "top" never outside it. */
+START_TEST(pairs_pick_as_split_pick_says)
+{
+    nn_panels a0 = {0}, b0 = {0}, a1 = {0}, b1 = {0};
+    for (size_t pk = 0; pk < 2; pk++) {
+        int outside_top = 0, steps = 0;
+        for (unsigned long seed = 0; seed < SEEDS; seed++)
+            for (int n = 2; n <= 12; n += 5) {
+                nn_split_params p = with_pick(pair_params(0.5, 0), picks[pk]);
+                p.min_panel = 0;
+                p.splits = n;
+                split_pair(cells[1], p, seed, &a0, &b0);
+                p.splits = n + 1;
+                split_pair(cells[1], p, seed, &a1, &b1);
+                size_t count = a0.n, rank = area_rank(&a0, split_panel(&a0, &a1));
+                size_t allowed = count - (size_t)floor(p.k * (double)count + 1e-9);
+                size_t top = (size_t)fmax(1, ceil(p.k * (double)count - 1e-9));
+                REQUIRE_LT(rank, picks[pk] == NN_SPLIT_TOP ? top : allowed);
+                outside_top += rank >= top;
+                steps++;
+            }
+        if (picks[pk] == NN_SPLIT_PERCENTILE) REQUIRE_GT(outside_top, steps / 4);
+    }
+    nn_panels_free(&a0);
+    nn_panels_free(&b0);
+    nn_panels_free(&a1);
+    nn_panels_free(&b1);
 }
 END_TEST
 
@@ -554,8 +718,20 @@ START_TEST(bad_parameters_are_named)
     assert_rejected(p, "symmetric_split must be in [0, 1], got -0.1");
     p = ok, p.symmetric_bias = -1;
     assert_rejected(p, "symmetric_bias must be >= 0, got -1");
+    p = ok, p.pick = (nn_split_pick)7;
+    assert_rejected(p, "split_pick must be \"percentile\" or \"top\", got 7");
+    p = ok, p.pick = NN_SPLIT_TOP;
+    REQUIRE_EQ(nn_split_check(&p, &err), 0);
     p = ok, p.splits = 10000;
     REQUIRE_EQ(nn_split_check(&p, &err), 0);
+    nn_split_pick pick = NN_SPLIT_TOP;
+    REQUIRE_EQ(nn_split_pick_parse("percentile", &pick, &err), 0);
+    REQUIRE_EQ(pick, NN_SPLIT_PERCENTILE);
+    REQUIRE_EQ(nn_split_pick_parse("top", &pick, &err), 0);
+    REQUIRE_EQ(pick, NN_SPLIT_TOP);
+    REQUIRE_EQ(nn_split_pick_parse("largest", &pick, &err), -1);
+    ck_assert_str_eq(err.msg, "split_pick must be \"percentile\" or \"top\", got \"largest\"");
+    REQUIRE_EQ(pick, NN_SPLIT_TOP); /* untouched on failure */
 }
 END_TEST
 
@@ -604,6 +780,8 @@ int main(void)
     tcase_add_test(step, zero_splits_return_the_cell);
     tcase_add_test(step, splits_count_until_none_is_possible);
     tcase_add_test(step, the_split_panel_is_in_the_top_share);
+    tcase_add_test(step, the_split_panel_is_at_or_above_the_percentile);
+    tcase_add_test(step, top_pick_splits_as_before);
     tcase_add_test(step, same_seed_same_panels);
     tcase_add_test(step, split_appends);
     tcase_set_timeout(step, 120);
@@ -613,6 +791,7 @@ int main(void)
     tcase_add_test(pair, asymmetric_pairs_are_independent);
     tcase_add_test(pair, partly_symmetric_pairs_share_some_panels);
     tcase_add_test(pair, bias_mirrors_small_panels_less);
+    tcase_add_test(pair, pairs_pick_as_split_pick_says);
     tcase_add_test(pair, pair_is_deterministic);
     tcase_set_timeout(pair, 120);
     suite_add_tcase(s, pair);

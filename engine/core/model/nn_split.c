@@ -2,7 +2,8 @@
  *
  * A cell's panels live in a small array; a parallel index (`order`) keeps the
  * panels that can still be split sorted by area, descending, ties broken by
- * creation order, so the top-k pick needs no sort per step. A split puts its
+ * creation order, so neither pick (top k share, or all but the smallest k
+ * share) needs a sort per step. A split puts its
  * first child in the parent's slot and appends the others, so indices never
  * move and a mirror pair can link panels by index. */
 #include "nn_split.h"
@@ -15,7 +16,8 @@
 #define MAX_SPLITS 10000
 
 /* k * count is compared with a whole number; keep rounding noise (0.7 * 10 =
- * 7.000000000000001) from adding a panel to the top share. */
+ * 7.000000000000001) from adding a panel to the top share, or (0.35 * 180 =
+ * 62.99999999999999) from keeping one out of the smallest share. */
 #define TOP_EPS 1e-9
 
 enum { CUT_NONE, CUT_U, CUT_V, CUT_T }; /* CUT_U: one line at u = x; CUT_V: one line at v = y */
@@ -46,6 +48,14 @@ typedef struct cut {
     int drop; /* T junctions: the half line left out, as a direction 0 +u, 1 +v, 2 -u, 3 -v */
 } cut;
 
+int nn_split_pick_parse(const char *name, nn_split_pick *out, nn_error *err)
+{
+    if (name && !strcmp(name, "percentile")) *out = NN_SPLIT_PERCENTILE;
+    else if (name && !strcmp(name, "top")) *out = NN_SPLIT_TOP;
+    else return nn_error_set(err, "split_pick must be \"percentile\" or \"top\", got \"%s\"", name ? name : "");
+    return 0;
+}
+
 void nn_panels_free(nn_panels *p)
 {
     if (!p) return;
@@ -61,6 +71,8 @@ int nn_split_check(const nn_split_params *p, nn_error *err)
     if (!(p->scale > 0 && p->scale <= 1)) return nn_error_set(err, "split_scale must be in (0, 1], got %g", p->scale);
     if (!(p->aspect >= 1)) return nn_error_set(err, "split_aspect must be >= 1, got %g", p->aspect);
     if (!(p->k > 0 && p->k <= 1)) return nn_error_set(err, "split_k must be in (0, 1], got %g", p->k);
+    if (p->pick != NN_SPLIT_PERCENTILE && p->pick != NN_SPLIT_TOP)
+        return nn_error_set(err, "split_pick must be \"percentile\" or \"top\", got %d", (int)p->pick);
     if (p->splits < 0 || p->splits > MAX_SPLITS)
         return nn_error_set(err, "splits must be in [0, %d], got %d", MAX_SPLITS, p->splits);
     if (!(isfinite(p->min_panel) && p->min_panel >= 0))
@@ -251,13 +263,28 @@ static int cellset_init(cellset *c, nn_rect cell, const nn_split_params *p)
     return 0;
 }
 
-/* Picks among the first max(1, ceil(k * count)) splittable panels; 0 when
- * none can be split. The caller has reserved room for the children. */
+/* How many of the first splittable panels in the order a step picks among.
+ * Top: the first max(1, ceil(k * count)). Percentile: all but the smallest
+ * floor(k * count), at least one. (Equal areas are ranked by creation, as in
+ * the order; with cuts drawn at random they do not come up.) */
+static size_t candidates(const cellset *c, const nn_split_params *p)
+{
+    double n = (double)c->norder;
+    if (p->pick == NN_SPLIT_TOP) {
+        double top = ceil(p->k * n - TOP_EPS);
+        return top < 1 ? 1 : top > n ? c->norder : (size_t)top;
+    }
+    double below = floor(p->k * n + TOP_EPS);
+    return below >= n ? 1 : c->norder - (size_t)below;
+}
+
+/* Picks one of the candidates, alike; 0 when none can be split. One draw
+ * either way, so the pick does not shift the draws after it. The caller has
+ * reserved room for the children. */
 static int pick(const cellset *c, const nn_split_params *p, nn_rng *rng, size_t *pos)
 {
     if (c->norder == 0) return 0;
-    double top = ceil(p->k * (double)c->norder - TOP_EPS);
-    size_t n = top < 1 ? 1 : top > (double)c->norder ? c->norder : (size_t)top;
+    size_t n = candidates(c, p);
     *pos = (size_t)nn_rng_int(rng, 0, (int64_t)n - 1);
     return 1;
 }

@@ -4,8 +4,9 @@
  * `scale`: three of the four lines through the point (a T junction), or a single
  * line across when the aspect ratio exceeds `aspect` (producing squarer
  * children). A cell is split `splits` times, each time a panel picked at random
- * among the top `k` share by area, or until no panel can be split without a
- * child side shorter than `min_panel`.
+ * among the splittable ones (`pick`: the paper's, all but the smallest `k`
+ * share by area; or only the largest `k` share), or until no panel can be split
+ * without a child side shorter than `min_panel`.
  *
  * A mirror pair's cells are split together, both in the primary's coordinates:
  * with probability `symmetric` a split is carried out identically on the
@@ -20,6 +21,15 @@
 #include "nn_rect.h"
 #include "nn_rng.h"
 
+/* Which panels a split picks among, ranked by area among those that can still
+ * be split. Percentile is zero so that a params struct left unset has the
+ * paper's reading. */
+typedef enum nn_split_pick {
+    NN_SPLIT_PERCENTILE = 0, /* "percentile": at or above the k-th percentile of area,
+                                i.e. all but the smallest k share (§3.1, the paper's) */
+    NN_SPLIT_TOP = 1,        /* "top": among the largest k share */
+} nn_split_pick;
+
 typedef struct nn_split_params {
     double scale;          /* split_scale, in (0, 1] */
     double aspect;         /* split_aspect, >= 1 */
@@ -28,6 +38,7 @@ typedef struct nn_split_params {
     double min_panel;      /* min_panel, >= 0 */
     double symmetric;      /* symmetric_split, in [0, 1] */
     double symmetric_bias; /* symmetric_bias >= 0: p * (panel area / cell area)^bias */
+    nn_split_pick pick;    /* split_pick */
 } nn_split_params;
 
 typedef struct nn_panels {
@@ -36,6 +47,10 @@ typedef struct nn_panels {
 } nn_panels;
 
 void nn_panels_free(nn_panels *p);
+
+/* The pick named by its public name ("percentile", "top"); 0, or -1 with err
+ * naming split_pick and the allowed values. */
+int nn_split_pick_parse(const char *name, nn_split_pick *out, nn_error *err);
 
 /* 0, or -1 with err set naming the parameter that is out of range (by its
  * public name: "split_scale must be in (0, 1], got 0"). */
