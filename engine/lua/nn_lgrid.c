@@ -185,31 +185,50 @@ static int check_shape(lua_State *L, int arg, int offsets[2 * MAX_SHAPE])
     return (int)n;
 }
 
-static int stamp_args(lua_State *L, nn_grid **g, int offsets[2 * MAX_SHAPE], int *i, int *j)
+/* The optional rule after the anchor: "apart" (the default, so that a
+ * script written before the rule existed stamps as it did), "touch", "free". */
+static enum nn_stamp_rule check_rule(lua_State *L, int arg)
+{
+    const char *name = luaL_optstring(L, arg, "apart");
+    int rule = nn_stamp_rule_from_name(name);
+    if (rule < 0) luaL_argerror(L, arg, lua_pushfstring(L, "stamp rule must be \"apart\", \"touch\" or \"free\", got \"%s\"", name));
+    return (enum nn_stamp_rule)rule;
+}
+
+static int stamp_args(lua_State *L, nn_grid **g, int offsets[2 * MAX_SHAPE], int *i, int *j, enum nn_stamp_rule *rule)
 {
     *g = check_grid(L, 1);
     int n = check_shape(L, 2, offsets);
     check_cell(L, *g, 3, i, j);
+    *rule = check_rule(L, 5);
     return n;
 }
 
-/* grid:can_stamp(shape, i, j) -> boolean */
+/* grid:can_stamp(shape, i, j [, rule]) -> how many cells a stamp there would
+ * mark, or false when it does not fit */
 static int grid_can_stamp(lua_State *L)
 {
     nn_grid *g;
     int offsets[2 * MAX_SHAPE], i, j;
-    int n = stamp_args(L, &g, offsets, &i, &j);
-    lua_pushboolean(L, nn_grid_can_stamp(g, offsets, n, i, j));
+    enum nn_stamp_rule rule;
+    int n = stamp_args(L, &g, offsets, &i, &j, &rule);
+    int fresh = nn_grid_can_stamp(g, offsets, n, i, j, rule);
+    if (fresh > 0) lua_pushinteger(L, fresh);
+    else lua_pushboolean(L, 0);
     return 1;
 }
 
-/* grid:stamp(shape, i, j) -> true, or false when the shape does not fit there */
+/* grid:stamp(shape, i, j [, rule]) -> how many cells it marked, or false
+ * (marking nothing) when the shape does not fit there */
 static int grid_stamp(lua_State *L)
 {
     nn_grid *g;
     int offsets[2 * MAX_SHAPE], i, j;
-    int n = stamp_args(L, &g, offsets, &i, &j);
-    lua_pushboolean(L, nn_grid_stamp(g, offsets, n, i, j) == 0);
+    enum nn_stamp_rule rule;
+    int n = stamp_args(L, &g, offsets, &i, &j, &rule);
+    int fresh = nn_grid_stamp(g, offsets, n, i, j, rule);
+    if (fresh > 0) lua_pushinteger(L, fresh);
+    else lua_pushboolean(L, 0);
     return 1;
 }
 

@@ -339,19 +339,22 @@ function Grid:is_edge(i, j) end
 ---@return boolean
 function Grid:is_pattern(i, j) end
 
----Whether a shape of cells, given as {{di, dj}, ...}, can be stamped at (i, j).
+---How many cells a shape, given as {{di, dj}, ...}, would mark stamped at (i, j)
+---under rule ("apart", the default, "touch" or "free"); false when it does not fit.
 ---@param shape integer[][]
 ---@param i integer
 ---@param j integer
----@return boolean
-function Grid:can_stamp(shape, i, j) end
+---@param rule? string
+---@return integer|false
+function Grid:can_stamp(shape, i, j, rule) end
 
----Marks the shape's cells as pattern cells; false when it does not fit there.
+---Marks the shape's cells as pattern cells; how many it marked, false when it does not fit there.
 ---@param shape integer[][]
 ---@param i integer
 ---@param j integer
----@return boolean
-function Grid:stamp(shape, i, j) end
+---@param rule? string
+---@return integer|false
+function Grid:stamp(shape, i, j, rule) end
 
 ---Bit 0 +u, 1 +v, 2 -u, 3 -v: which neighbours are pattern cells.
 ---@param i integer

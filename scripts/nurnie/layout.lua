@@ -77,21 +77,52 @@ function layout.grid(ctx)
   if ctx.partner then ctx.sides[2] = new_side(ctx.partner, ctx.partner_mesh, ctx.partner_layout) end
 end
 
+-- The shape moved so that its k-th cell is at 0, 0: a stamp is placed by
+-- putting a random cell of the shape on a random cell of the grid, so that
+-- every grid cell is as likely to be covered, the border ones too.
+local function centred(shape, k)
+  local di, dj, out = shape[k][1], shape[k][2], {}
+  for n, c in ipairs(shape) do out[n] = { c[1] - di, c[2] - dj } end
+  return out
+end
+
+local RULES = { apart = true, touch = true, free = true }
+
+-- Stamps until the expected share of the node's cells that are pattern cells
+-- is pattern_density, however small the node: whole stamps while they stay
+-- under the target, then the stamp that would pass it with the chance that
+-- makes the expected count the target (a node of 6 cells at 0.08 gets a
+-- tetromino 12% of the time, not never). A stamp counts the cells it really
+-- marks (fewer than n when clipped or overlapping, pattern_touch = "free").
+-- Only when the tries run out (a node too cramped for the rule) does a node
+-- fall short. Returns the cells marked.
 local function stamp_nominoes(ctx, shape, rng)
   local p, grid = ctx.params, ctx.grid
+  local rule = p.pattern_touch
+  if not RULES[rule] then
+    error(string.format("params.pattern_touch: must be \"apart\", \"touch\" or \"free\", got \"%s\"", tostring(rule)), 0)
+  end
   local nu, nv = grid:size()
-  local wanted = math.floor(p.pattern_density * #ctx.cells / #shape + 0.5)
-  local placed, tries = 0, 20 * wanted
-  while placed < wanted and tries > 0 do
-    if grid:stamp(shape, rng:int(1, nu), rng:int(1, nv)) then placed = placed + 1 end
+  local target = p.pattern_density * #ctx.cells
+  local placed, tries = 0, 20 * math.ceil(target / #shape) + 20
+  local shifted = {}
+  for k = 1, #shape do shifted[k] = centred(shape, k) end
+  while placed < target and tries > 0 do
     tries = tries - 1
+    local s, i, j = shifted[rng:int(1, #shape)], rng:int(1, nu), rng:int(1, nv)
+    local m = grid:can_stamp(s, i, j, rule)
+    if m then
+      if placed + m > target and rng:float() >= (target - placed) / m then break end
+      placed = placed + grid:stamp(s, i, j, rule)
+    end
   end
   return placed
 end
 
---- Phase: one random n-omino, stamped at random free places until the share
---- pattern_density of the cells is reserved; each pattern cell learns its
---- neighbour class for the tile models.
+--- Phase: one random n-omino, stamped at random places until, in expectation,
+--- the share pattern_density of the cells is reserved (pattern_touch says how
+--- stamps may lie against each other); each pattern cell learns its neighbour
+--- class for the tile models.
 function layout.pattern(ctx)
   local p = ctx.params
   if p.pattern_density <= 0 then return end
@@ -188,6 +219,7 @@ function layout.seams(ctx)
   local reach = ctx.node.outlined and 1.5 * math.sqrt(du * du + dv * dv) or nil
   for k, side in ipairs(ctx.sides) do
     local seams = yielding_seams(side, k == 2)
+    side.yielding = seams -- for later phases (tiles.lua): where this side gives way
     if #seams > 0 then
       for _, panel in ipairs(side.panels) do
         for _, seg in ipairs(seams) do

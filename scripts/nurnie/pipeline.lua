@@ -124,7 +124,9 @@ pipeline.ranges = {
 pipeline.params = {
   cell = 8,                -- grid cell size, in frame units
   nomino = 4,              -- n of the pattern n-omino ("we use n = 4")
-  pattern_density = 0.08,  -- share of cells reserved as pattern cells
+  pattern_density = 0.08,  -- share of cells reserved as pattern cells (expected, over every node however small)
+  pattern_touch = "free",  -- how n-ominoes lie: "free" (the paper: anywhere, clipped at the border, may touch
+                           -- and overlap), "touch" (whole, may touch) or "apart" (whole, never touching)
   split_scale = 0.6,       -- split points lie in the centred copy scaled by this
   split_aspect = 2.5,      -- above this aspect ratio, one line across ("2.5 times")
   split_k = 0.2,           -- split a panel among the top 20% by area

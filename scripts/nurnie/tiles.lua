@@ -4,6 +4,8 @@
 -- sides at the same place and height, so neighbouring pattern cells join into
 -- one structure, like Wang tiles — and, as in the paper, without randomness.
 
+local layout = require "nurnie.layout"
+
 local tiles = {}
 
 -- Proportions of the models, in units of the tile's height `H`.
@@ -70,8 +72,32 @@ local function into(cell, r)
   return { cell[1] + r[1] * w, cell[2] + r[2] * d, cell[1] + r[3] * w, cell[2] + r[4] * d }
 end
 
+-- True when the cell lies along a concave seam on which this side gives way
+-- (layout.seams: side.yielding, in job coordinates; the reach for an
+-- outline's slanting edges as there). A model up to tile_height there would
+-- run into the other node, so, as with the sub-panels blocked there (§3.3:
+-- geometry on one side of the seam only), the cell keeps only its plate.
+local function yields(ctx, side, cell)
+  local segs = side.yielding
+  if not segs or #segs == 0 or not cell.edge then return false end
+  local reach
+  if ctx.node.outlined then
+    local du, dv = ctx.grid:cell_size()
+    reach = 1.5 * math.sqrt(du * du + dv * dv)
+  end
+  for _, seg in ipairs(segs) do
+    if layout.touches(cell.rect, seg, reach) then return true end
+  end
+  return false
+end
+
 --- Phase: every pattern cell gets the model of its neighbour class, turned to
---- its rotation, scaled to the cell and to tile_height, standing on its plate.
+--- its rotation, scaled to the cell and to tile_height, standing on its plate;
+--- a cell along a seam where its side yields keeps its plate alone. The
+--- models draw nothing at random (§3.2: "we do not incorporate any
+--- randomness"), so the two sides of a pair get the same model in the job's
+--- coordinates, which the engine mirrors: a pair's tiles are mirror images
+--- wherever both sides yield alike, whatever symmetric_nurnie says.
 function tiles.pattern(ctx)
   local H, floor = ctx.params.tile_height, ctx.params.plate_depth
   local models = {}
@@ -79,9 +105,11 @@ function tiles.pattern(ctx)
     if cell.pattern then
       models[cell.class] = models[cell.class] or tiles.model(cell.class)
       for _, side in ipairs(ctx.sides) do
-        for _, s in ipairs(models[cell.class]) do
-          local rect = into(cell.rect, tiles.turn(s[2], cell.rotation))
-          side.mesh[s[1]](side.mesh, rect, s[3] * H, { base = floor + s[4] * H, material = "pattern" })
+        if not yields(ctx, side, cell) then
+          for _, s in ipairs(models[cell.class]) do
+            local rect = into(cell.rect, tiles.turn(s[2], cell.rotation))
+            side.mesh[s[1]](side.mesh, rect, s[3] * H, { base = floor + s[4] * H, material = "pattern" })
+          end
         end
       end
     end

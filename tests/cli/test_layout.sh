@@ -33,16 +33,21 @@ check() {
   return 0
 }
 
+# Clusters of exactly n cells only where stamps stay whole and apart
+# (pattern_touch = "apart"); by default they may touch, overlap and be
+# clipped (test_pattern checks that).
 for frame in plate trench cube; do
   before=$(failures)
   for seed in 1 2 3 4 5 6 7 8 9 10 11 12; do
-    check "$frame" "$seed" --min-panel 0.5 --nomino 4
+    check "$frame" "$seed" --min-panel 0.5
+    check "$frame" "$seed" --min-panel 0.5 --nomino 4 -- --set pattern_touch=apart
   done
   pass_since "$before" "$frame: 12 seeds pass the invariants ($(cat "$WORK/check"))"
 done
 
 for nomino in 1 3 5; do
-  check cube 4 --nomino "$nomino" -- --set nomino="$nomino" --set pattern_density=0.2 && pass "n-ominoes of $nomino"
+  check cube 4 --nomino "$nomino" -- --set nomino="$nomino" --set pattern_density=0.2 --set pattern_touch=apart &&
+    pass "n-ominoes of $nomino"
 done
 check trench 5 --min-panel 1.5 -- --set min_panel=1.5 --set splits=20 && pass "min_panel holds with many splits"
 

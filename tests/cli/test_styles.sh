@@ -15,7 +15,9 @@ STYLES="imperial steampunk borg plates"
 
 # The layout parameters a style's dump is checked against.
 min_panel() { case $1 in steampunk) echo 1.4 ;; borg) echo 0.35 ;; *) echo 0.5 ;; esac; }
-nomino() { case $1 in steampunk) echo 3 ;; borg) echo 5 ;; *) echo 4 ;; esac; }
+# (The size of each cluster of pattern cells is not checked: with the
+# default pattern_touch = "free" stamps may touch, overlap and be clipped;
+# test_layout and test_pattern check whole n-ominoes under "apart".)
 
 # run STYLE FRAME_PATH SEED NAME [objcheck]: the run, the layout, the OBJ.
 # lint: self-reporting
@@ -30,7 +32,7 @@ run() {
     return 1
   fi
   if [ "$style" != plates ]; then # plates lays no sub-panels: nothing to check
-    "$LAYOUTCHECK" "$WORK/$name.json" "$frame" --min-panel "$(min_panel "$style")" --nomino "$(nomino "$style")" \
+    "$LAYOUTCHECK" "$WORK/$name.json" "$frame" --min-panel "$(min_panel "$style")" \
       >"$WORK/check" 2>&1 || { fail "$name: layout: $(head -5 "$WORK/check")"; return 1; }
   fi
   if [ -n "$read_back" ]; then

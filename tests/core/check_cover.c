@@ -93,8 +93,14 @@ START_TEST(test_on_grid_lines)
     ck_assert(nn_grid_is_edge(g, 1, 2));  /* beside an outside cell */
     ck_assert(!nn_grid_is_edge(g, 1, 1)); /* only a corner meets one */
     static const int one[2] = {0, 0};
-    ck_assert_int_eq(nn_grid_can_stamp(g, one, 1, 3, 3), 0);
-    ck_assert_int_eq(nn_grid_can_stamp(g, one, 1, 1, 1), 1);
+    ck_assert_int_eq(nn_grid_can_stamp(g, one, 1, 3, 3, NN_STAMP_APART), 0);
+    ck_assert_int_eq(nn_grid_can_stamp(g, one, 1, 1, 1, NN_STAMP_APART), 1);
+    /* A free stamp is clipped by the outline: a domino over (1,3) (inside)
+     * and (2,3) (outside) marks only (1,3); one wholly outside marks nothing. */
+    static const int domino[4] = {0, 0, 1, 0};
+    ck_assert_int_eq(nn_grid_stamp(g, domino, 2, 1, 3, NN_STAMP_FREE), 1);
+    ck_assert(nn_grid_is_pattern(g, 1, 3) && !nn_grid_is_pattern(g, 2, 3));
+    ck_assert_int_eq(nn_grid_stamp(g, domino, 2, 2, 3, NN_STAMP_FREE), -1);
     nn_grid_free(g);
     nn_poly_free(&p);
 }

@@ -135,8 +135,8 @@ static int count_pattern(const nn_grid *g)
 START_TEST(stamp_marks_the_shape)
 {
     nn_grid *g = grid(8, 6, 1);
-    ck_assert(nn_grid_can_stamp(g, ell, 4, 1, 1));
-    ck_assert_int_eq(nn_grid_stamp(g, ell, 4, 1, 1), 0);
+    ck_assert(nn_grid_can_stamp(g, ell, 4, 1, 1, NN_STAMP_APART));
+    ck_assert_int_eq(nn_grid_stamp(g, ell, 4, 1, 1, NN_STAMP_APART), 4);
     ck_assert_int_eq(count_pattern(g), 4);
     ck_assert(nn_grid_is_pattern(g, 1, 1) && nn_grid_is_pattern(g, 2, 1) && nn_grid_is_pattern(g, 3, 1));
     ck_assert(nn_grid_is_pattern(g, 3, 2));
@@ -151,7 +151,7 @@ END_TEST
 START_TEST(stamps_stay_inside_free_and_apart)
 {
     nn_grid *g = grid(8, 6, 1);
-    ck_assert_int_eq(nn_grid_stamp(g, ell, 4, 1, 1), 0); /* (1,1) (2,1) (3,1) (3,2) */
+    ck_assert_int_eq(nn_grid_stamp(g, ell, 4, 1, 1, NN_STAMP_APART), 4); /* (1,1) (2,1) (3,1) (3,2) */
     unsigned char before[48];
     memcpy(before, g->pattern, sizeof before);
     static const int refused[][2] = {
@@ -164,16 +164,47 @@ START_TEST(stamps_stay_inside_free_and_apart)
         {2, 3},  /* (3,3) sits right above (3,2) */
     };
     for (size_t k = 0; k < sizeof refused / sizeof refused[0]; k++) {
-        ck_assert_msg(!nn_grid_can_stamp(g, ell, 4, refused[k][0], refused[k][1]), "case %zu fits", k);
-        ck_assert_int_eq(nn_grid_stamp(g, ell, 4, refused[k][0], refused[k][1]), -1);
+        ck_assert_msg(!nn_grid_can_stamp(g, ell, 4, refused[k][0], refused[k][1], NN_STAMP_APART), "case %zu fits", k);
+        ck_assert_int_eq(nn_grid_stamp(g, ell, 4, refused[k][0], refused[k][1], NN_STAMP_APART), -1);
         ck_assert_mem_eq(g->pattern, before, sizeof before);
     }
     /* (4,3): cells (4,3) (5,3) (6,3) (6,4): only corner-touches (3,2) */
-    ck_assert(nn_grid_can_stamp(g, ell, 4, 4, 3));
-    ck_assert_int_eq(nn_grid_stamp(g, ell, 4, 4, 3), 0);
+    ck_assert(nn_grid_can_stamp(g, ell, 4, 4, 3, NN_STAMP_APART));
+    ck_assert_int_eq(nn_grid_stamp(g, ell, 4, 4, 3, NN_STAMP_APART), 4);
     ck_assert_int_eq(count_pattern(g), 8);
-    ck_assert(!nn_grid_can_stamp(g, ell, 0, 0, 5));  /* an empty shape is no shape */
-    ck_assert(!nn_grid_can_stamp(g, NULL, 4, 0, 5));
+    ck_assert(!nn_grid_can_stamp(g, ell, 0, 0, 5, NN_STAMP_APART));  /* an empty shape is no shape */
+    ck_assert(!nn_grid_can_stamp(g, NULL, 4, 0, 5, NN_STAMP_APART));
+    nn_grid_free(g);
+}
+END_TEST
+
+/* The three rules on one grid: "touch" lets a whole stamp lie beside
+ * another (never on it, never off the grid); "free" lets it overlap and hang
+ * off the border, marking (and counting) only its new cells inside. */
+START_TEST(stamp_rules)
+{
+    nn_grid *g = grid(8, 6, 1);
+    ck_assert_int_eq(nn_grid_stamp(g, ell, 4, 1, 1, NN_STAMP_APART), 4); /* (1,1) (2,1) (3,1) (3,2) */
+    ck_assert_int_eq(nn_grid_can_stamp(g, ell, 4, 4, 2, NN_STAMP_APART), 0); /* (4,2) beside (3,2) */
+    ck_assert_int_eq(nn_grid_can_stamp(g, ell, 4, 4, 2, NN_STAMP_TOUCH), 4);
+    ck_assert_int_eq(nn_grid_can_stamp(g, ell, 4, 1, 1, NN_STAMP_TOUCH), 0); /* on top of it */
+    ck_assert_int_eq(nn_grid_can_stamp(g, ell, 4, 6, 0, NN_STAMP_TOUCH), 0); /* off +u */
+    ck_assert_int_eq(nn_grid_stamp(g, ell, 4, 4, 2, NN_STAMP_TOUCH), 4);
+    ck_assert_int_eq(nn_grid_mask(g, 3, 2), 0x1 | 0x8); /* joined: (4,2) at +u, (3,1) at -v */
+    /* free: (0,1) (1,1)* (2,1)* (2,2): two new cells; off +u at (6,4): (6,4) (7,4) only */
+    ck_assert_int_eq(nn_grid_stamp(g, ell, 4, 0, 1, NN_STAMP_FREE), 2);
+    ck_assert_int_eq(nn_grid_stamp(g, ell, 4, 6, 4, NN_STAMP_FREE), 2);
+    ck_assert(nn_grid_is_pattern(g, 6, 4) && nn_grid_is_pattern(g, 7, 4) && !nn_grid_is_pattern(g, 7, 5));
+    ck_assert_int_eq(count_pattern(g), 12);
+    ck_assert_int_eq(nn_grid_stamp(g, ell, 4, 1, 1, NN_STAMP_FREE), -1); /* nothing new: refused */
+    ck_assert_int_eq(nn_grid_stamp(g, ell, 4, 8, 0, NN_STAMP_FREE), -1); /* wholly off */
+    static const int twice[] = {0, 0, 0, 0};
+    ck_assert_int_eq(nn_grid_stamp(g, twice, 2, 0, 5, NN_STAMP_FREE), 1); /* a cell listed twice counts once */
+    ck_assert_int_eq(nn_stamp_rule_from_name("apart"), NN_STAMP_APART);
+    ck_assert_int_eq(nn_stamp_rule_from_name("touch"), NN_STAMP_TOUCH);
+    ck_assert_int_eq(nn_stamp_rule_from_name("free"), NN_STAMP_FREE);
+    ck_assert_int_eq(nn_stamp_rule_from_name("near"), -1);
+    ck_assert_int_eq(nn_stamp_rule_from_name(NULL), -1);
     nn_grid_free(g);
 }
 END_TEST
@@ -225,8 +256,8 @@ START_TEST(random_stamps_stay_distinct_clusters)
         for (int t = 0; t < 60; t++) {
             const int *s = shapes[nn_rng_int(&r, 0, 5)];
             int i = (int)nn_rng_int(&r, -1, g->nu), j = (int)nn_rng_int(&r, -1, g->nv);
-            int fits = nn_grid_can_stamp(g, s, 4, i, j), had = count_pattern(g);
-            REQUIRE_EQ(nn_grid_stamp(g, s, 4, i, j), fits ? 0 : -1);
+            int fits = nn_grid_can_stamp(g, s, 4, i, j, NN_STAMP_APART) == 4, had = count_pattern(g);
+            REQUIRE_EQ(nn_grid_stamp(g, s, 4, i, j, NN_STAMP_APART), fits ? 4 : -1);
             REQUIRE_EQ(count_pattern(g), had + (fits ? 4 : 0));
             stamped += fits;
         }
@@ -245,7 +276,7 @@ START_TEST(masks_of_a_plus)
 {
     static const int plus[] = {0, 0, 1, 0, -1, 0, 0, 1, 0, -1};
     nn_grid *g = grid(5, 5, 1);
-    ck_assert_int_eq(nn_grid_stamp(g, plus, 5, 2, 2), 0);
+    ck_assert_int_eq(nn_grid_stamp(g, plus, 5, 2, 2, NN_STAMP_APART), 5);
     ck_assert_int_eq(nn_grid_mask(g, 2, 2), 0xf);
     ck_assert_int_eq(nn_grid_mask(g, 3, 2), 1 << 2); /* +u arm: centre at -u */
     ck_assert_int_eq(nn_grid_mask(g, 2, 3), 1 << 3); /* +v arm: centre at -v */
@@ -262,12 +293,12 @@ START_TEST(masks_of_a_line_and_an_ell)
 {
     static const int line[] = {0, 0, 1, 0, 2, 0, 3, 0};
     nn_grid *g = grid(6, 6, 1);
-    ck_assert_int_eq(nn_grid_stamp(g, line, 4, 0, 0), 0);
+    ck_assert_int_eq(nn_grid_stamp(g, line, 4, 0, 0, NN_STAMP_APART), 4);
     ck_assert_int_eq(nn_grid_mask(g, 0, 0), 0x1); /* on the border: nothing at -u or -v */
     ck_assert_int_eq(nn_grid_mask(g, 1, 0), 0x5);
     ck_assert_int_eq(nn_grid_mask(g, 2, 0), 0x5);
     ck_assert_int_eq(nn_grid_mask(g, 3, 0), 0x4);
-    ck_assert_int_eq(nn_grid_stamp(g, ell, 4, 2, 2), 0); /* (2,2) (3,2) (4,2) (4,3) */
+    ck_assert_int_eq(nn_grid_stamp(g, ell, 4, 2, 2, NN_STAMP_APART), 4); /* (2,2) (3,2) (4,2) (4,3) */
     ck_assert_int_eq(nn_grid_mask(g, 4, 2), 0x6);        /* -u and +v: the corner */
     ck_assert_int_eq(nn_grid_mask(g, 4, 3), 0x8);
     ck_assert_int_eq(nn_grid_mask(g, 2, 2), 0x1);
@@ -334,6 +365,7 @@ int main(void)
     TCase *stamps = tcase_create("stamps");
     tcase_add_test(stamps, stamp_marks_the_shape);
     tcase_add_test(stamps, stamps_stay_inside_free_and_apart);
+    tcase_add_test(stamps, stamp_rules);
     tcase_add_test(stamps, random_stamps_stay_distinct_clusters);
     suite_add_tcase(s, stamps);
     TCase *masks = tcase_create("masks");

@@ -36,4 +36,18 @@ end
 assert(not nomino.connected { { 0, 0 }, { 2, 0 } })
 assert(nomino.connected { { 0, 0 }, { 1, 0 }, { 1, 1 } })
 assert(not pcall(nomino.random, 0, nurnie.rng(1)), "n = 0 accepted")
+
+-- The stamp rules through grid:stamp (nn_grid): the count of cells marked,
+-- "apart" by default, a bad rule refused.
+local g = nurnie.grid(6, 4, 1)
+local domino = { { 0, 0 }, { 1, 0 } }
+assert(g:stamp(domino, 1, 1) == 2, "a whole domino marks 2")
+assert(g:stamp(domino, 3, 1) == false, "apart by default: beside the first")
+assert(g:stamp(domino, 3, 1, "touch") == 2, "touch: beside the first")
+assert(g:can_stamp(domino, 6, 4, "touch") == false, "touch: off the grid")
+assert(g:stamp(domino, 6, 4, "free") == 1, "free: clipped at the border")
+assert(g:stamp(domino, 6, 4, "free") == false, "free: nothing new")
+assert(g:is_pattern(6, 4) and g:class(6, 4) == "none", "a lone clipped cell is class none")
+local ok, err = pcall(g.stamp, g, domino, 1, 3, "near")
+assert(not ok and err:find("stamp rule must be", 1, true), tostring(err))
 print("nomino: ok")

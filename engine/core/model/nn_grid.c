@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "nn_clip.h"
 
@@ -129,27 +130,52 @@ static int touches_pattern(const nn_grid *g, long long i, long long j)
     return 0;
 }
 
-int nn_grid_can_stamp(const nn_grid *g, const int *offsets, int n, int i, int j)
+/* A cell a stamp may mark: in the grid and, with an outline, wholly inside it. */
+static int stampable(const nn_grid *g, long long i, long long j)
+{
+    return inside(g, i, j) && (!g->cover || g->cover[(size_t)j * (size_t)g->nu + (size_t)i] == NN_COVER_INSIDE);
+}
+
+int nn_grid_can_stamp(const nn_grid *g, const int *offsets, int n, int i, int j, enum nn_stamp_rule rule)
 {
     if (!g || !offsets || n <= 0) return 0;
+    int fresh = 0;
     for (int c = 0; c < n; c++) {
         /* long long: an int offset added to an int anchor cannot overflow */
         long long ci = (long long)i + offsets[2 * c], cj = (long long)j + offsets[2 * c + 1];
-        if (!inside(g, ci, cj) || pattern_at(g, ci, cj) || touches_pattern(g, ci, cj)) return 0;
-        if (g->cover && g->cover[(size_t)cj * (size_t)g->nu + (size_t)ci] != NN_COVER_INSIDE) return 0;
+        int ok = stampable(g, ci, cj) && !pattern_at(g, ci, cj);
+        if (rule != NN_STAMP_FREE) {
+            if (!ok || (rule == NN_STAMP_APART && touches_pattern(g, ci, cj))) return 0;
+        } else if (!ok) {
+            continue; /* clipped by the border or outline, or already marked */
+        }
+        /* A cell listed twice in the shape is marked, and counted, once. */
+        int twice = 0;
+        for (int e = 0; e < c && !twice; e++)
+            twice = (long long)i + offsets[2 * e] == ci && (long long)j + offsets[2 * e + 1] == cj;
+        fresh += !twice;
     }
-    return 1;
+    return fresh;
 }
 
-int nn_grid_stamp(nn_grid *g, const int *offsets, int n, int i, int j)
+int nn_grid_stamp(nn_grid *g, const int *offsets, int n, int i, int j, enum nn_stamp_rule rule)
 {
     /* Checked in full first, so a shape that does not fit marks nothing. */
-    if (!nn_grid_can_stamp(g, offsets, n, i, j)) return -1;
+    int fresh = nn_grid_can_stamp(g, offsets, n, i, j, rule);
+    if (fresh == 0) return -1;
     for (int c = 0; c < n; c++) {
-        size_t ci = (size_t)((long long)i + offsets[2 * c]), cj = (size_t)((long long)j + offsets[2 * c + 1]);
-        g->pattern[cj * (size_t)g->nu + ci] = 1;
+        long long ci = (long long)i + offsets[2 * c], cj = (long long)j + offsets[2 * c + 1];
+        if (stampable(g, ci, cj)) g->pattern[(size_t)cj * (size_t)g->nu + (size_t)ci] = 1;
     }
-    return 0;
+    return fresh;
+}
+
+int nn_stamp_rule_from_name(const char *name)
+{
+    static const char *const names[] = {[NN_STAMP_APART] = "apart", [NN_STAMP_TOUCH] = "touch", [NN_STAMP_FREE] = "free"};
+    for (int r = 0; name && r < (int)(sizeof names / sizeof names[0]); r++)
+        if (!strcmp(name, names[r])) return r;
+    return -1;
 }
 
 int nn_grid_mask(const nn_grid *g, int i, int j)

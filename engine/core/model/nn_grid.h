@@ -57,12 +57,28 @@ int nn_grid_is_edge(const nn_grid *g, int i, int j);
 int nn_grid_cover(const nn_grid *g, int i, int j);
 int nn_grid_is_pattern(const nn_grid *g, int i, int j);
 
-/* A shape is n cells given as 2n offsets (di, dj) from an anchor. It fits at
- * (i, j) when every cell is inside the grid (and wholly inside its outline) and free, and no cell of it touches
- * (4-neighbour) a pattern cell already there, so stamps stay distinct. */
-int nn_grid_can_stamp(const nn_grid *g, const int *offsets, int n, int i, int j);
-/* Marks the shape's cells as pattern cells; 0, or -1 when it does not fit. */
-int nn_grid_stamp(nn_grid *g, const int *offsets, int n, int i, int j);
+/* How a stamp may lie against the pattern cells already marked (paper §3.1
+ * says only "at random locations"; the parameter pattern_touch chooses):
+ *   APART  wholly inside the grid (and its outline), on free cells, and no
+ *          cell touching (4-neighbour) a pattern cell: every cluster is one
+ *          whole n-omino, so the classes "none" and "four" never occur (n > 1
+ *          and n < 5);
+ *   TOUCH  wholly inside, on free cells, but it may touch others: clusters
+ *          join, so "four" occurs;
+ *   FREE   anywhere that marks at least one new cell: it may overlap others
+ *          and hang over the grid's border or outline, where it is clipped,
+ *          so a lone cell ("none") occurs too. */
+enum nn_stamp_rule { NN_STAMP_APART = 0, NN_STAMP_TOUCH = 1, NN_STAMP_FREE = 2 };
+
+/* A shape is n cells given as 2n offsets (di, dj) from an anchor (i, j); the
+ * anchor itself may lie outside the grid. Returns how many cells stamping it
+ * there under `rule` would mark (1..n), or 0 when it does not fit. */
+int nn_grid_can_stamp(const nn_grid *g, const int *offsets, int n, int i, int j, enum nn_stamp_rule rule);
+/* Marks the shape's cells (those inside, under FREE) as pattern cells;
+ * returns how many it marked, or -1 (marking nothing) when it does not fit. */
+int nn_grid_stamp(nn_grid *g, const int *offsets, int n, int i, int j, enum nn_stamp_rule rule);
+/* The rule named "apart", "touch" or "free"; -1 for any other name. */
+int nn_stamp_rule_from_name(const char *name);
 
 /* The neighbour mask of cell (i, j): bit d set when the neighbour in direction d
  * is a pattern cell. */
