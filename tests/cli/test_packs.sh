@@ -17,7 +17,7 @@ done
 [ -f "$WORK/doc/step-4/ships/mine/masts.lua" ] && [ -f "$WORK/doc/published/ships/mine/pack.lua" ] ||
   fail "the guide lacks the rule or the published manifest"
 
-# Every step runs, as the page says, and each adds something. (Meshes to be
+# Every step runs, as the page says, and each changes the ship. (Meshes to be
 # compared are all named ship.obj: the OBJ names its .mtl.)
 prev=0
 for n in 1 2 3 4; do
@@ -25,7 +25,13 @@ for n in 1 2 3 4; do
   if (cd "$WORK/doc/step-$n" && "$NURNIE" run ships/hangar.lua "$HULL" -o "$WORK/step$n/ship.obj" -q \
       --stats-json "$WORK/step$n.json"); then
     faces=$(sed -n 's/.*"triangles": \([0-9]*\).*/\1/p' "$WORK/step$n.json" | head -n 1)
-    [ "${faces:-0}" -gt "$prev" ] && pass "step $n runs ($faces faces)" || fail "step $n: $faces faces, step before $prev"
+    # Steps 1 to 3 add detail; step 4's masts take the place of other rules'
+    # shapes, so it only has to differ (its rule is checked below).
+    if [ "$n" -lt 4 ]; then
+      [ "${faces:-0}" -gt "$prev" ] && pass "step $n runs ($faces faces)" || fail "step $n: $faces faces, step before $prev"
+    else
+      cmp -s "$WORK/step3/ship.obj" "$WORK/step4/ship.obj" && fail "step 4 makes what step 3 made" || pass "step 4 runs ($faces faces)"
+    fi
     prev=${faces:-0}
   else
     fail "step $n does not run"

@@ -56,6 +56,9 @@ done
 
 # Every one of the six classes occurs (pattern_touch = "free": stamps may
 # touch and overlap, and are clipped at the border, which leaves lone cells).
+# A cell closed in on four sides is rare at 0.08, so denser runs join in.
+t=$(tally "$FRAMES/trench.json" 6 --set pattern_density=0.3) && all="$all$t
+"
 sum=$(printf '%s' "$all" | awk '{ for (k = 3; k <= 8; k++) c[k] += $k } END { printf "%d %d %d %d %d %d", c[3], c[4], c[5], c[6], c[7], c[8] }')
 echo "$sum" | awk '{ for (k = 1; k <= 6; k++) if ($k == 0) exit 1 }' &&
   pass "all six classes occur (none one opposite adjacent three four: $sum)" || fail "a class never occurs: $sum"
@@ -70,8 +73,9 @@ for frame in trench destroyer; do
   "$LAYOUTCHECK" "$WORK/l8.json" "$FRAMES/$frame.json" --nomino 4 > "$WORK/check" 2>&1 || fail "$frame, apart: $(head -3 "$WORK/check")"
 done
 pass_since "$before" "pattern_touch=apart: whole tetrominoes apart, no \"none\" or \"four\""
-t=$(tally "$FRAMES/trench.json" 20 --set pattern_touch=touch) &&
-  echo "$t" | awk '{ exit !($3 == 0 && $8 > 0) }' && "$LAYOUTCHECK" "$WORK/l20.json" "$FRAMES/trench.json" > "$WORK/check" 2>&1 &&
+: > "$WORK/check"
+t=$(tally "$FRAMES/trench.json" 8 --set pattern_touch=touch --set pattern_density=0.3) &&
+  echo "$t" | awk '{ exit !($3 == 0 && $8 > 0) }' && "$LAYOUTCHECK" "$WORK/l8.json" "$FRAMES/trench.json" > "$WORK/check" 2>&1 &&
   pass "pattern_touch=touch: whole n-ominoes that may touch (\"four\" occurs, \"none\" not)" || fail "touch: $t $(head -3 "$WORK/check")"
 expect_exit 2 "a bad pattern_touch" -- "$NURNIE" run "$WORK/layout.lua" "$FRAMES/plate.json" -o "$WORK/x.obj" --set pattern_touch=near &&
   stderr_has 'pattern_touch: must be "apart", "touch" or "free", got "near"' "a bad pattern_touch" &&
@@ -112,7 +116,8 @@ pass_since "$before" "valley: no tile model above the plates by the seam on the 
 # each half of the trench are the other's mirror image across x = 0.
 "$NURNIE" run imperial "$FRAMES/trench.json" -o "$WORK/t.obj" -q --seed 4 --set symmetric_nurnie=1 || fail "trench run"
 awk '
-  /^o / { obj = $2; key = obj; sub(/([+-]x|-[lr])$/, "", key); neg = (obj ~ /(-x|-l)$/) }
+  /^o / { key = $2; sub(/\.[0-9]+\.[0-9]+$/, "", key) # a tile of the node (--tile): the node as a whole
+          neg = (key ~ /(-x|-l)$/); sub(/([+-]x|-[lr])$/, "", key) }
   /^usemtl / { mtl = $2 }
   /^v / { nv++; vx[nv] = $2; vy[nv] = $3; vz[nv] = $4 }
   /^f / && mtl == "pattern" { for (k = 2; k <= NF; k++) { split($k, ix, "/"); i = ix[1]
