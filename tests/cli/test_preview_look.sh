@@ -8,7 +8,7 @@ LOOK="$NN_TESTS/tools/png_look.py"
 # (the camera fitted the bounding sphere, and an iso view was more than half
 # empty). The closeup is a close view, and fills the picture anyway.
 for frame in plate cube; do
-  "$NURNIE" run imperial "$FRAMES/$frame.json" -o "$WORK/$frame.obj" -q || fail "run $frame"
+  "$NURNIE" run imperial "$FRAMES/$frame.json" -o "$WORK/$frame.obj" --set cell=24 -q || fail "run $frame"
   for view in iso top front side closeup; do
     "$NURNIE" render "$WORK/$frame.obj" -o "$WORK/$frame-$view.png" --size 240x160 --samples 1 --view "$view" -q ||
       fail "render $frame $view"

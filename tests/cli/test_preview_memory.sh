@@ -5,10 +5,10 @@
 command -v strace >/dev/null 2>&1 || skip "no strace"
 strace -f -o /dev/null true 2>/dev/null || skip "strace cannot trace here"
 
-# cube.json has a mirror pair: a mirrored chunk's quads are split the other way in a glb.
+# cube.json (coarse cells, for speed) has a mirror pair: a mirrored chunk's quads are split the other way in a glb.
 for fmt in obj glb; do
   strace -f -e trace=open,openat -o "$WORK/trace-$fmt" \
-    "$NURNIE" run imperial "$FRAMES/cube.json" -o "$WORK/s.$fmt" --seed 3 -q --preview "$WORK/s-$fmt.png" ||
+    "$NURNIE" run imperial "$FRAMES/cube.json" -o "$WORK/s.$fmt" --seed 3 --set cell=24 -q --preview "$WORK/s-$fmt.png" ||
     fail "$fmt: run --preview"
   grep -F "/s.$fmt\"" "$WORK/trace-$fmt" | grep -q "O_RDONLY" &&
     fail "$fmt: --preview read s.$fmt back: $(grep -F "/s.$fmt\"" "$WORK/trace-$fmt" | grep O_RDONLY | head -1)" ||
@@ -24,7 +24,7 @@ for case in "obj --precision 1" "ply" "glb --instances"; do
   set -- $case
   fmt=$1
   shift
-  "$NURNIE" run imperial "$FRAMES/cube.json" -o "$WORK/c.$fmt" --seed 3 -q "$@" --preview "$WORK/c.png" ||
+  "$NURNIE" run imperial "$FRAMES/cube.json" -o "$WORK/c.$fmt" --seed 3 --set cell=24 -q "$@" --preview "$WORK/c.png" ||
     fail "$case: run --preview"
   "$NURNIE" render "$WORK/c.$fmt" -o "$WORK/c-render.png" -q || fail "$case: render"
   cmp -s "$WORK/c.png" "$WORK/c-render.png" && pass "$case: the preview is nurnie render of the file" ||
