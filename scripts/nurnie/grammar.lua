@@ -7,10 +7,14 @@
 -- table { name, kind, weight, condition = fn(shape, ctx), apply = fn(shape,
 -- ctx, rng) -> shapes }. A shape is rewritten by one of the rules that apply to
 -- it, picked by weight, and its replacements in turn, until none applies or
--- rule_depth is reached; what remains is drawn.
+-- rule_depth is reached; what remains is drawn. On a mirror pair, a twin
+-- panel whose decisions are mirrored (nurnie.nurnies.twins) and that holds
+-- its primary's very nurnie gets a copy of the primary's shapes, rather than
+-- rules drawn for itself (paper §2.1.3).
 
 local nurnie = require "nurnie"
 local kinds = require "nurnie.kinds"
+local nurnies = require "nurnie.nurnies"
 local packs = require "nurnie.packs"
 local params = require "nurnie.params"
 local shape = require "nurnie.shape"
@@ -81,6 +85,7 @@ function grammar.rewrite(s, ctx, rng, out)
     if #list > 0 then
       local r = pick(list, total, rng)
       ctx.rule_counts[r.id] = (ctx.rule_counts[r.id] or 0) + 1
+      if ctx.rule_trail then ctx.rule_trail[#ctx.rule_trail + 1] = r.id end
       for _, child in ipairs(apply(r, s, ctx, rng)) do
         child.depth = child.depth or s.depth + 1
         grammar.rewrite(child, ctx, rng, out)
@@ -103,21 +108,50 @@ local function leaned_on(side)
   return held
 end
 
+-- The same shape to rewrite: what shape.new takes of a nurnie.
+local function same_start(a, b)
+  local r, q = a.rect, b.rect
+  return a.kind == b.kind and a.base == b.base and a.height == b.height
+    and r[1] == q[1] and r[2] == q[2] and r[3] == q[3] and r[4] == q[4]
+end
+
+-- The twin's copy of its primary's shapes; the rules they came from count again.
+local function copy_shapes(ctx, shapes, trail)
+  local out = {}
+  for i, s in ipairs(shapes) do out[i] = shape.copy(s) end
+  for _, id in ipairs(trail) do ctx.rule_counts[id] = ctx.rule_counts[id] + 1 end
+  return out
+end
+
 --- Phase: every nurnie of a kind the rules rewrite (nurnie.kinds: cuboids and
 --- cylinders) is rewritten by the style's rules, from where it stands; the
---- shapes that result go to panel.shapes.
+--- shapes that result go to panel.shapes. A mirrored twin that starts from
+--- the same shape as its primary takes a copy of the primary's shapes.
 function grammar.phase(ctx)
   local rng = ctx:stream("rules")
   ctx.rule_counts = ctx.rule_counts or {}
   if #ctx.rules == 0 then return end
   local plate = ctx.params.plate_depth
-  for _, side in ipairs(ctx.sides) do
+  local t = nurnies.twins(ctx)
+  local made = {} -- side 1's panels rewritten: the shape they started from, and the rules applied
+  for k, side in ipairs(ctx.sides) do
     local held = leaned_on(side)
+    local mirrored = t and k == 2 and t.mirrored
     for _, panel in ipairs(side.panels) do
       local n = panel.nurnie
       if n and kinds.of(n).rewritten and not held[panel] then
         local base, height = kinds.stand(n, plate)
-        panel.shapes = grammar.rewrite(shape.new(n.kind, n.rect, base, height), ctx, rng, {})
+        local start = shape.new(n.kind, n.rect, base, height)
+        local m = mirrored and mirrored[panel]
+        local from = m and made[m]
+        if from and same_start(from.start, start) then
+          panel.shapes = copy_shapes(ctx, m.shapes, from.trail)
+        else
+          if t and k == 1 then ctx.rule_trail = {} end
+          panel.shapes = grammar.rewrite(start, ctx, rng, {})
+          if t and k == 1 then made[panel] = { start = start, trail = ctx.rule_trail } end
+          ctx.rule_trail = nil
+        end
       end
     end
   end

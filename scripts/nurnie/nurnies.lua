@@ -5,6 +5,12 @@
 -- primitive or a kitbash part. Blocked sub-panels get nothing. What each panel
 -- received is kept in `panel.nurnie` (its kind, footprint and height), so that
 -- later phases (rules, connectors, pipes) and tests can see it.
+--
+-- On a mirror pair (paper §2.1.3) a panel of the partner's side that is the
+-- same rectangle as a panel of the node's side in the same cell is its twin
+-- (nurnies.twins); for a share of the twins, larger ones likelier
+-- (nurnie.symmetry), every phase copies the primary's decision onto the twin
+-- instead of drawing its own. The other panels draw as they would alone.
 
 local nurnie = require "nurnie"
 local shape = require "nurnie.shape"
@@ -12,6 +18,7 @@ local connectors = require "nurnie.connectors"
 local kinds = require "nurnie.kinds"
 local params = require "nurnie.params"
 local pipes = require "nurnie.pipes"
+local symmetry = require "nurnie.symmetry"
 
 local nurnies = {}
 
@@ -25,20 +32,109 @@ local function free(panel)
   return not panel.blocked and not panel.nurnie
 end
 
+-- Two rects the same: a mirrored split hands both sides the same numbers, so
+-- the tolerance only forgives what nothing should produce.
+local function same_rect(a, b)
+  local e = 1e-9
+  return math.abs(a[1] - b[1]) < e and math.abs(a[2] - b[2]) < e and math.abs(a[3] - b[3]) < e
+    and math.abs(a[4] - b[4]) < e
+end
+
+local function copy_rect(r) return { r[1], r[2], r[3], r[4] } end
+
+--- The twins of a mirror pair's panels, or nil for a job of one side (or a
+--- phase that sees only one: tags.busy leaves a quiet side out). For every
+--- panel q of side 2 that is the same rectangle as a panel m of side 1 in
+--- the same cell: of[q] = m and back[m] = q; and mirrored[q] = m when the
+--- pair's decisions are copied — symmetry.mirrored with share = the panel's
+--- area over its cell's, one draw per twin, in side 2's order, from a stream
+--- of its own ("symmetry.panels"), so that no phase's draws shift. Kept in
+--- ctx.twins while the sides keep their lists of panels.
+function nurnies.twins(ctx)
+  local sides = ctx.sides
+  if not (ctx.partner and #sides == 2) then return nil end
+  local a, b = sides[1].panels, sides[2].panels
+  local t = ctx.twins
+  if t and t.a == a and t.b == b then return t end
+  t = { a = a, b = b, of = {}, back = {}, mirrored = {} }
+  local in_cell = {}
+  for i = 1, #a do
+    local cell = a[i].cell
+    local list = in_cell[cell]
+    if not list then
+      list = {}
+      in_cell[cell] = list
+    end
+    list[#list + 1] = a[i]
+  end
+  local p, rng, of, back, mirrored = ctx.params, ctx:stream("symmetry.panels"), t.of, t.back, t.mirrored
+  for i = 1, #b do
+    local q = b[i]
+    local list, r = in_cell[q.cell], q.rect
+    for k = 1, list and #list or 0 do
+      local m = list[k]
+      if not back[m] and same_rect(m.rect, r) then
+        of[q], back[m] = m, q
+        local c = q.cell.rect
+        local share = (r[3] - r[1]) * (r[4] - r[2]) / ((c[3] - c[1]) * (c[4] - c[2]))
+        if symmetry.mirrored(p, rng, share) then mirrored[q] = m end
+        break
+      end
+    end
+  end
+  ctx.twins = t
+  return t
+end
+
+--- A copy of a nurnie for the twin panel: its rects copied (a later phase
+--- may squeeze one side's), leaning `against` the twin's own panel.
+function nurnies.copy(n, against)
+  local c = {}
+  for k, v in pairs(n) do c[k] = v end
+  c.rect = copy_rect(n.rect)
+  if n.copies then
+    c.copies = {}
+    for i, r in ipairs(n.copies) do c.copies[i] = copy_rect(r) end
+  end
+  c.against = against
+  return c
+end
+
+-- Runs decide(panel) on every free panel of every side, side 1 first; a free
+-- twin on side 2 whose primary this phase decided on copies what the primary
+-- was given (or stays free as it did) instead. Without a pair, the same
+-- panels in the same order decide as before.
+local function each_free(ctx, decide)
+  local t = nurnies.twins(ctx)
+  local decided = {}
+  for s, side in ipairs(ctx.sides) do
+    local panels = side.panels
+    local mirrored = t and s == 2 and t.mirrored
+    for i = 1, #panels do
+      local panel = panels[i]
+      if free(panel) then
+        local m = mirrored and mirrored[panel]
+        if m and decided[m] then
+          if m.nurnie then panel.nurnie = nurnies.copy(m.nurnie) end
+        else
+          if t and s == 1 then decided[panel] = true end
+          decide(panel)
+        end
+      end
+    end
+  end
+end
+
 --- Phase: cuboids on a share cuboid_fraction of the sub-panels, each as tall as
 --- a draw from cuboid_height.
 function nurnies.cuboids(ctx)
   local p, rng = ctx.params, ctx:stream("cuboids")
   local fraction, heights = p.cuboid_fraction, p.cuboid_height
-  for _, side in ipairs(ctx.sides) do
-    local panels = side.panels
-    for i = 1, #panels do
-      local panel = panels[i]
-      if free(panel) and rng:chance(fraction) then
-        panel.nurnie = { kind = "cuboid", rect = panel.rect, height = rng:range(heights) }
-      end
+  each_free(ctx, function(panel)
+    if rng:chance(fraction) then
+      panel.nurnie = { kind = "cuboid", rect = panel.rect, height = rng:range(heights) }
     end
-  end
+  end)
 end
 
 -- The four sides of a cuboid, in the order nurnie.shared_sides answers for
@@ -58,18 +154,48 @@ local function wedge_rect(q, r, side)
   return w
 end
 
+-- The same cuboid: kind, rect and height.
+local function same_cuboid(a, b)
+  return a and b and a.kind == "cuboid" and b.kind == "cuboid" and a.height == b.height and same_rect(a.rect, b.rect)
+end
+
+-- Side 2's mirrored twins of the side-1 panels in `decided`: a twin copies the
+-- wedge its primary was given, leaning on the twin of the primary's cuboid
+-- when that holds the same cuboid (otherwise it draws for itself), or, when
+-- the primary was given none, is marked `none` so that it stays free too.
+local function copy_wedges(t, panels, decided, none)
+  for i = 1, #panels do
+    local q = panels[i]
+    local m = t.mirrored[q]
+    if m and decided[m] and free(q) then
+      local n = m.nurnie
+      if not n then
+        none[q] = true
+      else
+        local c = t.back[n.against]
+        if c and same_cuboid(c.nurnie, n.against.nurnie) then q.nurnie = nurnies.copy(n, c) end
+      end
+    end
+  end
+end
+
 --- Phase: for every cuboid edge shared in its entirety with a neighbouring
 --- sub-panel, with probability wedge_chance a wedge in that neighbour that
 --- starts at the cuboid's height and drops to the surface, lined up with it.
+--- A mirrored twin copies its primary's wedge (nurnies.twins).
 function nurnies.wedges(ctx)
   local rng, chance = ctx:stream("wedges"), ctx.params.wedge_chance
-  for _, side in ipairs(ctx.sides) do
+  local t = nurnies.twins(ctx)
+  local decided, none = {}, {}
+  for s, side in ipairs(ctx.sides) do
     local panels, rects, cuboids = side.panels, {}, {}
     for i = 1, #panels do
       local panel = panels[i]
       rects[i] = panel.rect
       if panel.nurnie and panel.nurnie.kind == "cuboid" then cuboids[#cuboids + 1] = i end
+      if t and s == 1 and free(panel) then decided[panel] = true end
     end
+    if t and s == 2 then copy_wedges(t, panels, decided, none) end
     -- The panel that shares each whole side of each cuboid, found by the
     -- engine for all of them at once: searching an index of edges in Lua, side
     -- by side, took most of the phase.
@@ -79,7 +205,7 @@ function nurnies.wedges(ctx)
       for k = 1, 4 do
         local j = shared[k][c]
         local q = j and panels[j]
-        if q and free(q) and rng:chance(chance) then
+        if q and free(q) and not none[q] and rng:chance(chance) then
           local s = SIDES[k]
           q.nurnie = { kind = "wedge", rect = wedge_rect(q.rect, panel.rect, s), height = panel.nurnie.height,
                        high = s.high, against = panel }
@@ -113,9 +239,12 @@ function nurnies.row(r)
   return rects
 end
 
-local function fill_part(p, panel, rect, rng, parts)
-  local part = rng:pick(parts)
-  local copies = nurnies.row(rect)
+-- parts[i] and its footprint, footprints[i] (read once a job: the engine
+-- makes a new table at every reading).
+local function fill_part(p, panel, rect, rng, parts, footprints)
+  local i = rng:int(1, #parts)
+  local part = parts[i]
+  local copies = nurnies.row(rect, footprints[i])
   local c = copies[1]
   local unit = sqrt((c[3] - c[1]) * (c[4] - c[2]))
   local height = min(part.aspect * unit * rng:range(0.8, 1.2), p.fill_max_height)
@@ -187,27 +316,25 @@ end
 
 --- Phase: every remaining unblocked sub-panel gets a primitive (one of
 --- fill_primitives: cylinder, pyramid, cone, or a kind of a pack) or, with probability
---- kitbash_chance, a kitbash part; parts on panels more than twice as long as
---- wide go in a row of copies.
+--- kitbash_chance, a kitbash part; a part stretched more than twice as much
+--- one way as the other goes in a row of copies (nurnies.row). A mirrored
+--- twin copies its primary's (nurnies.twins).
 function nurnies.fill(ctx)
   local p, rng = ctx.params, ctx:stream("fill")
   -- The parts themselves, looked up once for the job, not for every panel.
-  local parts = {}
+  local parts, footprints = {}, {}
   if p.kitbash_chance > 0 then
-    for i, name in ipairs(nurnies.parts(p)) do parts[i] = nurnie.part(name) end
-  end
-  local primitives, room, kitbash = nurnies.primitives(p), clearance(p), #parts > 0
-  for _, side in ipairs(ctx.sides) do
-    local panels = side.panels
-    for i = 1, #panels do
-      local panel = panels[i]
-      if free(panel) then
-        local rect = inset(panel.rect, room) -- its footprint (nurnies.footprint)
-        if kitbash and rng:chance(p.kitbash_chance) then fill_part(p, panel, rect, rng, parts)
-        else fill_primitive(p, panel, rect, rng, primitives) end
-      end
+    for i, name in ipairs(nurnies.parts(p)) do
+      parts[i] = nurnie.part(name)
+      footprints[i] = parts[i].footprint
     end
   end
+  local primitives, room, kitbash = nurnies.primitives(p), clearance(p), #parts > 0
+  each_free(ctx, function(panel)
+    local rect = inset(panel.rect, room) -- its footprint (nurnies.footprint)
+    if kitbash and rng:chance(p.kitbash_chance) then fill_part(p, panel, rect, rng, parts, footprints)
+    else fill_primitive(p, panel, rect, rng, primitives) end
+  end)
 end
 
 --- Phase: the geometry of every nurnie — the shapes the rules made of it, if
