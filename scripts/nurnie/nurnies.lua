@@ -220,17 +220,24 @@ local function inset(r, d)
   return { r[1] + d, r[2] + d, r[3] - d, r[4] - d }
 end
 
--- Copies along the long side when the footprint is more than twice as long as
--- it is wide, each roughly square.
-function nurnies.row(r)
+--- The copies of a part placed on footprint r (paper §3.3). Stretched onto r,
+--- a part of footprint {fw, fd} (part.footprint: its original width and
+--- depth; nil: square) scales by r's width / fw along u and r's depth / fd
+--- along v; when one factor is more than twice the other, the part goes in a
+--- row of copies along the direction of the larger, as many as bring each
+--- copy's two factors closest together.
+function nurnies.row(r, footprint)
   local w, d = r[3] - r[1], r[4] - r[2]
-  local long, short = w, d
-  if d > w then long, short = d, w end
+  local fw, fd = 1, 1
+  if footprint and footprint[1] > 0 and footprint[2] > 0 then fw, fd = footprint[1], footprint[2] end
+  local su, sv = w / fw, d / fd
+  local long, short = su, sv
+  if sv > su then long, short = sv, su end
   if long <= 2 * short then return { r } end
   local n = floor(long / short + 0.5)
   local rects = {}
   for i = 0, n - 1 do
-    if w > d then
+    if su > sv then
       rects[i + 1] = { r[1] + w * i / n, r[2], r[1] + w * (i + 1) / n, r[4] }
     else
       rects[i + 1] = { r[1], r[2] + d * i / n, r[3], r[2] + d * (i + 1) / n }

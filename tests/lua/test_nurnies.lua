@@ -54,9 +54,11 @@ for _, frame in ipairs { TRENCH, CUBE } do
       end
       if n.kind == "kitbash" then
         totals.parts = totals.parts + 1
-        local w, d = n.rect[3] - n.rect[1], n.rect[4] - n.rect[2]
-        local long = math.max(w, d) > 2 * math.min(w, d)
-        assert((#n.copies > 1) == long, "a row where the aspect is " .. math.max(w, d) / math.min(w, d))
+        -- A row when the part's scale factors differ by more than 2 (test_rows).
+        local f = n.part.footprint
+        local su, sv = (n.rect[3] - n.rect[1]) / f[1], (n.rect[4] - n.rect[2]) / f[2]
+        local long = math.max(su, sv) > 2 * math.min(su, sv)
+        assert((#n.copies > 1) == long, "a row where the scale factors are " .. su .. " and " .. sv)
         if long then totals.rows = totals.rows + 1 end
         for _, c in ipairs(n.copies) do assert(inside(c, n.rect), "a copy outside its row") end
       end
@@ -146,7 +148,7 @@ for seed = 1, 3 do
 end
 assert(found > 0.3 * compared, "hardly any shared sides: " .. found .. " of " .. compared)
 
--- Rows: exactly when one side is more than twice the other.
+-- Rows: exactly when one side is more than twice the other (a square part, or none given).
 assert(#nurnies.row { 0, 0, 2, 1 } == 1)
 assert(#nurnies.row { 0, 0, 2.01, 1 } == 2)
 assert(#nurnies.row { 0, 0, 1, 7.2 } == 7)
