@@ -86,9 +86,9 @@ function nurnies.twins(ctx)
   return t
 end
 
---- A copy of a nurnie for the twin panel: its rects copied (a later phase
---- may squeeze one side's), leaning `against` the twin's own panel.
-function nurnies.copy(n, against)
+-- A copy of a nurnie for the twin panel: its rects copied (a later phase
+-- may squeeze one side's), leaning `against` the twin's own panel.
+local function copy_nurnie(n, against)
   local c = {}
   for k, v in pairs(n) do c[k] = v end
   c.rect = copy_rect(n.rect)
@@ -115,7 +115,7 @@ local function each_free(ctx, decide)
       if free(panel) then
         local m = mirrored and mirrored[panel]
         if m and decided[m] then
-          if m.nurnie then panel.nurnie = nurnies.copy(m.nurnie) end
+          if m.nurnie then panel.nurnie = copy_nurnie(m.nurnie) end
         else
           if t and s == 1 then decided[panel] = true end
           decide(panel)
@@ -173,7 +173,7 @@ local function copy_wedges(t, panels, decided, none)
         none[q] = true
       else
         local c = t.back[n.against]
-        if c and same_cuboid(c.nurnie, n.against.nurnie) then q.nurnie = nurnies.copy(n, c) end
+        if c and same_cuboid(c.nurnie, n.against.nurnie) then q.nurnie = copy_nurnie(n, c) end
       end
     end
   end
