@@ -133,23 +133,25 @@ function grammar.phase(ctx)
   if #ctx.rules == 0 then return end
   local plate = ctx.params.plate_depth
   local t = nurnies.twins(ctx)
-  local made = {} -- side 1's panels rewritten: the shape they started from, and the rules applied
+  local made = {} -- by side 1's index: the shape a rewritten panel started from, and the rules applied
   for k, side in ipairs(ctx.sides) do
     local held = leaned_on(side)
-    local mirrored = t and k == 2 and t.mirrored
-    for _, panel in ipairs(side.panels) do
+    local index = t and k == 2 and t.index
+    local panels = side.panels
+    for i = 1, #panels do
+      local panel = panels[i]
       local n = panel.nurnie
       if n and kinds.of(n).rewritten and not held[panel] then
         local base, height = kinds.stand(n, plate)
         local start = shape.new(n.kind, n.rect, base, height)
-        local m = mirrored and mirrored[panel]
-        local from = m and made[m]
+        local j = index and index[i]
+        local from = j and made[j]
         if from and same_start(from.start, start) then
-          panel.shapes = copy_shapes(ctx, m.shapes, from.trail)
+          panel.shapes = copy_shapes(ctx, t.a[j].shapes, from.trail)
         else
           if t and k == 1 then ctx.rule_trail = {} end
           panel.shapes = grammar.rewrite(start, ctx, rng, {})
-          if t and k == 1 then made[panel] = { start = start, trail = ctx.rule_trail } end
+          if t and k == 1 then made[i] = { start = start, trail = ctx.rule_trail } end
           ctx.rule_trail = nil
         end
       end

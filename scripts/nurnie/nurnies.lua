@@ -32,53 +32,60 @@ local function free(panel)
   return not panel.blocked and not panel.nurnie
 end
 
--- Two rects the same: a mirrored split hands both sides the same numbers, so
--- the tolerance only forgives what nothing should produce.
-local function same_rect(a, b)
-  local e = 1e-9
-  return math.abs(a[1] - b[1]) < e and math.abs(a[2] - b[2]) < e and math.abs(a[3] - b[3]) < e
-    and math.abs(a[4] - b[4]) < e
-end
-
-local function copy_rect(r) return { r[1], r[2], r[3], r[4] } end
-
 --- The twins of a mirror pair's panels, or nil for a job of one side (or a
---- phase that sees only one: tags.busy leaves a quiet side out). For every
---- panel q of side 2 that is the same rectangle as a panel m of side 1 in
---- the same cell: of[q] = m and back[m] = q; and mirrored[q] = m when the
---- pair's decisions are copied — symmetry.mirrored with share = the panel's
---- area over its cell's, one draw per twin, in side 2's order, from a stream
---- of its own ("symmetry.panels"), so that no phase's draws shift. Kept in
---- ctx.twins while the sides keep their lists of panels.
+--- phase that sees only one: tags.busy leaves a quiet side out). Side 2's
+--- panel i that is the same rectangle as side 1's panel j in the same cell
+--- (a mirrored split hands both sides the very same numbers) is its twin:
+--- rev[j] = i. The pair's decisions are copied when
+--- symmetry.mirrored says so, with share = the panel's area over its cell's,
+--- one draw per twin in side 2's order from a stream of its own
+--- ("symmetry.panels"), so that no phase's draws shift: then index[i] = j
+--- (false otherwise). All by index (arrays: the phases look them up for
+--- every panel). Kept in ctx.twins while the sides keep their lists of panels.
 function nurnies.twins(ctx)
   local sides = ctx.sides
   if not (ctx.partner and #sides == 2) then return nil end
   local a, b = sides[1].panels, sides[2].panels
   local t = ctx.twins
   if t and t.a == a and t.b == b then return t end
-  t = { a = a, b = b, of = {}, back = {}, mirrored = {} }
-  local in_cell = {}
-  for i = 1, #a do
-    local cell = a[i].cell
-    local list = in_cell[cell]
-    if not list then
-      list = {}
-      in_cell[cell] = list
-    end
-    list[#list + 1] = a[i]
+  local index, rev = {}, {}
+  t = { a = a, b = b, index = index, rev = rev }
+  -- Both sides list their panels cell by cell, in the cells' order: where
+  -- each cell's run begins on side 1.
+  local first, prev = {}, nil
+  for k = 1, #a do
+    local cell = a[k].cell
+    if cell ~= prev then first[cell], prev = k, cell end
   end
-  local p, rng, of, back, mirrored = ctx.params, ctx:stream("symmetry.panels"), t.of, t.back, t.mirrored
+  local p, rng, mirrored = ctx.params, ctx:stream("symmetry.panels"), symmetry.mirrored
+  local run, cell_b = 0, nil
   for i = 1, #b do
     local q = b[i]
-    local list, r = in_cell[q.cell], q.rect
-    for k = 1, list and #list or 0 do
-      local m = list[k]
-      if not back[m] and same_rect(m.rect, r) then
-        of[q], back[m] = m, q
-        local c = q.cell.rect
-        local share = (r[3] - r[1]) * (r[4] - r[2]) / ((c[3] - c[1]) * (c[4] - c[2]))
-        if symmetry.mirrored(p, rng, share) then mirrored[q] = m end
-        break
+    local cell, r = q.cell, q.rect
+    if cell ~= cell_b then run, cell_b = i, cell end
+    index[i] = false
+    local k0 = first[cell]
+    if k0 then
+      -- Mostly the twin stands where q does in its cell's run; else search the run.
+      local k = k0 + (i - run)
+      local m = a[k]
+      local s = m and m.rect
+      if not (m and m.cell == cell and not rev[k] and s[1] == r[1] and s[2] == r[2] and s[3] == r[3]
+              and s[4] == r[4]) then
+        m, k = nil, k0
+        while a[k] and a[k].cell == cell do
+          s = a[k].rect
+          if not rev[k] and s[1] == r[1] and s[2] == r[2] and s[3] == r[3] and s[4] == r[4] then
+            m = a[k]
+            break
+          end
+          k = k + 1
+        end
+      end
+      if m then
+        rev[k] = i
+        local c = cell.rect
+        if mirrored(p, rng, (r[3] - r[1]) * (r[4] - r[2]) / ((c[3] - c[1]) * (c[4] - c[2]))) then index[i] = k end
       end
     end
   end
@@ -86,18 +93,16 @@ function nurnies.twins(ctx)
   return t
 end
 
--- A copy of a nurnie for the twin panel: its rects copied (a later phase
--- may squeeze one side's), leaning `against` the twin's own panel.
+-- The twin's copy of a nurnie these phases made (their fields, no others).
+-- Its rects are shared, as a cuboid shares its panel's: no phase changes a
+-- rect in place (the pipes' squeeze gives a nurnie new ones), but the list of
+-- copies is its own (the squeeze replaces its entries). A wedge leans
+-- `against` the twin's own panel.
 local function copy_nurnie(n, against)
-  local c = {}
-  for k, v in pairs(n) do c[k] = v end
-  c.rect = copy_rect(n.rect)
-  if n.copies then
-    c.copies = {}
-    for i, r in ipairs(n.copies) do c.copies[i] = copy_rect(r) end
-  end
-  c.against = against
-  return c
+  local copies = n.copies
+  if copies then copies = table.move(copies, 1, #copies, 1, {}) end
+  return { kind = n.kind, rect = n.rect, height = n.height, part = n.part, copies = copies, high = n.high,
+           against = against }
 end
 
 -- Runs decide(panel) on every free panel of every side, side 1 first; a free
@@ -106,18 +111,19 @@ end
 -- panels in the same order decide as before.
 local function each_free(ctx, decide)
   local t = nurnies.twins(ctx)
-  local decided = {}
+  local decided = {} -- by side 1's index: free when the phase began
   for s, side in ipairs(ctx.sides) do
     local panels = side.panels
-    local mirrored = t and s == 2 and t.mirrored
+    local index = t and s == 2 and t.index
     for i = 1, #panels do
       local panel = panels[i]
       if free(panel) then
-        local m = mirrored and mirrored[panel]
-        if m and decided[m] then
-          if m.nurnie then panel.nurnie = copy_nurnie(m.nurnie) end
+        local j = index and index[i]
+        if j and decided[j] then
+          local n = t.a[j].nurnie
+          if n then panel.nurnie = copy_nurnie(n) end
         else
-          if t and s == 1 then decided[panel] = true end
+          if t and s == 1 then decided[i] = true end
           decide(panel)
         end
       end
@@ -156,23 +162,28 @@ end
 
 -- The same cuboid: kind, rect and height.
 local function same_cuboid(a, b)
-  return a and b and a.kind == "cuboid" and b.kind == "cuboid" and a.height == b.height and same_rect(a.rect, b.rect)
+  local r, q = a and a.rect, b and b.rect
+  return a and b and a.kind == "cuboid" and b.kind == "cuboid" and a.height == b.height
+    and r[1] == q[1] and r[2] == q[2] and r[3] == q[3] and r[4] == q[4]
 end
 
--- Side 2's mirrored twins of the side-1 panels in `decided`: a twin copies the
--- wedge its primary was given, leaning on the twin of the primary's cuboid
--- when that holds the same cuboid (otherwise it draws for itself), or, when
--- the primary was given none, is marked `none` so that it stays free too.
-local function copy_wedges(t, panels, decided, none)
+-- Side 2's mirrored twins of side 1's panels `decided` (by index): a twin
+-- copies the wedge its primary was given, leaning on the twin of the
+-- primary's cuboid (side 1's `from[j]`) when that holds the same cuboid
+-- (otherwise it draws for itself), or, when the primary was given none, is
+-- marked `none` so that it stays free too.
+local function copy_wedges(t, panels, decided, from, none)
+  local a, index, rev = t.a, t.index, t.rev
   for i = 1, #panels do
+    local j = index[i]
     local q = panels[i]
-    local m = t.mirrored[q]
-    if m and decided[m] and free(q) then
-      local n = m.nurnie
+    if j and decided[j] and free(q) then
+      local n = a[j].nurnie
       if not n then
-        none[q] = true
+        none[i] = true
       else
-        local c = t.back[n.against]
+        local ci = rev[from[j]]
+        local c = ci and panels[ci]
         if c and same_cuboid(c.nurnie, n.against.nurnie) then q.nurnie = copy_nurnie(n, c) end
       end
     end
@@ -186,16 +197,19 @@ end
 function nurnies.wedges(ctx)
   local rng, chance = ctx:stream("wedges"), ctx.params.wedge_chance
   local t = nurnies.twins(ctx)
-  local decided, none = {}, {}
+  -- By side 1's index: free when the phase began, and the cuboid a wedge
+  -- leans on; by side 2's: the twins that stay free as their primary did.
+  local decided, from, none = {}, {}, {}
   for s, side in ipairs(ctx.sides) do
     local panels, rects, cuboids = side.panels, {}, {}
+    local primary = t and s == 1
     for i = 1, #panels do
       local panel = panels[i]
       rects[i] = panel.rect
       if panel.nurnie and panel.nurnie.kind == "cuboid" then cuboids[#cuboids + 1] = i end
-      if t and s == 1 and free(panel) then decided[panel] = true end
+      if primary and free(panel) then decided[i] = true end
     end
-    if t and s == 2 then copy_wedges(t, panels, decided, none) end
+    if t and s == 2 then copy_wedges(t, panels, decided, from, none) end
     -- The panel that shares each whole side of each cuboid, found by the
     -- engine for all of them at once: searching an index of edges in Lua, side
     -- by side, took most of the phase.
@@ -205,10 +219,11 @@ function nurnies.wedges(ctx)
       for k = 1, 4 do
         local j = shared[k][c]
         local q = j and panels[j]
-        if q and free(q) and not none[q] and rng:chance(chance) then
+        if q and free(q) and not none[j] and rng:chance(chance) then
           local s = SIDES[k]
           q.nurnie = { kind = "wedge", rect = wedge_rect(q.rect, panel.rect, s), height = panel.nurnie.height,
                        high = s.high, against = panel }
+          if primary then from[j] = i end
         end
       end
     end

@@ -109,6 +109,17 @@ assert(total > 300 and same < 0.1 * total, string.format("symmetric_nurnie=0: %d
 -- nurnies.twins' (`mirrored`); what the twins were given follows it: nearly
 -- every mirrored twin is given its primary's (not all: a wedge whose cuboid's
 -- twin differs is drawn anew), hardly any other.
+-- Side 2's panels mirrored, each to its primary, as nurnies.twins says (by index).
+local memo = setmetatable({}, { __mode = "k" })
+local function mirrored_of(ctx)
+  if memo[ctx] then return memo[ctx] end
+  local t, out = nurnies.twins(ctx), {}
+  memo[ctx] = out
+  for i, j in ipairs(t.index) do
+    if j then out[t.b[i]] = t.a[j] end
+  end
+  return out
+end
 local small, large = { m = 0, all = 0 }, { m = 0, all = 0 }
 local given_same = { [true] = { same = 0, all = 0 }, [false] = { same = 0, all = 0 } }
 for run = 1, 80 do
@@ -116,7 +127,7 @@ for run = 1, 80 do
   local contexts = testing.run(imperial, FRAME, seed, sets("symmetric_split=1", splits))
   each_twin(contexts, function(q, m, share, ctx)
     if q.blocked or m.blocked then return end
-    local mirrored = nurnies.twins(ctx).mirrored[q] == m
+    local mirrored = mirrored_of(ctx)[q] == m
     local g = given_same[mirrored]
     g.all = g.all + 1
     if given(q) == given(m) then g.same = g.same + 1 end
