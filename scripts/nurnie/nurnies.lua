@@ -50,43 +50,35 @@ function nurnies.twins(ctx)
   if t and t.a == a and t.b == b then return t end
   local index, rev = {}, {}
   t = { a = a, b = b, index = index, rev = rev }
-  -- Both sides list their panels cell by cell, in the cells' order: where
-  -- each cell's run begins on side 1.
-  local first, prev = {}, nil
+  -- Side 1's panels by a number made of their rect's: a rect tells its
+  -- cell (cells do not overlap), and no two panels of a side share one. Two
+  -- rects may make the same number, most unlikely: that number then sends
+  -- every look-up to a search of the whole side.
+  local at = {}
   for k = 1, #a do
-    local cell = a[k].cell
-    if cell ~= prev then first[cell], prev = k, cell end
+    local r = a[k].rect
+    local key = r[1] + 3.1 * r[2] + 7.3 * r[3] + 13.7 * r[4]
+    at[key] = at[key] and 0 or k
   end
   local p, rng, mirrored = ctx.params, ctx:stream("symmetry.panels"), symmetry.mirrored
-  local run, cell_b = 0, nil
   for i = 1, #b do
     local q = b[i]
-    local cell, r = q.cell, q.rect
-    if cell ~= cell_b then run, cell_b = i, cell end
+    local r = q.rect
     index[i] = false
-    local k0 = first[cell]
-    if k0 then
-      -- Mostly the twin stands where q does in its cell's run; else search the run.
-      local k = k0 + (i - run)
-      local m = a[k]
-      local s = m and m.rect
-      if not (m and m.cell == cell and not rev[k] and s[1] == r[1] and s[2] == r[2] and s[3] == r[3]
-              and s[4] == r[4]) then
-        m, k = nil, k0
-        while a[k] and a[k].cell == cell do
-          s = a[k].rect
-          if not rev[k] and s[1] == r[1] and s[2] == r[2] and s[3] == r[3] and s[4] == r[4] then
-            m = a[k]
-            break
-          end
-          k = k + 1
-        end
+    local k = at[r[1] + 3.1 * r[2] + 7.3 * r[3] + 13.7 * r[4]]
+    if k == 0 then
+      k = nil
+      for j = 1, #a do
+        local s = a[j].rect
+        if s[1] == r[1] and s[2] == r[2] and s[3] == r[3] and s[4] == r[4] then k = j end
       end
-      if m then
-        rev[k] = i
-        local c = cell.rect
-        if mirrored(p, rng, (r[3] - r[1]) * (r[4] - r[2]) / ((c[3] - c[1]) * (c[4] - c[2]))) then index[i] = k end
-      end
+    end
+    local m = k and a[k]
+    local s = m and m.rect
+    if m and m.cell == q.cell and s[1] == r[1] and s[2] == r[2] and s[3] == r[3] and s[4] == r[4] then
+      rev[k] = i
+      local c = q.cell.rect
+      if mirrored(p, rng, (r[3] - r[1]) * (r[4] - r[2]) / ((c[3] - c[1]) * (c[4] - c[2]))) then index[i] = k end
     end
   end
   ctx.twins = t
