@@ -91,36 +91,32 @@ end
 -- copies is its own (the squeeze replaces its entries). A wedge leans
 -- `against` the twin's own panel.
 local function copy_nurnie(n, against)
+  -- One constructor per shape of table (no nil fields: they would size the
+  -- table all the same; a quarter of the fill's time went in copies).
+  if against then return { kind = n.kind, rect = n.rect, height = n.height, high = n.high, against = against } end
   local copies = n.copies
-  if copies then copies = table.move(copies, 1, #copies, 1, {}) end
-  return { kind = n.kind, rect = n.rect, height = n.height, part = n.part, copies = copies, high = n.high,
-           against = against }
+  if copies then
+    return { kind = n.kind, rect = n.rect, height = n.height, part = n.part,
+             copies = table.move(copies, 1, #copies, 1, {}) }
+  end
+  return { kind = n.kind, rect = n.rect, height = n.height }
 end
 
--- Runs decide(panel) on every free panel of every side, side 1 first; a free
--- twin on side 2 whose primary this phase decided on copies what the primary
--- was given (or stays free as it did) instead. Without a pair, the same
--- panels in the same order decide as before.
-local function each_free(ctx, decide)
-  local t = nurnies.twins(ctx)
-  local decided = {} -- by side 1's index: free when the phase began
-  for s, side in ipairs(ctx.sides) do
-    local panels = side.panels
-    local index = t and s == 2 and t.index
-    for i = 1, #panels do
-      local panel = panels[i]
-      if free(panel) then
-        local j = index and index[i]
-        if j and decided[j] then
-          local n = t.a[j].nurnie
-          if n then panel.nurnie = copy_nurnie(n) end
-        else
-          if t and s == 1 then decided[i] = true end
-          decide(panel)
-        end
-      end
-    end
+-- For the free panel i of side s of a pair (twins t): true when this phase's
+-- decision for it is its primary's — it copies what the primary was given (or
+-- stays free as it did), the primary being free when the phase began (in
+-- `decided`, by side 1's index); else false, and the panel draws for itself.
+-- Called only on pairs, so that a lone node's loop is what it was.
+local function copied(t, s, i, panel, decided)
+  if s == 1 then
+    decided[i] = true
+    return false
   end
+  local j = t.index[i]
+  if not (j and decided[j]) then return false end
+  local n = t.a[j].nurnie
+  if n then panel.nurnie = copy_nurnie(n) end
+  return true
 end
 
 --- Phase: cuboids on a share cuboid_fraction of the sub-panels, each as tall as
@@ -128,11 +124,16 @@ end
 function nurnies.cuboids(ctx)
   local p, rng = ctx.params, ctx:stream("cuboids")
   local fraction, heights = p.cuboid_fraction, p.cuboid_height
-  each_free(ctx, function(panel)
-    if rng:chance(fraction) then
-      panel.nurnie = { kind = "cuboid", rect = panel.rect, height = rng:range(heights) }
+  local t, decided = nurnies.twins(ctx), {}
+  for s, side in ipairs(ctx.sides) do
+    local panels = side.panels
+    for i = 1, #panels do
+      local panel = panels[i]
+      if free(panel) and not (t and copied(t, s, i, panel, decided)) and rng:chance(fraction) then
+        panel.nurnie = { kind = "cuboid", rect = panel.rect, height = rng:range(heights) }
+      end
     end
-  end)
+  end
 end
 
 -- The four sides of a cuboid, in the order nurnie.shared_sides answers for
@@ -344,11 +345,18 @@ function nurnies.fill(ctx)
     end
   end
   local primitives, room, kitbash = nurnies.primitives(p), clearance(p), #parts > 0
-  each_free(ctx, function(panel)
-    local rect = inset(panel.rect, room) -- its footprint (nurnies.footprint)
-    if kitbash and rng:chance(p.kitbash_chance) then fill_part(p, panel, rect, rng, parts, footprints)
-    else fill_primitive(p, panel, rect, rng, primitives) end
-  end)
+  local t, decided = nurnies.twins(ctx), {}
+  for s, side in ipairs(ctx.sides) do
+    local panels = side.panels
+    for i = 1, #panels do
+      local panel = panels[i]
+      if free(panel) and not (t and copied(t, s, i, panel, decided)) then
+        local rect = inset(panel.rect, room) -- its footprint (nurnies.footprint)
+        if kitbash and rng:chance(p.kitbash_chance) then fill_part(p, panel, rect, rng, parts, footprints)
+        else fill_primitive(p, panel, rect, rng, primitives) end
+      end
+    end
+  end
 end
 
 --- Phase: the geometry of every nurnie — the shapes the rules made of it, if
