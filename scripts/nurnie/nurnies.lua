@@ -5,6 +5,12 @@
 -- primitive or a kitbash part. Blocked sub-panels get nothing. What each panel
 -- received is kept in `panel.nurnie` (its kind, footprint and height), so that
 -- later phases (rules, connectors, pipes) and tests can see it.
+--
+-- On a mirror pair (paper §2.1.3) a panel of the partner's side that is the
+-- same rectangle as a panel of the node's side in the same cell is its twin
+-- (nurnies.twins); for a share of the twins, larger ones likelier
+-- (nurnie.symmetry), every phase copies the primary's decision onto the twin
+-- instead of drawing its own. The other panels draw as they would alone.
 
 local nurnie = require "nurnie"
 local shape = require "nurnie.shape"
@@ -12,6 +18,7 @@ local connectors = require "nurnie.connectors"
 local kinds = require "nurnie.kinds"
 local params = require "nurnie.params"
 local pipes = require "nurnie.pipes"
+local symmetry = require "nurnie.symmetry"
 
 local nurnies = {}
 
@@ -25,16 +32,104 @@ local function free(panel)
   return not panel.blocked and not panel.nurnie
 end
 
+--- The twins of a mirror pair's panels, or nil for a job of one side (or a
+--- phase that sees only one: tags.busy leaves a quiet side out). Side 2's
+--- panel i that is the same rectangle as side 1's panel j in the same cell
+--- (a mirrored split hands both sides the very same numbers) is its twin:
+--- rev[j] = i. The pair's decisions are copied when
+--- symmetry.mirrored says so, with share = the panel's area over its cell's,
+--- one draw per twin in side 2's order from a stream of its own
+--- ("symmetry.panels"), so that no phase's draws shift: then index[i] = j
+--- (false otherwise). All by index (arrays: the phases look them up for
+--- every panel). Kept in ctx.twins while the sides keep their lists of panels.
+function nurnies.twins(ctx)
+  local sides = ctx.sides
+  if not (ctx.partner and #sides == 2) then return nil end
+  local a, b = sides[1].panels, sides[2].panels
+  local t = ctx.twins
+  if t and t.a == a and t.b == b then return t end
+  local index, rev = {}, {}
+  t = { a = a, b = b, index = index, rev = rev }
+  -- Side 1's panels by a number made of their rect's: a rect tells its
+  -- cell (cells do not overlap), and no two panels of a side share one. Two
+  -- rects may make the same number, most unlikely: that number then sends
+  -- every look-up to a search of the whole side.
+  local at = {}
+  for k = 1, #a do
+    local r = a[k].rect
+    local key = r[1] + 3.1 * r[2] + 7.3 * r[3] + 13.7 * r[4]
+    at[key] = at[key] and 0 or k
+  end
+  local p, rng, mirrored = ctx.params, ctx:stream("symmetry.panels"), symmetry.mirrored
+  for i = 1, #b do
+    local q = b[i]
+    local r = q.rect
+    index[i] = false
+    local k = at[r[1] + 3.1 * r[2] + 7.3 * r[3] + 13.7 * r[4]]
+    if k == 0 then
+      k = nil
+      for j = 1, #a do
+        local s = a[j].rect
+        if s[1] == r[1] and s[2] == r[2] and s[3] == r[3] and s[4] == r[4] then k = j end
+      end
+    end
+    local m = k and a[k]
+    local s = m and m.rect
+    if m and m.cell == q.cell and s[1] == r[1] and s[2] == r[2] and s[3] == r[3] and s[4] == r[4] then
+      rev[k] = i
+      local c = q.cell.rect
+      if mirrored(p, rng, (r[3] - r[1]) * (r[4] - r[2]) / ((c[3] - c[1]) * (c[4] - c[2]))) then index[i] = k end
+    end
+  end
+  ctx.twins = t
+  return t
+end
+
+-- The twin's copy of a nurnie these phases made (their fields, no others).
+-- Its rects are shared, as a cuboid shares its panel's: no phase changes a
+-- rect in place (the pipes' squeeze gives a nurnie new ones), but the list of
+-- copies is its own (the squeeze replaces its entries). A wedge leans
+-- `against` the twin's own panel.
+local function copy_nurnie(n, against)
+  -- One constructor per shape of table (no nil fields: they would size the
+  -- table all the same; a quarter of the fill's time went in copies).
+  if against then return { kind = n.kind, rect = n.rect, height = n.height, high = n.high, against = against } end
+  local copies = n.copies
+  if copies then
+    return { kind = n.kind, rect = n.rect, height = n.height, part = n.part,
+             copies = table.move(copies, 1, #copies, 1, {}) }
+  end
+  return { kind = n.kind, rect = n.rect, height = n.height }
+end
+
+-- For the free panel i of side s of a pair (twins t): true when this phase's
+-- decision for it is its primary's — it copies what the primary was given (or
+-- stays free as it did), the primary being free when the phase began (in
+-- `decided`, by side 1's index); else false, and the panel draws for itself.
+-- Called only on pairs, so that a lone node's loop is what it was.
+local function copied(t, s, i, panel, decided)
+  if s == 1 then
+    decided[i] = true
+    return false
+  end
+  local j = t.index[i]
+  if not (j and decided[j]) then return false end
+  local n = t.a[j].nurnie
+  if n then panel.nurnie = copy_nurnie(n) end
+  return true
+end
+
 --- Phase: cuboids on a share cuboid_fraction of the sub-panels, each as tall as
 --- a draw from cuboid_height.
 function nurnies.cuboids(ctx)
   local p, rng = ctx.params, ctx:stream("cuboids")
   local fraction, heights = p.cuboid_fraction, p.cuboid_height
-  for _, side in ipairs(ctx.sides) do
+  local t, decided = nurnies.twins(ctx), {}
+  for s, side in ipairs(ctx.sides) do
     local panels = side.panels
     for i = 1, #panels do
       local panel = panels[i]
-      if free(panel) and rng:chance(fraction) then
+      if free(panel) and not (t and copied(t, s, i, panel, decided)) and rng:chance(fraction) then
         panel.nurnie = { kind = "cuboid", rect = panel.rect, height = rng:range(heights) }
       end
     end
@@ -58,18 +153,56 @@ local function wedge_rect(q, r, side)
   return w
 end
 
+-- The same cuboid: kind, rect and height.
+local function same_cuboid(a, b)
+  local r, q = a and a.rect, b and b.rect
+  return a and b and a.kind == "cuboid" and b.kind == "cuboid" and a.height == b.height
+    and r[1] == q[1] and r[2] == q[2] and r[3] == q[3] and r[4] == q[4]
+end
+
+-- Side 2's mirrored twins of side 1's panels `decided` (by index): a twin
+-- copies the wedge its primary was given, leaning on the twin of the
+-- primary's cuboid (side 1's `from[j]`) when that holds the same cuboid
+-- (otherwise it draws for itself), or, when the primary was given none, is
+-- marked `none` so that it stays free too.
+local function copy_wedges(t, panels, decided, from, none)
+  local a, index, rev = t.a, t.index, t.rev
+  for i = 1, #panels do
+    local j = index[i]
+    local q = panels[i]
+    if j and decided[j] and free(q) then
+      local n = a[j].nurnie
+      if not n then
+        none[i] = true
+      else
+        local ci = rev[from[j]]
+        local c = ci and panels[ci]
+        if c and same_cuboid(c.nurnie, n.against.nurnie) then q.nurnie = copy_nurnie(n, c) end
+      end
+    end
+  end
+end
+
 --- Phase: for every cuboid edge shared in its entirety with a neighbouring
 --- sub-panel, with probability wedge_chance a wedge in that neighbour that
 --- starts at the cuboid's height and drops to the surface, lined up with it.
+--- A mirrored twin copies its primary's wedge (nurnies.twins).
 function nurnies.wedges(ctx)
   local rng, chance = ctx:stream("wedges"), ctx.params.wedge_chance
-  for _, side in ipairs(ctx.sides) do
+  local t = nurnies.twins(ctx)
+  -- By side 1's index: free when the phase began, and the cuboid a wedge
+  -- leans on; by side 2's: the twins that stay free as their primary did.
+  local decided, from, none = {}, {}, {}
+  for s, side in ipairs(ctx.sides) do
     local panels, rects, cuboids = side.panels, {}, {}
+    local primary = t and s == 1
     for i = 1, #panels do
       local panel = panels[i]
       rects[i] = panel.rect
       if panel.nurnie and panel.nurnie.kind == "cuboid" then cuboids[#cuboids + 1] = i end
+      if primary and free(panel) then decided[i] = true end
     end
+    if t and s == 2 then copy_wedges(t, panels, decided, from, none) end
     -- The panel that shares each whole side of each cuboid, found by the
     -- engine for all of them at once: searching an index of edges in Lua, side
     -- by side, took most of the phase.
@@ -79,10 +212,11 @@ function nurnies.wedges(ctx)
       for k = 1, 4 do
         local j = shared[k][c]
         local q = j and panels[j]
-        if q and free(q) and rng:chance(chance) then
+        if q and free(q) and not none[j] and rng:chance(chance) then
           local s = SIDES[k]
           q.nurnie = { kind = "wedge", rect = wedge_rect(q.rect, panel.rect, s), height = panel.nurnie.height,
                        high = s.high, against = panel }
+          if primary then from[j] = i end
         end
       end
     end
@@ -94,17 +228,24 @@ local function inset(r, d)
   return { r[1] + d, r[2] + d, r[3] - d, r[4] - d }
 end
 
--- Copies along the long side when the footprint is more than twice as long as
--- it is wide, each roughly square.
-function nurnies.row(r)
+--- The copies of a part placed on footprint r (paper §3.3). Stretched onto r,
+--- a part of footprint {fw, fd} (part.footprint: its original width and
+--- depth; nil: square) scales by r's width / fw along u and r's depth / fd
+--- along v; when one factor is more than twice the other, the part goes in a
+--- row of copies along the direction of the larger, as many as bring each
+--- copy's two factors closest together.
+function nurnies.row(r, footprint)
   local w, d = r[3] - r[1], r[4] - r[2]
-  local long, short = w, d
-  if d > w then long, short = d, w end
+  local fw, fd = 1, 1
+  if footprint and footprint[1] > 0 and footprint[2] > 0 then fw, fd = footprint[1], footprint[2] end
+  local su, sv = w / fw, d / fd
+  local long, short = su, sv
+  if sv > su then long, short = sv, su end
   if long <= 2 * short then return { r } end
   local n = floor(long / short + 0.5)
   local rects = {}
   for i = 0, n - 1 do
-    if w > d then
+    if su > sv then
       rects[i + 1] = { r[1] + w * i / n, r[2], r[1] + w * (i + 1) / n, r[4] }
     else
       rects[i + 1] = { r[1], r[2] + d * i / n, r[3], r[2] + d * (i + 1) / n }
@@ -113,9 +254,12 @@ function nurnies.row(r)
   return rects
 end
 
-local function fill_part(p, panel, rect, rng, parts)
-  local part = rng:pick(parts)
-  local copies = nurnies.row(rect)
+-- parts[i] and its footprint, footprints[i] (read once a job: the engine
+-- makes a new table at every reading).
+local function fill_part(p, panel, rect, rng, parts, footprints)
+  local i = rng:int(1, #parts)
+  local part = parts[i]
+  local copies = nurnies.row(rect, footprints[i])
   local c = copies[1]
   local unit = sqrt((c[3] - c[1]) * (c[4] - c[2]))
   local height = min(part.aspect * unit * rng:range(0.8, 1.2), p.fill_max_height)
@@ -187,23 +331,28 @@ end
 
 --- Phase: every remaining unblocked sub-panel gets a primitive (one of
 --- fill_primitives: cylinder, pyramid, cone, or a kind of a pack) or, with probability
---- kitbash_chance, a kitbash part; parts on panels more than twice as long as
---- wide go in a row of copies.
+--- kitbash_chance, a kitbash part; a part stretched more than twice as much
+--- one way as the other goes in a row of copies (nurnies.row). A mirrored
+--- twin copies its primary's (nurnies.twins).
 function nurnies.fill(ctx)
   local p, rng = ctx.params, ctx:stream("fill")
   -- The parts themselves, looked up once for the job, not for every panel.
-  local parts = {}
+  local parts, footprints = {}, {}
   if p.kitbash_chance > 0 then
-    for i, name in ipairs(nurnies.parts(p)) do parts[i] = nurnie.part(name) end
+    for i, name in ipairs(nurnies.parts(p)) do
+      parts[i] = nurnie.part(name)
+      footprints[i] = parts[i].footprint
+    end
   end
   local primitives, room, kitbash = nurnies.primitives(p), clearance(p), #parts > 0
-  for _, side in ipairs(ctx.sides) do
+  local t, decided = nurnies.twins(ctx), {}
+  for s, side in ipairs(ctx.sides) do
     local panels = side.panels
     for i = 1, #panels do
       local panel = panels[i]
-      if free(panel) then
+      if free(panel) and not (t and copied(t, s, i, panel, decided)) then
         local rect = inset(panel.rect, room) -- its footprint (nurnies.footprint)
-        if kitbash and rng:chance(p.kitbash_chance) then fill_part(p, panel, rect, rng, parts)
+        if kitbash and rng:chance(p.kitbash_chance) then fill_part(p, panel, rect, rng, parts, footprints)
         else fill_primitive(p, panel, rect, rng, primitives) end
       end
     end
