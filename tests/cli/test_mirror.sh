@@ -9,15 +9,12 @@
 command -v python3 >/dev/null 2>&1 || skip "no python3 for the checker"
 CHECK="$NN_TESTS/tools/mirrorcheck.py"
 
-# The phases other branches are making mirror-consistent (pipes, connectors,
-# pattern-cell models), switched off until they merge. DROP after the merge.
-EXTRA_SETS="pipe_destinations=0 connector_chance=0 pattern_density=0"
 
 # Large cells and no rivets keep the meshes (and the checker's time) small;
 # the sanitizers run a couple of seeds.
 SEEDS="1 2 3 4 5 6 7 8 9 10 11 12"
 [ "${NN_SANITIZED:-OFF}" = ON ] && SEEDS="1 2"
-BASE="cell=48 rivet_spacing=0 symmetric_split=1 $EXTRA_SETS"
+BASE="cell=48 rivet_spacing=0 symmetric_split=1"
 
 # sets_for STYLE NURNIE: the --set arguments for the style. A style of the
 # pipeline's (it takes symmetric_nurnie) gets them all; one of its own (plates)
