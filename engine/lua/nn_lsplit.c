@@ -6,6 +6,7 @@
  * userdata marked to-be-closed, so an allocation failure while building the
  * Lua lists (which raises) still frees them. */
 #include <limits.h>
+#include <string.h>
 
 #include <lauxlib.h>
 
@@ -135,9 +136,26 @@ static int nurnie_split(lua_State *L)
     return 1;
 }
 
-/* nurnie.split_pair(rect, params, rng) -> list_a, list_b: a cell and its mirror
- * partner's, both in the primary's coordinates. params as nurnie.split, plus
- * symmetric_split and (optional, default 0) symmetric_bias. */
+/* For each panel of b, the place (1-based) in a of the same rectangle, or 0:
+ * the twins the mirrored splits made, for the phases that mirror their
+ * decisions (nurnies.twins). A cell has a few dozen panels at most, and
+ * finding them here saves the phases a search of every panel. */
+static void push_twins(lua_State *L, const nn_panels *a, const nn_panels *b)
+{
+    lua_createtable(L, b->n <= INT_MAX ? (int)b->n : 0, 0);
+    for (size_t j = 0; j < b->n; j++) {
+        size_t at = 0;
+        for (size_t i = 0; i < a->n && !at; i++)
+            if (memcmp(&a->r[i], &b->r[j], sizeof a->r[i]) == 0) at = i + 1;
+        lua_pushinteger(L, (lua_Integer)at);
+        lua_rawseti(L, -2, (lua_Integer)j + 1);
+    }
+}
+
+/* nurnie.split_pair(rect, params, rng) -> list_a, list_b, twins: a cell and
+ * its mirror partner's, both in the primary's coordinates, and for each panel
+ * of list_b the index in list_a of the same rectangle (0 for none). params as
+ * nurnie.split, plus symmetric_split and (optional, default 0) symmetric_bias. */
 static int nurnie_split_pair(lua_State *L)
 {
     nn_rect cell = nn_check_rect(L, 1);
@@ -149,9 +167,10 @@ static int nurnie_split_pair(lua_State *L)
     if (nn_split_pair(cell, &p, rng, &box->a, &box->b, &err)) return luaL_error(L, "%s", err.msg);
     push_panels(L, &box->a);
     push_panels(L, &box->b);
+    push_twins(L, &box->a, &box->b);
     nn_panels_free(&box->a);
     nn_panels_free(&box->b);
-    return 2;
+    return 3;
 }
 
 void nn_lsplit_register(lua_State *L, int module_index)

@@ -148,12 +148,22 @@ end
 --- split mirrored on the partner with probability symmetric_split.
 function layout.subpanels(ctx)
   local p, rng, sides = ctx.params, ctx:stream("split"), ctx.sides
+  -- On a pair, which panel of side 1 is the same rectangle as each of side 2's
+  -- (by index; false for none), for the phases that mirror decisions
+  -- (nurnies.twins); valid while both sides keep these lists.
+  local of = {}
+  if sides[2] then ctx.split_twins = { a = sides[1].panels, b = sides[2].panels, of = of } end
   for _, cell in ipairs(ctx.cells) do
     if not cell.pattern then
       if sides[2] then
-        local a, b = nurnie.split_pair(cell.rect, p, rng)
+        local a, b, twins = nurnie.split_pair(cell.rect, p, rng)
+        local base, nb = #sides[1].panels, #sides[2].panels
         add_panels(sides[1], cell, a)
         add_panels(sides[2], cell, b)
+        for k = 1, #b do
+          local j = twins[k]
+          of[nb + k] = j > 0 and base + j
+        end
       else
         add_panels(sides[1], cell, nurnie.split(cell.rect, p, rng))
       end

@@ -50,17 +50,48 @@ function nurnies.twins(ctx)
   if t and t.a == a and t.b == b then return t end
   local index, rev = {}, {}
   t = { a = a, b = b, index = index, rev = rev }
-  -- Side 1's panels by a number made of their rect's: a rect tells its
-  -- cell (cells do not overlap), and no two panels of a side share one. Two
-  -- rects may make the same number, most unlikely: that number then sends
-  -- every look-up to a search of the whole side.
+  local p, rng, mirrored = ctx.params, ctx:stream("symmetry.panels"), symmetry.mirrored
+  -- The split's own twins (layout.subpanels), while the sides keep its lists.
+  local split = ctx.split_twins
+  if split and split.a == a and split.b == b then
+    -- symmetry.mirrored, inlined (a call per panel was most of this loop):
+    -- the same chance, and a draw only when it lies strictly between 0 and 1.
+    local of, s, bias = split.of, p.symmetric_nurnie, p.symmetric_size_bias
+    local always, never, float = s >= 1, s <= 0, rng.float
+    local cell, cell_area
+    for i = 1, #b do
+      local k = of[i]
+      index[i] = false
+      if k then
+        rev[k] = i
+        if always then
+          index[i] = k
+        elseif not never then
+          local q = b[i]
+          if q.cell ~= cell then
+            cell = q.cell
+            local c = cell.rect
+            cell_area = (c[3] - c[1]) * (c[4] - c[2])
+          end
+          local r = q.rect
+          if float(rng) < s ^ (1 + bias * (1 - (r[3] - r[1]) * (r[4] - r[2]) / cell_area)) then index[i] = k end
+        end
+      end
+    end
+    ctx.twins = t
+    return t
+  end
+  -- Otherwise (a phase replaced a list: tags.engines, tags.windows) side 1's
+  -- panels by a number made of their rect's: a rect tells its cell (cells do
+  -- not overlap), and no two panels of a side share one. Two rects may make
+  -- the same number, most unlikely: that number then sends every look-up to a
+  -- search of the whole side.
   local at = {}
   for k = 1, #a do
     local r = a[k].rect
     local key = r[1] + 3.1 * r[2] + 7.3 * r[3] + 13.7 * r[4]
     at[key] = at[key] and 0 or k
   end
-  local p, rng, mirrored = ctx.params, ctx:stream("symmetry.panels"), symmetry.mirrored
   for i = 1, #b do
     local q = b[i]
     local r = q.rect
@@ -102,21 +133,26 @@ local function copy_nurnie(n, against)
   return { kind = n.kind, rect = n.rect, height = n.height }
 end
 
--- For the free panel i of side s of a pair (twins t): true when this phase's
--- decision for it is its primary's — it copies what the primary was given (or
--- stays free as it did), the primary being free when the phase began (in
--- `decided`, by side 1's index); else false, and the panel draws for itself.
--- Called only on pairs, so that a lone node's loop is what it was.
-local function copied(t, s, i, panel, decided)
-  if s == 1 then
-    decided[i] = true
-    return false
+-- The twin's side of a pair (twins t) in a phase that gives a free panel one
+-- nurnie: a free panel whose primary is a mirrored twin that was free when
+-- the phase began (`decided`, by side 1's index) copies what the primary was
+-- given, or stays free as it did; any other free panel calls draw(panel).
+-- Side 1 runs the phase's own loop, marking `decided` as it goes, so that a
+-- lone node's loop, and a pair's primary's, is what it was.
+local function copy_side(t, panels, decided, draw)
+  local index, a = t.index, t.a
+  for i = 1, #panels do
+    local panel = panels[i]
+    if not panel.blocked and not panel.nurnie then -- free(panel)
+      local j = index[i]
+      if j and decided[j] then
+        local n = a[j].nurnie
+        if n then panel.nurnie = copy_nurnie(n) end
+      else
+        draw(panel)
+      end
+    end
   end
-  local j = t.index[i]
-  if not (j and decided[j]) then return false end
-  local n = t.a[j].nurnie
-  if n then panel.nurnie = copy_nurnie(n) end
-  return true
 end
 
 --- Phase: cuboids on a share cuboid_fraction of the sub-panels, each as tall as
@@ -124,14 +160,26 @@ end
 function nurnies.cuboids(ctx)
   local p, rng = ctx.params, ctx:stream("cuboids")
   local fraction, heights = p.cuboid_fraction, p.cuboid_height
-  local t, decided = nurnies.twins(ctx), {}
-  for s, side in ipairs(ctx.sides) do
-    local panels = side.panels
-    for i = 1, #panels do
-      local panel = panels[i]
-      if free(panel) and not (t and copied(t, s, i, panel, decided)) and rng:chance(fraction) then
+  local t = nurnies.twins(ctx)
+  local decided = t and {}
+  local function draw(panel)
+    if rng:chance(fraction) then panel.nurnie = { kind = "cuboid", rect = panel.rect, height = rng:range(heights) } end
+  end
+  local panels = ctx.sides[1].panels
+  for i = 1, #panels do
+    local panel = panels[i]
+    if free(panel) then
+      if decided then decided[i] = true end
+      if rng:chance(fraction) then
         panel.nurnie = { kind = "cuboid", rect = panel.rect, height = rng:range(heights) }
       end
+    end
+  end
+  local twin = ctx.sides[2]
+  if twin and t then copy_side(t, twin.panels, decided, draw)
+  elseif twin then
+    for _, panel in ipairs(twin.panels) do
+      if free(panel) then draw(panel) end
     end
   end
 end
@@ -345,16 +393,28 @@ function nurnies.fill(ctx)
     end
   end
   local primitives, room, kitbash = nurnies.primitives(p), clearance(p), #parts > 0
-  local t, decided = nurnies.twins(ctx), {}
-  for s, side in ipairs(ctx.sides) do
-    local panels = side.panels
-    for i = 1, #panels do
-      local panel = panels[i]
-      if free(panel) and not (t and copied(t, s, i, panel, decided)) then
-        local rect = inset(panel.rect, room) -- its footprint (nurnies.footprint)
-        if kitbash and rng:chance(p.kitbash_chance) then fill_part(p, panel, rect, rng, parts, footprints)
-        else fill_primitive(p, panel, rect, rng, primitives) end
-      end
+  local function draw(panel)
+    local rect = inset(panel.rect, room) -- its footprint (nurnies.footprint)
+    if kitbash and rng:chance(p.kitbash_chance) then fill_part(p, panel, rect, rng, parts, footprints)
+    else fill_primitive(p, panel, rect, rng, primitives) end
+  end
+  local t = nurnies.twins(ctx)
+  local decided = t and {}
+  local panels = ctx.sides[1].panels
+  for i = 1, #panels do
+    local panel = panels[i]
+    if free(panel) then
+      if decided then decided[i] = true end
+      local rect = inset(panel.rect, room)
+      if kitbash and rng:chance(p.kitbash_chance) then fill_part(p, panel, rect, rng, parts, footprints)
+      else fill_primitive(p, panel, rect, rng, primitives) end
+    end
+  end
+  local twin = ctx.sides[2]
+  if twin and t then copy_side(t, twin.panels, decided, draw)
+  elseif twin then
+    for _, panel in ipairs(twin.panels) do
+      if free(panel) then draw(panel) end
     end
   end
 end
