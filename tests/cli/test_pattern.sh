@@ -6,6 +6,10 @@
 # tiles are mirror images.
 . "$(dirname "$0")/lib.sh"
 : "${LAYOUTCHECK:?}"
+# The sanitizer build runs a quarter of the seeds (Lua there is several times
+# slower), with a tolerance on the share widened to match (see share_ok).
+SAN=0; [ "${NN_SANITIZED:-OFF}" = ON ] && SAN=1
+seeds() { if [ "$SAN" = 1 ]; then echo $(( ($1 + 3) / 4 )); else echo "$1"; fi; }
 
 cat > "$WORK/layout.lua" <<'LUA'
 local pipeline = require "nurnie.pipeline"
@@ -42,11 +46,13 @@ tally() {
 # 0.0025 and 0.01 is four of them. Before, a node under 19 cells had none,
 # and the destroyer came to 0.039 of its (non-quiet) cells.
 share_ok() { # "cells pattern ..." label
-  echo "$1" | awk -v want=0.08 '{ s = $2 / $1; d = s - want; if (d < 0) d = -d; printf "%.4f\n", s; exit !(d <= 0.01) }'
+  tol=0.01; [ "$SAN" = 1 ] && tol=0.02 # a quarter of the seeds: twice the mean's deviation
+  echo "$1" | awk -v want=0.08 -v tol=$tol '{ s = $2 / $1; d = s - want; if (d < 0) d = -d; printf "%.4f\n", s; exit !(d <= tol) }'
 }
 all=""
 for spec in destroyer:40 cube:10 trench:10 plate:20; do
   frame=${spec%%:*}; seeds=${spec#*:}
+  seeds=$(seeds "$seeds")
   t=$(tally "$FRAMES/$frame.json" "$seeds") || continue
   s=$(share_ok "$t") && pass "$frame: pattern cells are $s of the cells over $seeds seeds (pattern_density 0.08)" ||
     fail "$frame: pattern cells are $s of the cells over $seeds seeds, not 0.08 +- 0.01 ($t)"
@@ -57,7 +63,7 @@ done
 # Every one of the six classes occurs (pattern_touch = "free": stamps may
 # touch and overlap, and are clipped at the border, which leaves lone cells).
 # A cell closed in on four sides is rare at 0.08, so denser runs join in.
-t=$(tally "$FRAMES/trench.json" 6 --set pattern_density=0.3) && all="$all$t
+t=$(tally "$FRAMES/trench.json" "$(seeds 6)" --set pattern_density=0.3) && all="$all$t
 "
 sum=$(printf '%s' "$all" | awk '{ for (k = 3; k <= 8; k++) c[k] += $k } END { printf "%d %d %d %d %d %d", c[3], c[4], c[5], c[6], c[7], c[8] }')
 echo "$sum" | awk '{ for (k = 1; k <= 6; k++) if ($k == 0) exit 1 }' &&
@@ -68,14 +74,16 @@ echo "$sum" | awk '{ for (k = 1; k <= 6; k++) if ($k == 0) exit 1 }' &&
 # cluster of four cells.
 before=$(failures)
 for frame in trench destroyer; do
-  t=$(tally "$FRAMES/$frame.json" 8 --set pattern_touch=apart) || continue
+  n=$(seeds 8)
+  t=$(tally "$FRAMES/$frame.json" "$n" --set pattern_touch=apart) || continue
   echo "$t" | awk '{ exit !($3 == 0 && $8 == 0 && $2 > 0) }' || fail "$frame, apart: classes $t"
-  "$LAYOUTCHECK" "$WORK/l8.json" "$FRAMES/$frame.json" --nomino 4 > "$WORK/check" 2>&1 || fail "$frame, apart: $(head -3 "$WORK/check")"
+  "$LAYOUTCHECK" "$WORK/l$n.json" "$FRAMES/$frame.json" --nomino 4 > "$WORK/check" 2>&1 || fail "$frame, apart: $(head -3 "$WORK/check")"
 done
 pass_since "$before" "pattern_touch=apart: whole tetrominoes apart, no \"none\" or \"four\""
 : > "$WORK/check"
-t=$(tally "$FRAMES/trench.json" 8 --set pattern_touch=touch --set pattern_density=0.3) &&
-  echo "$t" | awk '{ exit !($3 == 0 && $8 > 0) }' && "$LAYOUTCHECK" "$WORK/l8.json" "$FRAMES/trench.json" > "$WORK/check" 2>&1 &&
+n=$(seeds 8)
+t=$(tally "$FRAMES/trench.json" "$n" --set pattern_touch=touch --set pattern_density=0.3) &&
+  echo "$t" | awk '{ exit !($3 == 0 && $8 > 0) }' && "$LAYOUTCHECK" "$WORK/l$n.json" "$FRAMES/trench.json" > "$WORK/check" 2>&1 &&
   pass "pattern_touch=touch: whole n-ominoes that may touch (\"four\" occurs, \"none\" not)" || fail "touch: $t $(head -3 "$WORK/check")"
 expect_exit 2 "a bad pattern_touch" -- "$NURNIE" run "$WORK/layout.lua" "$FRAMES/plate.json" -o "$WORK/x.obj" --set pattern_touch=near &&
   stderr_has 'pattern_touch: must be "apart", "touch" or "free", got "near"' "a bad pattern_touch" &&

@@ -7,7 +7,8 @@ strace -f -o /dev/null true 2>/dev/null || skip "strace cannot trace here"
 
 # cube.json (coarse cells, for speed) has a mirror pair: a mirrored chunk's quads are split the other way in a glb.
 for fmt in obj glb; do
-  strace -f -e trace=open,openat -o "$WORK/trace-$fmt" \
+  # LeakSanitizer cannot run under ptrace: no leak check for the traced runs.
+  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" strace -f -e trace=open,openat -o "$WORK/trace-$fmt" \
     "$NURNIE" run imperial "$FRAMES/cube.json" -o "$WORK/s.$fmt" --seed 3 --set cell=24 -q --preview "$WORK/s-$fmt.png" ||
     fail "$fmt: run --preview"
   grep -F "/s.$fmt\"" "$WORK/trace-$fmt" | grep -q "O_RDONLY" &&

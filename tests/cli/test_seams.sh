@@ -9,6 +9,7 @@
 # they meet their plates make one panel line as wide as the one between two
 # plates inside a node, with no gap between the halves' feet.
 . "$(dirname "$0")/lib.sh"
+SEEDS="1 2 3 4 5 6 7 8"; [ "${NN_SANITIZED:-OFF}" = ON ] && SEEDS="1 2 3" # Lua is slower there
 command -v python3 >/dev/null 2>&1 || { fail "no python3 (make deps installs it)"; finish; }
 
 GOOD="$NN_TESTS/data/frames/good"
@@ -52,13 +53,13 @@ PY
 
 for frame in valley valley-reversed; do
   before=$(failures)
-  for seed in 1 2 3 4 5 6 7 8; do
+  for seed in $SEEDS; do
     "$NURNIE" run "$WORK/layout.lua" "$GOOD/$frame.json" -o "$WORK/v.obj" -q --seed "$seed" \
       --set symmetric_split=1 --dump-layout "$WORK/v.json" || { fail "$frame seed $seed: run failed"; continue; }
     python3 "$WORK/valley.py" "$WORK/v.json" > "$WORK/py" 2>&1 ||
       fail "$frame seed $seed: $(tr '\n' ';' < "$WORK/py" | head -c 400)"
   done
-  pass_since "$before" "$frame: 8 seeds block mirror-equal panels, one side of each concave seam ($(head -1 "$WORK/py"))"
+  pass_since "$before" "$frame: $(echo $SEEDS | wc -w) seeds block mirror-equal panels, one side of each concave seam ($(head -1 "$WORK/py"))"
 done
 
 cat > "$WORK/groove.py" <<'PY'
