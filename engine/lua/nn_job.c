@@ -294,6 +294,13 @@ int nn_job_run(const nn_run_config *cfg, const nn_frame *f, int idx, nn_job_resu
     if (trace) *trace = NULL;
     lua_State *L = new_state(cfg, cfg->style_path, err);
     if (!L) return 1;
+    /* A job's heap only grows (ctx keeps every panel, nurnie and shape to the
+     * end), so the incremental collector's cycles, each a walk of the whole
+     * heap, fall in whichever phase crosses the next doubling: a larger tile
+     * moved one from connectors to paint and made paint look superlinear.
+     * Generational collection mostly walks what was just made, so each
+     * phase pays for its own garbage. */
+    lua_gc(L, LUA_GCGEN, 0, 0);
     job_args a = {cfg, f, idx};
     int status = run_protected(L, job_main, &a, JOB_RESULTS, err, trace);
     if (status == LUA_OK) {
