@@ -6,12 +6,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include <lauxlib.h>
 
 #include "nn_lgrid.h"
 #include "nn_lpart.h"
-#include "nn_progress.h"
 #include "nn_lua.h"
 #include "nn_sandbox.h"
 
@@ -105,11 +105,16 @@ static void set_result(lua_State *L, int result, const char *key)
     lua_setfield(L, -2, key);
 }
 
-/* Seconds on a monotonic clock; only job.lua sees it, and only when timings
- * are asked for, so that no style can make its output depend on time. */
+/* The job thread's CPU seconds; only job.lua sees it, and only when timings
+ * are asked for, so that no style can make its output depend on time. CPU
+ * time, not the wall's: the phases never wait on a file, and on a shared
+ * machine the wall also counts whatever else held the core, which made a
+ * phase's share of a run vary several times over from run to run. */
 static int job_clock(lua_State *L)
 {
-    lua_pushnumber(L, nn_progress_now());
+    struct timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    lua_pushnumber(L, (double)t.tv_sec + 1e-9 * (double)t.tv_nsec);
     return 1;
 }
 
