@@ -89,6 +89,7 @@ bench: build
 	./$(BUILD)/nn_hull_bench
 	@echo
 	BENCH_OUT=$(BENCH_OUT) sh bench/scale.sh ./$(BUILD)/nurnie $(BENCH_MAX)
+	BENCH_OUT=$(BENCH_OUT) sh bench/node.sh ./$(BUILD)/nurnie
 	sh bench/hostile.sh ./$(BUILD)/nurnie .
 	sh bench/fleet.sh ./$(BUILD)/nurnie
 	sh bench/preview.sh ./$(BUILD)/nurnie

@@ -1,0 +1,67 @@
+#!/bin/sh
+# The single-node benchmark of `make bench`: one square node of 300, 600 and
+# 1000 units a side (cut into tiles by the default --tile), imperial, one
+# thread. For each size, the seconds of every phase (--stats, summed over
+# jobs) and, from one size to the next, how much each phase grew beside how
+# much the sub-panels did: a phase that grows faster than the sub-panels does
+# more work per sub-panel on a larger node. The writer's own yardstick is the
+# output's bytes (longer vertex indices, longer pipes across larger tiles),
+# printed beside it. Asserts nothing.
+#
+# usage: bench/node.sh NURNIE [SIDES (default "300 600 1000")]
+set -eu
+NURNIE=${1:?usage: bench/node.sh NURNIE [SIDES]}
+SIDES=${2:-300 600 1000}
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/nurnie-node.XXXXXX")
+trap 'rm -rf "$WORK"' EXIT
+OUT=${BENCH_OUT:-$WORK}
+
+# One run per side: "side sub-panels bytes wall name seconds name seconds ..."
+for side in $SIDES; do
+  printf '{"nurnie_frame": 1, "name": "node%s", "nodes": [{"name": "plate", "origin": [0, 0, 0], "u": [1, 0, 0], "v": [0, 0, -1], "size": [%s, %s]}]}\n' \
+    "$side" "$side" "$side" > "$WORK/frame.json"
+  t0=$(date +%s.%N)
+  "$NURNIE" run imperial "$WORK/frame.json" -o "$OUT/node.obj" --seed 1 --threads 1 --stats 2> "$WORK/stats"
+  t1=$(date +%s.%N)
+  bytes=$(stat -c %s "$OUT/node.obj")
+  rm -f "$OUT/node.obj" "$OUT/node.mtl"
+  awk -v side="$side" -v bytes="$bytes" -v wall="$(echo "$t0 $t1" | awk '{ print $2 - $1 }')" '
+    /triangles \(/ { panels = $8 }
+    /seconds by phase/ { sub(/.*jobs\): */, ""); gsub(/,/, ""); phases = $0 }
+    END { print side, panels, bytes, wall, phases }' "$WORK/stats" >> "$WORK/runs"
+done
+
+awk '
+  {
+    side[NR] = $1; panels[NR] = $2; bytes[NR] = $3; wall[NR] = $4
+    for (i = 5; i < NF; i += 2) {
+      if (!($i in known)) { known[$i] = 1; names[++nnames] = $i }
+      s[NR, $i] = $(i + 1)
+    }
+  }
+  END {
+    printf "imperial, one square node, one thread: seconds by phase (summed over jobs)\n"
+    printf "%-11s", "side"; for (r = 1; r <= NR; r++) printf " %9s", side[r]
+    for (r = 2; r <= NR; r++) printf "  %8s", side[r - 1] "->" side[r]
+    printf "\n"
+    for (r = 1; r <= NR; r++) mb[r] = bytes[r] / 1e6
+    row("sub-panels", panels, "%9d")
+    row("MB", mb, "%9.1f")
+    for (k = 1; k <= nnames; k++) {
+      n = names[k]
+      printf "%-11s", n
+      for (r = 1; r <= NR; r++) printf " %9.3f", s[r, n]
+      for (r = 2; r <= NR; r++) printf "  %8s", ratio(s[r, n], s[r - 1, n])
+      printf "\n"
+    }
+    printf "%-11s", "wall"; for (r = 1; r <= NR; r++) printf " %9.2f", wall[r]
+    for (r = 2; r <= NR; r++) printf "  %8s", ratio(wall[r], wall[r - 1])
+    printf "\n\ngrowth: each phase'"'"'s seconds over the smaller size'"'"'s; linear is the sub-panels'"'"' row\n"
+    printf "(the write'"'"'s, the MB row). Phases under 0.01 s are noise.\n"
+  }
+  function ratio(a, b) { return b > 0 ? sprintf("%.2fx", a / b) : "-" }
+  function row(label, v, fmt,   r) {
+    printf "%-11s", label; for (r = 1; r <= NR; r++) printf " " fmt, v[r]
+    for (r = 2; r <= NR; r++) printf "  %8s", ratio(v[r], v[r - 1])
+    printf "\n"
+  }' "$WORK/runs"
