@@ -3,6 +3,9 @@
  * the chunks to the writer. Exit codes: 0 done, 2 bad input, 1 internal. */
 #include <errno.h>
 #include <limits.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -840,8 +843,28 @@ static int cmd_bake(int argc, char **argv)
     return rc;
 }
 
+/* Each job builds meshes of tens of MB and frees them at its end. glibc's
+ * default (an mmap threshold that follows the largest block freed, and the
+ * heap's top given back past twice that) handed every job fresh pages from
+ * the kernel, a fault per 4 KB as its arrays grew, so a node's emit took
+ * longer per sub-panel the more tiles it had. Fixed thresholds keep the
+ * freed heap for the next job: peak memory is the same, reused instead of
+ * faulted in again. Blocks past MMAP_AT (a huge untiled node) still get
+ * their own mapping, which realloc grows without copying. */
+#define MMAP_AT ((size_t)64 << 20)
+#define KEEP_FREE ((size_t)256 << 20)
+
+static void tune_malloc(void)
+{
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, (int)MMAP_AT);
+    mallopt(M_TRIM_THRESHOLD, (int)KEEP_FREE);
+#endif
+}
+
 int main(int argc, char **argv)
 {
+    tune_malloc();
     nn_signal_install();
     if (argc < 2) {
         print_usage(stderr);
