@@ -6,12 +6,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include <lauxlib.h>
 
 #include "nn_lgrid.h"
 #include "nn_lpart.h"
-#include "nn_progress.h"
 #include "nn_lua.h"
 #include "nn_sandbox.h"
 
@@ -105,11 +105,16 @@ static void set_result(lua_State *L, int result, const char *key)
     lua_setfield(L, -2, key);
 }
 
-/* Seconds on a monotonic clock; only job.lua sees it, and only when timings
- * are asked for, so that no style can make its output depend on time. */
+/* The job thread's CPU seconds; only job.lua sees it, and only when timings
+ * are asked for, so that no style can make its output depend on time. CPU
+ * time, not the wall's: the phases never wait on a file, and on a shared
+ * machine the wall also counts whatever else held the core, which made a
+ * phase's share of a run vary several times over from run to run. */
 static int job_clock(lua_State *L)
 {
-    lua_pushnumber(L, nn_progress_now());
+    struct timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    lua_pushnumber(L, (double)t.tv_sec + 1e-9 * (double)t.tv_nsec);
     return 1;
 }
 
@@ -294,6 +299,13 @@ int nn_job_run(const nn_run_config *cfg, const nn_frame *f, int idx, nn_job_resu
     if (trace) *trace = NULL;
     lua_State *L = new_state(cfg, cfg->style_path, err);
     if (!L) return 1;
+    /* A job's heap only grows (ctx keeps every panel, nurnie and shape to the
+     * end), so the incremental collector's cycles, each a walk of the whole
+     * heap, fall in whichever phase crosses the next doubling: a larger tile
+     * moved one from connectors to paint and made paint look superlinear.
+     * Generational collection mostly walks what was just made, so each
+     * phase pays for its own garbage. */
+    lua_gc(L, LUA_GCGEN, 0, 0);
     job_args a = {cfg, f, idx};
     int status = run_protected(L, job_main, &a, JOB_RESULTS, err, trace);
     if (status == LUA_OK) {
