@@ -133,18 +133,20 @@ local function copy_nurnie(n, against)
   return { kind = n.kind, rect = n.rect, height = n.height }
 end
 
--- The twin's side of a pair (twins t) in a phase that gives a free panel one
--- nurnie: a free panel whose primary is a mirrored twin that was free when
--- the phase began (`decided`, by side 1's index) copies what the primary was
--- given, or stays free as it did; any other free panel calls draw(panel).
--- Side 1 runs the phase's own loop, marking `decided` as it goes, so that a
--- lone node's loop, and a pair's primary's, is what it was.
-local function copy_side(t, panels, decided, draw)
-  local index, a = t.index, t.a
+-- The twin's side of a pair (ctx.sides[2]) in a phase that gives a free panel
+-- one nurnie: with twins t, a free panel whose primary is a mirrored twin that
+-- was free when the phase began (`decided`, by side 1's index) copies what
+-- the primary was given, or stays free as it did; any other free panel calls
+-- draw(panel). Side 1 runs the phase's own loop, marking `decided` as it goes,
+-- so that a lone node's loop, and a pair's primary's, is what it was.
+local function twin_side(ctx, t, decided, draw)
+  local twin = ctx.sides[2]
+  if not twin then return end
+  local panels, index, a = twin.panels, t and t.index, t and t.a
   for i = 1, #panels do
     local panel = panels[i]
     if not panel.blocked and not panel.nurnie then -- free(panel)
-      local j = index[i]
+      local j = index and index[i]
       if j and decided[j] then
         local n = a[j].nurnie
         if n then panel.nurnie = copy_nurnie(n) end
@@ -175,13 +177,7 @@ function nurnies.cuboids(ctx)
       end
     end
   end
-  local twin = ctx.sides[2]
-  if twin and t then copy_side(t, twin.panels, decided, draw)
-  elseif twin then
-    for _, panel in ipairs(twin.panels) do
-      if free(panel) then draw(panel) end
-    end
-  end
+  twin_side(ctx, t, decided, draw)
 end
 
 -- The four sides of a cuboid, in the order nurnie.shared_sides answers for
@@ -410,13 +406,7 @@ function nurnies.fill(ctx)
       else fill_primitive(p, panel, rect, rng, primitives) end
     end
   end
-  local twin = ctx.sides[2]
-  if twin and t then copy_side(t, twin.panels, decided, draw)
-  elseif twin then
-    for _, panel in ipairs(twin.panels) do
-      if free(panel) then draw(panel) end
-    end
-  end
+  twin_side(ctx, t, decided, draw)
 end
 
 --- Phase: the geometry of every nurnie — the shapes the rules made of it, if
