@@ -86,8 +86,6 @@ local function centred(shape, k)
   return out
 end
 
-local RULES = { apart = true, touch = true, free = true }
-
 -- Stamps until the expected share of the node's cells that are pattern cells
 -- is pattern_density, however small the node: whole stamps while they stay
 -- under the target, then the stamp that would pass it with the chance that
@@ -98,10 +96,7 @@ local RULES = { apart = true, touch = true, free = true }
 -- fall short. Returns the cells marked.
 local function stamp_nominoes(ctx, shape, rng)
   local p, grid = ctx.params, ctx.grid
-  local rule = p.pattern_touch
-  if not RULES[rule] then
-    error(string.format("params.pattern_touch: must be \"apart\", \"touch\" or \"free\", got \"%s\"", tostring(rule)), 0)
-  end
+  local rule = p.pattern_touch -- checked before the phases (pipeline.ranges)
   local nu, nv = grid:size()
   local target = p.pattern_density * #ctx.cells
   local placed, tries = 0, 20 * math.ceil(target / #shape) + 20

@@ -124,15 +124,26 @@ end
 
 --- defaults overlaid with overrides (a table from the frame); every override
 --- must name a known parameter and have the default's kind.
---- Refuses a number outside its range: ranges = { name = {lo, hi} }, for
---- the names merged has.
+--- Refuses a number outside its range, ranges = { name = {lo, hi} }, and a
+--- string not among its choices, ranges = { name = {"a", "b", ...} }, for the
+--- names merged has; before any phase runs, in one line.
 function params.check_ranges(merged, ranges, where)
   local names = {}
   for name in pairs(ranges) do names[#names + 1] = name end
   table.sort(names)
   for _, name in ipairs(names) do
     local v, r = merged[name], ranges[name]
-    if type(v) == "number" and (v < r[1] or v > r[2]) then
+    if type(r[1]) == "string" then
+      local ok, quoted = false, {}
+      for i, choice in ipairs(r) do
+        ok = ok or v == choice
+        quoted[i] = '"' .. choice .. '"'
+      end
+      if v ~= nil and not ok then
+        local list = #quoted > 1 and table.concat(quoted, ", ", 1, #quoted - 1) .. " or " .. quoted[#quoted] or quoted[1]
+        error(string.format('%s: params.%s: must be %s, got "%s"', where, name, list, tostring(v)), 0)
+      end
+    elseif type(v) == "number" and (v < r[1] or v > r[2]) then
       local hi = r[2] == math.huge and "" or string.format(" to %g", r[2])
       error(string.format("%s: params.%s: %g is out of range (%g%s)", where, name, v, r[1], hi == "" and " or more" or hi), 0)
     end

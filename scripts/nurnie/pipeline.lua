@@ -109,7 +109,7 @@ function pipeline.without(list, name)
 end
 
 --- The values the pipeline's parameters may take: shares and chances lie in
---- [0, 1], counts and sizes are not negative. A value outside is refused
+--- [0, 1], counts and sizes are not negative, a choice is one of its names. A value outside is refused
 --- before anything runs, naming the parameter (job.lua checks it).
 --- (The split's own parameters, split_pick among them, cell, nomino and the
 --- primitives' sizes are checked where they are used, by nn_split, the grid
@@ -119,6 +119,7 @@ pipeline.ranges = {
   rule_chance = { 0, 1 }, connector_chance = { 0, 1 }, rule_depth = { 0, 16 }, pipe_destinations = { 0, 1000 },
   pipe_bend_penalty = { 0, math.huge },
   symmetric_nurnie = { 0, 1 }, symmetric_size_bias = { 0, math.huge }, outline_split = { 0, 6 }, outline_min_cell = { 0.01, math.huge },
+  split_pick = { "percentile", "top" }, pattern_touch = { "apart", "touch", "free" },
 }
 
 --- The paper's parameter values (§3.1) and the hull's.

@@ -135,7 +135,8 @@ cmp -s "$WORK/pick-percentile.json" "$WORK/pick-top.json" && fail "split_pick=to
 
 # Bad layout parameters are named.
 expect_exit 2 "bad split_pick" -- "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/x.obj" --set split_pick=largest &&
-  stderr_has 'split_pick must be "percentile" or "top", got "largest"' "bad split_pick" && pass "split_pick=largest is refused"
+  stderr_has 'params.split_pick: must be "percentile" or "top", got "largest"' "bad split_pick" &&
+  one_line "bad split_pick" && pass "split_pick=largest is refused, in one line"
 expect_exit 2 "bad split_scale" -- "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/x.obj" --set split_scale=0 &&
   stderr_has "split_scale" "bad split_scale" && pass "split_scale=0 is refused"
 expect_exit 2 "bad output kind" -- "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/x.obj" --layout "$WORK/x.png" &&
