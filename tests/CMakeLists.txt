@@ -38,10 +38,10 @@ if(CHECK_FOUND)
     if(NN_SANITIZE)
       set(ck_env "CK_DEFAULT_TIMEOUT=120;CK_TIMEOUT_MULTIPLIER=3")
     endif()
-    # The generators' 50 seeds each (twice, for determinism) are 20 under the
+    # The generators' 50 seeds each (twice, for determinism) are 10 under the
     # sanitizers, where Lua runs several times slower.
     if(NN_SANITIZE AND name STREQUAL "check_framescript")
-      set(ck_env "${ck_env};NN_FRAME_SEEDS=20")
+      set(ck_env "${ck_env};NN_FRAME_SEEDS=10")
     endif()
     set_tests_properties(core/${name} PROPERTIES LABELS core TIMEOUT 1800 ENVIRONMENT "${ck_env}")
   endforeach()

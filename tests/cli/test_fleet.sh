@@ -5,23 +5,25 @@
 . "$(dirname "$0")/lib.sh"
 cd "$WORK" || exit 1
 command -v parallel >/dev/null || fail "GNU parallel is not installed (make deps installs it)"
+# 24 ships; 12 under the sanitizers, where each is several times slower.
+N=24; [ "${NN_SANITIZED:-OFF}" = ON ] && N=12
 
-"$NURNIE" run plates corvette --seeds 1-24 --out-dir serial/ 2>err || fail "the serial fleet: $(head -2 err)"
-at_least 24 "serial ships" serial/corvette-*.glb
-grep -q "24 ships made, 0 already there" err && pass "the serial fleet: 24 ships" ||
+"$NURNIE" run plates corvette --seeds 1-$N --out-dir serial/ 2>err || fail "the serial fleet: $(head -2 err)"
+at_least $N "serial ships" serial/corvette-*.glb
+grep -q "$N ships made, 0 already there" err && pass "the serial fleet: $N ships" ||
   fail "the serial fleet's summary: $(cat err)"
 
-seq 1 24 | parallel --will-cite -j 2 "$NURNIE" run plates corvette --threads 1 -q --seeds {} --out-dir spread/ 2>err ||
+seq 1 $N | parallel --will-cite -j 2 "$NURNIE" run plates corvette --threads 1 -q --seeds {} --out-dir spread/ 2>err ||
   fail "the fleet under parallel: $(head -2 err)"
-diff -r serial spread > diff.txt && pass "24 ships by GNU parallel with 2 jobs: the same bytes as the serial fleet" ||
+diff -r serial spread > diff.txt && pass "$N ships by GNU parallel with 2 jobs: the same bytes as the serial fleet" ||
   fail "parallel's fleet differs: $(head -5 diff.txt)"
 
-"$NURNIE" run plates corvette --seeds 1-24 --out-dir serial/ 2>err && grep -q "0 ships made, 24 already there" err &&
+"$NURNIE" run plates corvette --seeds 1-$N --out-dir serial/ 2>err && grep -q "0 ships made, $N already there" err &&
   pass "a second run skips every ship" || fail "a second run: $(cat err)"
 
 # Interrupted after a few ships: the folder holds whole ships only, and the
 # same command makes the rest, the same bytes as the serial fleet.
-interruptible "$NURNIE" run plates corvette --seeds 1-24 --out-dir resumed/ -q 2>err &
+interruptible "$NURNIE" run plates corvette --seeds 1-$N --out-dir resumed/ -q 2>err &
 pid=$!
 for _ in $(seq 1 3000); do
   [ "$(ls resumed 2>/dev/null | wc -l)" -ge 3 ] && break
@@ -30,9 +32,9 @@ done
 kill -INT $pid 2>/dev/null
 wait $pid
 made=$(ls resumed | wc -l)
-[ "$made" -lt 24 ] || echo "note: the fleet ended before the signal"
+[ "$made" -lt $N ] || echo "note: the fleet ended before the signal"
 ls -A resumed | grep -v '^corvette-[0-9]*\.glb$' > stray.txt && fail "an interrupted fleet left $(cat stray.txt)"
-"$NURNIE" run plates corvette --seeds 1-24 --out-dir resumed/ 2>err || fail "resuming: $(head -2 err)"
+"$NURNIE" run plates corvette --seeds 1-$N --out-dir resumed/ 2>err || fail "resuming: $(head -2 err)"
 grep -q "already there" err && diff -r serial resumed > diff.txt &&
   pass "an interrupted fleet ($made ships) resumes to the serial fleet's bytes" || fail "resumed fleet: $(cat err; head -3 diff.txt)"
 

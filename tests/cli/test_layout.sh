@@ -40,13 +40,16 @@ check() {
 # Clusters of exactly n cells only where stamps stay whole and apart
 # (pattern_touch = "apart"); by default they may touch, overlap and be
 # clipped (test_pattern checks that).
+# Under the sanitizers, where Lua runs several times slower, 4 seeds: they
+# check memory, and the plain build checks the invariants over all 12.
+SEEDS="1 2 3 4 5 6 7 8 9 10 11 12"; [ "${NN_SANITIZED:-OFF}" = ON ] && SEEDS="1 2 3 4"
 for frame in plate trench cube; do
   before=$(failures)
-  for seed in 1 2 3 4 5 6 7 8 9 10 11 12; do
+  for seed in $SEEDS; do
     check "$frame" "$seed" --min-panel 0.5
     check "$frame" "$seed" --min-panel 0.5 --nomino 4 -- --set pattern_touch=apart
   done
-  pass_since "$before" "$frame: 12 seeds pass the invariants ($(cat "$WORK/check"))"
+  pass_since "$before" "$frame: seeds $SEEDS pass the invariants ($(cat "$WORK/check"))"
 done
 
 for nomino in 1 3 5; do
@@ -104,7 +107,11 @@ pipes_match() {
     { fail "$label: $(cat "$WORK/pp.out")"; return 1; }
 }
 before=$(failures)
-for run in "imperial trench 1" "imperial trench 4" "borg cube 2" "steampunk destroyer 3" "imperial destroyer 5"; do
+RUNS='"imperial trench 1" "imperial trench 4" "borg cube 2" "steampunk destroyer 3" "imperial destroyer 5"'
+# The destroyers' geometry is the most of this test's time under the sanitizers.
+[ "${NN_SANITIZED:-OFF}" = ON ] && RUNS='"imperial trench 1" "borg cube 2" "steampunk destroyer 3"'
+eval "set -- $RUNS"
+for run in "$@"; do
   set -- $run
   pipes_match "$1 on $2 seed $3" "$1" "$FRAMES/$2.json" --seed "$3" || continue
   grep -q ' 0 pipes' "$WORK/pp.out" && fail "$1 on $2 seed $3: no pipes at all ($(cat "$WORK/pp.out"))"

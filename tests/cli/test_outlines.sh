@@ -26,8 +26,10 @@ fi
 
 # Three seeds; one under the sanitizers, where each run is several times slower
 # (the plain build covers the seeds, the sanitized one the memory).
-SEEDS="1 2 3"; [ "${NN_SANITIZED:-OFF}" = ON ] && SEEDS=1
-for style in imperial borg steampunk plates; do
+# Under the sanitizers, two styles: test_styles runs every style's code there.
+SEEDS="1 2 3"; STYLES="imperial borg steampunk plates"
+[ "${NN_SANITIZED:-OFF}" = ON ] && SEEDS=1 && STYLES="steampunk plates"
+for style in $STYLES; do
   before=$(failures)
   for frame in "$GOOD"/v2-*.json; do
     name=$(basename "$frame" .json)
