@@ -8,6 +8,7 @@ pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(TINYOBJ REQUIRED IMPORTED_TARGET tinyobjloader)
 pkg_check_modules(CLIPPER REQUIRED IMPORTED_TARGET polyclipping)
 pkg_check_modules(CHECK IMPORTED_TARGET check)
+pkg_check_modules(MHD REQUIRED IMPORTED_TARGET libmicrohttpd) # nurnie serve
 find_package(embree 3 REQUIRED) # Debian's libembree-dev ships a CMake package, no .pc
 find_package(Threads REQUIRED)
 
@@ -64,14 +65,14 @@ target_compile_definitions(nn_lua PRIVATE NN_VERSION="${PROJECT_VERSION}")
 # engine/cli: the nurnie program.
 file(GLOB NN_CLI_SOURCES CONFIGURE_DEPENDS engine/cli/*.c)
 add_executable(nurnie ${NN_CLI_SOURCES})
-target_link_libraries(nurnie PRIVATE nn_lua)
+target_link_libraries(nurnie PRIVATE nn_lua PkgConfig::MHD)
 target_compile_definitions(nurnie PRIVATE
   NN_VERSION="${PROJECT_VERSION}"
   NN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   NN_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/nurnie")
 
 install(TARGETS nurnie RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY scripts rules kitbash DESTINATION ${CMAKE_INSTALL_DATADIR}/nurnie)
+install(DIRECTORY scripts rules kitbash web DESTINATION ${CMAKE_INSTALL_DATADIR}/nurnie)
 
 enable_testing()
 add_subdirectory(tests)

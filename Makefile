@@ -6,7 +6,7 @@ SAN_BUILD ?= build-san
 PREFIX    ?= /usr/local
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 DEPS      := cmake make gcc g++ pkg-config liblua5.4-dev libcjson-dev libtinyobjloader-dev libpolyclipping-dev check \
-             libembree-dev libstb-dev time python3 parallel
+             libembree-dev libstb-dev time python3 parallel libmicrohttpd-dev libjs-three
 # The tests' one npm package (Debian has none of it): the Khronos glTF
 # validator, at the version tests/tools/package-lock.json pins, installed into
 # tests/tools/node_modules. Node.js and npm are Debian's nodejs and npm unless a
@@ -25,8 +25,12 @@ VALGRIND_DEPS := valgrind
 # for the test of the Blender add-on (tests/cli/test_blender.sh),
 # which is skipped without it; CI installs it.
 BLENDER_DEPS := blender python3-numpy
+# Headless Chromium and the Python that drives it, for the studio's browser
+# tests (tests/cli/test_studio.sh) and its bench, which are skipped without
+# them; CI installs them.
+BROWSER_DEPS := chromium chromium-driver python3-selenium
 
-.PHONY: all deps deps-blender build san demo test test-fast bench kitbash install clean fuzz check-valgrind
+.PHONY: all deps deps-blender deps-browser build san demo test test-fast bench kitbash install clean fuzz check-valgrind
 
 all: build
 
@@ -50,6 +54,9 @@ $(NPM_STAMP): $(NPM_DIR)/package.json $(NPM_DIR)/package-lock.json
 
 deps-blender:
 	$(MAKE) deps DEPS="$(DEPS) $(BLENDER_DEPS)"
+
+deps-browser:
+	$(MAKE) deps DEPS="$(DEPS) $(BROWSER_DEPS)"
 
 $(BUILD)/Makefile: CMakeLists.txt
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_INSTALL_PREFIX=$(PREFIX)

@@ -34,6 +34,7 @@
 #include "nn_render_cmd.h"
 #include "nn_runner.h"
 #include "nn_seeds.h"
+#include "nn_serve.h"
 #include "nn_sheet.h"
 #include "nn_stats.h"
 #include "nn_node_tiles.h"
@@ -65,6 +66,10 @@ static const char USAGE[] =
     "       nurnie packs [--pack DIR]              list the rule packs on the search path\n"
     "       nurnie check PACK_OR_STYLE [--pack DIR]\n"
     "                                              report every problem of a pack or a style\n"
+    "       nurnie serve STYLE FRAME [--port N] [--listen ADDR] [--open]\n"
+    "                                              the studio: a web page that shows the ship\n"
+    "                                              and runs it again as its parameters change\n"
+    "                                              (nurnie serve --help; docs/studio.md)\n"
     "       nurnie --help | --version\n"
     "\n"
     "STYLE is a style file (path/to/style.lua), the name of a built-in style (imperial,\n"
@@ -890,5 +895,6 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "check")) return nn_cmd_check(argc, argv);
     if (!strcmp(cmd, "frame")) return nn_cmd_frame(argc, argv);
     if (!strcmp(cmd, "frames")) return nn_cmd_frames(argc, argv);
+    if (!strcmp(cmd, "serve")) return nn_cmd_serve(argc, argv);
     return usage_error("unknown command '%s'", cmd);
 }

@@ -33,11 +33,23 @@ double nn_progress_now(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
+/* NURNIE_PROGRESS_FD as a descriptor (3 or more: never one of the standard
+ * three), else 0. */
+static int lines_fd_from_env(void)
+{
+    const char *s = getenv("NURNIE_PROGRESS_FD");
+    if (!s || !*s) return 0;
+    char *end;
+    long fd = strtol(s, &end, 10);
+    return *end == 0 && fd >= 3 && fd < 65536 ? (int)fd : 0;
+}
+
 void nn_progress_start(nn_progress *p, const char *label, int quiet)
 {
     memset(p, 0, sizeof *p);
     p->label = label;
-    p->enabled = !quiet && isatty(STDERR_FILENO);
+    p->lines_fd = quiet ? 0 : lines_fd_from_env();
+    p->enabled = p->lines_fd || (!quiet && isatty(STDERR_FILENO));
     p->start = nn_progress_now();
     show_after = delay_from_env();
 }
@@ -62,6 +74,14 @@ void nn_progress_update(nn_progress *p, double done, const char *detail)
 {
     if (!p->enabled) return;
     double t = nn_progress_now(), elapsed = t - p->start;
+    if (p->lines_fd) {
+        if (t - p->last_draw < REDRAW_EVERY) return;
+        p->last_draw = t;
+        char line[96];
+        int n = snprintf(line, sizeof line, "%s %.3f\n", p->label, done < 0 ? 0 : done > 1 ? 1 : done);
+        if (write(p->lines_fd, line, (size_t)n) < 0) p->lines_fd = 0, p->enabled = 0; /* the reader left */
+        return;
+    }
     if (elapsed < show_after || t - p->last_draw < REDRAW_EVERY) return;
     p->last_draw = t;
     draw(p, done < 0 ? 0 : done > 1 ? 1 : done, detail, elapsed);

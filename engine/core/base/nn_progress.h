@@ -3,13 +3,19 @@
  * Owns: when to show it (stderr a terminal, the caller not asked to be quiet,
  * and the work already past half a second, so quick runs stay silent), how
  * often to redraw (ten times a second at most), and the elapsed time and the
- * estimate of what is left. Progress goes to stderr only, never to outputs. */
+ * estimate of what is left. Progress goes to stderr only, never to outputs.
+ *
+ * With NURNIE_PROGRESS_FD=N (N >= 3) in the environment, progress goes to
+ * file descriptor N instead, as lines "LABEL FRACTION\n" (ten a second at
+ * most, from the start, terminal or not): how `nurnie serve` follows the run
+ * it started, whose stderr is a pipe. */
 #ifndef NN_PROGRESS_H
 #define NN_PROGRESS_H
 
 typedef struct nn_progress {
     const char *label;
     int enabled, shown;
+    int lines_fd; /* NURNIE_PROGRESS_FD, or 0: the bar on stderr */
     double start, last_draw;
 } nn_progress;
 
