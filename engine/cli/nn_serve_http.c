@@ -145,10 +145,11 @@ static int load_assets(nn_http *h, const nn_http_config *cfg, nn_error *err)
     return 0;
 }
 
-/* Compared in time that does not depend on where they differ. */
-static int token_ok(const nn_http *h, const char *given)
+/* Compared in time that does not depend on where they differ; by length
+ * too, so that a token followed by %00 is not taken for it. */
+static int token_ok(const nn_http *h, const char *given, size_t n)
 {
-    if (!given || strlen(given) != NN_HTTP_TOKEN_LEN) return 0;
+    if (!given || n != NN_HTTP_TOKEN_LEN) return 0;
     unsigned char diff = 0;
     for (int i = 0; i < NN_HTTP_TOKEN_LEN; i++) diff |= (unsigned char)(given[i] ^ h->token[i]);
     return diff == 0;
@@ -252,9 +253,11 @@ static enum MHD_Result on_request(void *cls, struct MHD_Connection *c, const cha
     if (!rq) {
         /* The first call, with the headers only: refuse at once what will be
          * refused, so that a refused body is never read. */
-        const char *t = MHD_lookup_connection_value(c, MHD_GET_ARGUMENT_KIND, "t");
-        if (!t) t = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "X-Nurnie-Token");
-        if (!token_ok(h, t)) return send_error(c, 403, "no token, or not this studio's");
+        const char *t = NULL;
+        size_t tn = 0;
+        if (MHD_lookup_connection_value_n(c, MHD_GET_ARGUMENT_KIND, "t", 1, &t, &tn) != MHD_YES)
+            MHD_lookup_connection_value_n(c, MHD_HEADER_KIND, "X-Nurnie-Token", 14, &t, &tn);
+        if (!token_ok(h, t, tn)) return send_error(c, 403, "no token, or not this studio's");
         const struct route *rt = find_route(url);
         if (!rt) return send_error(c, 404, "no such page");
         if (strcmp(method, rt->method)) return send_error(c, 405, "method not allowed");
