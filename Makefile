@@ -30,7 +30,7 @@ BLENDER_DEPS := blender python3-numpy
 # them; CI installs them.
 BROWSER_DEPS := chromium chromium-driver python3-selenium
 
-.PHONY: all deps deps-blender deps-browser build san demo test test-fast bench kitbash install clean fuzz check-valgrind
+.PHONY: all deps deps-blender deps-browser studio-shot build san demo test test-fast bench kitbash install clean fuzz check-valgrind
 
 all: build
 
@@ -100,6 +100,12 @@ bench: build
 	sh bench/hostile.sh ./$(BUILD)/nurnie .
 	sh bench/fleet.sh ./$(BUILD)/nurnie
 	sh bench/preview.sh ./$(BUILD)/nurnie
+	sh bench/studio.sh ./$(BUILD)/nurnie .
+
+# The gallery's picture of the studio (docs/gallery/studio.png), taken in
+# headless Chromium by the browser test's own driver.
+studio-shot: build
+	/usr/bin/python3 tests/tools/studio_browser.py shot ./$(BUILD)/nurnie . docs/gallery/studio.png
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

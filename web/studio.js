@@ -26,6 +26,7 @@
     renders: 0,
     inputError: "",
     lastState: null,
+    timing: null, // the shown ship's: seconds to fetch and parse, to place, to draw
   });
 
   function url(path, extra) {
@@ -71,6 +72,8 @@
     render();
   }
   window.addEventListener("resize", resize);
+  // the error box above the view takes its room and gives it back
+  if (window.ResizeObserver) new ResizeObserver(resize).observe(view);
 
   function fit() {
     if (!bounds || bounds.isEmpty()) return;
@@ -79,7 +82,7 @@
     var d = r / Math.sin((camera.fov * Math.PI) / 360);
     camera.near = d / 100;
     camera.far = d * 10;
-    camera.position.copy(c).add(new THREE.Vector3(0.75, 0.55, 1).normalize().multiplyScalar(d * 0.9));
+    camera.position.copy(c).add(new THREE.Vector3(0.75, 0.55, 1).normalize().multiplyScalar(d * 0.7));
     camera.updateProjectionMatrix();
     controls.target.copy(c);
     controls.update();
@@ -179,16 +182,19 @@
   var loader = new THREE.GLTFLoader();
 
   function loadShip(gen) {
+    var t0 = performance.now(), t1, t2;
     studio.loading = gen;
     setStatus("loading the ship…");
     loader.load(
       url("/out/view.glb", "&g=" + gen),
       function (gltf) {
+        t1 = performance.now();
         var box = new THREE.Box3();
         plainBounds(gltf.scene, box);
         expandInstances(gltf, box).then(
           function () {
             if (gen !== studio.loading) return dispose(gltf.scene); // a newer one is on its way
+            t2 = performance.now();
             if (ship) {
               scene.remove(ship);
               dispose(ship);
@@ -201,6 +207,11 @@
               fit();
             }
             render();
+            renderer.getContext().finish(); // the frame drawn, not only queued
+            var now = performance.now();
+            studio.timing = { load: (t1 - t0) / 1000, place: (t2 - t1) / 1000, draw: (now - t2) / 1000,
+                              sinceChange: studio.changedAt ? (now - studio.changedAt) / 1000 : null,
+                              seen: (t0 - (studio.changedAt || t0)) / 1000 };
             studio.shown = gen;
             studio.loading = 0;
             setStatus("ship " + gen + " shown");
@@ -375,6 +386,7 @@
   }
 
   function schedule() {
+    studio.changedAt = performance.now();
     clearTimeout(runTimer);
     runTimer = setTimeout(run, RUN_DELAY_MS);
   }

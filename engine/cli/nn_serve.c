@@ -21,6 +21,7 @@
 #include "nn_packdir.h"
 #include "nn_paths.h"
 #include "nn_plan.h"
+#include "nn_progress.h"
 #include "nn_serve_gen.h"
 #include "nn_serve_http.h"
 #include "nn_serve_params.h"
@@ -114,7 +115,9 @@ struct nn_studio {
     ask running;
     nn_gen gen;
     double progress;
+    double started;    /* when the running run started (monotonic seconds) */
     ask shown;         /* the ship on the page; id 0: none yet */
+    double shown_seconds; /* how long its run took, for the page's timings */
     char shown_dir[PATH_MAX];
     int exported[GEN_PLY + 1];
     uint64_t error_id;
@@ -178,6 +181,7 @@ nn_answer nn_studio_state(nn_studio *s)
     cJSON_AddNumberToObject(j, "waiting", (double)s->pending.id);
     cJSON_AddNumberToObject(j, "shown", (double)s->shown.id);
     cJSON_AddNumberToObject(j, "shown_seed", (double)s->shown.seed);
+    cJSON_AddNumberToObject(j, "shown_seconds", s->shown_seconds);
     cJSON_AddNumberToObject(j, "style", s->style_version);
     if (s->error) {
         cJSON *e = cJSON_AddObjectToObject(j, "error");
@@ -391,6 +395,7 @@ static void start_pending(nn_studio *s, const char *cwd)
     }
     s->running = a;
     s->progress = 0;
+    s->started = nn_progress_now();
 }
 
 /* The running run has ended with status. Under the lock. */
@@ -413,6 +418,7 @@ static void finish(nn_studio *s, int status)
         snprintf(s->shown_dir, sizeof s->shown_dir, "%s", dir);
         ask_free(&s->shown);
         s->shown = a;
+        s->shown_seconds = nn_progress_now() - s->started;
         memset(s->exported, 0, sizeof s->exported);
         if (s->error_id < a.id) free(s->error), s->error = NULL;
     } else {
