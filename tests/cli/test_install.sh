@@ -9,7 +9,7 @@ build=$(dirname "$NURNIE")
 cmake --install "$build" --prefix "$WORK/prefix" >/dev/null || { fail "cmake --install"; finish; }
 inst="$WORK/prefix/bin/nurnie"
 [ -x "$inst" ] || fail "no bin/nurnie"
-for d in scripts/nurnie scripts/styles rules kitbash; do
+for d in scripts/nurnie scripts/styles rules kitbash web; do
   [ -d "$WORK/prefix/share/nurnie/$d" ] || fail "no share/nurnie/$d"
 done
 "$inst" --version > "$WORK/version"
@@ -53,4 +53,23 @@ grep -q '"steampunk\.[a-z]*": [1-9]' "$WORK/elsewhere/steampunk/stats.json" && p
   fail "installed steampunk applied no steampunk rule"
 grep -q '"fullpack.fins": [1-9]' "$WORK/elsewhere/fullpack.finned/stats.json" && pass "a user's pack's rule applies, by --pack" ||
   fail "the pack's rule did not apply: $(cat "$WORK/elsewhere/fullpack.finned/stats.json")"
+# The installed studio serves its own page from share/nurnie/web and three.js
+# from Debian's libjs-three, where it lies (never a copy of our own).
+if [ -f /usr/share/javascript/three/build/three.min.js ] && command -v python3 >/dev/null; then
+  ( cd "$WORK/elsewhere" && python3 - "$inst" "$NN_TESTS/tools" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[2])
+from studio_server import Server
+srv = Server(sys.argv[1], "plates", "trench.json")
+try:
+    got = [srv.request("GET", p)[0] for p in ["/", "/studio.js", "/three/three.min.js", "/three/GLTFLoader.js"]]
+    srv.wait(lambda st: st["shown"] >= 1, "the first ship")
+finally:
+    rc = srv.stop()
+    srv.close()
+sys.exit(0 if got == [200] * 4 and rc == 0 else "installed studio: %s, status %s" % (got, rc))
+PY
+  ) > "$WORK/serve.log" 2>&1 && pass "the installed studio serves its page, three.js and a ship" ||
+    fail "installed nurnie serve: $(cat "$WORK/serve.log")"
+fi
 finish

@@ -243,7 +243,8 @@ finally:
     rc = srv.stop()
     err = srv.stderr()
     check(rc == 0, "Ctrl-C stops the server with status 0 (got %s)" % rc)
-    check("Sanitizer" not in err and "runtime error" not in err, "no sanitizer report: %s" % err[-2000:])
+    check("Sanitizer" not in err and "runtime error" not in err,
+          "no sanitizer report" + ("" if "Sanitizer" not in err and "runtime error" not in err else ": " + err[-3000:]))
     check(srv.leftovers() == [], "the server's temporary folder is gone: %s" % srv.leftovers())
     srv.close()
 
@@ -278,6 +279,36 @@ finally:
     rc = srv.stop()
     check(rc == 0, "Ctrl-C stops the second server with status 0 (got %s)" % rc)
     check(srv.leftovers() == [], "its temporary folder is gone too")
+    srv.close()
+
+
+# -- Ctrl-C in the middle of a run: the run ends with the server, nothing is left
+def runs_of(tmp):
+    """The processes whose command line names the server's folder: its runs."""
+    found = []
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit():
+            continue
+        try:
+            with open("/proc/%s/cmdline" % pid, "rb") as f:
+                if tmp.encode() in f.read():
+                    found.append(int(pid))
+        except OSError:
+            pass
+    return found
+
+
+srv = Server(NURNIE, "imperial", os.path.join(SRC, "examples/frames/destroyer.json"))
+try:
+    st = srv.wait(lambda st: st["running"] or st["shown"], "the destroyer's run to start")
+    running = runs_of(srv.tmp)
+    check(st["shown"] == 0 and running, "the destroyer is being made (%d processes)" % len(running))
+finally:
+    rc = srv.stop()
+    check(rc == 0, "Ctrl-C during a run stops the server with status 0 (got %s)" % rc)
+    time.sleep(0.1)
+    check(runs_of(srv.tmp) == [], "and no run outlives it: %s" % runs_of(srv.tmp))
+    check(srv.leftovers() == [], "nothing is left in its TMPDIR: %s" % srv.leftovers())
     srv.close()
 
 sys.exit(1 if failures else 0)
