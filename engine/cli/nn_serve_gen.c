@@ -52,7 +52,10 @@ int nn_gen_start(nn_gen *g, const char *const *argv, const char *dir, nn_error *
     int ep[2], pp[2];
     memset(g, 0, sizeof *g);
     g->err_fd = g->prog_fd = -1;
-    if (setenv("NURNIE_PROGRESS_FD", "3", 1) != 0) return nn_error_set(err, "out of memory");
+    /* set once (the server's other thread never reads the environment) */
+    const char *was = getenv("NURNIE_PROGRESS_FD");
+    if ((!was || strcmp(was, "3")) && setenv("NURNIE_PROGRESS_FD", "3", 1) != 0)
+        return nn_error_set(err, "out of memory");
     int null_fd = open("/dev/null", O_RDWR | O_CLOEXEC);
     if (null_fd < 0) return nn_error_set(err, "/dev/null: %s", strerror(errno));
     if (cloexec_pipe(ep) != 0) {

@@ -298,11 +298,12 @@ def runs_of(tmp):
     return found
 
 
-srv = Server(NURNIE, "imperial", os.path.join(SRC, "examples/frames/destroyer.json"))
+srv = Server(NURNIE, "imperial", os.path.join(SRC, "examples/frames/destroyer.json"), "--threads", "1")
 try:
-    st = srv.wait(lambda st: st["running"] or st["shown"], "the destroyer's run to start")
+    st = srv.wait(lambda st: (st["running"] and st["progress"] > 0) or st["shown"], "the destroyer's progress")
     running = runs_of(srv.tmp)
-    check(st["shown"] == 0 and running, "the destroyer is being made (%d processes)" % len(running))
+    check(st["shown"] == 0 and running and 0 < st["progress"] < 1,
+          "the destroyer is being made (%d processes), its progress followed (%.2f)" % (len(running), st["progress"]))
 finally:
     rc = srv.stop()
     check(rc == 0, "Ctrl-C during a run stops the server with status 0 (got %s)" % rc)
