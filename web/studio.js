@@ -17,7 +17,8 @@
 
   // What the tests (and a curious user's console) read of the page.
   var studio = (window.studio = {
-    shown: 0, // the generation on screen
+    shown: 0, // the generation drawn
+    onScreen: 0, // the generation whose frame the browser has shown
     loading: 0,
     request: 0,
     errorShown: false,
@@ -39,7 +40,16 @@
   // ---- the orbit view ----
 
   var view = $("view");
-  var renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  // Without a GPU (Chromium's SwiftShader, as in the tests) multisampling
+  // multiplies the cost of every frame of a large ship: drawn without it.
+  function softwareGL() {
+    var gl = document.createElement("canvas").getContext("webgl");
+    var info = gl && gl.getExtension("WEBGL_debug_renderer_info");
+    var name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : "";
+    return /swiftshader|llvmpipe|software/i.test(name);
+  }
+  studio.softwareGL = softwareGL();
+  var renderer = new THREE.WebGLRenderer({ antialias: !studio.softwareGL, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   renderer.gammaOutput = true; // r111: the glb's colours are linear
   renderer.gammaFactor = 2.2;
@@ -58,10 +68,19 @@
   var framed = false;
   var bounds = null;
 
-  function render() {
+  // Frames are drawn on demand, at most one per animation frame however
+  // many changes ask for one (a large ship in software GL takes seconds).
+  var frameAsked = 0;
+  function draw() {
+    if (frameAsked) cancelAnimationFrame(frameAsked);
+    frameAsked = 0;
     renderer.render(scene, camera);
     studio.renders++;
   }
+  function render() {
+    if (!frameAsked) frameAsked = requestAnimationFrame(draw);
+  }
+  studio.render = draw;
 
   function resize() {
     var w = view.clientWidth || 1,
@@ -195,10 +214,11 @@
           function () {
             if (gen !== studio.loading) return dispose(gltf.scene); // a newer one is on its way
             t2 = performance.now();
-            if (ship) {
-              scene.remove(ship);
-              dispose(ship);
-            }
+            // The old ship goes after the new one is drawn: its materials'
+            // shader programs are the new ones' too, and disposing first
+            // would have them compiled again (seconds, in software GL).
+            var old = ship;
+            if (old) scene.remove(old);
             ship = gltf.scene;
             scene.add(ship);
             bounds = box;
@@ -206,8 +226,12 @@
               framed = true;
               fit();
             }
-            render();
-            renderer.getContext().finish(); // the frame drawn, not only queued
+            draw();
+            // one pixel read back: the frame drawn, not only queued (finish()
+            // does not wait in Chromium)
+            var gl = renderer.getContext();
+            gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+            if (old) dispose(old);
             var now = performance.now();
             studio.timing = { load: (t1 - t0) / 1000, place: (t2 - t1) / 1000, draw: (now - t2) / 1000,
                               sinceChange: studio.changedAt ? (now - studio.changedAt) / 1000 : null,
@@ -215,8 +239,16 @@
             studio.shown = gen;
             studio.loading = 0;
             setStatus("ship " + gen + " shown");
-            $("layout-img").src = url("/out/layout.svg", "&g=" + gen);
-            loadStats(gen);
+            // The layout and the statistics after the frame that shows the
+            // ship: a large layout's drawing would hold that frame back.
+            requestAnimationFrame(function () {
+              studio.onScreen = gen;
+              studio.timing.onScreen = studio.changedAt ? (performance.now() - studio.changedAt) / 1000 : null;
+              setTimeout(function () {
+                $("layout-img").src = url("/out/layout.svg", "&g=" + gen);
+                loadStats(gen);
+              }, 0);
+            });
           },
           failLoad
         );

@@ -305,13 +305,11 @@ def run_bench(nurnie, src):
                 t0 = time.time()
                 move_slider(d, param, share)
                 gen = shown_after(d, gen)
-                # the frame after the swap is on screen once the browser
-                # has composited it: wait for the next animation frame
-                d.execute_async_script("var done = arguments[arguments.length - 1];"
-                                       "requestAnimationFrame(function () { requestAnimationFrame(done); });")
+                # on screen: the page's next animation frame has come
+                wait(d, "return window.studio.onScreen >= %d" % gen, "the frame", 600)
                 times.append(time.time() - t0)
                 tm = d.execute_script("return window.studio.timing")
-                parts.append((tm["sinceChange"], tm["seen"], srv.state()["shown_seconds"], tm["load"], tm["place"],
+                parts.append((tm["onScreen"], tm["seen"], srv.state()["shown_seconds"], tm["load"], tm["place"],
                               tm["draw"]))
             tris = stat(d, "triangles")
             mid = sorted(range(3), key=lambda i: times[i])[1]
