@@ -27,6 +27,17 @@ expect_exit 2 "serve with an unknown option" -- "$NURNIE" serve imperial "$FRAME
 expect_exit 1 "serve on an address that is not one" -- "$NURNIE" serve imperial "$FRAMES/plate.json" --port 0 --listen nowhere
 grep -q "not an IPv4 or IPv6 address" "$WORK/err" && pass "a bad --listen is named" || fail "--listen: $(cat "$WORK/err")"
 
+# How the server follows a run: NURNIE_PROGRESS_FD=N sends its progress to
+# descriptor N as "LABEL FRACTION" lines, terminal or not, and none to stderr.
+NURNIE_PROGRESS_FD=3 "$NURNIE" run imperial "$FRAMES/destroyer.json" -o "$WORK/d.glb" --instances \
+  3> "$WORK/progress" 2> "$WORK/err" || fail "a run with NURNIE_PROGRESS_FD: $(cat "$WORK/err")"
+awk '$1 == "nurnie" && $2 >= 0 && $2 <= 1 { n++ } END { exit !(n >= 1 && n == NR) }' "$WORK/progress" &&
+  ! grep -q '%' "$WORK/err" && pass "NURNIE_PROGRESS_FD gets $(wc -l < "$WORK/progress") progress lines, stderr none" ||
+  fail "NURNIE_PROGRESS_FD: $(head -3 "$WORK/progress"); stderr: $(cat "$WORK/err")"
+NURNIE_PROGRESS_FD=3 "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/p.obj" -q 3> "$WORK/progress" ||
+  fail "a quiet run with NURNIE_PROGRESS_FD"
+[ ! -s "$WORK/progress" ] && pass "-q sends no progress lines either" || fail "-q: $(head -3 "$WORK/progress")"
+
 python3 "$NN_TESTS/tools/serve_hostile.py" "$NURNIE" "$NN_SRC" "$WORK" > "$WORK/hostile" 2>&1
 rc=$?
 cat "$WORK/hostile"
