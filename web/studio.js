@@ -404,6 +404,9 @@
       .then(function (r) { return r.json(); })
       .then(function (st) {
         studio.style = st;
+        // a style that does not load keeps the panel it had; the run's error
+        // says why, with its file and line
+        if (st.error && !(st.params || []).length) setStatus("the style does not load");
         $("style-name").textContent = (st.name || "") + (st.description ? " — " + st.description : "");
         var form = $("params");
         form.textContent = "";

@@ -48,6 +48,7 @@ static const char SERVE_USAGE[] =
     "  --listen ADDR  the address to listen on (default 127.0.0.1: this machine only)\n"
     "  --open         open the page in the desktop's browser (xdg-open)\n"
     "  --seed N       the first ship's seed (default 1)\n"
+    "  -q, --quiet    print the address only\n"
     "Every run also takes --pack, --kitbash, --threads, --tile, --precision, the limits\n"
     "(--max-steps, --max-memory, --max-faces, --max-cells, --max-seconds, --max-panels,\n"
     "--max-triangles) and a hull's --angle, --symmetry and --scale, as nurnie run does.\n";
