@@ -57,8 +57,8 @@
   var scene = new THREE.Scene();
   scene.background = new THREE.Color(0x2b2f38);
   var camera = new THREE.PerspectiveCamera(35, 1, 0.1, 10000);
-  scene.add(new THREE.HemisphereLight(0xffffff, 0x50505a, 0.5));
-  var sun = new THREE.DirectionalLight(0xffffff, 0.65);
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x30303a, 0.35));
+  var sun = new THREE.DirectionalLight(0xffffff, 0.6);
   sun.position.set(0.5, 1, 0.8);
   camera.add(sun); // lit from over the viewer's shoulder, wherever it turns
   scene.add(camera);
