@@ -407,7 +407,15 @@ static void finish(nn_studio *s, int status)
     char dir[PATH_MAX];
     snprintf(dir, sizeof dir, "%s/g%llu", s->tmp, (unsigned long long)a.id);
     if (status != 0) {
-        set_error(s, a.id, a.kind, s->gen.err, s->gen.nerr);
+        /* a run killed from outside (the OOM killer) or never started says
+         * nothing itself */
+        char why[96];
+        if (s->gen.nerr) set_error(s, a.id, a.kind, s->gen.err, s->gen.nerr);
+        else {
+            snprintf(why, sizeof why, status == 127 ? "the run could not start (status %d)" : "the run ended with status %d",
+                     status);
+            set_error(s, a.id, a.kind, why, strlen(why));
+        }
         if (a.kind == GEN_VIEW) rm_tree(dir);
         ask_free(&a);
         return;
