@@ -3,7 +3,7 @@
 # file system (../ and encoded traversal: 404), values checked with the style's
 # ranges (huge, NaN, unknown: 400 with the message), 1,000 rapid requests, a body
 # of 100 MB (413, unread), slow clients, a newer run cancelling the one running,
-# the studio's OBJ, ply and glb the same bytes as nurnie run's, a saved style
+# the studio's OBJ, ply and glb the same bytes as nurnie run's, a saved style or frame
 # running again, a broken one's error with its file and line while the last ship
 # stays, and Ctrl-C stopping it with status 0, nothing left in its TMPDIR (under
 # the sanitizers: no leak, no error). The browser's half is test_studio.sh.

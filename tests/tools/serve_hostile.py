@@ -251,7 +251,9 @@ finally:
 # -- a saved style runs again; a broken one shows its error while the ship stays
 with open(style) as f:
     text = f.read()
-srv = Server(NURNIE, style, PLATE)
+frame = os.path.join(WORK, "plate.json")
+shutil.copy(PLATE, frame)
+srv = Server(NURNIE, style, frame)
 try:
     st = srv.wait(lambda st: st["shown"] >= 1, "the first ship")
     status, sty = srv.json("GET", "/api/style")
@@ -275,6 +277,15 @@ try:
     check(st["shown"] == 2, "the last good ship stays shown (%d)" % st["shown"])
     status, _ = srv.request("GET", "/out/view.glb")
     check(status == 200, "and its glb is still served (%s)" % status)
+    with open(style, "w") as f:
+        f.write(text)
+    st = srv.wait(lambda st: st["shown"] > 2, "the mended style's ship")
+    with open(PLATE) as f:
+        plate = f.read()
+    with open(frame, "w") as f:
+        f.write(plate + "\n")
+    after = srv.wait(lambda now: now["shown"] > st["shown"], "the run after the frame's save")
+    check(after["shown"] > st["shown"], "a saved frame runs again (ship %d, then %d)" % (st["shown"], after["shown"]))
 finally:
     rc = srv.stop()
     check(rc == 0, "Ctrl-C stops the second server with status 0 (got %s)" % rc)
