@@ -315,6 +315,15 @@ try:
     running = runs_of(srv.tmp)
     check(st["shown"] == 0 and running and 0 < st["progress"] < 1,
           "the destroyer is being made (%d processes), its progress followed (%.2f)" % (len(running), st["progress"]))
+    first = st["running"]
+    status, r = srv.run(seed=2)
+    st = srv.wait(lambda st: st["running"] == r["gen"] or st["shown"], "the newer run to start")
+    now, end = runs_of(srv.tmp), time.time() + 30
+    while len(now) != 1 and time.time() < end:  # the new run between its fork and its exec
+        time.sleep(0.02)
+        now = runs_of(srv.tmp)
+    check(st["running"] == r["gen"] and st["shown"] == 0 and len(now) == 1 and now != running,
+          "a newer request cancels the running one (run %d ended unshown, run %d the only one)" % (first, r["gen"]))
 finally:
     rc = srv.stop()
     check(rc == 0, "Ctrl-C during a run stops the server with status 0 (got %s)" % rc)
