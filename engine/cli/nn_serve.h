@@ -1,13 +1,12 @@
 /* nn_serve: `nurnie serve STYLE FRAME` — the studio, a local web page that
  * shows the ship in an orbit view and runs it again as its parameters change.
  *
- * Owns: the command and its options, the studio's state (the style's
- * parameters, the request waiting to run, the generation running, the last
- * good ship and what the page is told of them), and the main loop that starts
- * and cancels generations (nn_serve_gen), watches the style, its packs and
- * the frame as --watch does, and stops on Ctrl-C. The HTTP side is
- * nn_serve_http, which answers from this state through the calls below, on
- * its own thread; every call takes the state's lock. */
+ * Owns (nn_serve.c): the command and its options, and the main loop that
+ * moves the studio's state on (nn_serve_studio: starts and cancels
+ * generations), watches the style, its packs and the frame as --watch does,
+ * and stops on Ctrl-C. The HTTP side is nn_serve_http, which answers from
+ * that state through the calls below (nn_serve_studio.c), on its own thread;
+ * every call takes the state's lock. */
 #ifndef NN_SERVE_H
 #define NN_SERVE_H
 
