@@ -77,6 +77,9 @@ enable_testing()
 add_subdirectory(tests)
 
 # bench/: `make bench` (prints figures, asserts nothing).
+# nn_objread_bench: the engine's OBJ reader beside tinyobjloader's on one file.
+add_executable(nn_objread_bench bench/nn_objread_bench.cpp)
+target_link_libraries(nn_objread_bench PRIVATE nn_io PkgConfig::TINYOBJ)
 add_executable(nn_bench bench/nn_bench.c)
 target_link_libraries(nn_bench PRIVATE nn_lua)
 target_compile_definitions(nn_bench PRIVATE NN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -62,6 +62,15 @@ void nn_obj_abort(nn_obj_writer *w);
  * only nurnie's. An OBJ without faces is an error. 0, or -1 with err set. */
 int nn_obj_read(const char *path, nn_tris *t, nn_error *err);
 
+/* The same on `threads` threads (nn_obj_read uses every core): the file is
+ * mapped and its ranges of lines parsed in parallel; the triangles are the
+ * same whatever the count. A NUL byte, which a text file never has, is an
+ * error. */
+int nn_obj_read_threads(const char *path, int threads, nn_tris *t, nn_error *err);
+/* ... with ranges of about `range_bytes` (the default is 8 MiB): tests cut a
+ * small file into many. */
+int nn_obj_read_split(const char *path, int threads, size_t range_bytes, nn_tris *t, nn_error *err);
+
 /* Chunk m's triangles as nn_obj_read will read them back from an OBJ written
  * at `precision`, appended to a (the row's keep). 0, or -1 out of memory. */
 int nn_obj_keep(nn_tris_acc *a, const nn_mesh *m, int precision);
