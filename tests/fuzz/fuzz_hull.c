@@ -4,7 +4,11 @@
  * user's file would be named: "glTF" is a .glb, "ply" a .ply, anything else
  * an .obj. A mesh it accepts must give a frame the frame parser accepts too
  * (what mesh-to-frame writes is a valid frame, always); one it refuses must
- * say why in one clean line naming the file. */
+ * say why in one clean line naming the file.
+ *
+ * An .obj is also read as `nurnie render` reads it (nn_obj_read): on one
+ * thread in one range and on two in ranges of 64 bytes, the same triangles or
+ * the same one-line message naming the file. */
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -15,6 +19,7 @@
 #include "fuzz_check.h"
 #include "nn_frame.h"
 #include "nn_hull.h"
+#include "nn_obj.h"
 
 static char paths[3][256];
 
@@ -33,6 +38,28 @@ static const char *path_for(const uint8_t *data, size_t size)
     if (size >= 4 && memcmp(data, "glTF", 4) == 0) return paths[1];
     if (size >= 3 && memcmp(data, "ply", 3) == 0) return paths[2];
     return paths[0];
+}
+
+static void read_back(const char *path)
+{
+    nn_tris a, b;
+    nn_error ea = {{0}}, eb = {{0}};
+    int ra = nn_obj_read_split(path, 1, (size_t)1 << 30, &a, &ea);
+    int rb = nn_obj_read_split(path, 2, 64, &b, &eb);
+    FUZZ_REQUIRE(ra == rb, "read-back: one range %d (%s), ranges of 64 bytes %d (%s)", ra, ea.msg, rb, eb.msg);
+    if (ra) {
+        fuzz_check_message(ea.msg, path, 1);
+        FUZZ_REQUIRE(strcmp(ea.msg, eb.msg) == 0, "read-back: '%s' in one range, '%s' in many", ea.msg, eb.msg);
+        return;
+    }
+    FUZZ_REQUIRE(a.nverts == b.nverts && a.ntris == b.ntris && a.nmaterials == b.nmaterials &&
+                     !memcmp(a.pos, b.pos, 12 * a.nverts) && !memcmp(a.tri, b.tri, 12 * a.ntris) &&
+                     !memcmp(a.mat, b.mat, 2 * a.ntris),
+                 "read-back: other triangles in ranges of 64 bytes");
+    for (size_t i = 0; i < 3 * a.ntris; i++) FUZZ_REQUIRE(a.tri[i] < a.nverts, "read-back: a corner past the vertices");
+    for (size_t i = 0; i < a.ntris; i++) FUZZ_REQUIRE(a.mat[i] < a.nmaterials, "read-back: a material past the list");
+    nn_tris_free(&a);
+    nn_tris_free(&b);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -55,6 +82,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         nn_frame_free(f);
         free(json);
     }
+    if (path == paths[0]) read_back(path);
     unlink(path);
     return 0;
 }
