@@ -214,16 +214,28 @@ static int fault(check *c, const char *why)
     return -1;
 }
 
-/* 0, -1 malformed, -2 out of memory (the same below). */
-static int parse_v(range *r, const char *s, const char *e, check *c)
+/* Where the line at s ends: its newline, or e. */
+static const char *line_end(const char *s, const char *e)
+{
+    if (s < e && *s == '\n') return s;
+    const char *nl = s < e ? memchr(s, '\n', (size_t)(e - s)) : NULL;
+    return nl ? nl : e;
+}
+
+/* The v and f lines are parsed up to their newline, which they find
+ * themselves (e may be further: the range's end), and *le is set to it. The
+ * other lines are given their end. 0, -1 malformed, -2 out of memory (the same
+ * below). */
+static int parse_v(range *r, const char *s, const char *e, check *c, const char **le)
 {
     float xyz[3];
     for (int k = 0; k < 3; k++) {
         s = skip_blank(s, e);
-        if (s == e || *s == '#') return fault(c, "fewer than 3 coordinates");
+        if (s == e || *s == '#' || *s == '\n') return fault(c, "fewer than 3 coordinates");
         if (!(s = nn_scan_float(s, e, &xyz[k]))) return fault(c, "a coordinate is not a number");
         if (!isfinite(xyz[k])) return fault(c, "a coordinate is not a finite number");
     }
+    *le = line_end(s, e); /* past a w, or anything: only 3 are read */
     if (grow(&r->pos, &r->cap_pos, 3 * (r->nverts + 1), sizeof(float))) return -2;
     memcpy(r->pos + 3 * r->nverts++, xyz, sizeof xyz);
     return 0;
@@ -241,8 +253,8 @@ static int parse_corner(range *r, const char **sp, const char *e, corner *out, c
 {
     long long i;
     const char *s = nn_scan_llong(*sp, e, &i);
-    if (!s || (s < e && *s != '/' && !is_blank(*s))) return fault(c, "a corner is not a vertex index");
-    while (s < e && !is_blank(*s)) s++;
+    if (!s || (s < e && *s != '/' && !is_blank(*s) && *s != '\n')) return fault(c, "a corner is not a vertex index");
+    while (s < e && !is_blank(*s) && *s != '\n') s++;
     *sp = s;
     int64_t n = (int64_t)r->nverts; /* this range's vertices so far */
     if (c) {
@@ -286,19 +298,24 @@ static int add_tri(range *r, const corner *a, const corner *b, const corner *c)
 }
 
 /* Polygons become fans around their first corner. */
-static int parse_f(range *r, const char *s, const char *e, check *c)
+static int parse_f(range *r, const char *s, const char *e, check *c, const char **le)
 {
     corner first = {0}, prev = {0}, cur;
     int n = 0;
     for (;; n++) {
         s = skip_blank(s, e);
-        if (s == e || *s == '#') break;
+        if (s == e || *s == '\n') break;
+        if (*s == '#') {
+            s = line_end(s, e);
+            break;
+        }
         int rc = parse_corner(r, &s, e, &cur, c);
         if (rc) return rc;
         if (n == 0) first = cur;
         else if (n >= 2 && (rc = add_tri(r, &first, &prev, &cur))) return rc;
         prev = cur;
     }
+    *le = s;
     return n >= 3 ? 0 : fault(c, "fewer than 3 corners");
 }
 
@@ -319,16 +336,11 @@ static int parse_usemtl(range *r, const char *s, const char *e, check *c)
     return 0;
 }
 
-static int parse_line(range *r, const char *s, const char *e, check *c)
+/* Any line but v and f, [s, e) without its newline. */
+static int parse_other(range *r, const char *s, const char *e, check *c)
 {
-    s = skip_blank(s, e);
-    if (s == e) return 0;
     const char *rest;
     switch (*s) {
-    case 'v':
-        return (rest = keyword(s, e, "v", 1)) ? parse_v(r, rest, e, c) : 0;
-    case 'f':
-        return (rest = keyword(s, e, "f", 1)) ? parse_f(r, rest, e, c) : 0;
     case 'u':
         return (rest = keyword(s, e, "usemtl", 6)) ? parse_usemtl(r, rest, e, c) : 0;
     case 'm':
@@ -352,27 +364,42 @@ static size_t range_start(const text *t, size_t bytes, size_t k)
     return nl ? (size_t)(nl - t->p) + 1 : t->len;
 }
 
-/* Parses range [b, e) of the text; with a check, stops at the first wrong
- * line and gives its number within the range (from 1) in *line. 0, -1 a
- * wrong line, -2 out of memory. */
+/* The line at s, up to e (its end, or further); *le set to its end. */
+static int parse_line(range *r, const char *s, const char *e, check *c, const char **le)
+{
+    s = skip_blank(s, e);
+    if (e - s > 1 && (s[1] == ' ' || s[1] == '\t')) {
+        if (*s == 'v') return parse_v(r, s + 1, e, c, le);
+        if (*s == 'f') return parse_f(r, s + 1, e, c, le);
+    }
+    *le = line_end(s, e);
+    return s < *le ? parse_other(r, s, *le, c) : 0;
+}
+
+/* Parses range [b, e) of the text: 0, -1 a wrong line, -2 out of memory.
+ * With a check, line by line, stopping at the first wrong line, whose number
+ * within the range (from 1) is put in *line; without, a range with a NUL is
+ * wrong whatever its lines. */
 static int parse_range(range *r, const char *b, const char *e, check *c, size_t *line)
 {
     r->max_ahead = INT64_MIN, r->min_back = INT64_MAX;
     const char *nul = memchr(b, 0, (size_t)(e - b));
+    if (nul && !c) return -1;
     size_t n = 0;
     for (const char *s = b; s < e; n++) {
-        const char *nl = memchr(s, '\n', (size_t)(e - s)), *le = nl ? nl : e;
-        if (nul && le > nul) { /* a text file has none */
-            if (line) *line = n + 1;
+        const char *le, *stop = c ? line_end(s, e) : e;
+        if (nul && stop >= nul) { /* a text file has none */
+            *line = n + 1;
             return fault(c, NUL_FAULT);
         }
-        int rc = parse_line(r, s, le, c);
+        int rc = parse_line(r, s, stop, c, &le);
         if (rc) {
             if (line) *line = n + 1;
             return rc;
         }
+        if (le == e) break;
         s = le + 1;
-        if (nl) r->lines++;
+        r->lines++;
     }
     return 0;
 }
@@ -396,6 +423,14 @@ static int work_range(void *ctx, int job, void *out)
     reader *d = ctx;
     range *r = out;
     size_t b = range_start(d->t, d->range_bytes, (size_t)job), e = range_start(d->t, d->range_bytes, (size_t)job + 1);
+    /* Room for what lines of 40 bytes would hold, so that a range of nurnie's
+     * (120 bytes a vertex, 80 a triangle) need not grow. */
+    size_t guess = (e - b) / 40 + 1;
+    if (grow(&r->pos, &r->cap_pos, 3 * guess, sizeof(float)) || grow(&r->tri, &r->cap_tri, 3 * guess, sizeof(uint32_t)) ||
+        grow(&r->mat, &r->cap_mat, guess, sizeof(uint16_t))) {
+        r->oom = 1;
+        return 0;
+    }
     int rc = parse_range(r, d->t->p + b, d->t->p + e, NULL, NULL);
     if (rc == -2) r->oom = 1;
     else if (rc) r->bad = 1;
