@@ -80,6 +80,9 @@ add_subdirectory(tests)
 # nn_objread_bench: the engine's OBJ reader beside tinyobjloader's on one file.
 add_executable(nn_objread_bench bench/nn_objread_bench.cpp)
 target_link_libraries(nn_objread_bench PRIVATE nn_io PkgConfig::TINYOBJ)
+# nn_write_bench: the bare write limit of bench/node.sh (nn_file, no formatting).
+add_executable(nn_write_bench bench/nn_write_bench.c)
+target_link_libraries(nn_write_bench PRIVATE nn_base)
 add_executable(nn_bench bench/nn_bench.c)
 target_link_libraries(nn_bench PRIVATE nn_lua)
 target_compile_definitions(nn_bench PRIVATE NN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

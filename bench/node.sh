@@ -6,7 +6,14 @@
 # much the sub-panels did: a phase that grows faster than the sub-panels does
 # more work per sub-panel on a larger node. The writer's own yardstick is the
 # output's bytes (longer vertex indices, longer pipes across larger tiles),
-# printed beside it. Asserts nothing.
+# printed beside it.
+#
+# Then the OBJ end to end beside the bare write limit: the same bytes written
+# to the same file system through the same file layer (nn_file: temporary,
+# buffer, writeback hints, rename) with nothing to generate or format
+# (bench/nn_write_bench.c, beside NURNIE), measured in the same run, right
+# after; and the end to end again on every core, with its speed-up over one
+# thread. Asserts nothing.
 #
 # usage: bench/node.sh NURNIE [SIDES (default "300 600 1000")]
 set -eu
@@ -15,6 +22,8 @@ SIDES=${2:-300 600 1000}
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/nurnie-node.XXXXXX")
 trap 'rm -rf "$WORK"' EXIT
 OUT=${BENCH_OUT:-$WORK}
+WRITER=$(dirname "$NURNIE")/nn_write_bench
+CORES=$(nproc)
 
 # One run per side: "side sub-panels bytes wall name seconds name seconds ..."
 for side in $SIDES; do
@@ -24,8 +33,21 @@ for side in $SIDES; do
   "$NURNIE" run imperial "$WORK/frame.json" -o "$OUT/node.obj" --seed 1 --threads 1 --stats 2> "$WORK/stats"
   t1=$(date +%s.%N)
   bytes=$(stat -c %s "$OUT/node.obj")
+  wall1=$(echo "$t0 $t1" | awk '{ print $2 - $1 }')
+  # The bare write of the very bytes, then the run again on every core.
+  bare=-
+  [ -x "$WRITER" ] && bare=$("$WRITER" "$OUT/node.obj" "$OUT/bare.obj" | awk '{ print $2 }')
   rm -f "$OUT/node.obj" "$OUT/node.mtl"
-  awk -v side="$side" -v bytes="$bytes" -v wall="$(echo "$t0 $t1" | awk '{ print $2 - $1 }')" '
+  wallN=-
+  if [ "$CORES" -gt 1 ]; then
+    t0=$(date +%s.%N)
+    "$NURNIE" run imperial "$WORK/frame.json" -o "$OUT/node.obj" --seed 1 --threads "$CORES" -q
+    t1=$(date +%s.%N)
+    wallN=$(echo "$t0 $t1" | awk '{ print $2 - $1 }')
+    rm -f "$OUT/node.obj" "$OUT/node.mtl"
+  fi
+  echo "$side $bytes $wall1 $bare $wallN" >> "$WORK/limits"
+  awk -v side="$side" -v bytes="$bytes" -v wall="$wall1" '
     /triangles \(/ { panels = $8 }
     /seconds by phase/ { sub(/.*jobs\): */, ""); gsub(/,/, ""); phases = $0 }
     END { print side, panels, bytes, wall, phases }' "$WORK/stats" >> "$WORK/runs"
@@ -65,3 +87,24 @@ awk '
     for (r = 2; r <= NR; r++) printf "  %8s", ratio(v[r], v[r - 1])
     printf "\n"
   }' "$WORK/runs"
+
+# End to end beside the bare write limit (MB/s), one thread and every core.
+echo
+awk -v cores="$CORES" '
+  BEGIN {
+    printf "OBJ end to end beside the bare write limit (the same bytes through nn_file, nothing formatted), MB/s\n"
+    printf "%-6s %9s %9s %9s %8s", "side", "MB", "bare", "1 thread", "of bare"
+    if (cores > 1) printf " %9s %8s %8s", cores " thr", "of bare", "speed-up"
+    printf "\n"
+  }
+  {
+    mb = $2 / 1e6
+    bare = $4 == "-" ? 0 : mb / $4
+    one = mb / $3
+    printf "%-6s %9.1f %9s %9.0f %8s", $1, mb, (bare > 0 ? sprintf("%.0f", bare) : "-"), one, (bare > 0 ? sprintf("%.0f%%", 100 * one / bare) : "-")
+    if (cores > 1 && $5 != "-") {
+      many = mb / $5
+      printf " %9.0f %8s %7.2fx", many, (bare > 0 ? sprintf("%.0f%%", 100 * many / bare) : "-"), $3 / $5
+    }
+    printf "\n"
+  }' "$WORK/limits"

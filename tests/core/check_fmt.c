@@ -368,6 +368,29 @@ static void printf_fixed(char *out, size_t size, double x, int prec)
     if (strcmp(out, "-0") == 0) strcpy(out, "0");
 }
 
+/* Indices: every digit count, 0, the edges of 32 bits and UINT64_MAX, as
+ * printf writes them; nothing written past the digits beyond buf's first 8
+ * bytes. */
+START_TEST(uint_as_printf)
+{
+    uint64_t v[200];
+    int n = 0;
+    v[n++] = 0, v[n++] = UINT32_MAX, v[n++] = (uint64_t)UINT32_MAX + 1, v[n++] = UINT64_MAX;
+    for (uint64_t p = 1; n < 190 && p <= UINT64_MAX / 10; p *= 10) v[n++] = p - 1, v[n++] = p, v[n++] = p * 7 + 3;
+    uint64_t seed = 99;
+    while (n < 200) v[n++] = xorshift(&seed) >> (seed % 64);
+    for (int i = 0; i < n; i++) {
+        char got[32], want[32];
+        memset(got, 'x', sizeof got);
+        int len = nn_fmt_uint(got, v[i]);
+        snprintf(want, sizeof want, "%llu", (unsigned long long)v[i]);
+        ck_assert_int_eq(len, (int)strlen(want));
+        ck_assert_msg(!memcmp(got, want, (size_t)len), "%s: '%.*s'", want, len, got);
+        for (int k = len > 8 ? len : 8; k < 32; k++) ck_assert_msg(got[k] == 'x', "%s: byte %d written", want, k);
+    }
+}
+END_TEST
+
 START_TEST(exact_on_floats_at_every_precision)
 {
     /* A float's fraction times 10^prec is exact in a double, so the output is
@@ -394,6 +417,7 @@ static Suite *fmt_suite(void)
     Suite *s = suite_create("fmt");
     TCase *tc = tcase_create("fixed");
     tcase_add_test(tc, trims_trailing_zeros);
+    tcase_add_test(tc, uint_as_printf);
     tcase_add_test(tc, rounds_half_away_from_zero);
     tcase_add_test(tc, carries_into_integer_part);
     tcase_add_test(tc, negative_zero_is_zero);

@@ -197,21 +197,37 @@ int nn_fmt_fixed(char *buf, double x, int prec)
     return fmt_general(buf, neg, ipart, frac, prec);
 }
 
-/* Two digits per division halves the work of one at a time. */
+/* w in decimal at buf; returns the length. */
+static int fmt_uint32(char *buf, uint32_t w)
+{
+    int n = count_digits(w);
+    char *p = buf + n;
+    while (w >= 100) {
+        p -= 2;
+        memcpy(p, nn_pairs + 2 * (w % 100), 2);
+        w /= 100;
+    }
+    if (w >= 10) memcpy(p - 2, nn_pairs + 2 * w, 2);
+    else p[-1] = (char)('0' + w);
+    return n;
+}
+
+/* Below 10^8 (any OBJ of fewer vertices), as the float fast paths do: the
+ * digits looked up in pairs into a word, its leading zeros shifted out, and
+ * the word stored whole; else two digits per division, written in place from
+ * the end (a copy of a length known only at run time is a call to memmove). */
 int nn_fmt_uint(char *buf, uint64_t v)
 {
-    char tmp[24];
-    int at = 24;
-    while (v >= 100) {
-        unsigned d = (unsigned)(v % 100);
-        v /= 100;
-        at -= 2;
-        memcpy(tmp + at, nn_pairs + 2 * d, 2);
+    if (v < 100000000 && little_endian()) {
+        uint32_t w = (uint32_t)v;
+        int n = count_digits(w);
+        uint64_t word = (ascii4(w / 10000) | ascii4(w % 10000) << 32) >> 8 * (8 - n);
+        memcpy(buf, &word, 8);
+        return n;
     }
-    if (v >= 10) {
-        at -= 2;
-        memcpy(tmp + at, nn_pairs + 2 * v, 2);
-    } else tmp[--at] = (char)('0' + v);
-    memcpy(buf, tmp + at, (size_t)(24 - at));
-    return 24 - at;
+    if (v <= UINT32_MAX) return fmt_uint32(buf, (uint32_t)v);
+    /* Past 32 bits: the digits above the last eight, then those eight. */
+    int n = nn_fmt_uint(buf, v / 100000000);
+    digits_back(buf + n + 8, (uint32_t)(v % 100000000), 8);
+    return n + 8;
 }

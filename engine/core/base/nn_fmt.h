@@ -20,7 +20,8 @@
 int nn_fmt_fixed(char *buf, double x, int prec);
 
 /* v in decimal, with no NUL: face lines are mostly indices. `buf` needs 20
- * bytes. Returns the length. */
+ * bytes, and bytes after the digits may be overwritten (at most 8 from buf's
+ * start in all): the fast path stores a whole word. Returns the length. */
 int nn_fmt_uint(char *buf, uint64_t v);
 
 #endif
