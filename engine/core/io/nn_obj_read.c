@@ -597,8 +597,10 @@ int nn_obj_read_split(const char *path, int threads, size_t range_bytes, nn_tris
     if (rc) nn_error_set(err, "%s", why.msg);
     if (!rc) {
         read_mtl(&d.acc, path, d.mtllib);
-        *t = d.acc.t;
-        memset(&d.acc.t, 0, sizeof d.acc.t);
+        *t = d.acc.t; /* the triangles are the caller's; the names are not */
+        for (int i = 0; i < t->nmaterials; i++) free(d.acc.names[i]);
+        free(d.acc.names);
+        d.acc = (nn_tris_acc){0};
     }
     nn_tris_acc_free(&d.acc);
     free(d.mtllib);
