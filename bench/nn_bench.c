@@ -252,7 +252,11 @@ static void frame_script_rows(int quick)
 
 int main(int argc, char **argv)
 {
-    int quick = argc > 1 && !strcmp(argv[1], "--quick");
+    int quick = 0, place_only = 0;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--quick")) quick = 1;
+        if (!strcmp(argv[i], "--place")) place_only = 1; /* the layout and placement rows alone */
+    }
     if (argc > 1 && !strcmp(argv[1], "--frames")) { /* the frame scripts' rows alone */
         frame_script_rows(0);
         return 0;
@@ -263,6 +267,10 @@ int main(int argc, char **argv)
     snprintf(rules, sizeof rules, "%s/rules", NN_SOURCE_DIR);
     const char *packs[] = {rules};
     nn_run_config cfg = {.style_path = style, .scripts_dir = scripts, .pack_dirs = packs, .npacks = 1, .seed = 1};
+    if (place_only) {
+        place_rows(&cfg, quick);
+        return 0;
+    }
     printf("layout (grid, pattern cells, sub-panels, seams), 1 thread; baseline: allocating as many rectangles\n");
     print_header();
     layout_row(&cfg, "one large node, tiled", 1, quick ? 400 : 1600);

@@ -27,10 +27,9 @@ local nurnies = {}
 -- in place (r[3] - r[1] is the width).
 local floor, min, sqrt = math.floor, math.min, math.sqrt
 
--- A panel that can still take a nurnie.
-local function free(panel)
-  return not panel.blocked and not panel.nurnie
-end
+-- A panel that can still take a nurnie is free: not blocked and without a
+-- nurnie (tested in place in the loops, "-- free(panel)": a call per panel
+-- cost more than the test).
 
 --- The twins of a mirror pair's panels, or nil for a job of one side (or a
 --- phase that sees only one: tags.busy leaves a quiet side out). Side 2's
@@ -162,18 +161,19 @@ end
 function nurnies.cuboids(ctx)
   local p, rng = ctx.params, ctx:stream("cuboids")
   local fraction, heights = p.cuboid_fraction, p.cuboid_height
+  local chance, range = rng.chance, rng.range -- the methods, looked up once
   local t = nurnies.twins(ctx)
   local decided = t and {}
   local function draw(panel)
-    if rng:chance(fraction) then panel.nurnie = { kind = "cuboid", rect = panel.rect, height = rng:range(heights) } end
+    if chance(rng, fraction) then panel.nurnie = { kind = "cuboid", rect = panel.rect, height = range(rng, heights) } end
   end
   local panels = ctx.sides[1].panels
   for i = 1, #panels do
     local panel = panels[i]
-    if free(panel) then
+    if not panel.blocked and not panel.nurnie then -- free(panel)
       if decided then decided[i] = true end
-      if rng:chance(fraction) then
-        panel.nurnie = { kind = "cuboid", rect = panel.rect, height = rng:range(heights) }
+      if chance(rng, fraction) then
+        panel.nurnie = { kind = "cuboid", rect = panel.rect, height = range(rng, heights) }
       end
     end
   end
@@ -214,7 +214,7 @@ local function copy_wedges(t, panels, decided, from, none)
   for i = 1, #panels do
     local j = index[i]
     local q = panels[i]
-    if j and decided[j] and free(q) then
+    if j and decided[j] and not q.blocked and not q.nurnie then -- free(q)
       local n = a[j].nurnie
       if not n then
         none[i] = true
@@ -233,6 +233,7 @@ end
 --- A mirrored twin copies its primary's wedge (nurnies.twins).
 function nurnies.wedges(ctx)
   local rng, chance = ctx:stream("wedges"), ctx.params.wedge_chance
+  local draw = rng.chance
   local t = nurnies.twins(ctx)
   -- By side 1's index: free when the phase began, and the cuboid a wedge
   -- leans on; by side 2's: the twins that stay free as their primary did.
@@ -240,23 +241,32 @@ function nurnies.wedges(ctx)
   for s, side in ipairs(ctx.sides) do
     local panels, rects, cuboids = side.panels, {}, {}
     local primary = t and s == 1
+    local n = 0
     for i = 1, #panels do
       local panel = panels[i]
       rects[i] = panel.rect
-      if panel.nurnie and panel.nurnie.kind == "cuboid" then cuboids[#cuboids + 1] = i end
-      if primary and free(panel) then decided[i] = true end
+      local nurnie = panel.nurnie
+      if nurnie then
+        if nurnie.kind == "cuboid" then
+          n = n + 1
+          cuboids[n] = i
+        end
+      elseif primary and not panel.blocked then
+        decided[i] = true
+      end
     end
     if t and s == 2 then copy_wedges(t, panels, decided, from, none) end
     -- The panel that shares each whole side of each cuboid, found by the
     -- engine for all of them at once: searching an index of edges in Lua, side
     -- by side, took most of the phase.
     local shared = nurnie.shared_sides(rects, cuboids)
-    for c, i in ipairs(cuboids) do
+    for c = 1, n do
+      local i = cuboids[c]
       local panel = panels[i]
       for k = 1, 4 do
         local j = shared[k][c]
         local q = j and panels[j]
-        if q and free(q) and not none[j] and rng:chance(chance) then
+        if q and not q.blocked and not q.nurnie and not none[j] and draw(rng, chance) then
           local s = SIDES[k]
           q.nurnie = { kind = "wedge", rect = wedge_rect(q.rect, panel.rect, s), height = panel.nurnie.height,
                        high = s.high, against = panel }
@@ -397,12 +407,13 @@ function nurnies.fill(ctx)
   local t = nurnies.twins(ctx)
   local decided = t and {}
   local panels = ctx.sides[1].panels
+  local chance, kitbash_chance = rng.chance, p.kitbash_chance
   for i = 1, #panels do
     local panel = panels[i]
-    if free(panel) then
+    if not panel.blocked and not panel.nurnie then -- free(panel)
       if decided then decided[i] = true end
       local rect = inset(panel.rect, room)
-      if kitbash and rng:chance(p.kitbash_chance) then fill_part(p, panel, rect, rng, parts, footprints)
+      if kitbash and chance(rng, kitbash_chance) then fill_part(p, panel, rect, rng, parts, footprints)
       else fill_primitive(p, panel, rect, rng, primitives) end
     end
   end

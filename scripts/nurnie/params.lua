@@ -43,9 +43,16 @@ end
 --- The keys of t in a fixed order (sorted by their text), so that messages
 --- about a table come in the same order on every run.
 function params.sorted_keys(t)
-  local keys = {}
-  for k in pairs(t) do keys[#keys + 1] = k end
-  table.sort(keys, function(a, b) return tostring(a) < tostring(b) end)
+  local keys, n, strings = {}, 0, true
+  for k in pairs(t) do
+    n = n + 1
+    keys[n] = k
+    strings = strings and type(k) == "string"
+  end
+  -- Names alone (every job sorts the style's parameters): the plain < on
+  -- strings is the same order as on their text, without a call per comparison.
+  if strings then table.sort(keys)
+  else table.sort(keys, function(a, b) return tostring(a) < tostring(b) end) end
   return keys
 end
 local sorted_keys = params.sorted_keys
