@@ -440,11 +440,26 @@ static int nurnie_shared_sides(lua_State *L)
     return 1;
 }
 
+/* grid:mirror(bits): the directions (bit 0 +u, 1 +v, 2 -u, 3 -v) beyond
+ * whose border lies the grid's mirror image (node.cut on a half); masks,
+ * classes and the "apart" rule count a cell's image there as its neighbour.
+ * Returns the grid. */
+static int grid_mirror(lua_State *L)
+{
+    nn_grid *g = check_grid(L, 1);
+    lua_Integer m = luaL_checkinteger(L, 2);
+    luaL_argcheck(L, m >= 0 && m <= 15, 2, "must be a mask of directions, 0 to 15");
+    g->mirror = (int)m;
+    lua_settop(L, 1);
+    return 1;
+}
+
 static const luaL_Reg grid_methods[] = {
     {"size", grid_size},           {"cell_size", grid_cell_size}, {"cell", grid_cell},
     {"is_edge", grid_is_edge},     {"is_pattern", grid_is_pattern}, {"can_stamp", grid_can_stamp},
     {"stamp", grid_stamp},         {"mask", grid_mask},           {"class", grid_class},
-    {"cover", grid_cover},         {"piece", grid_piece},         {NULL, NULL},
+    {"cover", grid_cover},         {"piece", grid_piece},         {"mirror", grid_mirror},
+    {NULL, NULL},
 };
 
 static const luaL_Reg grid_meta[] = {

@@ -1,5 +1,6 @@
 /* nurnie.Node: a read-only view of one frame node. The frame outlives every
  * Lua state, so the userdata holds a pointer and an index, nothing to free. */
+#include <math.h>
 #include <string.h>
 
 #include <cjson/cJSON.h>
@@ -8,6 +9,7 @@
 #include "nn_clip.h"
 #include "nn_lpoly.h"
 #include "nn_lua.h"
+#include "nn_vec.h"
 
 typedef struct lnode {
     const nn_frame *f;
@@ -116,6 +118,27 @@ static int node_mirror_point(lua_State *L)
     return 2;
 }
 
+/* A half's side on the mirror plane, as a grid direction (0 +u, 1 +v, 2 -u,
+ * 3 -v; grid:mask's bits): of its four edges, the one whose corners lie
+ * nearest the plane, when they lie on it (up to rounding). -1 for a node
+ * that is not a half, or a tile of one away from the plane. */
+static int cut_side(const nn_frame *f, const nn_node *n)
+{
+    if (!n->half || f->symmetry == NN_SYM_NONE) return -1;
+    int axis = f->symmetry;
+    double o = nn_v3_get(n->origin, axis) - f->symmetry_at, du = n->size[0] * nn_v3_get(n->u, axis),
+           dv = n->size[1] * nn_v3_get(n->v, axis);
+    /* the corners at (s, t) = (0, 0), (w, 0), (0, h), (w, h), along the axis */
+    double c00 = fabs(o), c10 = fabs(o + du), c01 = fabs(o + dv), c11 = fabs(o + du + dv);
+    double far[4] = {c10 + c11, c01 + c11, c00 + c01, c00 + c10};
+    int best = 0;
+    for (int d = 1; d < 4; d++)
+        if (far[d] < far[best]) best = d;
+    /* A tile of a half copies its half-ness but may not reach the plane. */
+    double scale = 1 + fabs(o) + fabs(du) + fabs(dv);
+    return far[best] <= 1e-9 * scale ? best : -1;
+}
+
 /* The lower of a node's order and its mirror partner's (its own order when
  * unpaired): the same for both nodes of a pair, so that a rule comparing these
  * decides the same on both sides of the mirror plane. */
@@ -195,6 +218,11 @@ static int push_field(lua_State *L, const nn_frame *f, const nn_node *n, const c
     else if (!strcmp(key, "v")) push_vec(L, n->v);
     else if (!strcmp(key, "normal")) push_vec(L, n->n);
     else if (!strcmp(key, "half")) lua_pushinteger(L, n->half);
+    else if (!strcmp(key, "cut")) {
+        int d = cut_side(f, n);
+        if (d >= 0) lua_pushinteger(L, d);
+        else lua_pushnil(L);
+    }
     else if (!strcmp(key, "primary")) lua_pushboolean(L, n->primary);
     else if (!strcmp(key, "outlined")) lua_pushboolean(L, n->outline != NULL);
     else if (!strcmp(key, "hull")) lua_pushboolean(L, n->hull_only);

@@ -265,6 +265,7 @@ function Mesh:name() end
 ---@field partner string|nil the name of its mirror partner
 ---@field primary boolean whether it runs the job of its pair
 ---@field half integer +1 / -1 for the halves of a node split by the mirror plane, else 0
+---@field cut integer|nil a half's side on the mirror plane as a grid direction (0 +u, 1 +v, 2 -u, 3 -v), else nil
 ---@field outlined boolean whether it has an outline (frame format 2)
 ---@field hull boolean whether the frame marks it "hull": plates only
 local Node = {}
@@ -357,18 +358,27 @@ function Grid:can_stamp(shape, i, j, rule) end
 ---@return integer|false
 function Grid:stamp(shape, i, j, rule) end
 
----Bit 0 +u, 1 +v, 2 -u, 3 -v: which neighbours are pattern cells.
+---Bit 0 +u, 1 +v, 2 -u, 3 -v: which neighbours are pattern cells (beyond a border Grid:mirror
+---names, the cell's own image).
 ---@param i integer
 ---@param j integer
 ---@return integer
 function Grid:mask(i, j) end
 
----The neighbour class of a pattern cell and its rotation in quarter turns.
+---The neighbour class of a pattern cell (its neighbours as Grid:mask counts them) and its
+---rotation in quarter turns.
 ---@param i integer
 ---@param j integer
 ---@return "none"|"one"|"opposite"|"adjacent"|"three"|"four" class
 ---@return integer rotation
 function Grid:class(i, j) end
+
+---The directions (bits as Grid:mask's) beyond whose border lies the grid's own mirror image, as
+---node.cut gives on a half: there a cell's neighbour is its image, for masks, classes and the
+---"apart" rule (a stamp keeps off the plane, as off its image). 0 by default.
+---@param bits integer 0 to 15
+---@return nurnie.Grid self
+function Grid:mirror(bits) end
 
 ---How the node's outline covers the cell ("inside" everywhere on a plain node).
 ---@param i integer

@@ -117,11 +117,18 @@ end
 --- Phase: one random n-omino, stamped at random places until, in expectation,
 --- the share pattern_density of the cells is reserved (pattern_touch says how
 --- stamps may lie against each other); each pattern cell learns its neighbour
---- class for the tile models.
+--- class for the tile models. On a half of a node the mirror plane cut
+--- (node.cut), the neighbour across the plane is the cell's own image (the
+--- pair shares its cells: grid:mirror), so that a stamp meeting the plane
+--- joins its image as it would inside the uncut node, rather than ending in a
+--- border there; under "apart" a stamp keeps off the plane, as it would keep
+--- off its image.
 function layout.pattern(ctx)
   local p = ctx.params
   if p.pattern_density <= 0 then return end
   local rng = ctx:stream("pattern")
+  local cut = ctx.node.cut
+  if cut then ctx.grid:mirror(1 << cut) end
   ctx.nomino = nomino.random(p.nomino, rng)
   ctx.pattern_count = stamp_nominoes(ctx, ctx.nomino, rng)
   for _, cell in ipairs(ctx.cells) do

@@ -129,7 +129,8 @@ awk '
   /^usemtl / { mtl = $2 }
   /^v / { nv++; vx[nv] = $2; vy[nv] = $3; vz[nv] = $4 }
   /^f / && mtl == "pattern" { for (k = 2; k <= NF; k++) { split($k, ix, "/"); i = ix[1]
-      printf "%s %s %.4f %.4f %.4f\n", key, neg ? "b" : "a", neg ? -vx[i] : vx[i], vy[i], vz[i] } }
+      x = (neg ? -vx[i] : vx[i]) + 0 # + 0: a vertex on the plane is 0, not -0
+      printf "%s %s %.4f %.4f %.4f\n", key, neg ? "b" : "a", x, vy[i], vz[i] } }
 ' "$WORK/t.obj" | sort -u > "$WORK/verts"
 awk '$2 == "a" { $2 = ""; print }' "$WORK/verts" | sed 's/  / /' > "$WORK/a"
 awk '$2 == "b" { $2 = ""; print }' "$WORK/verts" | sed 's/  / /' > "$WORK/b"

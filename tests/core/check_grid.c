@@ -288,6 +288,27 @@ START_TEST(masks_of_a_plus)
 }
 END_TEST
 
+/* A half's grid with its mirror image beyond -u (g->mirror): a line stamped
+ * along that border sees its image there; under "apart" a stamp keeps off
+ * that border (it would touch its image) but not off the others. */
+START_TEST(masks_across_the_mirror_plane)
+{
+    static const int line[] = {0, 0, 0, 1, 0, 2};
+    nn_grid *g = grid(4, 4, 1);
+    g->mirror = 1 << 2;
+    ck_assert_int_eq(nn_grid_can_stamp(g, line, 3, 0, 0, NN_STAMP_APART), 0);
+    ck_assert_int_eq(nn_grid_can_stamp(g, line, 3, 3, 0, NN_STAMP_APART), 3);
+    ck_assert_int_eq(nn_grid_stamp(g, line, 3, 0, 0, NN_STAMP_FREE), 3);
+    ck_assert_int_eq(nn_grid_mask(g, 0, 0), (1 << 1) | (1 << 2));
+    ck_assert_int_eq(nn_grid_mask(g, 0, 1), (1 << 1) | (1 << 2) | (1 << 3));
+    ck_assert_int_eq(nn_grid_mask(g, 0, 2), (1 << 2) | (1 << 3));
+    ck_assert_int_eq(nn_grid_mask(g, 1, 1), 1 << 2); /* inside: its -u neighbour, not an image */
+    g->mirror = 0;
+    ck_assert_int_eq(nn_grid_mask(g, 0, 1), (1 << 1) | (1 << 3)); /* a plain border */
+    nn_grid_free(g);
+}
+END_TEST
+
 /* An I tetromino along the border and an L: ends, middles, the corner. */
 START_TEST(masks_of_a_line_and_an_ell)
 {
@@ -371,6 +392,7 @@ int main(void)
     TCase *masks = tcase_create("masks");
     tcase_add_test(masks, masks_of_a_plus);
     tcase_add_test(masks, masks_of_a_line_and_an_ell);
+    tcase_add_test(masks, masks_across_the_mirror_plane);
     tcase_add_test(masks, every_mask_has_its_class_and_rotation);
     suite_add_tcase(s, masks);
     SRunner *sr = srunner_create(s);

@@ -735,8 +735,27 @@ static void check_clusters(checker *c, const dnode *d, const size_t *cell_of, si
     free(size);
 }
 
+/* A half's side on the mirror plane (0 +u, 1 +v, 2 -u, 3 -v), from the
+ * frame's geometry: the edge whose two corners lie on the plane; -1 for none
+ * (a whole node, or a tile of a half away from the plane). */
+static int plane_side(const nn_frame *f, const nn_node *n)
+{
+    if (!n->half || f->symmetry == NN_SYM_NONE) return -1;
+    double o[3] = {n->origin.x, n->origin.y, n->origin.z}, u[3] = {n->u.x, n->u.y, n->u.z},
+           v[3] = {n->v.x, n->v.y, n->v.z};
+    int a = f->symmetry;
+    double w = n->size[0] * u[a], h = n->size[1] * v[a], at = o[a] - f->symmetry_at;
+    double ends[4][2] = {{at + w, at + w + h}, {at + h, at + w + h}, {at, at + h}, {at, at + w}};
+    double tol = 1e-9 * (1 + fabs(at) + fabs(w) + fabs(h));
+    for (int d = 0; d < 4; d++)
+        if (fabs(ends[d][0]) <= tol && fabs(ends[d][1]) <= tol) return d;
+    return -1;
+}
+
 /* Neighbours found from the rectangles themselves: each pattern cell's class
- * must be the one its pattern neighbours give (nn_pattern_classify). */
+ * must be the one its pattern neighbours give (nn_pattern_classify). On a
+ * half, a pattern cell at the mirror plane has its own image across it for a
+ * neighbour (the pair shares its cells). */
 static void check_pattern(checker *c, const dnode *d, long *npattern)
 {
     const nn_layout *l = d->l;
@@ -756,6 +775,11 @@ static void check_pattern(checker *c, const dnode *d, long *npattern)
     gidx_build(&g, r, n, 2 * EPS);
     cluster_ctx x = {r, &g, parent, mask};
     gidx_pairs(&g, on_neighbours, &x);
+    int side = plane_side(c->f, &c->f->nodes[d->fi]);
+    for (size_t k = 0; side >= 0 && k < n; k++) {
+        double at[4] = {r[k].u1 - d->size[0], r[k].v1 - d->size[1], r[k].u0, r[k].v0};
+        if (fabs(at[side]) <= EPS) mask[k] |= 1 << side;
+    }
     for (size_t k = 0; k < n; k++) {
         int rot, cls = d->cls[cell_of[k]];
         enum nn_pattern_class t = nn_pattern_classify(mask[k], &rot);

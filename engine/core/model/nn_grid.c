@@ -56,6 +56,7 @@ nn_grid *nn_grid_new(double width, double height, double cell, nn_error *err)
     g->height = height;
     g->cover = NULL;
     g->piece = NULL;
+    g->mirror = 0;
     g->pattern = calloc((size_t)g->nu * (size_t)g->nv, 1);
     if (!g->pattern) {
         free(g);
@@ -123,10 +124,22 @@ int nn_grid_is_pattern(const nn_grid *g, int i, int j)
     return pattern_at(g, i, j);
 }
 
+/* The neighbour of (i, j) in direction d is a pattern cell; beyond a
+ * mirrored border it is the cell's image, a pattern cell when the cell is
+ * one (`self`: counted as one, for a cell about to be stamped). */
+static int neighbour_pattern(const nn_grid *g, long long i, long long j, int d, int self)
+{
+    long long ni = i + dir_di[d], nj = j + dir_dj[d];
+    if (!inside(g, ni, nj) && (g->mirror >> d & 1)) return self || pattern_at(g, i, j);
+    return pattern_at(g, ni, nj);
+}
+
+/* Under "apart" a cell touching its own image across the mirror plane
+ * touches another stamp, as the two would inside the uncut node. */
 static int touches_pattern(const nn_grid *g, long long i, long long j)
 {
     for (int d = 0; d < 4; d++)
-        if (pattern_at(g, i + dir_di[d], j + dir_dj[d])) return 1;
+        if (neighbour_pattern(g, i, j, d, 1)) return 1;
     return 0;
 }
 
@@ -182,6 +195,6 @@ int nn_grid_mask(const nn_grid *g, int i, int j)
 {
     int mask = 0;
     for (int d = 0; d < 4; d++)
-        if (pattern_at(g, (long long)i + dir_di[d], (long long)j + dir_dj[d])) mask |= 1 << d;
+        if (neighbour_pattern(g, i, j, d, 0)) mask |= 1 << d;
     return mask;
 }

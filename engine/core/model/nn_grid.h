@@ -38,6 +38,11 @@ typedef struct nn_grid {
      * and for a crossing cell the part of the outline in it (else NULL). */
     unsigned char *cover;
     struct nn_poly **piece;
+    /* Bit d (0 +u, 1 +v, 2 -u, 3 -v) set when beyond the border in direction
+     * d lies the grid's own mirror image (a half node's side on the mirror
+     * plane; 0 by default): there a cell's neighbour is its image, a pattern
+     * cell when it is one, for masks and the stamping rule alike. */
+    int mirror;
 } nn_grid;
 
 /* NULL with err set for a non-positive or non-finite size or cell, or more than
@@ -81,7 +86,7 @@ int nn_grid_stamp(nn_grid *g, const int *offsets, int n, int i, int j, enum nn_s
 int nn_stamp_rule_from_name(const char *name);
 
 /* The neighbour mask of cell (i, j): bit d set when the neighbour in direction d
- * is a pattern cell. */
+ * is a pattern cell (beyond a mirrored border: the cell's image, g->mirror). */
 int nn_grid_mask(const nn_grid *g, int i, int j);
 
 /* The class of a mask and the rotation r (0..3, the smallest) such that turning
