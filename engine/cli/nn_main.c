@@ -88,6 +88,13 @@ static const char USAGE[] =
     "  --instances            @INSTANCES@ only: keep every solid (box, wedge, cylinder, part) as an\n"
     "                         instance of its shape (EXT_mesh_gpu_instancing), for ships\n"
     "                         too big as plain meshes; scripts/blender imports them\n"
+    "  --lod N                also N coarser levels of detail (1 to 8), each with at most a\n"
+    "                         quarter of the triangles of the level before, the last one\n"
+    "                         plate per node: in a glb, nodes NODE_LOD0 .. NODE_LODN (MSFT_lod)\n"
+    "  --lod-files            the levels in files of their own, OUT_LOD0.EXT .. OUT_LODN.EXT\n"
+    "                         (any format)\n"
+    "  --budget N             one level only: the finest of --lod's (3 unless given) with at\n"
+    "                         most N triangles\n"
     "  --layout OUT.svg       also draw every node's cells, sub-panels and pipes\n"
     "  --dump-layout OUT.json also write the same as data (node-local coordinates)\n"
     "  --pack DIR             look for rule packs in DIR too (repeatable), before\n"
@@ -164,6 +171,8 @@ typedef struct options {
     const char *packs[MAX_PACK_DIRS];
     const char *format; /* --format, or NULL: by the output's extension */
     int nsets, nkitbash, npacks, precision, quiet, stats, watch, instances;
+    int lod, lod_files;          /* --lod N, --lod-files */
+    unsigned long long budget;   /* --budget N; 0: none */
     unsigned long long seed, max_steps, max_memory_mb, max_faces, threads, tile;
     unsigned long long max_cells, max_panels, max_triangles, max_seconds;
     nn_hull_opts hull; /* for a hull mesh given as the frame */
@@ -220,6 +229,7 @@ static int parse_numeric_flag(int argc, char **argv, int *i, options *o, int *ma
         {"--max-triangles", 1, 1ULL << 62, offsetof(options, max_triangles)},
         {"--threads", 1, 1024, offsetof(options, threads)},
         {"--tile", 0, 1000000000, offsetof(options, tile)},
+        {"--budget", 1, 1ULL << 62, offsetof(options, budget)},
     };
     for (size_t k = 0; k < sizeof flags / sizeof flags[0]; k++) {
         const char *v = flag_value(argc, argv, i, argv[*i], flags[k].name);
@@ -238,6 +248,12 @@ static int parse_flag(int argc, char **argv, int *i, options *o)
     if (!strcmp(arg, "-q") || !strcmp(arg, "--quiet")) o->quiet = 1;
     else if (!strcmp(arg, "--stats")) o->stats = 1;
     else if (!strcmp(arg, "--instances")) o->instances = 1;
+    else if (!strcmp(arg, "--lod-files")) o->lod_files = 1;
+    else if ((v = flag_value(argc, argv, i, arg, "--lod"))) {
+        unsigned long long n;
+        if (parse_count("--lod", v, 1, NN_LOD_MAX, &n)) return EXIT_BAD_INPUT;
+        o->lod = (int)n;
+    }
     else if (!strcmp(arg, "--watch")) o->watch = 1;
     else if ((v = flag_value(argc, argv, i, arg, "--pack"))) {
         if (!*v) return usage_error("%s needs a folder", arg);
@@ -317,6 +333,10 @@ static int parse_run(int argc, char **argv, options *o)
     if (o->out_dir && (o->sheet || o->output || o->preview || o->layout_svg || o->layout_json || o->stats_json || o->watch))
         return usage_error("%s", "--out-dir writes only the fleet's ships (drop -o, --sheet, --preview, --layout, "
                                  "--dump-layout, --stats-json, --watch; --format picks their format)");
+    if (o->lod_files && !o->lod) return usage_error("%s", "--lod-files needs --lod N");
+    if (o->budget && o->lod_files) return usage_error("%s", "--budget writes one level, --lod-files every level: drop one");
+    if ((o->sheet || o->out_dir) && (o->lod || o->budget))
+        return usage_error("%s", "--lod and --budget are for one ship (drop them, or --sheet and --out-dir)");
     if (o->sheet && (o->output || o->preview || o->layout_svg || o->layout_json || o->stats_json))
         return usage_error("%s", "--sheet writes only the contact sheet (drop -o, --preview, --layout, --dump-layout, --stats-json)");
     return 0;
@@ -434,7 +454,13 @@ static int check_one_output(const options *o, const char *path, const char *ext,
 
 static int check_output(const options *o, const char *output, const char *style)
 {
-    int rc = check_one_output(o, output, nn_format_by_path(output)->ext, style);
+    const nn_format *f = nn_format_by_path(output);
+    if (o->lod && !o->lod_files && !o->budget && !f->levels) {
+        fprintf(stderr, "nurnie: %s: --lod writes every level in one file as glb only (add --lod-files for "
+                        "one %s file per level)\n", output, f->ext);
+        return EXIT_BAD_INPUT;
+    }
+    int rc = check_one_output(o, output, f->ext, style);
     if (!rc) rc = check_one_output(o, o->layout_svg, ".svg", style);
     if (!rc) rc = check_one_output(o, o->layout_json, ".json", style);
     if (!rc) rc = check_one_output(o, o->stats_json, ".json", style);
@@ -515,11 +541,57 @@ static int write_extras(const options *o, const nn_frame *f, nn_layout **layouts
     return 0;
 }
 
-static void report_done(const options *o, const char *output, const nn_stats *st)
+/* OUT_LODk.EXT beside OUT.EXT. */
+static void level_path(const char *output, int k, char *out, size_t n)
+{
+    const char *dot = strrchr(output, '.');
+    snprintf(out, n, "%.*s_LOD%d%s", (int)(dot - output), output, k, dot);
+}
+
+/* --lod, once the run's levels are counted: the levels written are those
+ * that keep to the quarter rule, each at most a quarter of the triangles of
+ * the one before (a level that cannot is left out, with the ones after it,
+ * and said); --budget then picks the finest under it. 0, or exit 2 when
+ * no level is under the budget (nothing is written). */
+static int choose_levels(const options *o, nn_stats *st, nn_out_writer *w, int *picked)
+{
+    const size_t *t = st->level_triangles;
+    int n = st->levels, kept = 0;
+    *picked = -1;
+    if (!n) return 0;
+    while (kept < n && t[kept] > 0 && 4 * t[kept + 1] <= t[kept]) kept++;
+    if (kept < n && !o->quiet)
+        fprintf(stderr, "nurnie: --lod %d: level %d would have %zu triangles, more than a quarter of level %d's %zu: "
+                        "%d coarser levels written\n", n, kept + 1, t[kept + 1], kept, t[kept], kept);
+    st->levels_kept = kept;
+    if (!o->budget) return nn_out_keep_levels(w, 0, kept), 0;
+    for (int k = 0; k <= kept && *picked < 0; k++)
+        if (t[k] <= o->budget) *picked = k;
+    if (*picked < 0) {
+        fprintf(stderr, "nurnie: --budget %llu: the coarsest level, LOD%d, has %zu triangles (nothing written)\n",
+                o->budget, kept, t[kept]);
+        return EXIT_BAD_INPUT;
+    }
+    nn_out_keep_levels(w, *picked, *picked);
+    return 0;
+}
+
+static void report_done(const options *o, const char *output, const nn_stats *st, int picked)
 {
     if (o->quiet) return;
-    fprintf(stderr, "nurnie: wrote %s: %zu objects, %zu vertices, %zu faces\n", output, st->objects, st->vertices,
-            st->faces);
+    char first[PATH_MAX + 16], last[PATH_MAX + 16];
+    if (o->lod_files) {
+        level_path(output, 0, first, sizeof first);
+        level_path(output, st->levels_kept, last, sizeof last);
+        fprintf(stderr, "nurnie: wrote %s .. %s: %zu objects, %zu triangles at level 0\n", first, last, st->objects,
+                st->triangles);
+    } else if (picked >= 0) {
+        fprintf(stderr, "nurnie: wrote %s: level %d of %d, %zu triangles (--budget %llu)\n", output, picked,
+                st->levels_kept, st->level_triangles[picked], o->budget);
+    } else {
+        fprintf(stderr, "nurnie: wrote %s: %zu objects, %zu vertices, %zu faces\n", output, st->objects,
+                st->vertices, st->faces);
+    }
     if (o->stats) nn_stats_print(st, stderr);
 }
 
@@ -538,11 +610,14 @@ static int generate_into(const options *o, const nn_run_config *cfg, const nn_fr
         fprintf(stderr, "nurnie: out of memory\n");
         return EXIT_INTERNAL;
     }
+    nn_stats_set_levels(&st, cfg->lod_levels);
     nn_runner_opts ro = {.threads = o->threads ? (int)o->threads : nn_pool_cores(), .quiet = o->quiet, .report = report};
+    int picked = -1;
     int rc = nn_run_jobs(cfg, f, w, layouts, &st, &ro);
+    if (rc == 0) rc = choose_levels(o, &st, w, &picked);
     if (rc == 0 && write_extras(o, f, layouts, &st, &err) != 0) rc = EXIT_INTERNAL;
     else if (rc == 0 && nn_out_commit(w, &err) != 0) rc = EXIT_INTERNAL, w = NULL;
-    else if (rc == 0) report_done(o, output, &st), w = NULL;
+    else if (rc == 0) report_done(o, output, &st, picked), w = NULL;
     if (rc == EXIT_INTERNAL && err.msg[0]) fprintf(stderr, "nurnie: %s\n", err.msg);
     if (w) nn_out_abort(w);
     free_layouts(layouts, f->nnodes);
@@ -569,6 +644,9 @@ static int preview(const options *o, const char *output, const nn_tris *kept)
     return EXIT_INTERNAL;
 }
 
+/* --budget without --lod: the levels it picks from. */
+#define BUDGET_LEVELS 3
+
 static int generate(const options *o, const nn_run_config *cfg, const char *output)
 {
     nn_error err = {{0}};
@@ -578,14 +656,30 @@ static int generate(const options *o, const nn_run_config *cfg, const char *outp
         fprintf(stderr, "nurnie: %s\n", err.msg);
         return EXIT_BAD_INPUT;
     }
+    nn_run_config lcfg = *cfg;
+    lcfg.lod_levels = o->lod ? o->lod : o->budget ? BUDGET_LEVELS : 0;
     nn_format_opts fo = {.precision = o->precision, .instances = o->instances};
-    nn_out_writer *w = nn_out_open(output, nn_format_by_path(output), &fo, &err);
+    nn_out_writer *w;
+    char paths[NN_LOD_MAX + 1][PATH_MAX + 16], shown[PATH_MAX + 16];
+    snprintf(shown, sizeof shown, "%s", output);
+    if (o->lod_files || o->budget) {
+        const char *list[NN_LOD_MAX + 1];
+        for (int k = 0; k <= lcfg.lod_levels; k++) {
+            if (o->lod_files) level_path(output, k, paths[k], sizeof paths[k]);
+            list[k] = o->lod_files ? paths[k] : output; /* --budget: one of them is committed */
+        }
+        if (o->lod_files) snprintf(shown, sizeof shown, "%s", paths[0]);
+        w = nn_out_open_levels(list, lcfg.lod_levels + 1, nn_format_by_path(output), &fo, &err);
+    } else {
+        fo.levels = lcfg.lod_levels;
+        w = nn_out_open(output, nn_format_by_path(output), &fo, &err);
+    }
     nn_tris_acc kept = {0};
     int keeping = w && o->preview && nn_out_keep_tris(w, &kept) == 0;
-    int rc = w ? generate_into(o, cfg, f, w, output) : EXIT_BAD_INPUT;
+    int rc = w ? generate_into(o, &lcfg, f, w, output) : EXIT_BAD_INPUT;
     if (!w) fprintf(stderr, "nurnie: %s\n", err.msg);
     nn_frame_free(f);
-    if (rc == 0 && o->preview) rc = preview(o, output, keeping ? &kept.t : NULL);
+    if (rc == 0 && o->preview) rc = preview(o, shown, keeping ? &kept.t : NULL);
     nn_tris_acc_free(&kept);
     return rc;
 }

@@ -189,12 +189,7 @@ static int write_surface(const nn_frame *f, nn_out_writer *w, nn_stats *st, nn_e
     }
     if (!rc) nn_mesh_count_shape(m, mat);
     rc = rc ? nn_error_set(err, "out of memory") : nn_out_write_mesh(w, m, err);
-    if (!rc) { /* the totals only: the surface is no node's */
-        st->vertices += m->nverts;
-        st->faces += m->nfaces;
-        st->triangles += m->nfaces;
-        st->objects++;
-    }
+    if (!rc) nn_stats_add_surface(st, m->nverts, m->nfaces); /* the totals only: the surface is no node's */
     nn_mesh_free(m);
     return rc;
 }

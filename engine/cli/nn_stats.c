@@ -70,6 +70,31 @@ static size_t triangles_of(const nn_mesh *m)
     return t;
 }
 
+void nn_stats_set_levels(nn_stats *s, int levels) { s->levels = s->levels_kept = levels; }
+
+void nn_stats_add_surface(nn_stats *s, size_t vertices, size_t triangles)
+{
+    s->vertices += vertices;
+    s->faces += triangles;
+    s->triangles += triangles;
+    s->objects++;
+    for (int k = 0; k <= s->levels; k++) s->level_triangles[k] += triangles;
+}
+
+/* A chunk's levels; level 0 stands for the chunk in the other counts (the
+ * coarsest level's merged plates are no part of it). */
+static int add_levels(nn_stats *s, nn_stats_node *n, const nn_mesh *m, size_t *faces, size_t *tri, size_t *verts)
+{
+    for (int k = s->levels; k >= 0; k--) {
+        uint64_t f, t, v;
+        if (nn_lod_count(m, k, &f, &t, &v) != 0) return -1;
+        n->level_triangles[k] += (size_t)t;
+        s->level_triangles[k] += (size_t)t;
+        *faces = (size_t)f, *tri = (size_t)t, *verts = (size_t)v;
+    }
+    return 0;
+}
+
 int nn_stats_add(nn_stats *s, int node, const nn_mesh *m, const nn_layout *l)
 {
     nn_stats_node *n = &s->nodes[node];
@@ -78,13 +103,14 @@ int nn_stats_add(nn_stats *s, int node, const nn_mesh *m, const nn_layout *l)
         s->panels += l->npanels;
     }
     if (!m) return 0;
-    size_t tri = triangles_of(m);
+    size_t tri = triangles_of(m), faces = m->nfaces, verts = m->nverts;
+    if (s->levels && add_levels(s, n, m, &faces, &tri, &verts) != 0) return -1;
     n->triangles += tri;
-    n->vertices += m->nverts;
+    n->vertices += verts;
     s->triangles += tri;
-    s->vertices += m->nverts;
-    s->faces += m->nfaces;
-    s->objects += m->nfaces > 0;
+    s->vertices += verts;
+    s->faces += faces;
+    s->objects += faces > 0;
     for (int i = 0; i < m->nmaterials; i++)
         if (m->shapes[i] && add_count(&s->kinds, &s->nkinds, m->materials[i], m->shapes[i]) != 0) return -1;
     return 0;
@@ -102,6 +128,11 @@ void nn_stats_print(const nn_stats *s, FILE *out)
     for (int i = 0; i < s->nrules; i++) applied += s->rules[i].count;
     fprintf(out, "nurnie: rules: %zu applications of %d rules\n", applied, s->nrules);
     fprintf(out, "nurnie: pipes: %zu runs, %.1f long\n", s->pipes, s->pipe_length);
+    if (s->levels) {
+        fprintf(out, "nurnie: triangles by level:");
+        for (int k = 0; k <= s->levels_kept; k++)
+            fprintf(out, " LOD%d %zu%s", k, s->level_triangles[k], k < s->levels_kept ? "," : "\n");
+    }
     if (!s->nphases) return;
     fprintf(out, "nurnie: seconds by phase (summed over jobs):");
     for (int i = 0; i < s->nphases; i++) fprintf(out, " %s %.3f,", s->phases[i].name, s->phases[i].seconds);
@@ -128,7 +159,17 @@ int nn_stats_write_json(const nn_stats *s, const nn_frame *f, const char *path, 
     nn_file_puts(out, "{");
     put_count(out, "vertices", s->vertices, ", ");
     put_count(out, "triangles", s->triangles, ", ");
-    put_count(out, "panels", s->panels, ",\n \"kinds\": {");
+    put_count(out, "panels", s->panels, ",\n ");
+    if (s->levels) {
+        nn_file_puts(out, "\"level_triangles\": [");
+        for (int k = 0; k <= s->levels_kept; k++) {
+            char buf[32];
+            snprintf(buf, sizeof buf, "%s%zu", k ? ", " : "", s->level_triangles[k]);
+            nn_file_puts(out, buf);
+        }
+        nn_file_puts(out, "],\n ");
+    }
+    nn_file_puts(out, "\"kinds\": {");
     put_counts(out, s->kinds, s->nkinds);
     nn_file_puts(out, "},\n \"rules\": {");
     put_counts(out, s->rules, s->nrules);
@@ -141,7 +182,13 @@ int nn_stats_write_json(const nn_stats *s, const nn_frame *f, const char *path, 
         nn_file_puts(out, f->nodes[i].name); /* names are [A-Za-z0-9_.+-]: nothing to escape */
         nn_file_puts(out, "\", ");
         put_count(out, "panels", s->nodes[i].panels, ", ");
-        put_count(out, "triangles", s->nodes[i].triangles, "}");
+        put_count(out, "triangles", s->nodes[i].triangles, s->levels ? ", \"level_triangles\": [" : "}");
+        for (int k = 0; s->levels && k <= s->levels_kept; k++) {
+            char buf[32];
+            snprintf(buf, sizeof buf, "%s%zu%s", k ? ", " : "", s->nodes[i].level_triangles[k],
+                     k == s->levels_kept ? "]}" : "");
+            nn_file_puts(out, buf);
+        }
     }
     nn_file_puts(out, "\n]}\n");
     return nn_file_commit(out, err);

@@ -9,6 +9,7 @@
 #include "nn_error.h"
 #include "nn_frame.h"
 #include "nn_layout.h"
+#include "nn_lod.h"
 #include "nn_mesh.h"
 
 typedef struct nn_stats_kind {
@@ -18,6 +19,7 @@ typedef struct nn_stats_kind {
 
 typedef struct nn_stats_node {
     size_t panels, triangles, vertices;
+    size_t level_triangles[NN_LOD_MAX + 1]; /* with levels: per level of detail */
 } nn_stats_node;
 
 typedef struct nn_stats_phase {
@@ -38,9 +40,20 @@ typedef struct nn_stats {
     nn_stats_phase *phases; /* seconds per phase, summed over jobs, in first-run order; */
     int nphases;            /* printed by --stats only: times never go into the JSON */
     double write_seconds;
+    /* --lod: the coarser levels counted (vertices, triangles and faces above
+     * are then level 0's), the triangles per level, and the levels written
+     * (set once the run knows them; the JSON and the summary show those). */
+    int levels, levels_kept;
+    size_t level_triangles[NN_LOD_MAX + 1];
 } nn_stats;
 
 int nn_stats_init(nn_stats *s, int nnodes);
+
+/* Counts levels 0 .. levels of detail from now on (levels_kept too). */
+void nn_stats_set_levels(nn_stats *s, int levels);
+
+/* The triangles of the frame's surface, which every level has. */
+void nn_stats_add_surface(nn_stats *s, size_t vertices, size_t triangles);
 void nn_stats_free(nn_stats *s);
 
 /* Adds a node's mesh and layout (either may be NULL). 0, or -1 out of memory. */

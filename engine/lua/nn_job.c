@@ -144,6 +144,10 @@ static void push_job(lua_State *L, const job_args *a)
     lua_setfield(L, -2, "rng");
     push_sets(L, a->cfg);
     lua_setfield(L, -2, "sets");
+    if (a->cfg->lod_levels > 0) {
+        lua_pushinteger(L, a->cfg->lod_levels);
+        lua_setfield(L, -2, "levels");
+    }
     if (a->cfg->time_phases) {
         lua_pushcfunction(L, job_clock);
         lua_setfield(L, -2, "clock");

@@ -38,6 +38,7 @@ typedef struct nn_run_config {
     long long max_panels;           /* sub-panels of the whole run; 0: the default */
     long long max_triangles;        /* triangles of the whole run; 0: the default */
     nn_run_tally *tally;            /* the run's totals, zero at its start; NULL: each job alone */
+    int lod_levels;                 /* coarser levels of detail the scripts cut (--lod); 0: none */
 } nn_run_config;
 
 #define NN_DEFAULT_MAX_FACES 20000000L

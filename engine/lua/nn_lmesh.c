@@ -7,6 +7,7 @@
 
 #include <lauxlib.h>
 
+#include "nn_lod.h"
 #include "nn_lpoly.h"
 #include "nn_lua.h"
 #include "nn_poly_plate.h"
@@ -294,6 +295,80 @@ static int mesh_name(lua_State *L)
     return 1;
 }
 
+/* mesh:node_plate(node [, {inset=, depth=, material=}]): one plate over the
+ * whole node, its outline or its rectangle: the node's hull in a few faces,
+ * for its coarsest level of detail. */
+static int mesh_node_plate(lua_State *L)
+{
+    nn_mesh *m = check_mesh(L, 1);
+    const nn_node *n = nn_check_node(L, 2);
+    int o = nn_check_opts(L, 3);
+    double inset = nn_opt_number(L, o, "inset", 0), depth = nn_opt_number(L, o, "depth", 0);
+    int mat = nn_opt_material(L, m, o, "plate");
+    nn_error err = {{0}};
+    int rc = n->outline ? nn_mesh_poly_plate(m, n->outline, inset, depth, mat, &err)
+                        : nn_mesh_plate(m, (nn_rect){0, 0, n->size[0], n->size[1]}, inset, depth, mat, &err);
+    /* not a shape more in --stats: it stands in for the plates counted */
+    if (rc != 0) return luaL_error(L, "%s", err.msg);
+    check_face_budget(L, m);
+    return 0;
+}
+
+/* ---- levels of detail (nn_lod.h; the policy is scripts/nurnie/lod.lua) --- */
+
+/* mesh:lod_rank(r): the faces added from now on have rank r, 0 .. 255. */
+static int mesh_lod_rank(lua_State *L)
+{
+    nn_mesh *m = check_mesh(L, 1);
+    lua_Integer r = luaL_checkinteger(L, 2);
+    luaL_argcheck(L, r >= 0 && r < NN_LOD_RANKS, 2, "a rank is an integer from 0 to 255");
+    if (nn_lod_set_rank(m, (int)r) != 0) return luaL_error(L, "not enough memory");
+    return 0;
+}
+
+/* mesh:lod_histogram() -> {t0, ..., t255}: triangles per rank (rank r at r + 1). */
+static int mesh_lod_histogram(lua_State *L)
+{
+    uint64_t tris[NN_LOD_RANKS];
+    nn_lod_histogram(check_mesh(L, 1), tris);
+    lua_createtable(L, NN_LOD_RANKS, 0);
+    for (int r = 0; r < NN_LOD_RANKS; r++) {
+        lua_pushinteger(L, (lua_Integer)tris[r]);
+        lua_rawseti(L, -2, r + 1);
+    }
+    return 1;
+}
+
+/* mesh:lod_cuts({c1, ..., cn}): level k keeps the ranks from ck (255: the
+ * merged faces alone); never decreasing. */
+static int mesh_lod_cuts(lua_State *L)
+{
+    nn_mesh *m = check_mesh(L, 1);
+    luaL_checktype(L, 2, LUA_TTABLE);
+    int cut[NN_LOD_MAX], n = (int)lua_rawlen(L, 2);
+    luaL_argcheck(L, n >= 1 && n <= NN_LOD_MAX, 2, "one cut per coarser level, 1 to 8 of them");
+    for (int k = 0; k < n; k++) {
+        lua_rawgeti(L, 2, k + 1);
+        int ok;
+        lua_Integer c = lua_tointegerx(L, -1, &ok);
+        lua_pop(L, 1);
+        luaL_argcheck(L, ok && c >= 0 && c < NN_LOD_RANKS, 2, "a cut is an integer from 0 to 255");
+        cut[k] = (int)c;
+    }
+    if (nn_lod_set_cuts(m, cut, n) != 0) return luaL_argerror(L, 2, "a coarser level cannot cut below the level before");
+    return 0;
+}
+
+/* mesh:lod_triangles(k) -> the triangles level k keeps. */
+static int mesh_lod_triangles(lua_State *L)
+{
+    nn_mesh *m = check_mesh(L, 1);
+    lua_Integer k = luaL_checkinteger(L, 2);
+    luaL_argcheck(L, k >= 0 && k <= NN_LOD_MAX, 2, "a level is 0 to 8");
+    lua_pushinteger(L, (lua_Integer)nn_lod_triangles(m, (int)k));
+    return 1;
+}
+
 static int mesh_gc(lua_State *L)
 {
     lmesh *p = luaL_checkudata(L, 1, NN_MESH_MT);
@@ -314,7 +389,9 @@ static const luaL_Reg mesh_methods[] = {
     {"plate", mesh_plate},   {"poly_plate", mesh_poly_plate}, {"cuboid", mesh_cuboid}, {"wedge", mesh_wedge},
     {"cylinder", mesh_cylinder}, {"cone", mesh_cone}, {"pyramid", mesh_pyramid},
     {"vertex", mesh_vertex}, {"face", mesh_face},     {"counts", mesh_counts},
-    {"name", mesh_name},     {"color", mesh_color}, {NULL, NULL},
+    {"name", mesh_name},     {"color", mesh_color},
+    {"node_plate", mesh_node_plate}, {"lod_rank", mesh_lod_rank}, {"lod_histogram", mesh_lod_histogram}, {"lod_cuts", mesh_lod_cuts},
+    {"lod_triangles", mesh_lod_triangles}, {NULL, NULL},
 };
 
 static const luaL_Reg mesh_meta[] = {

@@ -142,8 +142,12 @@ function job.run(j)
   ctx.rules = grammar.load(style.packs)
   ctx.rule_counts = {}
   paint(style, { ctx.mesh, ctx.partner_mesh })
+  ctx.levels = j.levels -- --lod: the coarser levels the shapes are ranked for (nurnie.lod)
   if style.node then style.node(ctx) end
   run_phases(ctx, style.phases, j.clock)
+  -- --lod: the levels are cut once everything is drawn, as their triangles
+  -- are measured (nurnie.lod).
+  if j.levels then require("nurnie.lod").finish(ctx, j.levels) end
   return ctx
 end
 

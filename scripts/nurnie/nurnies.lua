@@ -16,6 +16,7 @@ local nurnie = require "nurnie"
 local shape = require "nurnie.shape"
 local connectors = require "nurnie.connectors"
 local kinds = require "nurnie.kinds"
+local lod = require "nurnie.lod"
 local params = require "nurnie.params"
 local pipes = require "nurnie.pipes"
 local symmetry = require "nurnie.symmetry"
@@ -419,13 +420,19 @@ function nurnies.emit(ctx)
     local mesh = side.mesh
     for _, panel in ipairs(side.panels) do
       if panel.shapes then
-        for _, s in ipairs(panel.shapes) do shape.emit(mesh, s, ctx) end
+        for _, s in ipairs(panel.shapes) do
+          lod.shape(ctx, mesh, s)
+          shape.emit(mesh, s, ctx)
+        end
       elseif panel.nurnie then
+        lod.shape(ctx, mesh, panel.nurnie)
         kinds.draw(mesh, panel.nurnie, plate, ctx)
       end
     end
   end
+  for _, side in ipairs(ctx.sides) do lod.detail(ctx, side.mesh, 4 * ctx.params.connector_width) end
   connectors.emit(ctx)
+  for _, side in ipairs(ctx.sides) do lod.detail(ctx, side.mesh, 4 * ctx.params.pipe_radius) end
   pipes.emit(ctx)
 end
 

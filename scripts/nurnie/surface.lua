@@ -2,16 +2,18 @@
 -- the panel lines of the layout show on the ship.
 
 local kinds = require "nurnie.kinds"
+local lod = require "nurnie.lod"
 
 local surface = {}
 
 -- Rivets along the four edges of a plate's flat top, rivet_spacing apart,
 -- corners included: small hexagonal heads.
-local function rivets(mesh, r, p)
+local function rivets(ctx, mesh, r, p)
   local d = p.plate_inset + 1.2 * p.rivet_size
   local q = { r[1] + d, r[2] + d, r[3] - d, r[4] - d }
   if q[3] - q[1] < 2 * p.rivet_spacing or q[4] - q[2] < 2 * p.rivet_spacing then return end
   local size, opts = 0.5 * p.rivet_size, { base = p.plate_depth, segments = 6, material = p.rivet_material }
+  lod.detail(ctx, mesh, p.rivet_size)
   local function line(s0, t0, s1, t1, skip_ends)
     local n = math.max(1, math.floor(math.max(math.abs(s1 - s0), math.abs(t1 - t0)) / p.rivet_spacing + 0.5))
     for k = skip_ends and 1 or 0, skip_ends and n - 1 or n do
@@ -40,9 +42,11 @@ function surface.plates(ctx)
     for _, panel in ipairs(side.panels) do
       local covered = panel.nurnie and kinds.of(panel.nurnie).hull and not panel.squeezed
       local plate = { inset = p.plate_inset, depth = p.plate_depth, material = panel.material }
+      lod.rank(ctx, side.mesh, lod.KEEP)
       if not covered then side.mesh:plate(panel.rect, plate) end
-      if p.rivet_spacing > 0 and riveted(panel) then rivets(side.mesh, panel.rect, p) end
+      if p.rivet_spacing > 0 and riveted(panel) then rivets(ctx, side.mesh, panel.rect, p) end
     end
+    lod.rank(ctx, side.mesh, lod.KEEP)
     for _, cell in ipairs(ctx.cells) do
       if cell.pattern then
         side.mesh:plate(cell.rect, { inset = p.plate_inset, depth = p.plate_depth, material = cell.material })

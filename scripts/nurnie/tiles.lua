@@ -5,6 +5,7 @@
 -- one structure, like Wang tiles — and, as in the paper, without randomness.
 
 local layout = require "nurnie.layout"
+local lod = require "nurnie.lod"
 
 local tiles = {}
 
@@ -108,6 +109,7 @@ function tiles.pattern(ctx)
         if not yields(ctx, side, cell) then
           for _, s in ipairs(models[cell.class]) do
             local rect = into(cell.rect, tiles.turn(s[2], cell.rotation))
+            lod.detail(ctx, side.mesh, math.max(rect[3] - rect[1], rect[4] - rect[2], s[3] * H))
             side.mesh[s[1]](side.mesh, rect, s[3] * H, { base = floor + s[4] * H, material = "pattern" })
           end
         end

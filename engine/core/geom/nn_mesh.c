@@ -1,5 +1,7 @@
 #include "nn_mesh.h"
 
+#include "nn_lod.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -114,6 +116,7 @@ void nn_mesh_free(nn_mesh *m)
     free(m->materials);
     free(m->shapes);
     free(m->solids);
+    nn_lod_free(m->lod);
     free(m->colors);
     free(m->faces);
     free(m->index);

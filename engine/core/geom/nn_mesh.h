@@ -92,6 +92,7 @@ typedef struct nn_mesh {
     int ncolors;        /* entries in colors (they trail nmaterials until a colour is set) */
     nn_solid *solids;   /* in the order they were placed */
     size_t nsolids, cap_solids;
+    struct nn_lod *lod; /* the faces' levels of detail (nn_lod.h); NULL: every face at every level */
 } nn_mesh;
 
 /* NULL when out of memory. The transform starts as the identity. */

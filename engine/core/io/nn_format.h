@@ -24,6 +24,7 @@
 typedef struct nn_format_opts {
     int precision; /* decimals of a text format's coordinates, 0..9 */
     int instances; /* keep solids as instances of their shapes (nn_proto.h) */
+    int levels;    /* coarser levels of detail in the same file (nn_lod.h); 0: none */
 } nn_format_opts;
 
 /* A format whose jobs format their own chunks on many threads, through an
@@ -59,6 +60,8 @@ typedef struct nn_format {
     int (*keep)(nn_tris_acc *a, const nn_mesh *m, int precision);
     const nn_format_chunks *chunks; /* NULL: written on one thread */
     int instances;                  /* 1: honours nn_format_opts.instances */
+    int levels;                     /* 1: honours nn_format_opts.levels (one file, every level) */
+    void (*keep_levels)(void *writer, int kept); /* ... and keeps levels 0 .. kept alone */
 } nn_format;
 
 /* The rows, in the order every list shows them. */

@@ -10,6 +10,7 @@
 #include "nn_file.h"
 #include "nn_format.h"
 #include "nn_glb_defs.h"
+#include "nn_lod.h"
 #include "nn_matlist.h"
 #include "nn_proto.h"
 #include "nn_spool.h"
@@ -40,7 +41,14 @@ typedef struct node_rec {
     long mesh;        /* -1: none */
     long inst;        /* into insts, or -1 */
     size_t nchildren;
+    int level;        /* of detail: 0, or a coarser level's node (not in the scene; MSFT_lod) */
+    long lods;        /* a level-0 node's coarser levels: into lodsets, or -1 */
 } node_rec;
+
+/* A chunk's node at each level of detail (--lod), finest first. */
+typedef struct lodset {
+    size_t node[NN_LOD_MAX + 1];
+} lodset;
 
 /* One instanced node's placements: count translations, then rotations, then
  * scales, back to back in the BIN from `off`. */
@@ -88,6 +96,10 @@ struct nn_glb_writer {
     shape_rec *shapes;
     size_t nshapes, cap_shapes;
     table proto_at, shape_at;
+    int levels, kept;      /* coarser levels of detail written, and kept at commit */
+    int level;             /* of the nodes being added */
+    lodset *lodsets;
+    size_t nlodsets, cap_lodsets;
 };
 
 /* ---- small helpers ------------------------------------------------------- */
@@ -103,6 +115,7 @@ static void writer_free(nn_glb_writer *w)
     for (size_t i = 0; i < w->nnodes; i++) free(w->nodes[i].name);
     free(w->nodes);
     free(w->insts);
+    free(w->lodsets);
     free(w->protos);
     free(w->shapes);
     free(w->proto_at.slot);
@@ -251,7 +264,7 @@ static long add_node(nn_glb_writer *w, const char *name, long mesh, long inst)
     if (nn_glb_grow(&w->nodes, &w->cap_nodes, w->nnodes + 1, sizeof *w->nodes)) return -1;
     node_rec *n = &w->nodes[w->nnodes];
     if (!(n->name = strdup(name))) return -1;
-    n->mesh = mesh, n->inst = inst, n->nchildren = 0;
+    n->mesh = mesh, n->inst = inst, n->nchildren = 0, n->level = w->level, n->lods = -1;
     return (long)w->nnodes++;
 }
 
@@ -468,15 +481,55 @@ static int write_instanced(nn_glb_writer *w, const nn_mesh *m, nn_error *err)
     return rc ? -1 : nn_spool_check(w->bin, err);
 }
 
-int nn_glb_write_mesh(nn_glb_writer *w, const nn_mesh *m, nn_error *err)
+static int write_chunk(nn_glb_writer *w, const nn_mesh *m, nn_error *err)
 {
-    if (nn_spool_check(w->bin, err)) return -1;
-    if (m->nfaces == 0) return 0;
     if (w->instancing) return write_instanced(w, m, err);
     long mesh;
     if (add_faces_mesh(w, m, NULL, &mesh, err)) return -1;
     if (add_node(w, m->name, mesh, -1) < 0) return nn_error_set(err, "%s: out of memory", w->path);
     return 0;
+}
+
+/* ---- levels of detail (MSFT_lod) ------------------------------------------ */
+
+void nn_glb_set_levels(nn_glb_writer *w, int levels) { w->levels = w->kept = levels; }
+void nn_glb_keep_levels(nn_glb_writer *w, int kept) { w->kept = kept < w->levels ? kept : w->levels; }
+
+/* The chunk once per level, each a node named CHUNK_LODk (the names Unity's
+ * importers group), written as its own chunk is (plain or instanced); level
+ * 0's node is the scene's and names the others in its MSFT_lod. A level with
+ * no faces is an empty node, so every chunk has every level. */
+static int write_levels(nn_glb_writer *w, const nn_mesh *m, nn_error *err)
+{
+    if (nn_glb_grow(&w->lodsets, &w->cap_lodsets, w->nlodsets + 1, sizeof *w->lodsets))
+        return nn_error_set(err, "%s: out of memory", w->path);
+    lodset *set = &w->lodsets[w->nlodsets];
+    int rc = 0;
+    for (int k = 0; rc == 0 && k <= w->levels; k++) {
+        char name[32];
+        snprintf(name, sizeof name, "_LOD%d", k);
+        char *full = dup_printf(m->name, "", name);
+        nn_mesh *v = full ? nn_lod_view(m, k, full) : NULL;
+        size_t before = w->nnodes;
+        w->level = k;
+        if (!v) rc = nn_error_set(err, "%s: out of memory", w->path);
+        else if ((rc = write_chunk(w, v, err)) == 0 && w->nnodes == before && add_node(w, full, -1, -1) < 0)
+            rc = nn_error_set(err, "%s: out of memory", w->path);
+        set->node[k] = before;
+        nn_mesh_free(v);
+        free(full);
+    }
+    w->level = 0;
+    if (rc == 0) w->nodes[set->node[0]].lods = (long)w->nlodsets++;
+    return rc;
+}
+
+int nn_glb_write_mesh(nn_glb_writer *w, const nn_mesh *m, nn_error *err)
+{
+    if (nn_spool_check(w->bin, err)) return -1;
+    if (m->nfaces == 0) return 0;
+    if (w->levels) return write_levels(w, m, err);
+    return write_chunk(w, m, err);
 }
 
 /* ---- the JSON chunk ------------------------------------------------------ */
@@ -544,32 +597,55 @@ static void jfloats(jbuf *j, const float *v, int n)
     jputs(j, "]");
 }
 
-/* The chunks' nodes are the scene's; their instanced nodes their children. */
-static void json_scene(jbuf *j, const nn_glb_writer *w)
+/* A node is written unless it is of a level past those kept; at[i] is node
+ * i's index in the file. */
+static int kept_node(const nn_glb_writer *w, size_t i) { return w->nodes[i].level <= w->kept; }
+
+/* The chunks' nodes are the scene's (their finest level's, with --lod);
+ * their instanced nodes their children. */
+static void json_scene(jbuf *j, const nn_glb_writer *w, const size_t *at)
 {
     jputs(j, "{\"asset\":{\"generator\":\"nurnie\",\"version\":\"2.0\"},");
     /* Required, not just used: a viewer without it would show each shape
-     * once at the origin, which is wrong rather than plain. */
-    if (w->ninsts)
-        jputs(j, "\"extensionsUsed\":[\"" EXT_INSTANCING "\"],\"extensionsRequired\":[\"" EXT_INSTANCING "\"],");
+     * once at the origin, which is wrong rather than plain. MSFT_lod is only
+     * used: a viewer without it shows the finest level, which is right. */
+    const char *lod = w->nlodsets && w->kept ? "\"MSFT_lod\"" : NULL;
+    if (w->ninsts) jprintf(j, "\"extensionsUsed\":[\"" EXT_INSTANCING "\"%s%s],", lod ? "," : "", lod ? lod : "");
+    else if (lod) jprintf(j, "\"extensionsUsed\":[%s],", lod);
+    if (w->ninsts) jputs(j, "\"extensionsRequired\":[\"" EXT_INSTANCING "\"],");
     jputs(j, "\"scene\":0,\"scenes\":[{");
     if (w->nnodes) {
         jputs(j, "\"nodes\":[");
-        for (size_t i = 0, k = 0; i < w->nnodes; i += 1 + w->nodes[i].nchildren) jprintf(j, "%s%zu", k++ ? "," : "", i);
+        for (size_t i = 0, k = 0; i < w->nnodes; i += 1 + w->nodes[i].nchildren)
+            if (w->nodes[i].level == 0) jprintf(j, "%s%zu", k++ ? "," : "", at[i]);
         jputs(j, "]");
     }
     jputs(j, "}]");
 }
 
-static void json_node(jbuf *j, const nn_glb_writer *w, size_t i)
+/* A level-0 node's coarser levels, and the share of the screen from which
+ * each level is drawn (a quarter of the triangles for half the size: a
+ * quarter of the area), the last level's included (ids + 1 values). */
+static void json_lods(jbuf *j, const nn_glb_writer *w, const node_rec *n, const size_t *at)
+{
+    if (n->lods < 0 || !w->kept) return;
+    const lodset *set = &w->lodsets[n->lods];
+    jputs(j, ",\"extensions\":{\"MSFT_lod\":{\"ids\":[");
+    for (int k = 1; k <= w->kept; k++) jprintf(j, "%s%zu", k > 1 ? "," : "", at[set->node[k]]);
+    jputs(j, "]}},\"extras\":{\"MSFT_screencoverage\":[");
+    for (int k = 0; k <= w->kept; k++) jprintf(j, "%s%.6g", k ? "," : "", 0.5 * pow(0.25, k));
+    jputs(j, "]}");
+}
+
+static void json_node(jbuf *j, const nn_glb_writer *w, size_t i, const size_t *at)
 {
     const node_rec *n = &w->nodes[i];
-    jputs(j, i ? ",{\"name\":" : "{\"name\":");
+    jputs(j, at[i] ? ",{\"name\":" : "{\"name\":");
     jstr(j, n->name);
     if (n->mesh >= 0) jprintf(j, ",\"mesh\":%ld", n->mesh);
     if (n->nchildren) {
         jputs(j, ",\"children\":[");
-        for (size_t k = 0; k < n->nchildren; k++) jprintf(j, "%s%zu", k ? "," : "", i + 1 + k);
+        for (size_t k = 0; k < n->nchildren; k++) jprintf(j, "%s%zu", k ? "," : "", at[i + 1 + k]);
         jputs(j, "]");
     }
     if (n->inst >= 0) {
@@ -577,13 +653,15 @@ static void json_node(jbuf *j, const nn_glb_writer *w, size_t i)
         jprintf(j, ",\"extensions\":{\"" EXT_INSTANCING "\":{\"attributes\":{\"TRANSLATION\":%zu,", a);
         jprintf(j, "\"ROTATION\":%zu,\"SCALE\":%zu}}}", a + 1, a + 2);
     }
+    json_lods(j, w, n, at);
     jputs(j, "}");
 }
 
-static void json_nodes(jbuf *j, const nn_glb_writer *w)
+static void json_nodes(jbuf *j, const nn_glb_writer *w, const size_t *at)
 {
     jputs(j, ",\"nodes\":[");
-    for (size_t i = 0; i < w->nnodes; i++) json_node(j, w, i);
+    for (size_t i = 0; i < w->nnodes; i++)
+        if (kept_node(w, i)) json_node(j, w, i, at);
     jputs(j, "]");
 }
 
@@ -681,13 +759,17 @@ static void json_accessors(jbuf *j, const nn_glb_writer *w)
 /* The JSON, padded with spaces to a multiple of 4 as the chunk wants. */
 static int build_json(const nn_glb_writer *w, jbuf *j, nn_error *err)
 {
-    json_scene(j, w);
+    size_t *at = malloc((w->nnodes ? w->nnodes : 1) * sizeof *at);
+    if (!at) return nn_error_set(err, "%s: out of memory", w->path);
+    for (size_t i = 0, n = 0; i < w->nnodes; i++) at[i] = kept_node(w, i) ? n++ : SIZE_MAX;
+    json_scene(j, w, at);
     if (w->nnodes) {
-        json_nodes(j, w);
+        json_nodes(j, w, at);
         json_meshes(j, w);
         json_materials(j, w);
         json_accessors(j, w);
     }
+    free(at);
     jputs(j, "}");
     while (j->n % 4 && !j->oom) jputs(j, " ");
     return j->oom ? nn_error_set(err, "%s: out of memory", w->path) : 0;
@@ -747,9 +829,10 @@ void nn_glb_abort(nn_glb_writer *w)
 static void *row_open(const char *path, const nn_format_opts *o, nn_error *err)
 {
     nn_glb_writer *w = nn_glb_open(path, err);
-    if (w) nn_glb_set_instancing(w, o->instances);
+    if (w) nn_glb_set_instancing(w, o->instances), nn_glb_set_levels(w, o->levels);
     return w;
 }
+static void row_keep_levels(void *w, int kept) { nn_glb_keep_levels(w, kept); }
 static int row_write(void *w, const nn_mesh *m, nn_error *err) { return nn_glb_write_mesh(w, m, err); }
 static int row_commit(void *w, nn_error *err) { return nn_glb_commit(w, err); }
 static void row_abort(void *w) { nn_glb_abort(w); }
@@ -765,4 +848,6 @@ const nn_format nn_format_glb = {
     .read = nn_glb_read,
     .keep = nn_glb_keep,
     .instances = 1,
+    .levels = 1,
+    .keep_levels = row_keep_levels,
 };

@@ -43,6 +43,14 @@ nn_glb_writer *nn_glb_open(const char *path, nn_error *err);
 /* Solids as instances (on) or as their faces (off, the default). */
 void nn_glb_set_instancing(nn_glb_writer *w, int on);
 
+/* With levels > 0 (--lod), each chunk is written at levels 0 .. levels of
+ * detail (nn_lod.h): a node per level named CHUNK_LODk, level 0's in the
+ * scene with the others as its MSFT_lod ids (and MSFT_screencoverage in its
+ * extras). nn_glb_keep_levels, before the commit, keeps levels 0 .. kept
+ * alone (0: a plain file of level 0, still named CHUNK_LOD0). */
+void nn_glb_set_levels(nn_glb_writer *w, int levels);
+void nn_glb_keep_levels(nn_glb_writer *w, int kept);
+
 /* Appends a chunk (one without faces is skipped). 0, or -1 with err set. */
 int nn_glb_write_mesh(nn_glb_writer *w, const nn_mesh *m, nn_error *err);
 

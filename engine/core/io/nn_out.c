@@ -2,11 +2,18 @@
 
 #include <stdlib.h>
 
+#include "nn_lod.h"
+
 struct nn_out_writer {
     const nn_format *f;
     void *inner;
     int precision, instances;
     nn_tris_acc *keep; /* NULL: no triangles kept */
+    /* Levels of detail in files of their own: inner is level[0], and level
+     * k gets level k of every chunk; kept_from .. kept_to are committed. */
+    void *level[NN_LOD_MAX + 1];
+    int nlevels, kept_from, kept_to;
+    int levels_in_file; /* levels in the one file (the row's own): no triangles kept */
 };
 
 nn_out_writer *nn_out_open(const char *path, const nn_format *f, const nn_format_opts *o, nn_error *err)
@@ -17,6 +24,9 @@ nn_out_writer *nn_out_open(const char *path, const nn_format *f, const nn_format
     if (!f) return nn_error_set(err, "%s: no output format", name), NULL;
     if (o->precision < 0 || o->precision > 9)
         return nn_error_set(err, "%s: precision must be 0..9, got %d", name, o->precision), NULL;
+    if (o->levels && !f->levels)
+        return nn_error_set(err, "%s: only glb holds levels of detail in one file (%s: write them apart)", name, f->name),
+               NULL;
     if (o->instances && !f->instances) {
         char list[64];
         return nn_error_set(err, "%s: only %s output keeps instances (%s writes every face)", name,
@@ -26,7 +36,7 @@ nn_out_writer *nn_out_open(const char *path, const nn_format *f, const nn_format
     nn_out_writer *w = calloc(1, sizeof *w);
     if (!w) return nn_error_set(err, "%s: out of memory", name), NULL;
     w->f = f;
-    w->precision = o->precision, w->instances = o->instances;
+    w->precision = o->precision, w->instances = o->instances, w->levels_in_file = o->levels;
     if (!(w->inner = f->open(path, o, err))) {
         free(w);
         return NULL;
@@ -34,15 +44,37 @@ nn_out_writer *nn_out_open(const char *path, const nn_format *f, const nn_format
     return w;
 }
 
+nn_out_writer *nn_out_open_levels(const char *const *paths, int n, const nn_format *f, const nn_format_opts *o,
+                                  nn_error *err)
+{
+    if (n < 1 || n > NN_LOD_MAX + 1) return nn_error_set(err, "%s: 1 to %d levels", paths[0], NN_LOD_MAX + 1), NULL;
+    nn_format_opts one = o ? *o : (nn_format_opts){0};
+    one.levels = 0;
+    nn_out_writer *w = nn_out_open(paths[0], f, &one, err);
+    if (!w) return NULL;
+    w->level[0] = w->inner;
+    w->nlevels = n, w->kept_from = 0, w->kept_to = n - 1;
+    for (int k = 1; k < n; k++)
+        if (!(w->level[k] = f->open(paths[k], &one, err))) return nn_out_abort(w), NULL;
+    return w;
+}
+
+void nn_out_keep_levels(nn_out_writer *w, int from, int to)
+{
+    if (w->nlevels) w->kept_from = from, w->kept_to = to;
+    else if (w->f->keep_levels) w->f->keep_levels(w->inner, to);
+}
+
 const nn_format_chunks *nn_out_chunks(nn_out_writer *w, void **writer)
 {
-    *writer = w->f->chunks ? w->inner : NULL;
-    return w->f->chunks;
+    /* Levels apart: each chunk goes to every file, on the writer's thread. */
+    *writer = w->f->chunks && !w->nlevels ? w->inner : NULL;
+    return w->nlevels ? NULL : w->f->chunks;
 }
 
 int nn_out_keep_tris(nn_out_writer *w, nn_tris_acc *a)
 {
-    if (!w->f->keep || w->instances) return -1;
+    if (!w->f->keep || w->instances || w->nlevels || w->levels_in_file) return -1;
     w->keep = a;
     return 0;
 }
@@ -55,6 +87,18 @@ static int keep(nn_out_writer *w, const nn_mesh *m, nn_error *err)
 
 int nn_out_write_mesh(nn_out_writer *w, const nn_mesh *m, nn_error *err)
 {
+    for (int k = 1; k < w->nlevels; k++) {
+        nn_mesh *v = nn_lod_view(m, k, NULL);
+        int rc = v ? w->f->write_mesh(w->level[k], v, err) : nn_error_set(err, "out of memory");
+        nn_mesh_free(v);
+        if (rc) return -1;
+    }
+    if (w->nlevels) { /* level 0 too leaves out what only the coarsest level has */
+        nn_mesh *v = nn_lod_view(m, 0, NULL);
+        int rc = v ? w->f->write_mesh(w->inner, v, err) : nn_error_set(err, "out of memory");
+        nn_mesh_free(v);
+        return rc ? -1 : 0;
+    }
     if (w->f->write_mesh(w->inner, m, err)) return -1;
     return keep(w, m, err);
 }
@@ -68,7 +112,16 @@ int nn_out_account(nn_out_writer *w, const nn_mesh *m, const uint64_t counts[NN_
 int nn_out_commit(nn_out_writer *w, nn_error *err)
 {
     if (!w) return nn_error_set(err, "output: no writer to commit");
-    int rc = w->f->commit(w->inner, err);
+    if (!w->nlevels) {
+        int rc = w->f->commit(w->inner, err);
+        free(w);
+        return rc;
+    }
+    int rc = 0;
+    for (int k = 0; k < w->nlevels; k++) {
+        if (k < w->kept_from || k > w->kept_to || rc) w->f->abort(w->level[k]);
+        else rc = w->f->commit(w->level[k], err);
+    }
     free(w);
     return rc;
 }
@@ -77,5 +130,7 @@ void nn_out_abort(nn_out_writer *w)
 {
     if (!w) return;
     w->f->abort(w->inner);
+    for (int k = 1; k < w->nlevels; k++)
+        if (w->level[k]) w->f->abort(w->level[k]);
     free(w);
 }

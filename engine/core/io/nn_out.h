@@ -19,6 +19,17 @@ typedef struct nn_out_writer nn_out_writer;
  * option for f among them). */
 nn_out_writer *nn_out_open(const char *path, const nn_format *f, const nn_format_opts *o, nn_error *err);
 
+/* Levels of detail in files of their own (--lod-files, --budget): n
+ * writers, level k of every chunk into paths[k] (nn_lod_view), on the
+ * writer's thread; the paths may be one (each writer has a temporary of its
+ * own). NULL with err set. */
+nn_out_writer *nn_out_open_levels(const char *const *paths, int n, const nn_format *f, const nn_format_opts *o,
+                                  nn_error *err);
+
+/* Before the commit: only levels from .. to are committed (levels apart),
+ * or kept in the one file (levels in one glb: from is 0). */
+void nn_out_keep_levels(nn_out_writer *w, int from, int to);
+
 /* Appends a chunk. 0, or -1 with err set. */
 int nn_out_write_mesh(nn_out_writer *w, const nn_mesh *m, nn_error *err);
 
