@@ -23,6 +23,7 @@ static const char RENDER_USAGE[] =
     "  --view NAME            iso (default), top, front, side or closeup\n"
     "  --samples N            occlusion samples per pixel (default 16)\n"
     "  --threads N            threads shading the image (default: every core)\n"
+    "  --level N              the level of detail N of a glb written with --lod (default 0)\n"
     "  -q, --quiet            no progress bar\n";
 
 static int bad(const char *fmt, const char *arg)
@@ -87,6 +88,8 @@ static int parse_flag(int argc, char **argv, int *i, render_args *a)
             return EXIT_BAD_INPUT;
         }
         a->o.view = v;
+    } else if ((v = flag_value(argc, argv, i, "--level"))) {
+        if (parse_int(v, 0, 0, 8, &a->o.level, NULL)) return bad("--level: '%s' is not an integer from 0 to 8", v);
     } else if ((v = flag_value(argc, argv, i, "--threads"))) {
         if (parse_int(v, 0, 1, 1024, &a->o.threads, NULL))
             return bad("--threads: '%s' is not an integer from 1 to 1024", v);

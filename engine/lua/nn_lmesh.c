@@ -134,7 +134,9 @@ void nn_check_face_budget(lua_State *L, const nn_mesh *m) { check_face_budget(L,
 static int primitive_result(lua_State *L, nn_mesh *m, int material, int status, const nn_error *err)
 {
     if (status != 0) return luaL_error(L, "%s", err->msg);
-    nn_mesh_count_shape(m, material);
+    /* What stands in for other shapes at a level of detail (a merged plate,
+     * a plate under a box once it goes) is no shape more in --stats. */
+    if (!m->lod || m->lod->rank < NN_LOD_ONLY_LAST) nn_mesh_count_shape(m, material);
     check_face_budget(L, m);
     return 0;
 }
@@ -308,31 +310,29 @@ static int mesh_node_plate(lua_State *L)
     nn_error err = {{0}};
     int rc = n->outline ? nn_mesh_poly_plate(m, n->outline, inset, depth, mat, &err)
                         : nn_mesh_plate(m, (nn_rect){0, 0, n->size[0], n->size[1]}, inset, depth, mat, &err);
-    /* not a shape more in --stats: it stands in for the plates counted */
-    if (rc != 0) return luaL_error(L, "%s", err.msg);
-    check_face_budget(L, m);
-    return 0;
+    return primitive_result(L, m, mat, rc, &err);
 }
 
 /* ---- levels of detail (nn_lod.h; the policy is scripts/nurnie/lod.lua) --- */
 
-/* mesh:lod_rank(r): the faces added from now on have rank r, 0 .. 255. */
+/* mesh:lod_rank(r): the faces added from now on have rank r, 0 .. 255, or
+ * stand in for rank r - 256 (256 .. 511). */
 static int mesh_lod_rank(lua_State *L)
 {
     nn_mesh *m = check_mesh(L, 1);
     lua_Integer r = luaL_checkinteger(L, 2);
-    luaL_argcheck(L, r >= 0 && r < NN_LOD_RANKS, 2, "a rank is an integer from 0 to 255");
+    luaL_argcheck(L, r >= 0 && r < NN_LOD_ALL_RANKS, 2, "a rank is an integer from 0 to 511");
     if (nn_lod_set_rank(m, (int)r) != 0) return luaL_error(L, "not enough memory");
     return 0;
 }
 
-/* mesh:lod_histogram() -> {t0, ..., t255}: triangles per rank (rank r at r + 1). */
+/* mesh:lod_histogram() -> {t0, ..., t511}: triangles per rank (rank r at r + 1). */
 static int mesh_lod_histogram(lua_State *L)
 {
-    uint64_t tris[NN_LOD_RANKS];
+    uint64_t tris[NN_LOD_ALL_RANKS];
     nn_lod_histogram(check_mesh(L, 1), tris);
-    lua_createtable(L, NN_LOD_RANKS, 0);
-    for (int r = 0; r < NN_LOD_RANKS; r++) {
+    lua_createtable(L, NN_LOD_ALL_RANKS, 0);
+    for (int r = 0; r < NN_LOD_ALL_RANKS; r++) {
         lua_pushinteger(L, (lua_Integer)tris[r]);
         lua_rawseti(L, -2, r + 1);
     }

@@ -14,7 +14,7 @@
 
 local lod = {}
 
-lod.KEEP, lod.ONLY_LAST = 254, 255
+lod.KEEP, lod.ONLY_LAST, lod.STANDIN = 254, 255, 256
 
 lod.params = {
   ratio = 0.25,       -- a level has at most this share of the triangles of the level before
@@ -65,16 +65,42 @@ function lod.detail(ctx, mesh, size)
   if ctx.levels then mesh:lod_rank(lod.rank_of(size, 0, false)) end
 end
 
+--- The rank of a panel's shapes as drawn (its nurnie, or what the rules
+--- made of it): the lowest, whose going first leaves the hull bare.
+function lod.panel_rank(panel)
+  if panel.shapes and #panel.shapes > 0 then
+    local low = lod.KEEP
+    for _, s in ipairs(panel.shapes) do
+      low = math.min(low, lod.rank_of(extent(s.rect, s.height), s.depth, s.kind == "kitbash"))
+    end
+    return low
+  end
+  local n = panel.nurnie
+  return lod.rank_of(extent(n.rect, n.height), n.depth, n.kind == "kitbash")
+end
+
+--- Draws a plate `draw()` in place of a panel's shapes, in the levels that
+--- drop them (a box stands on the hull where its plate would be).
+function lod.under(ctx, mesh, panel, draw)
+  if not ctx.levels then return end
+  mesh:lod_rank(lod.STANDIN + lod.panel_rank(panel))
+  draw()
+  mesh:lod_rank(lod.KEEP)
+end
+
 -- The plates' first material: the merged plate's.
 local function plate_material(p)
   return (p.plate_material:match("^%s*([^,%s]+)")) or "plate"
 end
 
--- Triangles from rank c up, the merged ones left out (c = ONLY_LAST: those alone).
+-- Triangles of the level that cuts at c: ranks from c up, the merged ones
+-- left out, and what stands in for the ranks below c (c = ONLY_LAST: the
+-- merged ones alone).
 local function from(hist, c)
   if c == lod.ONLY_LAST then return hist[lod.ONLY_LAST + 1] end
   local n = 0
   for r = c, lod.KEEP do n = n + hist[r + 1] end
+  for r = 0, c - 1 do n = n + hist[lod.STANDIN + r + 1] end
   return n
 end
 
@@ -101,7 +127,8 @@ function lod.finish(ctx, levels)
   for _, side in ipairs(ctx.sides or {}) do
     local mesh = side.mesh
     mesh:lod_rank(lod.ONLY_LAST)
-    mesh:node_plate(side.node, { depth = p.plate_depth, material = plate_material(p) })
+    -- a partner's side is drawn in the primary's coordinates: the primary's plate
+    mesh:node_plate(ctx.node, { depth = p.plate_depth, material = plate_material(p) })
     mesh:lod_cuts(lod.cuts(mesh:lod_histogram(), levels, lod.params.ratio))
   end
 end

@@ -43,7 +43,8 @@ function surface.plates(ctx)
       local covered = panel.nurnie and kinds.of(panel.nurnie).hull and not panel.squeezed
       local plate = { inset = p.plate_inset, depth = p.plate_depth, material = panel.material }
       lod.rank(ctx, side.mesh, lod.KEEP)
-      if not covered then side.mesh:plate(panel.rect, plate) end
+      if not covered then side.mesh:plate(panel.rect, plate)
+      else lod.under(ctx, side.mesh, panel, function() side.mesh:plate(panel.rect, plate) end) end
       if p.rivet_spacing > 0 and riveted(panel) then rivets(ctx, side.mesh, panel.rect, p) end
     end
     lod.rank(ctx, side.mesh, lod.KEEP)

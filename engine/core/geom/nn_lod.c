@@ -5,10 +5,10 @@
 
 int nn_lod_set_rank(nn_mesh *m, int rank)
 {
-    if (rank < 0 || rank >= NN_LOD_RANKS) return -1;
+    if (rank < 0 || rank >= NN_LOD_ALL_RANKS) return -1;
     if (!m->lod && !(m->lod = calloc(1, sizeof *m->lod))) return -1;
     nn_lod *l = m->lod;
-    l->rank = (uint8_t)rank;
+    l->rank = (uint16_t)rank;
     /* A run that holds no face yet (or whose faces a failed primitive took
      * back) is replaced rather than followed: runs stay in face order. */
     while (l->nruns && l->runs[l->nruns - 1].first >= m->nfaces) l->nruns--;
@@ -19,7 +19,7 @@ int nn_lod_set_rank(nn_mesh *m, int rank)
         if (!r) return -1;
         l->runs = r, l->cap = cap;
     }
-    l->runs[l->nruns++] = (nn_lod_run){.first = m->nfaces, .rank = (uint8_t)rank};
+    l->runs[l->nruns++] = (nn_lod_run){.first = m->nfaces, .rank = (uint16_t)rank};
     return 0;
 }
 
@@ -28,7 +28,7 @@ int nn_lod_set_rank(nn_mesh *m, int rank)
  * NN_LOD_KEEP: what a style draws of its own stays until the merged level. */
 static size_t nruns(const nn_mesh *m) { return m->lod ? m->lod->nruns : 0; }
 
-static uint8_t run_at(const nn_mesh *m, size_t i, size_t *a, size_t *b)
+static unsigned run_at(const nn_mesh *m, size_t i, size_t *a, size_t *b)
 {
     const nn_lod *l = m->lod;
     *a = i == 0 ? 0 : l->runs[i - 1].first;
@@ -38,12 +38,12 @@ static uint8_t run_at(const nn_mesh *m, size_t i, size_t *a, size_t *b)
     return i == 0 ? NN_LOD_KEEP : l->runs[i - 1].rank;
 }
 
-void nn_lod_histogram(const nn_mesh *m, uint64_t tris[NN_LOD_RANKS])
+void nn_lod_histogram(const nn_mesh *m, uint64_t tris[NN_LOD_ALL_RANKS])
 {
-    memset(tris, 0, NN_LOD_RANKS * sizeof *tris);
+    memset(tris, 0, NN_LOD_ALL_RANKS * sizeof *tris);
     for (size_t i = 0; i <= nruns(m); i++) {
         size_t a, b;
-        uint8_t rank = run_at(m, i, &a, &b);
+        unsigned rank = run_at(m, i, &a, &b);
         for (size_t f = a; f < b; f++) tris[rank] += (uint64_t)m->faces[f].count - 2;
     }
 }
@@ -60,12 +60,13 @@ int nn_lod_set_cuts(nn_mesh *m, const int *cut, int n)
     return 0;
 }
 
-int nn_lod_keeps(const nn_mesh *m, int k, uint8_t rank)
+int nn_lod_keeps(const nn_mesh *m, int k, unsigned rank)
 {
     const nn_lod *l = m->lod;
     if (!l) return 1;
-    if (k <= 0 || !l->levels) return rank != NN_LOD_ONLY_LAST;
-    uint8_t cut = l->cut[k < l->levels ? k : l->levels];
+    if (k <= 0 || !l->levels) return rank < NN_LOD_ONLY_LAST;
+    unsigned cut = l->cut[k < l->levels ? k : l->levels];
+    if (rank >= NN_LOD_STANDIN) return cut != NN_LOD_ONLY_LAST && rank - NN_LOD_STANDIN < cut;
     return cut == NN_LOD_ONLY_LAST ? rank == NN_LOD_ONLY_LAST : rank != NN_LOD_ONLY_LAST && rank >= cut;
 }
 
@@ -74,7 +75,7 @@ uint64_t nn_lod_triangles(const nn_mesh *m, int k)
     uint64_t n = 0;
     for (size_t i = 0; i <= nruns(m); i++) {
         size_t a, b;
-        uint8_t rank = run_at(m, i, &a, &b);
+        unsigned rank = run_at(m, i, &a, &b);
         if (nn_lod_keeps(m, k, rank))
             for (size_t f = a; f < b; f++) n += (uint64_t)m->faces[f].count - 2;
     }
@@ -88,7 +89,7 @@ int nn_lod_count(const nn_mesh *m, int k, uint64_t *faces, uint64_t *tris, uint6
     uint64_t nf = 0, nt = 0, nv = 0;
     for (size_t i = 0; i <= nruns(m); i++) {
         size_t a, b;
-        uint8_t rank = run_at(m, i, &a, &b);
+        unsigned rank = run_at(m, i, &a, &b);
         if (nn_lod_keeps(m, k, rank))
             for (size_t f = a; f < b; f++) {
                 const nn_face *g = &m->faces[f];
@@ -131,7 +132,7 @@ static int copy_faces(nn_mesh *v, const nn_mesh *m, int k, size_t *at)
     size_t nf = 0, ni = 0;
     for (size_t i = 0; i <= nruns(m); i++) {
         size_t a, b;
-        uint8_t rank = run_at(m, i, &a, &b);
+        unsigned rank = run_at(m, i, &a, &b);
         int keep = nn_lod_keeps(m, k, rank);
         for (size_t f = a; f < b; f++) {
             at[f] = keep ? nf++ : SIZE_MAX;

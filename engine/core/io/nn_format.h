@@ -53,6 +53,8 @@ typedef struct nn_format {
     void (*abort)(void *writer);                /* drops everything, frees the writer */
     /* Triangles back from a file (for previews); NULL: not readable. */
     int (*read)(const char *path, nn_tris *t, nn_error *err);
+    /* ... at a level of detail of a file that holds them (NULL: levels are files apart). */
+    int (*read_level)(const char *path, int level, nn_tris *t, nn_error *err);
     /* Chunk m's triangles as `read` will get them back from the file written
      * at `precision` (without instances), appended to a: what --preview
      * renders, so that it need not read the file. NULL: the preview reads the

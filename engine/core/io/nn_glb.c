@@ -846,6 +846,7 @@ const nn_format nn_format_glb = {
     .commit = row_commit,
     .abort = row_abort,
     .read = nn_glb_read,
+    .read_level = nn_glb_read_level,
     .keep = nn_glb_keep,
     .instances = 1,
     .levels = 1,

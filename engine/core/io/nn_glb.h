@@ -65,6 +65,11 @@ void nn_glb_abort(nn_glb_writer *w);
  * indices, baseColorFactor) into t, for a preview. 0, or -1 with err set. */
 int nn_glb_read(const char *path, nn_tris *t, nn_error *err);
 
+/* The same for level of detail `level` of a file written with levels (the
+ * level-0 nodes' MSFT_lod ids; nn_glb_read reads level 0). A level the file
+ * does not have is refused. */
+int nn_glb_read_level(const char *path, int level, nn_tris *t, nn_error *err);
+
 /* Chunk m's triangles as nn_glb_read will read them back from a glb written
  * without instances, appended to a (the row's keep; precision is unused).
  * 0, or -1 out of memory. */

@@ -24,6 +24,7 @@ typedef struct glb_in {
     const unsigned char *bin;
     size_t nbin;
     cJSON *doc;
+    int level; /* of detail to read (MSFT_lod) */
 } glb_in;
 
 static uint32_t get_u32(const unsigned char *p)
@@ -256,15 +257,52 @@ static int read_materials(const glb_in *g, nn_tris *t, nn_error *err)
     return 0;
 }
 
+/* Each node's level of detail: k for the k-th of a node's MSFT_lod ids and
+ * its children, 0 for the rest; *top the coarsest. NULL when out of memory. */
+static int *node_levels(const glb_in *g, int n, int *top)
+{
+    int *lvl = calloc((size_t)(n ? n : 1), sizeof *lvl);
+    *top = 0;
+    if (!lvl) return NULL;
+    const cJSON *node, *id, *child;
+    cJSON_ArrayForEach(node, cJSON_GetObjectItemCaseSensitive(g->doc, "nodes"))
+    {
+        const cJSON *lod = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(node, "extensions"),
+                                                            "MSFT_lod");
+        int k = 0;
+        cJSON_ArrayForEach(id, cJSON_GetObjectItemCaseSensitive(lod, "ids"))
+        {
+            k++;
+            if (!cJSON_IsNumber(id) || id->valuedouble < 0 || id->valuedouble >= n) continue;
+            int i = (int)id->valuedouble;
+            lvl[i] = k;
+            cJSON_ArrayForEach(child, cJSON_GetObjectItemCaseSensitive(cJSON_GetArrayItem(cJSON_GetObjectItemCaseSensitive(g->doc, "nodes"), i), "children"))
+            if (cJSON_IsNumber(child) && child->valuedouble >= 0 && child->valuedouble < n) lvl[(int)child->valuedouble] = k;
+        }
+        if (k > *top) *top = k;
+    }
+    return lvl;
+}
+
 static int read_meshes(const glb_in *g, nn_tris *t, nn_error *err)
 {
     if (read_materials(g, t, err)) return -1;
     size_t cap_v = 0, cap_t = 0;
-    /* Every node, the scene's and their children alike: nurnie writes no node
-     * transforms, and a prototype's mesh is drawn only where it is placed. */
-    const cJSON *node;
-    cJSON_ArrayForEach(node, cJSON_GetObjectItemCaseSensitive(g->doc, "nodes"))
-    if (read_node(g, node, t, &cap_v, &cap_t, err)) return -1;
+    /* Every node of the level, the scene's and their children alike: nurnie
+     * writes no node transforms, and a prototype's mesh is drawn only where
+     * it is placed. */
+    const cJSON *nodes = cJSON_GetObjectItemCaseSensitive(g->doc, "nodes"), *node;
+    int n = cJSON_IsArray(nodes) ? cJSON_GetArraySize(nodes) : 0, top, i = 0;
+    int *lvl = node_levels(g, n, &top);
+    if (!lvl) return bad(g, "out of memory", err);
+    if (g->level > top) {
+        free(lvl);
+        return top ? nn_error_set(err, "%s: has levels of detail 0 to %d, not %d", g->path, top, g->level)
+                   : nn_error_set(err, "%s: has no levels of detail (MSFT_lod) but level 0", g->path);
+    }
+    cJSON_ArrayForEach(node, nodes)
+    if (lvl[i++] == g->level && read_node(g, node, t, &cap_v, &cap_t, err)) return free(lvl), -1;
+    free(lvl);
     if (t->ntris == 0) return bad(g, "no triangles to render", err);
     return 0;
 }
@@ -286,13 +324,15 @@ static int split_chunks(glb_in *g, const unsigned char *p, size_t len, nn_error 
     return 0;
 }
 
-int nn_glb_read(const char *path, nn_tris *t, nn_error *err)
+int nn_glb_read(const char *path, nn_tris *t, nn_error *err) { return nn_glb_read_level(path, 0, t, err); }
+
+int nn_glb_read_level(const char *path, int level, nn_tris *t, nn_error *err)
 {
     memset(t, 0, sizeof *t);
     size_t len;
     const unsigned char *p = nn_tris_map(path, &len, err);
     if (!p) return -1;
-    glb_in g = {path, NULL, 0, NULL};
+    glb_in g = {path, NULL, 0, NULL, level};
     int rc = split_chunks(&g, p, len, err);
     if (rc == 0) rc = read_meshes(&g, t, err);
     cJSON_Delete(g.doc);

@@ -25,6 +25,7 @@ typedef struct nn_render_opts {
     const char *view; /* "iso" (default), "top", "front", "side", "closeup" */
     int threads;      /* 0: every core; the image is the same for any count */
     int quiet;        /* 1: no progress bar */
+    int level;        /* nn_preview_file: the level of detail of a glb written with --lod (0: the finest) */
 } nn_render_opts;
 
 #define NN_RENDER_MAX_SIZE 16384
