@@ -3,6 +3,7 @@ if(CHECK_FOUND)
   # Suites that read back what their module wrote, through a later room.
   set(NN_SUITE_ROOM_check_mesh_color io)
   set(NN_SUITE_ROOM_check_out render)
+  set(NN_SUITE_ROOM_check_lod io)
   file(GLOB NN_CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/check_*.c)
   foreach(src ${NN_CHECK_SOURCES})
     get_filename_component(name ${src} NAME_WE)

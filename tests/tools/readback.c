@@ -8,6 +8,10 @@
  *       accessor), so an instanced file expands to the plain file's counts.
  *       Every index is read from the binary chunk and must name a vertex of
  *       its primitive.
+ *   nn_readback glb FILE LEVEL
+ *       The same for a level of detail: in place of each scene node, its
+ *       MSFT_lod ids[LEVEL - 1] (level 0: the scene's own). A scene node
+ *       without MSFT_lod, or with fewer levels, fails.
  *   nn_readback ply FILE   faces F triangles T vertices V
  *       nurnie's binary PLY: x y z u v per vertex, a list of int corners and
  *       a material per face. Every corner must name a vertex, and the file
@@ -149,6 +153,19 @@ static void walk(int n, int depth)
     }
 }
 
+static int level; /* of detail (MSFT_lod), 0: the scene's nodes */
+
+/* The node that stands for scene node n at `level`. */
+static int at_level(int n)
+{
+    if (level == 0) return n;
+    const cJSON *lod = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(item("nodes", n), "extensions"),
+                                                        "MSFT_lod");
+    const cJSON *id = cJSON_GetArrayItem(cJSON_GetObjectItemCaseSensitive(lod, "ids"), level - 1);
+    if (!cJSON_IsNumber(id)) die("a scene node without that level (MSFT_lod ids)");
+    return id->valueint;
+}
+
 static void glb(void)
 {
     size_t len;
@@ -167,7 +184,7 @@ static void glb(void)
     cJSON_ArrayForEach(root, cJSON_GetObjectItemCaseSensitive(scene, "nodes"))
     {
         if (!cJSON_IsNumber(root)) die("a scene node that is not an index");
-        walk(root->valueint, 0);
+        walk(at_level(root->valueint), 0);
     }
     printf("triangles %ld vertices %ld nodes %ld instanced %ld\n", tris, verts, nodes, instanced);
     cJSON_Delete((cJSON *)json);
@@ -231,7 +248,8 @@ static void png(void)
 
 int main(int argc, char **argv)
 {
-    if (argc != 3) {
+    if (argc == 4 && !strcmp(argv[1], "glb")) level = atoi(argv[3]);
+    else if (argc != 3) {
         fprintf(stderr, "usage: nn_readback glb|ply|png FILE\n");
         return 2;
     }

@@ -143,16 +143,18 @@ static int copy_faces(nn_mesh *v, const nn_mesh *m, int k, size_t *at)
     v->faces = malloc((nf ? nf : 1) * sizeof *v->faces);
     v->index = malloc((ni ? ni : 1) * sizeof *v->index);
     if (!vmap || !v->faces || !v->index) return free(vmap), -1;
+    /* The vertices used keep their order: a view that keeps every face is
+     * the chunk, and writes the same bytes. */
     memset(vmap, 0xff, (m->nverts ? m->nverts : 1) * sizeof *vmap);
+    for (size_t f = 0; f < m->nfaces; f++)
+        for (int c = 0; at[f] != SIZE_MAX && c < m->faces[f].count; c++) vmap[m->index[m->faces[f].first + c]] = 0;
     size_t nv = 0;
+    for (size_t i = 0; i < m->nverts; i++)
+        if (vmap[i] != UINT32_MAX) vmap[i] = (uint32_t)nv++;
     for (size_t f = 0; f < m->nfaces; f++) {
         if (at[f] == SIZE_MAX) continue;
         nn_face g = m->faces[f];
-        for (int c = 0; c < g.count; c++) {
-            uint32_t old = m->index[g.first + c];
-            if (vmap[old] == UINT32_MAX) vmap[old] = (uint32_t)nv++;
-            v->index[v->nindex + (size_t)c] = vmap[old];
-        }
+        for (int c = 0; c < g.count; c++) v->index[v->nindex + (size_t)c] = vmap[m->index[g.first + c]];
         g.first = (uint32_t)v->nindex;
         v->nindex += g.count;
         v->faces[v->nfaces++] = g;
