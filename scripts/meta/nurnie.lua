@@ -248,6 +248,27 @@ function Mesh:counts() end
 ---@return string name the OBJ object name (the node's)
 function Mesh:name() end
 
+---One plate over the whole node (its outline, or its rectangle), for its coarsest level of detail.
+---@param node nurnie.Node
+---@param opts? nurnie.MeshOpts inset=, depth=, material=
+function Mesh:node_plate(node, opts) end
+
+---With --lod: the rank of the faces added from now on, 0 to 255 (254: the hull plates; 255: the
+---coarsest level's faces alone), or 256 + r: faces standing in for rank r where it is dropped.
+---@param r integer
+function Mesh:lod_rank(r) end
+
+---@return integer[] triangles per rank, rank r at r + 1 (512 entries, stand-ins from 257)
+function Mesh:lod_histogram() end
+
+---Level k keeps the ranks from cuts[k] up (255: the coarsest level's faces alone).
+---@param cuts integer[] one per coarser level, never decreasing
+function Mesh:lod_cuts(cuts) end
+
+---@param k integer a level, 0 to 8
+---@return integer triangles the triangles level k keeps
+function Mesh:lod_triangles(k) end
+
 ---A read-only view of a frame node.
 ---@class nurnie.Node
 ---@field name string
