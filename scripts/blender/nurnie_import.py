@@ -12,6 +12,11 @@
 # (3.x) or makes one object per instance (4.x), which is useless at millions;
 # here every prototype mesh gets one point cloud-like mesh object for the whole
 # ship and a Geometry Nodes modifier that instances the prototype on its points.
+#
+# A file written with --lod (MSFT_lod) has its coarser levels imported too,
+# each in a collection of its own under the ship's ("ship LOD1", ...),
+# excluded from the view layer, so that the scene shows the finest level and
+# a level is one checkbox away.
 
 bl_info = {
     "name": "nurnie ship importer",
@@ -44,6 +49,7 @@ GL_FLOAT = 5126
 GL_UNSIGNED_INT = 5125
 GL_TRIANGLES = 4
 INSTANCING = "EXT_mesh_gpu_instancing"
+LOD = "MSFT_lod"
 COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
 DTYPES = {GL_FLOAT: "<f4", GL_UNSIGNED_INT: "<u4"}
 
@@ -311,6 +317,7 @@ class _Importer:
         self.collections = []
         self.labels = set()      # prototype names given so far
         self.loose_faces = 0
+        self.level = 0           # of detail being walked
 
     def discard(self):
         """Remove what a failed import made, so no half a ship is left behind."""
@@ -487,7 +494,6 @@ class _Importer:
         mesh.name = label
         obj = bpy.data.objects.new(label, mesh)
         self.prototypes[(mesh_index, mirrored)] = obj
-        self.instances[(mesh_index, mirrored)] = []
         return obj
 
     # -- nodes
@@ -537,7 +543,7 @@ class _Importer:
             if mirrored:
                 sc[:, 2] = -sc[:, 2]
             self.prototype(node["mesh"], where, mirrored)
-            self.instances[(node["mesh"], mirrored)].append((t[sel], r[sel], sc))
+            self.instances.setdefault((node["mesh"], mirrored), []).append((t[sel], r[sel], sc))
 
     def walk(self, i, seen):
         g = self.glb
@@ -550,7 +556,7 @@ class _Importer:
             if k in node:
                 g.fail(f"{where} has a {k}, which nurnie does not write")
         exts = node.get("extensions", {})
-        if not isinstance(exts, dict) or any(k != INSTANCING for k in exts):
+        if not isinstance(exts, dict) or any(k not in (INSTANCING, LOD) for k in exts):
             g.fail(f"{where} has an extension nurnie does not write")
         if INSTANCING in exts:
             if "mesh" not in node:
@@ -560,7 +566,7 @@ class _Importer:
             name = str(node.get("name") or f"node {i}")
             mesh, faces = self.loose_mesh(node["mesh"], where)
             self.objects.append(bpy.data.objects.new(name, mesh))
-            self.loose_faces += faces
+            self.loose_faces += faces if self.level == 0 else 0  # the summary counts the finest level
         children = node.get("children", [])
         if not isinstance(children, list):
             g.fail(f"{where} has a malformed children list")
@@ -591,6 +597,23 @@ class _Importer:
         mod[socket] = proto
         return obj, n
 
+    def level_roots(self, roots):
+        """The roots of each level of detail: the scene's, then in turn each
+        one's MSFT_lod ids (a root without as many levels is left out of it)."""
+        g = self.glb
+        ids = []
+        for i in roots:
+            exts = g.item("nodes", i, "the scene").get("extensions", {})
+            lod = exts.get(LOD, {}) if isinstance(exts, dict) else {}
+            got = lod.get("ids", []) if isinstance(lod, dict) else []
+            if not isinstance(got, list) or not all(_is_index(x) for x in got):
+                g.fail(f"node {i}: its {LOD} ids are malformed")
+            ids.append(got)
+        levels = [list(roots)]
+        for k in range(max((len(x) for x in ids), default=0)):
+            levels.append([x[k] for x in ids if k < len(x)])
+        return levels
+
     def run(self):
         g = self.glb
         doc = g.doc
@@ -599,36 +622,47 @@ class _Importer:
         roots = scene.get("nodes", [])
         if not isinstance(roots, list):
             g.fail("its scene's node list is malformed")
-        seen = set()
-        for i in roots:
-            self.walk(i, seen)
-
         stem = os.path.splitext(os.path.basename(self.path))[0] or "nurnie"
         coll = bpy.data.collections.new(stem)
         self.collections.append(coll)
-        # Objects go in before the collection joins the scene: every link to a
-        # collection that a view layer shows re-syncs the view layers.
-        for obj in self.objects:
-            coll.objects.link(obj)
         ninst = 0
-        protos = None
-        if self.prototypes:
-            group, socket = _instancer_group()
-            protos = bpy.data.collections.new(PROTOTYPES_NAME)
-            self.collections.append(protos)
-            coll.children.link(protos)
-            for key, proto in self.prototypes.items():
-                protos.objects.link(proto)
+        protos = group = socket = None
+        coarser = []  # the collections of levels 1, 2, ...
+        for k, level in enumerate(self.level_roots(roots)):
+            first, self.instances, self.level = len(self.objects), {}, k
+            seen = set()
+            for i in level:
+                self.walk(i, seen)
+            into = coll
+            if k:
+                into = bpy.data.collections.new(f"{stem} LOD{k}")
+                self.collections.append(into)
+                coll.children.link(into)
+                coarser.append(into)
+            # Objects go in before the collection joins the scene: every link to a
+            # collection that a view layer shows re-syncs the view layers.
+            for obj in self.objects[first:]:
+                into.objects.link(obj)
+            if self.instances and protos is None:
+                group, socket = _instancer_group()
+                protos = bpy.data.collections.new(PROTOTYPES_NAME)
+                self.collections.append(protos)
+                coll.children.link(protos)
+            for key, parts in self.instances.items():
+                proto = self.prototypes[key]
+                if proto.name not in protos.objects:
+                    protos.objects.link(proto)
                 obj, n = self.points_object(key, proto, group, socket)
-                coll.objects.link(obj)
-                ninst += n
+                into.objects.link(obj)
+                ninst += n if k == 0 else 0
         scene = self.context.scene
         scene.collection.children.link(coll)
-        if protos is not None:
-            # Excluded from every view layer, the prototypes neither render nor
-            # show at the origin; Object Info still pulls them into the depsgraph.
+        # Excluded from every view layer, the prototypes neither render nor
+        # show at the origin (Object Info still pulls them into the
+        # depsgraph), and the coarser levels wait for a click.
+        for hidden in ([protos] if protos is not None else []) + coarser:
             for layer in scene.view_layers:
-                lc = _layer_collection(layer.layer_collection, protos)
+                lc = _layer_collection(layer.layer_collection, hidden)
                 if lc is not None:
                     lc.exclude = True
         nobj = len(self.objects) + len(self.prototypes) + len(self.instancers)
@@ -641,6 +675,7 @@ class _Importer:
             "instancers": len(self.instancers),
             "loose_faces": self.loose_faces,
             "instances": ninst,
+            "levels": len(coarser),
             "materials": len(self.materials),
             "seconds": time.perf_counter() - self.t0,
         }
@@ -727,7 +762,8 @@ def import_glb(path, context=None):
 def summary_line(s):
     return (f"nurnie_import: {os.path.basename(s['file'])}: {s['objects']} objects "
             f"({s['loose_objects']} loose, {s['prototypes']} prototypes, {s['instancers']} instancers), "
-            f"{s['loose_faces']} loose faces, {s['instances']} instances, {s['seconds']:.2f} s")
+            f"{s['loose_faces']} loose faces, {s['instances']} instances, "
+            + (f"{s['levels']} coarser levels, " if s.get("levels") else "") + f"{s['seconds']:.2f} s")
 
 
 # ---- the add-on --------------------------------------------------------------

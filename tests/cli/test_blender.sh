@@ -1,6 +1,8 @@
 # Blender import: scripts/blender/nurnie_import.py reads nurnie's glb, plain and
 # --instances, and what Blender's scene shows after an instanced import is the
 # plain file of the same run (tests/blender/check_import.py, run inside Blender);
+# every level of a --lod file imports, with the add-on and with Blender's own
+# importer (tests/blender/check_lod.py);
 # its "nurnie on selection" writes the selection as a hull, runs nurnie and
 # imports the ship (tests/blender/check_on_selection.py).
 # Skipped (77) without a blender on PATH, or one whose Python lacks numpy.
@@ -31,6 +33,17 @@ for frame in destroyer cube; do
   "$NURNIE" run imperial "$FRAMES/$frame.json" -o "$WORK/$frame-p.glb" --seed 3 -q || fail "$frame: run"
   check "$frame instanced" "$WORK/$frame-i.glb" "$WORK/$frame-p.glb"
 done
+
+# Levels of detail (--lod 3): the add-on and Blender's own importer import
+# every level, each with the triangles --stats-json counts for it.
+"$NURNIE" run imperial "$FRAMES/cube.json" -o "$WORK/lod.glb" --lod 3 --seed 3 --stats-json "$WORK/lod.json" -q &&
+  "$NURNIE" run imperial "$FRAMES/cube.json" -o "$WORK/lodi.glb" --lod 3 --instances --seed 3 -q || fail "cube --lod 3"
+levels=$(tr -d '\n' < "$WORK/lod.json" | sed -n 's/^[^[]*"level_triangles": \[\([0-9, ]*\)\].*/\1/p' | tr -d ' ')
+if bl --python "$NN_TESTS/blender/check_lod.py" -- "$ADDON" "$WORK/lod.glb" "$WORK/lodi.glb" "$levels" >"$WORK/lod" 2>&1; then
+  pass "levels of detail: $(grep '^check_lod: same' "$WORK/lod" | cut -c11-); $(grep -c '^check_lod: ' "$WORK/lod") checks"
+else
+  fail "levels of detail: $(grep -E 'FAIL|Error|rror:' "$WORK/lod" | head -5)"
+fi
 
 # A plain file imports as itself (the loose path alone).
 "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/plate.glb" --seed 3 -q || fail "plate: run"
