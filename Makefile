@@ -90,6 +90,7 @@ bench: build
 	@echo
 	BENCH_OUT=$(BENCH_OUT) sh bench/scale.sh ./$(BUILD)/nurnie $(BENCH_MAX)
 	BENCH_OUT=$(BENCH_OUT) sh bench/node.sh ./$(BUILD)/nurnie
+	BENCH_OUT=$(BENCH_OUT) sh bench/lod.sh ./$(BUILD)/nurnie $(BENCH_MAX)
 	sh bench/hostile.sh ./$(BUILD)/nurnie .
 	sh bench/fleet.sh ./$(BUILD)/nurnie
 	sh bench/preview.sh ./$(BUILD)/nurnie

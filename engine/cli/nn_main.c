@@ -615,6 +615,7 @@ static int generate_into(const options *o, const nn_run_config *cfg, const nn_fr
     int picked = -1;
     int rc = nn_run_jobs(cfg, f, w, layouts, &st, &ro);
     if (rc == 0) rc = choose_levels(o, &st, w, &picked);
+    for (int k = 0; k <= st.levels; k++) st.level_write_seconds[k] = nn_out_level_seconds(w, k);
     if (rc == 0 && write_extras(o, f, layouts, &st, &err) != 0) rc = EXIT_INTERNAL;
     else if (rc == 0 && nn_out_commit(w, &err) != 0) rc = EXIT_INTERNAL, w = NULL;
     else if (rc == 0) report_done(o, output, &st, picked), w = NULL;

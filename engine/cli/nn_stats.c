@@ -137,6 +137,11 @@ void nn_stats_print(const nn_stats *s, FILE *out)
     fprintf(out, "nurnie: seconds by phase (summed over jobs):");
     for (int i = 0; i < s->nphases; i++) fprintf(out, " %s %.3f,", s->phases[i].name, s->phases[i].seconds);
     fprintf(out, " write %.3f\n", s->write_seconds);
+    if (s->levels && s->level_write_seconds[0] > 0) {
+        fprintf(out, "nurnie: write seconds by level:");
+        for (int k = 0; k <= s->levels_kept; k++)
+            fprintf(out, " LOD%d %.3f%s", k, s->level_write_seconds[k], k < s->levels_kept ? "," : "\n");
+    }
 }
 
 

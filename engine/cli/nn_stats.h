@@ -45,6 +45,7 @@ typedef struct nn_stats {
      * (set once the run knows them; the JSON and the summary show those). */
     int levels, levels_kept;
     size_t level_triangles[NN_LOD_MAX + 1];
+    double level_write_seconds[NN_LOD_MAX + 1]; /* levels apart: writing each (--stats only) */
 } nn_stats;
 
 int nn_stats_init(nn_stats *s, int nnodes);

@@ -3,6 +3,7 @@
 #include <stdlib.h>
 
 #include "nn_lod.h"
+#include "nn_progress.h"
 
 struct nn_out_writer {
     const nn_format *f;
@@ -13,6 +14,7 @@ struct nn_out_writer {
      * k gets level k of every chunk; kept_from .. kept_to are committed. */
     void *level[NN_LOD_MAX + 1];
     int nlevels, kept_from, kept_to;
+    double level_seconds[NN_LOD_MAX + 1]; /* writing each level (its views included) */
     int levels_in_file; /* levels in the one file (the row's own): no triangles kept */
 };
 
@@ -59,6 +61,11 @@ nn_out_writer *nn_out_open_levels(const char *const *paths, int n, const nn_form
     return w;
 }
 
+double nn_out_level_seconds(const nn_out_writer *w, int k)
+{
+    return k >= 0 && k < w->nlevels ? w->level_seconds[k] : 0;
+}
+
 void nn_out_keep_levels(nn_out_writer *w, int from, int to)
 {
     if (w->nlevels) w->kept_from = from, w->kept_to = to;
@@ -87,18 +94,16 @@ static int keep(nn_out_writer *w, const nn_mesh *m, nn_error *err)
 
 int nn_out_write_mesh(nn_out_writer *w, const nn_mesh *m, nn_error *err)
 {
-    for (int k = 1; k < w->nlevels; k++) {
+    /* level 0 too leaves out what only the coarsest level has */
+    for (int k = 0; k < w->nlevels; k++) {
+        double t0 = nn_progress_now();
         nn_mesh *v = nn_lod_view(m, k, NULL);
         int rc = v ? w->f->write_mesh(w->level[k], v, err) : nn_error_set(err, "out of memory");
         nn_mesh_free(v);
+        w->level_seconds[k] += nn_progress_now() - t0;
         if (rc) return -1;
     }
-    if (w->nlevels) { /* level 0 too leaves out what only the coarsest level has */
-        nn_mesh *v = nn_lod_view(m, 0, NULL);
-        int rc = v ? w->f->write_mesh(w->inner, v, err) : nn_error_set(err, "out of memory");
-        nn_mesh_free(v);
-        return rc ? -1 : 0;
-    }
+    if (w->nlevels) return 0;
     if (w->f->write_mesh(w->inner, m, err)) return -1;
     return keep(w, m, err);
 }

@@ -30,6 +30,10 @@ nn_out_writer *nn_out_open_levels(const char *const *paths, int n, const nn_form
  * or kept in the one file (levels in one glb: from is 0). */
 void nn_out_keep_levels(nn_out_writer *w, int from, int to);
 
+/* Seconds spent so far writing level k apart (its views included); 0 for
+ * levels in one file. */
+double nn_out_level_seconds(const nn_out_writer *w, int k);
+
 /* Appends a chunk. 0, or -1 with err set. */
 int nn_out_write_mesh(nn_out_writer *w, const nn_mesh *m, nn_error *err);
 
