@@ -58,7 +58,7 @@ static const char USAGE[] =
     "       nurnie frames                          list the built-in frame generators\n"
     "       nurnie test SCRIPT.lua ...             run Lua test scripts in the sandbox\n"
     "       nurnie render MESH.obj -o OUT.png [--size WxH] [--view iso|top|front|side|closeup]\n"
-    "                     [--samples N]          an ambient-occlusion preview of a mesh\n"
+    "                     [--samples N] [--level N]  an ambient-occlusion preview of a mesh\n"
     "       nurnie bake SRC_DIR OUT_DIR            bake kitbash part scripts into OBJ parts\n"
     "                                              and OUT_DIR/manifest.json (make kitbash)\n"
     "       nurnie styles [--pack DIR]             list the styles that run by name\n"
