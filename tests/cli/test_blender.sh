@@ -36,8 +36,8 @@ done
 
 # Levels of detail (--lod 3): the add-on and Blender's own importer import
 # every level, each with the triangles --stats-json counts for it.
-"$NURNIE" run imperial "$FRAMES/cube.json" -o "$WORK/lod.glb" --lod 3 --seed 3 --stats-json "$WORK/lod.json" -q &&
-  "$NURNIE" run imperial "$FRAMES/cube.json" -o "$WORK/lodi.glb" --lod 3 --instances --seed 3 -q || fail "cube --lod 3"
+"$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/lod.glb" --lod 3 --seed 3 --stats-json "$WORK/lod.json" -q &&
+  "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/lodi.glb" --lod 3 --instances --seed 3 -q || fail "plate --lod 3"
 levels=$(tr -d '\n' < "$WORK/lod.json" | sed -n 's/^[^[]*"level_triangles": \[\([0-9, ]*\)\].*/\1/p' | tr -d ' ')
 if bl --python "$NN_TESTS/blender/check_lod.py" -- "$ADDON" "$WORK/lod.glb" "$WORK/lodi.glb" "$levels" >"$WORK/lod" 2>&1; then
   pass "levels of detail: $(grep '^check_lod: same' "$WORK/lod" | cut -c11-); $(grep -c '^check_lod: ' "$WORK/lod") checks"
