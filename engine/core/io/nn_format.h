@@ -24,6 +24,7 @@
 typedef struct nn_format_opts {
     int precision; /* decimals of a text format's coordinates, 0..9 */
     int instances; /* keep solids as instances of their shapes (nn_proto.h) */
+    int levels;    /* coarser levels of detail in the same file (nn_lod.h); 0: none */
 } nn_format_opts;
 
 /* A format whose jobs format their own chunks on many threads, through an
@@ -52,6 +53,8 @@ typedef struct nn_format {
     void (*abort)(void *writer);                /* drops everything, frees the writer */
     /* Triangles back from a file (for previews); NULL: not readable. */
     int (*read)(const char *path, nn_tris *t, nn_error *err);
+    /* ... at a level of detail of a file that holds them (NULL: levels are files apart). */
+    int (*read_level)(const char *path, int level, nn_tris *t, nn_error *err);
     /* Chunk m's triangles as `read` will get them back from the file written
      * at `precision` (without instances), appended to a: what --preview
      * renders, so that it need not read the file. NULL: the preview reads the
@@ -59,6 +62,8 @@ typedef struct nn_format {
     int (*keep)(nn_tris_acc *a, const nn_mesh *m, int precision);
     const nn_format_chunks *chunks; /* NULL: written on one thread */
     int instances;                  /* 1: honours nn_format_opts.instances */
+    int levels;                     /* 1: honours nn_format_opts.levels (one file, every level) */
+    void (*keep_levels)(void *writer, int kept); /* ... and keeps levels 0 .. kept alone */
 } nn_format;
 
 /* The rows, in the order every list shows them. */

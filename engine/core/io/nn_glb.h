@@ -43,6 +43,14 @@ nn_glb_writer *nn_glb_open(const char *path, nn_error *err);
 /* Solids as instances (on) or as their faces (off, the default). */
 void nn_glb_set_instancing(nn_glb_writer *w, int on);
 
+/* With levels > 0 (--lod), each chunk is written at levels 0 .. levels of
+ * detail (nn_lod.h): a node per level named CHUNK_LODk, level 0's in the
+ * scene with the others as its MSFT_lod ids (and MSFT_screencoverage in its
+ * extras). nn_glb_keep_levels, before the commit, keeps levels 0 .. kept
+ * alone (0: a plain file of level 0, still named CHUNK_LOD0). */
+void nn_glb_set_levels(nn_glb_writer *w, int levels);
+void nn_glb_keep_levels(nn_glb_writer *w, int kept);
+
 /* Appends a chunk (one without faces is skipped). 0, or -1 with err set. */
 int nn_glb_write_mesh(nn_glb_writer *w, const nn_mesh *m, nn_error *err);
 
@@ -56,6 +64,11 @@ void nn_glb_abort(nn_glb_writer *w);
 /* Reads a glb as nurnie writes it (triangles, float VEC3 POSITION, uint32
  * indices, baseColorFactor) into t, for a preview. 0, or -1 with err set. */
 int nn_glb_read(const char *path, nn_tris *t, nn_error *err);
+
+/* The same for level of detail `level` of a file written with levels (the
+ * level-0 nodes' MSFT_lod ids; nn_glb_read reads level 0). A level the file
+ * does not have is refused. */
+int nn_glb_read_level(const char *path, int level, nn_tris *t, nn_error *err);
 
 /* Chunk m's triangles as nn_glb_read will read them back from a glb written
  * without instances, appended to a (the row's keep; precision is unused).
