@@ -558,9 +558,7 @@ static int preview(const options *o, const char *output, const nn_tris *kept)
 {
     nn_render_opts ro = {.width = 1200, .height = 800, .samples = 16, .view = "iso", .quiet = o->quiet};
     nn_error err = {{0}};
-    int rc = kept ? nn_render_mesh(kept->pos, kept->nverts, kept->tri, kept->mat, kept->ntris,
-                                   (const float(*)[3])kept->rgb, kept->nmaterials, o->preview, &ro, &err)
-                  : nn_preview_file(output, o->preview, &ro, &err);
+    int rc = kept ? nn_render_tris(kept, o->preview, &ro, &err) : nn_preview_file(output, o->preview, &ro, &err);
     if (rc == 0) {
         if (!o->quiet) fprintf(stderr, "nurnie: wrote %s\n", o->preview);
         return 0;

@@ -1,7 +1,9 @@
-# --preview renders the run from the triangles it kept as it wrote them: it
-# never reads the output back, and it draws the same picture, byte for byte,
-# as nurnie render of the written file.
+# --preview renders the run from what it kept as it wrote it (the solids as
+# placements of their shapes, the other faces as triangles): it never reads
+# the output back, and it draws the same picture as nurnie render of the
+# written file but for float rounding (like_image), whatever the format.
 . "$(dirname "$0")/lib.sh"
+command -v python3 >/dev/null 2>&1 || skip "no python3"
 command -v strace >/dev/null 2>&1 || skip "no strace"
 strace -f -o /dev/null true 2>/dev/null || skip "strace cannot trace here"
 
@@ -16,19 +18,24 @@ for fmt in obj glb; do
     pass "$fmt: --preview does not read the output back"
   [ "$fmt" = obj ] && grep -F "/s.mtl\"" "$WORK/trace-$fmt" | grep -q "O_RDONLY" && fail "obj: --preview read s.mtl back"
   "$NURNIE" render "$WORK/s.$fmt" -o "$WORK/r-$fmt.png" -q || fail "$fmt: render"
-  cmp -s "$WORK/s-$fmt.png" "$WORK/r-$fmt.png" && pass "$fmt: the preview is nurnie render of the file, byte for byte" ||
-    fail "$fmt: the preview differs from nurnie render of the file"
+  like_image "$WORK/r-$fmt.png" "$WORK/s-$fmt.png" > "$WORK/like" &&
+    pass "$fmt: the preview is nurnie render of the file ($(cat "$WORK/like"))" ||
+    fail "$fmt: the preview differs from nurnie render of the file ($(cat "$WORK/like"))"
 done
-# A coarser OBJ (--precision 1 moves the vertices) and formats the preview
-# still reads back (ply, an instanced glb) give render's picture too.
+# A coarser OBJ (--precision 1 moves the vertices), a ply and an instanced
+# glb give render's picture too, and none of them is read back.
 for case in "obj --precision 1" "ply" "glb --instances"; do
   set -- $case
   fmt=$1
   shift
-  "$NURNIE" run imperial "$FRAMES/cube.json" -o "$WORK/c.$fmt" --seed 3 --set cell=24 -q "$@" --preview "$WORK/c.png" ||
+  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" strace -f -e trace=open,openat -o "$WORK/trace-c" \
+    "$NURNIE" run imperial "$FRAMES/cube.json" -o "$WORK/c.$fmt" --seed 3 --set cell=24 -q "$@" --preview "$WORK/c.png" ||
     fail "$case: run --preview"
+  grep -F "/c.$fmt\"" "$WORK/trace-c" | grep -q "O_RDONLY" && fail "$case: --preview read c.$fmt back" ||
+    pass "$case: --preview does not read the output back"
   "$NURNIE" render "$WORK/c.$fmt" -o "$WORK/c-render.png" -q || fail "$case: render"
-  cmp -s "$WORK/c.png" "$WORK/c-render.png" && pass "$case: the preview is nurnie render of the file" ||
-    fail "$case: the preview differs from nurnie render of the file"
+  like_image "$WORK/c-render.png" "$WORK/c.png" > "$WORK/like" &&
+    pass "$case: the preview is nurnie render of the file ($(cat "$WORK/like"))" ||
+    fail "$case: the preview differs from nurnie render of the file ($(cat "$WORK/like"))"
 done
 finish

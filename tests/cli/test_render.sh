@@ -27,9 +27,12 @@ expect_exit 2 "bad size" -- "$NURNIE" render "$WORK/p.obj" -o "$WORK/x.png" --si
 "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/q.obj" -q --preview "$WORK/q.png" || fail "run --preview"
 # The preview is the iso view of what was written, at the default size.
 "$NURNIE" render "$WORK/q.obj" -o "$WORK/q-render.png" -q || fail "render of q.obj"
+# The preview's solids are instances of their shapes, the OBJ's their faces:
+# the same picture but for float rounding.
 expect_image "$WORK/q.png" 1200x800 "run --preview" && {
-  cmp -s "$WORK/q.png" "$WORK/q-render.png" && pass "run --preview renders the result, as nurnie render does" ||
-    fail "run --preview differs from nurnie render of its output"
+  like_image "$WORK/q-render.png" "$WORK/q.png" > "$WORK/like" &&
+    pass "run --preview renders the result, as nurnie render does ($(cat "$WORK/like"))" ||
+    fail "run --preview differs from nurnie render of its output ($(cat "$WORK/like"))"
 }
 expect_exit 2 "preview kind" -- "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/y.obj" --preview "$WORK/y.jpg" &&
   stderr_has ".png" "preview kind" && pass "--preview wants .png"

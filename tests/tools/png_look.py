@@ -2,6 +2,9 @@
 
   png_look.py span PNG          the share of the width and of the height that the
                                 pixels other than the background (250, 250, 250) span
+  png_look.py diff A B          how far two pictures of one size are apart: the mean
+                                difference of a channel (0..255) and the share of
+                                the pixels off by more than 32 in some channel
   png_look.py hue PNG H S       every pixel inside the drawing (its 3x3 neighbourhood
                                 drawn) within 15 degrees of hue H with saturation >= S;
                                 exit 1 naming the first that is not
@@ -52,8 +55,24 @@ def read_png(path):
     return w, h, rows
 
 
+def diff(a, b):
+    (w, h, ra), (w2, h2, rb) = read_png(a), read_png(b)
+    if (w, h) != (w2, h2):
+        sys.exit(f"{b}: {w2}x{h2}, not {w}x{h} as {a}")
+    total, off = 0, 0
+    for y in range(h):
+        for pa, pb in zip(ra[y], rb[y]):
+            d = [abs(pa[k] - pb[k]) for k in range(3)]
+            total += sum(d)
+            off += max(d) > 32
+    print(f"{total / (3 * w * h):.3f} {off / (w * h):.5f}")
+
+
 def main():
     what, path = sys.argv[1], sys.argv[2]
+    if what == "diff":
+        diff(path, sys.argv[3])
+        return
     w, h, rows = read_png(path)
     drawn = [(x, y) for y in range(h) for x in range(w) if rows[y][x] != BG]
     if what == "span":

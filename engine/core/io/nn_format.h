@@ -54,8 +54,9 @@ typedef struct nn_format {
     int (*read)(const char *path, nn_tris *t, nn_error *err);
     /* Chunk m's triangles as `read` will get them back from the file written
      * at `precision` (without instances), appended to a: what --preview
-     * renders, so that it need not read the file. NULL: the preview reads the
-     * file back. 0, or -1 when out of memory. */
+     * renders of the faces other than solids (nn_keep.h), so that it need not
+     * read the file. NULL: the positions as they are (nn_glb_keep). 0, or -1
+     * when out of memory. */
     int (*keep)(nn_tris_acc *a, const nn_mesh *m, int precision);
     const nn_format_chunks *chunks; /* NULL: written on one thread */
     int instances;                  /* 1: honours nn_format_opts.instances */

@@ -2,6 +2,8 @@
 
 #include <stdlib.h>
 
+#include "nn_keep.h"
+
 struct nn_out_writer {
     const nn_format *f;
     void *inner;
@@ -42,14 +44,22 @@ const nn_format_chunks *nn_out_chunks(nn_out_writer *w, void **writer)
 
 int nn_out_keep_tris(nn_out_writer *w, nn_tris_acc *a)
 {
-    if (!w->f->keep || w->instances) return -1;
     w->keep = a;
     return 0;
 }
 
+/* Decimals below which an OBJ's rounding moves a solid's corners visibly off
+ * its shape's placement: then its faces are kept, as the file has them. */
+#define PLACE_PRECISION 3
+
+/* An instanced glb's reader keeps the solids as placements too, and a row
+ * without a keep of its own (ply) stores float positions as they are: both
+ * are what nn_glb_keep keeps. */
 static int keep(nn_out_writer *w, const nn_mesh *m, nn_error *err)
 {
-    if (!w->keep || w->f->keep(w->keep, m, w->precision) == 0) return 0;
+    int places = w->instances || w->f != &nn_format_obj || w->precision >= PLACE_PRECISION;
+    if (!w->keep || nn_keep_chunk(w->keep, m, w->instances ? NULL : w->f->keep, w->precision, places) == 0)
+        return 0;
     return nn_error_set(err, "out of memory keeping the triangles for the preview");
 }
 

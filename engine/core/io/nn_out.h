@@ -4,8 +4,9 @@
  * Owns: opening a row's writer with the run's options (refusing what the row
  * cannot do, such as instances), passing chunks on, the commit and abort, and
  * handing out the row's parallel chunk formatter when it has one; and, when
- * asked, keeping the triangles of every chunk as the file will give them back
- * (the row's keep), for a preview rendered from memory. */
+ * asked, keeping every chunk for a preview rendered from memory: its solids
+ * as placements of unit shapes, its other faces as the file will give them
+ * back (the row's keep; nn_keep.h). */
 #ifndef NN_OUT_H
 #define NN_OUT_H
 
@@ -26,9 +27,8 @@ int nn_out_write_mesh(nn_out_writer *w, const nn_mesh *m, nn_error *err);
  * for a format that is written on one thread. */
 const nn_format_chunks *nn_out_chunks(nn_out_writer *w, void **writer);
 
-/* From now on every chunk written (or accounted for) is also kept in a, as
- * the row's reader would get it back. 0, or -1 when the row cannot (it has
- * no keep, or instances are on): then the file is to be read back. */
+/* From now on every chunk written (or accounted for) is also kept in a
+ * (nn_keep_chunk), whatever the format and with instances or not. 0. */
 int nn_out_keep_tris(nn_out_writer *w, nn_tris_acc *a);
 
 /* What a chunk formatted by the jobs (nn_out_chunks) adds besides its bytes,

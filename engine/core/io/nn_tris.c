@@ -30,6 +30,12 @@ int nn_tris_alloc(nn_tris *t, size_t nverts, size_t ntris, int nmaterials)
 
 void nn_tris_free(nn_tris *t)
 {
+    for (int i = 0; i < t->nshapes; i++) {
+        free(t->shapes[i].pos);
+        free(t->shapes[i].tri);
+    }
+    free(t->shapes);
+    free(t->places);
     free(t->pos);
     free(t->tri);
     free(t->mat);
@@ -88,10 +94,44 @@ int nn_tris_acc_material(nn_tris_acc *a, const char *name, const float rgb[3])
     return a->t.nmaterials++;
 }
 
+int nn_tris_acc_find_shape(const nn_tris_acc *a, nn_tris_key key)
+{
+    for (int i = 0; i < a->t.nshapes; i++)
+        if (a->keys[i].ptr == key.ptr && a->keys[i].n == key.n) return i;
+    return -1;
+}
+
+int nn_tris_acc_add_shape(nn_tris_acc *a, nn_tris_key key, nn_tris_shape *sh)
+{
+    if (a->t.nshapes == a->cap_shapes) {
+        int cap = a->cap_shapes ? 2 * a->cap_shapes : 16;
+        nn_tris_key *keys = cap < (1 << 24) ? realloc(a->keys, sizeof *keys * (size_t)cap) : NULL;
+        if (keys) a->keys = keys;
+        nn_tris_shape *s = keys ? realloc(a->t.shapes, sizeof *s * (size_t)cap) : NULL;
+        if (!s) {
+            free(sh->pos);
+            free(sh->tri);
+            return -1;
+        }
+        a->t.shapes = s;
+        a->cap_shapes = cap;
+    }
+    a->keys[a->t.nshapes] = key;
+    a->t.shapes[a->t.nshapes] = *sh;
+    return a->t.nshapes++;
+}
+
+nn_tris_place *nn_tris_acc_place(nn_tris_acc *a)
+{
+    if (grow(&a->t.places, &a->cap_places, a->t.nplaces + 1, sizeof(nn_tris_place))) return NULL;
+    return &a->t.places[a->t.nplaces++];
+}
+
 void nn_tris_acc_free(nn_tris_acc *a)
 {
     for (int i = 0; i < a->t.nmaterials; i++) free(a->names[i]);
     free(a->names);
+    free(a->keys);
     nn_tris_free(&a->t);
     memset(a, 0, sizeof *a);
 }

@@ -11,7 +11,7 @@ int nn_preview_file(const char *path, const char *png, const nn_render_opts *o, 
     if (!f->read) return nn_error_set(err, "%s: %s files cannot be read back", path, f->name);
     nn_tris t;
     if (f->read(path, &t, err)) return -1;
-    int rc = nn_render_mesh(t.pos, t.nverts, t.tri, t.mat, t.ntris, (const float(*)[3])t.rgb, t.nmaterials, png, o, err);
+    int rc = nn_render_tris(&t, png, o, err);
     nn_tris_free(&t);
     return rc;
 }

@@ -102,18 +102,48 @@ static int get_params(const nn_render_opts *o, const char *png, params *p, nn_er
     return 0;
 }
 
-static int check_mesh(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *mat, size_t ntris,
-                      const float (*rgb)[3], int nmat, const char *png, nn_error *err)
+static int check_mesh(const float *pos, size_t nverts, const uint32_t *tri, size_t ntris, const char *what,
+                      const char *png, nn_error *err)
 {
-    if (!pos || !tri || nverts == 0 || ntris == 0) return nn_error_set(err, "%s: nothing to render (no triangles)", png);
-    if (nverts > UINT32_MAX || ntris > UINT32_MAX) return nn_error_set(err, "%s: mesh too large", png);
+    if (nverts > UINT32_MAX || ntris > UINT32_MAX) return nn_error_set(err, "%s: %s too large", png, what);
+    if (ntris && (!pos || !tri)) return nn_error_set(err, "%s: %s without its arrays", png, what);
     for (size_t i = 0; i < 3 * nverts; i++)
-        if (!isfinite(pos[i])) return nn_error_set(err, "%s: vertex %zu is not finite", png, i / 3);
+        if (!isfinite(pos[i])) return nn_error_set(err, "%s: %s: vertex %zu is not finite", png, what, i / 3);
     for (size_t i = 0; i < 3 * ntris; i++)
-        if (tri[i] >= nverts) return nn_error_set(err, "%s: triangle %zu: vertex index out of range", png, i / 3);
-    if (mat && (!rgb || nmat <= 0)) return nn_error_set(err, "%s: triangle materials without colours", png);
-    for (size_t i = 0; mat && i < ntris; i++)
-        if (mat[i] >= nmat) return nn_error_set(err, "%s: triangle %zu: material out of range", png, i);
+        if (tri[i] >= nverts)
+            return nn_error_set(err, "%s: %s: triangle %zu: vertex index out of range", png, what, i / 3);
+    return 0;
+}
+
+static v3 column(const float *xf, int c) { return mk(xf[3 * c], xf[3 * c + 1], xf[3 * c + 2]); }
+
+static int check_tris(const nn_tris *t, const char *png, nn_error *err)
+{
+    if (t->ntris == 0 && t->nplaces == 0) return nn_error_set(err, "%s: nothing to render (no triangles)", png);
+    if (check_mesh(t->pos, t->nverts, t->tri, t->ntris, "mesh", png, err)) return -1;
+    if ((t->mat || t->nplaces) && (!t->rgb || t->nmaterials <= 0))
+        return nn_error_set(err, "%s: materials without colours", png);
+    for (size_t i = 0; t->mat && i < t->ntris; i++)
+        if (t->mat[i] >= t->nmaterials) return nn_error_set(err, "%s: triangle %zu: material out of range", png, i);
+    if (t->nshapes < 0 || (t->nshapes && !t->shapes) || (t->nplaces && !t->places) || t->nplaces >= UINT32_MAX)
+        return nn_error_set(err, "%s: shapes or placements without their arrays", png);
+    for (int i = 0; i < t->nshapes; i++) {
+        const nn_tris_shape *sh = &t->shapes[i];
+        if (sh->ntris == 0) return nn_error_set(err, "%s: shape %d has no triangles", png, i);
+        if (check_mesh(sh->pos, sh->nverts, sh->tri, sh->ntris, "shape", png, err)) return -1;
+    }
+    for (size_t i = 0; i < t->nplaces; i++) {
+        const nn_tris_place *p = &t->places[i];
+        if (p->shape >= (uint32_t)t->nshapes || p->mat >= t->nmaterials)
+            return nn_error_set(err, "%s: placement %zu: shape or material out of range", png, i);
+        for (int k = 0; k < 12; k++)
+            if (!isfinite(p->xf[k])) return nn_error_set(err, "%s: placement %zu is not finite", png, i);
+        /* Rays are taken into the shape's space: the map must have an inverse. */
+        v3 c0 = column(p->xf, 0), c1 = column(p->xf, 1), c2 = column(p->xf, 2);
+        double det = dot(c0, cross(c1, c2)), size = sqrt(dot(c0, c0) * dot(c1, c1) * dot(c2, c2));
+        if (!(fabs(det) > 1e-6 * size) || !(size > 0))
+            return nn_error_set(err, "%s: placement %zu flattens its shape", png, i);
+    }
     return 0;
 }
 
@@ -140,14 +170,56 @@ typedef struct camera {
  * dolly: a third of the distance, the centred 35 degree lens. The key light
  * sits above and to the left of the camera so that every view shows the faces
  * of a box in three different tones. */
-static camera make_camera(const float *pos, size_t nverts, const params *p)
+/* Every point the image shows: the mesh's vertices and each placement's
+ * copy of its shape's, as the expanded mesh would have them. */
+typedef void (*point_fn)(void *ctx, v3 q);
+
+static v3 place_point(const float *xf, const float *q)
 {
-    v3 lo = mk(pos[0], pos[1], pos[2]), hi = lo;
-    for (size_t i = 1; i < nverts; i++) {
-        const float *q = pos + 3 * i;
-        lo = mk(fminf(lo.x, q[0]), fminf(lo.y, q[1]), fminf(lo.z, q[2]));
-        hi = mk(fmaxf(hi.x, q[0]), fmaxf(hi.y, q[1]), fmaxf(hi.z, q[2]));
+    return mk(xf[0] * q[0] + xf[3] * q[1] + xf[6] * q[2] + xf[9], xf[1] * q[0] + xf[4] * q[1] + xf[7] * q[2] + xf[10],
+              xf[2] * q[0] + xf[5] * q[1] + xf[8] * q[2] + xf[11]);
+}
+
+static void each_point(const nn_tris *t, point_fn fn, void *ctx)
+{
+    for (size_t i = 0; i < t->nverts; i++) fn(ctx, mk(t->pos[3 * i], t->pos[3 * i + 1], t->pos[3 * i + 2]));
+    for (size_t i = 0; i < t->nplaces; i++) {
+        const nn_tris_place *pl = &t->places[i];
+        const nn_tris_shape *sh = &t->shapes[pl->shape];
+        for (uint32_t k = 0; k < sh->nverts; k++) fn(ctx, place_point(pl->xf, sh->pos + 3 * (size_t)k));
     }
+}
+
+typedef struct box {
+    v3 lo, hi;
+} box;
+
+static void grow_box(void *ctx, v3 q)
+{
+    box *b = ctx;
+    b->lo = mk(fminf(b->lo.x, q.x), fminf(b->lo.y, q.y), fminf(b->lo.z, q.z));
+    b->hi = mk(fmaxf(b->hi.x, q.x), fmaxf(b->hi.y, q.y), fmaxf(b->hi.z, q.z));
+}
+
+typedef struct fit_ctx {
+    v3 eye, fwd, r, u;
+    float x0, x1, y0, y1;
+} fit_ctx;
+
+static void grow_fit(void *ctx, v3 q)
+{
+    fit_ctx *f = ctx;
+    v3 d = sub(q, f->eye);
+    float z = dot(d, f->fwd); /* > 0: the eye is outside the bounding sphere */
+    float x = dot(d, f->r) / z, y = dot(d, f->u) / z;
+    f->x0 = fminf(f->x0, x), f->x1 = fmaxf(f->x1, x), f->y0 = fminf(f->y0, y), f->y1 = fmaxf(f->y1, y);
+}
+
+static camera make_camera(const nn_tris *t, const params *p)
+{
+    box b = {mk(INFINITY, INFINITY, INFINITY), mk(-INFINITY, -INFINITY, -INFINITY)};
+    each_point(t, grow_box, &b);
+    v3 lo = b.lo, hi = b.hi;
     v3 centre = scale(add(lo, hi), 0.5f);
     float diag = sqrtf(dot(sub(hi, lo), sub(hi, lo)));
     if (!(diag > 0)) diag = 1; /* a single point: any scale will do */
@@ -164,13 +236,9 @@ static camera make_camera(const float *pos, size_t nverts, const params *p)
     v3 r = norm(cross(c.fwd, world_up)), u = cross(r, c.fwd);
     float cx = 0, cy = 0, hy = ty;
     if (p->view != VIEW_CLOSEUP) {
-        float x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-        for (size_t i = 0; i < nverts; i++) {
-            v3 d = sub(mk(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]), c.eye);
-            float z = dot(d, c.fwd); /* > 0: the eye is outside the bounding sphere */
-            float x = dot(d, r) / z, y = dot(d, u) / z;
-            x0 = fminf(x0, x), x1 = fmaxf(x1, x), y0 = fminf(y0, y), y1 = fmaxf(y1, y);
-        }
+        fit_ctx f = {c.eye, c.fwd, r, u, INFINITY, -INFINITY, INFINITY, -INFINITY};
+        each_point(t, grow_fit, &f);
+        float x0 = f.x0, x1 = f.x1, y0 = f.y0, y1 = f.y1;
         float fit = fmaxf(0.5f * (y1 - y0), 0.5f * (x1 - x0) / aspect) / (1.0f - 2.0f * FIT_MARGIN);
         if (fit > 1e-6f * ty) { /* else a point or a segment seen end on: the plain lens */
             cx = 0.5f * (x0 + x1), cy = 0.5f * (y0 + y1), hy = fit;
@@ -234,7 +302,7 @@ static v3 cosine_dir(v3 n, float u1, float u2)
 
 typedef struct scene {
     RTCScene rtc;
-    const uint16_t *mat;
+    const nn_tris *t;
     v3 *albedo; /* per material, linear; NULL for an untinted model */
     v3 grey;    /* BASE_GREY, linear */
     camera cam;
@@ -279,7 +347,14 @@ static float linear_to_srgb(float c)
     return c <= 0.0031308f ? 12.92f * c : 1.055f * powf(c, 1.0f / 2.4f) - 0.055f;
 }
 
-static v3 albedo(const scene *s, unsigned prim) { return s->albedo ? s->albedo[s->mat[prim]] : s->grey; }
+/* An instance's hit is in its shape's space: the normal goes to the world by
+ * the inverse transpose of the map, whose columns are, up to the determinant
+ * (the sign does not matter, the normal turns to the viewer), these crosses. */
+static v3 world_normal(const nn_tris_place *pl, v3 ng)
+{
+    v3 c0 = column(pl->xf, 0), c1 = column(pl->xf, 1), c2 = column(pl->xf, 2);
+    return add(add(scale(cross(c1, c2), ng.x), scale(cross(c2, c0), ng.y)), scale(cross(c0, c1), ng.z));
+}
 
 /* One sample's colour, linear: the albedo lit by (occlusion + key), or 0 on a
  * miss. Faces are two-sided: the normal turns to the viewer. */
@@ -294,12 +369,19 @@ static int shade_sample(const scene *s, v3 dir, const float u[4], v3 *col)
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(s->rtc, &ctx, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return 0;
-    v3 n = norm(mk(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+    v3 n = mk(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), a = s->grey;
+    if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) { /* placement instID - 1 (the mesh is geometry 0) */
+        const nn_tris_place *pl = &s->t->places[rh.hit.instID[0] - 1];
+        n = world_normal(pl, n);
+        if (s->albedo) a = s->albedo[pl->mat];
+    } else if (s->albedo && s->t->mat)
+        a = s->albedo[s->t->mat[rh.hit.primID]];
+    n = norm(n);
     if (dot(n, dir) > 0) n = scale(n, -1);
     v3 p = add(add(c->eye, scale(dir, rh.ray.tfar)), scale(n, c->eps));
     float ao = occluded(s, p, cosine_dir(n, u[2], u[3])) ? 0.0f : 1.0f;
     float light = AMBIENT * ao + KEY * fmaxf(0.0f, dot(n, c->key));
-    *col = scale(albedo(s, rh.hit.primID), light);
+    *col = scale(a, light);
     return 1;
 }
 
@@ -388,25 +470,63 @@ static int rtc_failed(RTCDevice dev, const char *png, const char *what, nn_error
     return nn_error_set(err, "%s: embree: %s failed (error %d)", png, what, (int)e);
 }
 
-/* Copies the mesh into Embree's own buffers: shared buffers would need 16
- * bytes of padding past the caller's last vertex. */
-static RTCScene build_scene(RTCDevice dev, const float *pos, size_t nverts, const uint32_t *tri, size_t ntris)
+/* Copies the triangles into Embree's own buffers (shared buffers would need
+ * 16 bytes of padding past the caller's last vertex), as geometry `id` of sc. */
+static int add_mesh(RTCDevice dev, RTCScene sc, const float *pos, size_t nverts, const uint32_t *tri, size_t ntris,
+                    unsigned id)
 {
-    RTCScene sc = rtcNewScene(dev);
     RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
-    float *v = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nverts);
-    uint32_t *ix = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), ntris);
-    if (!sc || !g || !v || !ix) {
+    float *v = g ? rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nverts)
+                 : NULL;
+    uint32_t *ix = v ? rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t),
+                                               ntris)
+                     : NULL;
+    if (!ix) {
         if (g) rtcReleaseGeometry(g);
-        if (sc) rtcReleaseScene(sc);
-        return NULL;
+        return -1;
     }
     memcpy(v, pos, 3 * nverts * sizeof(float));
     memcpy(ix, tri, 3 * ntris * sizeof(uint32_t));
     rtcCommitGeometry(g);
-    rtcAttachGeometry(sc, g);
+    rtcAttachGeometryByID(sc, g, id);
     rtcReleaseGeometry(g);
-    rtcCommitScene(sc);
+    return 0;
+}
+
+/* The mesh as geometry 0 of the scene, and each placement as an Embree
+ * instance (geometry 1 + its index) of its shape's own scene: the shapes'
+ * BVHs are built once, whatever the number of solids. The shapes' scenes
+ * live as long as the instances refer to them. */
+static RTCScene build_scene(RTCDevice dev, const nn_tris *t)
+{
+    RTCScene sc = rtcNewScene(dev);
+    if (!sc) return NULL;
+    int ok = !t->ntris || add_mesh(dev, sc, t->pos, t->nverts, t->tri, t->ntris, 0) == 0;
+    RTCScene *shapes = t->nshapes ? calloc((size_t)t->nshapes, sizeof *shapes) : NULL;
+    if (t->nshapes && !shapes) ok = 0;
+    for (int i = 0; ok && i < t->nshapes; i++) {
+        const nn_tris_shape *sh = &t->shapes[i];
+        ok = (shapes[i] = rtcNewScene(dev)) && add_mesh(dev, shapes[i], sh->pos, sh->nverts, sh->tri, sh->ntris, 0) == 0;
+        if (ok) rtcCommitScene(shapes[i]);
+    }
+    for (size_t i = 0; ok && i < t->nplaces; i++) {
+        RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_INSTANCE);
+        if (!(ok = g != NULL)) break;
+        rtcSetGeometryInstancedScene(g, shapes[t->places[i].shape]);
+        rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, t->places[i].xf);
+        rtcCommitGeometry(g);
+        rtcAttachGeometryByID(sc, g, (unsigned)(i + 1));
+        rtcReleaseGeometry(g);
+    }
+    if (ok) rtcCommitScene(sc);
+    /* The instances hold their scenes: the shapes' handles can go. */
+    for (int i = 0; shapes && i < t->nshapes; i++)
+        if (shapes[i]) rtcReleaseScene(shapes[i]);
+    free(shapes);
+    if (!ok) {
+        rtcReleaseScene(sc);
+        return NULL;
+    }
     return sc;
 }
 
@@ -428,8 +548,7 @@ int nn_png_write(const char *path, const unsigned char *rgb, int w, int h, nn_er
 /* ---- entry points -------------------------------------------------------- */
 
 /* Shades the image into img (w x h x 3). */
-static int render_into(const float *pos, size_t nverts, const uint32_t *tri, size_t ntris, scene *s,
-                       const params *p, unsigned char *img, const char *png, nn_error *err)
+static int render_into(scene *s, const params *p, unsigned char *img, const char *png, nn_error *err)
 {
     RTCDevice dev = rtcNewDevice(NULL);
     if (!dev) {
@@ -437,7 +556,7 @@ static int render_into(const float *pos, size_t nverts, const uint32_t *tri, siz
         return nn_error_set(err, "%s: embree: no device", png);
     }
     int rc = -1;
-    s->rtc = build_scene(dev, pos, nverts, tri, ntris);
+    s->rtc = build_scene(dev, s->t);
     if (!s->rtc) nn_error_set(err, "%s: embree: out of memory building the scene", png);
     else if (!rtc_failed(dev, png, "building the scene", err)) {
         rc = render_rows(s, p, img, p->quiet);
@@ -452,53 +571,70 @@ static int render_into(const float *pos, size_t nverts, const uint32_t *tri, siz
 
 /* Checks the input and sets up the camera and the linear albedos (freed by
  * render_into). */
-static int prepare(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *tri_material,
-                   size_t ntris, const float (*material_rgb)[3], int nmaterials, const char *name,
-                   const nn_render_opts *o, params *p, scene *s, nn_error *err)
+static int prepare(const nn_tris *t, const char *name, const nn_render_opts *o, params *p, scene *s, nn_error *err)
 {
     if (get_params(o, name, p, err)) return -1;
-    if (check_mesh(pos, nverts, tri, tri_material, ntris, material_rgb, nmaterials, name, err)) return -1;
+    if (check_tris(t, name, err)) return -1;
     float grey = srgb_to_linear(BASE_GREY);
-    *s = (scene){.mat = tri_material, .grey = mk(grey, grey, grey), .cam = make_camera(pos, nverts, p)};
-    if (tri_material) {
-        if (!(s->albedo = malloc(sizeof *s->albedo * (size_t)nmaterials)))
+    *s = (scene){.t = t, .grey = mk(grey, grey, grey), .cam = make_camera(t, p)};
+    if (t->mat || t->nplaces) {
+        if (!(s->albedo = malloc(sizeof *s->albedo * (size_t)t->nmaterials)))
             return nn_error_set(err, "%s: out of memory", name);
-        for (int i = 0; i < nmaterials; i++) {
-            const float *kd = material_rgb[i];
+        for (int i = 0; i < t->nmaterials; i++) {
+            const float *kd = t->rgb[i];
             s->albedo[i] = mk(srgb_to_linear(kd[0]), srgb_to_linear(kd[1]), srgb_to_linear(kd[2]));
         }
     }
     return 0;
 }
 
+int nn_render_tris_rgb(const nn_tris *t, unsigned char *rgb, const nn_render_opts *o, nn_error *err)
+{
+    params p;
+    scene s;
+    if (prepare(t, "render", o, &p, &s, err)) return -1;
+    return render_into(&s, &p, rgb, "render", err);
+}
+
+int nn_render_tris(const nn_tris *t, const char *png_path, const nn_render_opts *o, nn_error *err)
+{
+    if (!png_path || !*png_path) return nn_error_set(err, "render: no output file");
+    params p;
+    scene s;
+    if (prepare(t, png_path, o, &p, &s, err)) return -1;
+    unsigned char *img = malloc((size_t)p.w * (size_t)p.h * 3);
+    if (!img) {
+        free(s.albedo);
+        return nn_error_set(err, "%s: out of memory", png_path);
+    }
+    int rc = render_into(&s, &p, img, png_path, err);
+    if (!rc) rc = nn_png_write(png_path, img, p.w, p.h, err);
+    free(img);
+    return rc;
+}
+
+/* A plain mesh as an nn_tris of no shapes (the arrays are only read). */
+static nn_tris plain(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *mat, size_t ntris,
+                     const float (*rgb)[3], int nmaterials)
+{
+    return (nn_tris){.pos = (float *)pos, .nverts = nverts, .tri = (uint32_t *)tri, .mat = (uint16_t *)mat,
+                     .ntris = ntris, .rgb = (float(*)[3])rgb, .nmaterials = nmaterials};
+}
+
 int nn_render_rgb(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *tri_material, size_t ntris,
                   const float (*material_rgb)[3], int nmaterials, unsigned char *rgb, const nn_render_opts *o,
                   nn_error *err)
 {
-    params p;
-    scene s;
-    if (prepare(pos, nverts, tri, tri_material, ntris, material_rgb, nmaterials, "render", o, &p, &s, err)) return -1;
-    return render_into(pos, nverts, tri, ntris, &s, &p, rgb, "render", err);
+    nn_tris t = plain(pos, nverts, tri, tri_material, ntris, material_rgb, nmaterials);
+    return nn_render_tris_rgb(&t, rgb, o, err);
 }
 
 int nn_render_mesh(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *tri_material, size_t ntris,
                    const float (*material_rgb)[3], int nmaterials, const char *png_path, const nn_render_opts *o,
                    nn_error *err)
 {
-    if (!png_path || !*png_path) return nn_error_set(err, "render: no output file");
-    params p;
-    scene s;
-    if (prepare(pos, nverts, tri, tri_material, ntris, material_rgb, nmaterials, png_path, o, &p, &s, err))
-        return -1;
-    unsigned char *img = malloc((size_t)p.w * (size_t)p.h * 3);
-    if (!img) {
-        free(s.albedo);
-        return nn_error_set(err, "%s: out of memory", png_path);
-    }
-    int rc = render_into(pos, nverts, tri, ntris, &s, &p, img, png_path, err);
-    if (!rc) rc = nn_png_write(png_path, img, p.w, p.h, err);
-    free(img);
-    return rc;
+    nn_tris t = plain(pos, nverts, tri, tri_material, ntris, material_rgb, nmaterials);
+    return nn_render_tris(&t, png_path, o, err);
 }
 
 int nn_render_check(const nn_render_opts *o, const char *png_path, nn_error *err)

@@ -18,6 +18,7 @@
 #include <stdint.h>
 
 #include "nn_error.h"
+#include "nn_tris.h"
 
 /* Zero fields (and a NULL opts) mean the defaults: 1200x800, 16 samples, "iso". */
 typedef struct nn_render_opts {
@@ -53,6 +54,12 @@ int nn_render_mesh(const float *pos, size_t nverts, const uint32_t *tri, const u
 int nn_render_rgb(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *tri_material, size_t ntris,
                   const float (*material_rgb)[3], int nmaterials, unsigned char *rgb, const nn_render_opts *o,
                   nn_error *err);
+
+/* The same for triangles and placed shapes (nn_tris.h): each placement is an
+ * instance of its shape, never expanded, and the image is the one of the
+ * expanded mesh. */
+int nn_render_tris(const nn_tris *t, const char *png_path, const nn_render_opts *o, nn_error *err);
+int nn_render_tris_rgb(const nn_tris *t, unsigned char *rgb, const nn_render_opts *o, nn_error *err);
 
 /* Writes an RGB image as a PNG, atomically. 0, or -1 with err set. */
 int nn_png_write(const char *path, const unsigned char *rgb, int w, int h, nn_error *err);
