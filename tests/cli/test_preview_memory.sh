@@ -38,4 +38,11 @@ for case in "obj --precision 1" "ply" "glb --instances"; do
     pass "$case: the preview is nurnie render of the file ($(cat "$WORK/like"))" ||
     fail "$case: the preview differs from nurnie render of the file ($(cat "$WORK/like"))"
 done
+# nurnie render of that instanced glb (the last case) keeps its instances as
+# placements: the picture of the same run written as an OBJ, every solid its faces.
+"$NURNIE" run imperial "$FRAMES/cube.json" -o "$WORK/e.obj" --seed 3 --set cell=24 -q || fail "run to e.obj"
+"$NURNIE" render "$WORK/e.obj" -o "$WORK/e.png" -q || fail "render of e.obj"
+like_image "$WORK/e.png" "$WORK/c-render.png" > "$WORK/like" &&
+  pass "render of an instanced glb is the picture of the expanded OBJ ($(cat "$WORK/like"))" ||
+  fail "render of an instanced glb differs from the expanded OBJ's ($(cat "$WORK/like"))"
 finish

@@ -394,6 +394,82 @@ START_TEST(material_colours_read_true)
 }
 END_TEST
 
+/* Placed shapes draw as the same shapes expanded into triangles: the floor as
+ * a mesh, and a unit box placed three times (stretched and turned, mirrored,
+ * sheared: the normal must go by the inverse transpose, not by the map) in
+ * two colours. The instanced picture is the expanded one but for rounding;
+ * dropping a placement or shading with the shape's own normal is far off. */
+START_TEST(instances_draw_as_expanded)
+{
+    enum { IW = 200, IH = 150 };
+    static const float xfs[3][12] = {
+        {1.2f, 0, 0, 0, 0, -1.0f, 0, 0.6f, 0, -1.8f, 0, 0.2f},  /* stretched, laid down: z up, y along -z */
+        {-1.0f, 0, 0, 0, 1.2f, 0, 0, 0, 1.0f, 1.8f, 0, -1.8f}, /* mirrored in x */
+        {1.0f, 0, 0, 0.6f, 0.8f, 0, 0, 0, 1.0f, -0.4f, 0, 0.6f}, /* sheared: x grows with height */
+    };
+    float upos[24];
+    uint32_t utri[36];
+    box_mesh(1, 1, 1, upos, utri);
+    float rgb[3][3] = {{0.8f, 0.8f, 0.8f}, {0.9f, 0.2f, 0.1f}, {0.1f, 0.3f, 0.9f}};
+    nn_tris_shape shape = {upos, utri, 8, 12};
+    nn_tris_place places[3];
+    for (int i = 0; i < 3; i++) {
+        memcpy(places[i].xf, xfs[i], sizeof places[i].xf);
+        places[i].shape = 0;
+        places[i].mat = (uint16_t)(1 + i % 2);
+    }
+    uint16_t floor_mat[2] = {0, 0};
+    nn_tris inst = {.pos = (float *)POS, .nverts = 4, .tri = (uint32_t *)TRI, .mat = floor_mat, .ntris = 2,
+                    .rgb = rgb, .nmaterials = 3, .shapes = &shape, .nshapes = 1, .places = places, .nplaces = 3};
+    /* The same expanded: the floor, then each placement's copy of the box. */
+    float pos[3 * (4 + 3 * 8)];
+    uint32_t tri[3 * (2 + 3 * 12)];
+    uint16_t mat[2 + 3 * 12];
+    memcpy(pos, POS, 12 * sizeof *pos);
+    memcpy(tri, TRI, 6 * sizeof *tri);
+    mat[0] = mat[1] = 0;
+    for (int i = 0; i < 3; i++) {
+        const float *x = xfs[i];
+        for (int v = 0; v < 8; v++) {
+            const float *q = upos + 3 * v;
+            for (int r = 0; r < 3; r++)
+                pos[3 * (4 + 8 * i + v) + r] = x[r] * q[0] + x[3 + r] * q[1] + x[6 + r] * q[2] + x[9 + r];
+        }
+        for (int t = 0; t < 36; t++) tri[6 + 36 * i + t] = 4 + 8 * (uint32_t)i + utri[t];
+        for (int t = 0; t < 12; t++) mat[2 + 12 * i + t] = (uint16_t)(1 + i % 2);
+    }
+    nn_tris flat = {.pos = pos, .nverts = 4 + 24, .tri = tri, .mat = mat, .ntris = 2 + 36, .rgb = rgb, .nmaterials = 3};
+    static unsigned char a[IW * IH * 3], b[IW * IH * 3];
+    nn_render_opts o = {.width = IW, .height = IH, .samples = 8, .quiet = 1};
+    nn_error err = {{0}};
+    ck_assert_msg(nn_render_tris_rgb(&flat, a, &o, &err) == 0, "%s", err.msg);
+    ck_assert_msg(nn_render_tris_rgb(&inst, b, &o, &err) == 0, "%s", err.msg);
+    double sum = 0;
+    int off = 0;
+    for (int i = 0; i < IW * IH; i++) {
+        int worst = 0;
+        for (int c = 0; c < 3; c++) {
+            int d = abs(a[3 * i + c] - b[3 * i + c]);
+            sum += d;
+            worst = d > worst ? d : worst;
+        }
+        off += worst > 32;
+    }
+    ck_assert_msg(sum / (3.0 * IW * IH) < 0.5 && off <= IW * IH / 500,
+                  "instanced vs expanded: mean difference %.3f, %d pixels off by > 32", sum / (3.0 * IW * IH), off);
+    /* A placement that flattens its shape, or names no shape, is refused. */
+    nn_tris_place bad = places[0];
+    bad.xf[4] = 0, bad.xf[1] = 0, bad.xf[7] = 0; /* no height at all */
+    nn_tris one = inst;
+    one.places = &bad, one.nplaces = 1;
+    ck_assert_int_eq(nn_render_tris_rgb(&one, b, &o, &err), -1);
+    ck_assert_msg(strstr(err.msg, "placement 0"), "%s", err.msg);
+    bad = places[0], bad.shape = 1;
+    ck_assert_int_eq(nn_render_tris_rgb(&one, b, &o, &err), -1);
+    ck_assert_msg(strstr(err.msg, "out of range"), "%s", err.msg);
+}
+END_TEST
+
 static Suite *render_suite(void)
 {
     Suite *s = suite_create("render");
@@ -406,6 +482,7 @@ static Suite *render_suite(void)
     tcase_add_test(tc, bad_obj);
     tcase_add_test(tc, views_fill_the_image);
     tcase_add_test(tc, material_colours_read_true);
+    tcase_add_test(tc, instances_draw_as_expanded);
     tcase_set_timeout(tc, 120);
     suite_add_tcase(s, tc);
     return s;

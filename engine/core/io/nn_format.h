@@ -52,6 +52,9 @@ typedef struct nn_format {
     void (*abort)(void *writer);                /* drops everything, frees the writer */
     /* Triangles back from a file (for previews); NULL: not readable. */
     int (*read)(const char *path, nn_tris *t, nn_error *err);
+    /* The same with instances kept as shapes and placements (nn_tris.h), for
+     * the renderer; NULL: read expands them (or there are none). */
+    int (*read_placed)(const char *path, nn_tris *t, nn_error *err);
     /* Chunk m's triangles as `read` will get them back from the file written
      * at `precision` (without instances), appended to a: what --preview
      * renders of the faces other than solids (nn_keep.h), so that it need not

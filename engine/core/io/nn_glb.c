@@ -763,6 +763,7 @@ const nn_format nn_format_glb = {
     .commit = row_commit,
     .abort = row_abort,
     .read = nn_glb_read,
+    .read_placed = nn_glb_read_placed,
     .keep = nn_glb_keep,
     .instances = 1,
 };

@@ -57,6 +57,11 @@ void nn_glb_abort(nn_glb_writer *w);
  * indices, baseColorFactor) into t, for a preview. 0, or -1 with err set. */
 int nn_glb_read(const char *path, nn_tris *t, nn_error *err);
 
+/* The same with every instanced primitive kept as a shape of t and its
+ * instances as placements of it (nn_tris.h), not expanded: what nurnie
+ * render draws, in memory that grows with the shapes and the placements. */
+int nn_glb_read_placed(const char *path, nn_tris *t, nn_error *err);
+
 /* Chunk m's triangles as nn_glb_read will read them back from a glb written
  * without instances, appended to a (the row's keep; precision is unused).
  * 0, or -1 out of memory. */

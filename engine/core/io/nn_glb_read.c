@@ -1,5 +1,6 @@
 /* The reader half of nn_glb (nn_glb.h): a glb as nurnie writes it, instanced
- * nodes expanded, into triangles for a preview. */
+ * nodes expanded into triangles or kept as shapes and placements, for a
+ * preview. */
 #include "nn_glb.h"
 
 #include <math.h>
@@ -16,6 +17,8 @@
  * triangles, a plain ship of some 10^5 sub-panels. */
 #define READ_MAX_TRIS 150000000.0
 #define READ_MAX_VERTS 300000000.0
+/* Placements kept as such: 56 bytes each, some 3 GB. */
+#define READ_MAX_PLACES 50000000.0
 
 /* ---- reading back ---------------------------------------------------------- */
 
@@ -24,6 +27,8 @@ typedef struct glb_in {
     const unsigned char *bin;
     size_t nbin;
     cJSON *doc;
+    int placed;            /* 1: instances as shapes and placements */
+    size_t cap_places;
 } glb_in;
 
 static uint32_t get_u32(const unsigned char *p)
@@ -152,6 +157,55 @@ static int read_prim(const glb_in *g, const cJSON *p, const placement *at, size_
     return 0;
 }
 
+/* One instanced primitive as a new shape of t, placed at each of `at`. */
+static int place_prim(glb_in *g, const cJSON *p, const placement *at, size_t nat, nn_tris *t, nn_error *err)
+{
+    const cJSON *attrs = cJSON_GetObjectItemCaseSensitive(p, "attributes");
+    long long mat = int_of(p, "material", 0);
+    if (!cJSON_IsObject(attrs) || int_of(p, "mode", GL_TRIANGLES) != GL_TRIANGLES || mat < 0 || mat >= t->nmaterials)
+        return bad(g, "a primitive is not a list of triangles with a material", err);
+    const unsigned char *pos, *idx;
+    size_t nv, ni, sv, si;
+    if (accessor_data(g, int_of(attrs, "POSITION", -1), "VEC3", GL_FLOAT, 12, &pos, &nv, &sv, err) ||
+        accessor_data(g, int_of(p, "indices", -1), "SCALAR", GL_UNSIGNED_INT, 4, &idx, &ni, &si, err))
+        return -1;
+    if (ni % 3) return bad(g, "a primitive's index count is not triangles", err);
+    if (ni == 0 || nat == 0) return 0;
+    if (nv > UINT32_MAX || ni / 3 > UINT32_MAX || t->nshapes >= INT32_MAX / 2)
+        return bad(g, "a shape is too large to render", err);
+    nn_tris_shape sh = {malloc(12 * (nv ? nv : 1)), malloc(4 * ni), (uint32_t)nv, (uint32_t)(ni / 3)};
+    nn_tris_shape *shapes = sh.pos && sh.tri ? realloc(t->shapes, sizeof *shapes * (size_t)(t->nshapes + 1)) : NULL;
+    if (!shapes) {
+        free(sh.pos), free(sh.tri);
+        return bad(g, "out of memory", err);
+    }
+    t->shapes = shapes;
+    t->shapes[t->nshapes++] = sh; /* freed with t from here on */
+    for (size_t i = 0; i < nv; i++)
+        for (int k = 0; k < 3; k++)
+            if (!isfinite(sh.pos[3 * i + k] = get_f32(pos + i * sv + 4 * (size_t)k)))
+                return bad(g, "a position is not finite", err);
+    for (size_t i = 0; i < ni; i++)
+        if ((sh.tri[i] = get_u32(idx + i * si)) >= nv) return bad(g, "an index is out of range", err);
+    if (nn_glb_grow(&t->places, &g->cap_places, t->nplaces + nat, sizeof *t->places))
+        return bad(g, "out of memory", err);
+    for (size_t c = 0; c < nat; c++) {
+        nn_tris_place *pl = &t->places[t->nplaces++];
+        for (int r = 0; r < 3; r++) {
+            for (int k = 0; k < 4; k++) pl->xf[3 * k + r] = (float)at[c].m[r][k];
+        }
+        for (int k = 0; k < 12; k++)
+            if (!isfinite(pl->xf[k])) return bad(g, "an instance places a position beyond float range", err);
+        const double(*m)[4] = at[c].m;
+        double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                     m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+        if (det == 0) return bad(g, "an instance flattens its shape (a scale of 0)", err);
+        pl->shape = (uint32_t)(t->nshapes - 1);
+        pl->mat = (uint16_t)mat;
+    }
+    return 0;
+}
+
 /* An instanced node's placements (EXT_mesh_gpu_instancing's T * R * S), in a
  * new array of *n; NULL with err set. */
 static placement *read_placements(const glb_in *g, const cJSON *ext, size_t *n, nn_error *err)
@@ -208,7 +262,7 @@ static void mesh_counts(const glb_in *g, const cJSON *mesh, double *verts, doubl
 /* A node's mesh, once or at each of its instances, within the budget: a small
  * file may place one mesh a million times in each of a thousand nodes, and
  * must be refused before the memory (or the time) is spent. */
-static int read_node(const glb_in *g, const cJSON *node, nn_tris *t, size_t *cap_v, size_t *cap_t, nn_error *err)
+static int read_node(glb_in *g, const cJSON *node, nn_tris *t, size_t *cap_v, size_t *cap_t, nn_error *err)
 {
     long long mi = int_of(node, "mesh", -1);
     if (mi < 0) return 0;
@@ -221,6 +275,12 @@ static int read_node(const glb_in *g, const cJSON *node, nn_tris *t, size_t *cap
     if (tris == 0) return 0;
     const cJSON *attrs = ext ? cJSON_GetObjectItemCaseSensitive(ext, "attributes") : NULL;
     double copies = ext ? claimed_count(g, int_of(attrs, "TRANSLATION", -1)) : 1;
+    if (ext && g->placed) { /* the shape once, and its placements */
+        if ((double)t->nplaces + copies > READ_MAX_PLACES)
+            return nn_error_set(err, "%s: more than %.0f instances, more than a preview takes", g->path,
+                                READ_MAX_PLACES);
+        copies = 1;
+    }
     if ((double)t->ntris + tris * copies > READ_MAX_TRIS || (double)t->nverts + verts * copies > READ_MAX_VERTS)
         return nn_error_set(err, "%s: its instances expand to more than %.0f triangles or %.0f vertices, "
                             "more than a preview takes", g->path, (double)READ_MAX_TRIS, (double)READ_MAX_VERTS);
@@ -229,7 +289,8 @@ static int read_node(const glb_in *g, const cJSON *node, nn_tris *t, size_t *cap
     if (!at) return -1;
     int rc = 0;
     cJSON_ArrayForEach(p, cJSON_GetObjectItemCaseSensitive(mesh, "primitives"))
-    if ((rc = read_prim(g, p, at, n, t, cap_v, cap_t, err)) != 0) break;
+    if ((rc = ext && g->placed ? place_prim(g, p, at, n, t, err) : read_prim(g, p, at, n, t, cap_v, cap_t, err)) != 0)
+        break;
     if (ext) free(at);
     return rc;
 }
@@ -256,7 +317,7 @@ static int read_materials(const glb_in *g, nn_tris *t, nn_error *err)
     return 0;
 }
 
-static int read_meshes(const glb_in *g, nn_tris *t, nn_error *err)
+static int read_meshes(glb_in *g, nn_tris *t, nn_error *err)
 {
     if (read_materials(g, t, err)) return -1;
     size_t cap_v = 0, cap_t = 0;
@@ -265,7 +326,7 @@ static int read_meshes(const glb_in *g, nn_tris *t, nn_error *err)
     const cJSON *node;
     cJSON_ArrayForEach(node, cJSON_GetObjectItemCaseSensitive(g->doc, "nodes"))
     if (read_node(g, node, t, &cap_v, &cap_t, err)) return -1;
-    if (t->ntris == 0) return bad(g, "no triangles to render", err);
+    if (t->ntris == 0 && t->nplaces == 0) return bad(g, "no triangles to render", err);
     return 0;
 }
 
@@ -286,13 +347,13 @@ static int split_chunks(glb_in *g, const unsigned char *p, size_t len, nn_error 
     return 0;
 }
 
-int nn_glb_read(const char *path, nn_tris *t, nn_error *err)
+static int read_glb(const char *path, nn_tris *t, int placed, nn_error *err)
 {
     memset(t, 0, sizeof *t);
     size_t len;
     const unsigned char *p = nn_tris_map(path, &len, err);
     if (!p) return -1;
-    glb_in g = {path, NULL, 0, NULL};
+    glb_in g = {.path = path, .placed = placed};
     int rc = split_chunks(&g, p, len, err);
     if (rc == 0) rc = read_meshes(&g, t, err);
     cJSON_Delete(g.doc);
@@ -300,6 +361,10 @@ int nn_glb_read(const char *path, nn_tris *t, nn_error *err)
     if (rc) nn_tris_free(t);
     return rc;
 }
+
+int nn_glb_read(const char *path, nn_tris *t, nn_error *err) { return read_glb(path, t, 0, err); }
+
+int nn_glb_read_placed(const char *path, nn_tris *t, nn_error *err) { return read_glb(path, t, 1, err); }
 
 /* ---- the same triangles, from a chunk in memory --------------------------- */
 

@@ -10,7 +10,7 @@ int nn_preview_file(const char *path, const char *png, const nn_render_opts *o, 
     if (!f) f = &nn_format_obj;
     if (!f->read) return nn_error_set(err, "%s: %s files cannot be read back", path, f->name);
     nn_tris t;
-    if (f->read(path, &t, err)) return -1;
+    if ((f->read_placed ? f->read_placed : f->read)(path, &t, err)) return -1;
     int rc = nn_render_tris(&t, png, o, err);
     nn_tris_free(&t);
     return rc;

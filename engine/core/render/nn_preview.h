@@ -1,8 +1,9 @@
 /* nn_preview: a mesh file rendered as nurnie render and --preview show it.
  *
  * Owns: reading the file back through the row of its extension in the format
- * table (an OBJ when it has none) and handing the triangles to the renderer,
- * with the options checked before a big file is read. */
+ * table (an OBJ when it has none), its instances as placements where the row
+ * can (a glb), and handing them to the renderer, with the options checked
+ * before a big file is read. */
 #ifndef NN_PREVIEW_H
 #define NN_PREVIEW_H
 
