@@ -92,7 +92,7 @@ bench: build
 	BENCH_OUT=$(BENCH_OUT) sh bench/node.sh ./$(BUILD)/nurnie
 	sh bench/hostile.sh ./$(BUILD)/nurnie .
 	sh bench/fleet.sh ./$(BUILD)/nurnie
-	sh bench/preview.sh ./$(BUILD)/nurnie
+	BENCH_OUT=$(BENCH_OUT) BENCH_MAX=$(BENCH_MAX) sh bench/preview.sh ./$(BUILD)/nurnie
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

@@ -556,7 +556,8 @@ static int generate_into(const options *o, const nn_run_config *cfg, const nn_fr
  * file read back. Rendered after the commit, so the output is in place first. */
 static int preview(const options *o, const char *output, const nn_tris *kept)
 {
-    nn_render_opts ro = {.width = 1200, .height = 800, .samples = 16, .view = "iso", .quiet = o->quiet};
+    nn_render_opts ro = {.width = 1200, .height = 800, .samples = 16, .view = "iso", .threads = (int)o->threads,
+                         .quiet = o->quiet};
     nn_error err = {{0}};
     int rc = kept ? nn_render_tris(kept, o->preview, &ro, &err) : nn_preview_file(output, o->preview, &ro, &err);
     if (rc == 0) {

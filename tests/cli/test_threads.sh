@@ -36,6 +36,18 @@ for t in 1 2 7; do
 done
 cmp -s "$WORK/t1/inst.glb" "$WORK/t2/inst.glb" && cmp -s "$WORK/t1/inst.glb" "$WORK/t7/inst.glb" &&
   pass "glb with instances: the same bytes on 1, 2 and 7 threads" || fail "glb with instances differs across threads"
+# The preview (its solids as instances, shaded on --threads threads) and
+# nurnie render of the instanced glb are the same PNG bytes on any count.
+for t in 1 7; do
+  "$NURNIE" run imperial "$WORK/many.json" -o "$WORK/t$t/p.obj" --seed 5 --threads "$t" -q --preview "$WORK/t$t/p.png" ||
+    fail "--preview, $t threads"
+  "$NURNIE" run imperial "$WORK/many.json" -o "$WORK/t$t/p.glb" --instances --seed 5 --threads "$t" -q \
+    --preview "$WORK/t$t/pi.png" || fail "--instances --preview, $t threads"
+  "$NURNIE" render "$WORK/t1/inst.glb" -o "$WORK/t$t/r.png" --size 400x300 --threads "$t" -q || fail "render, $t threads"
+done
+for f in p.png pi.png r.png; do
+  cmp -s "$WORK/t1/$f" "$WORK/t7/$f" && pass "$f: the same bytes on 1 and 7 threads" || fail "$f differs across threads"
+done
 objects=$(grep -c '^o ' "$WORK/t1/ship.obj")
 [ "$objects" -eq 24 ] && pass "every node written once" || fail "$objects objects for 24 nodes"
 grep '^o ' "$WORK/t1/ship.obj" | sed 's/^o //' > "$WORK/order"

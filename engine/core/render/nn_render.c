@@ -302,6 +302,8 @@ static v3 cosine_dir(v3 n, float u1, float u2)
 
 typedef struct scene {
     RTCScene rtc;
+    RTCScene *shapes;  /* per shape of t, its own scene (the placements' BVH refers to them) */
+    float (*bounds)[6]; /* per shape: lower and upper corner of its box */
     const nn_tris *t;
     v3 *albedo; /* per material, linear; NULL for an untinted model */
     v3 grey;    /* BASE_GREY, linear */
@@ -370,8 +372,8 @@ static int shade_sample(const scene *s, v3 dir, const float u[4], v3 *col)
     rtcIntersect1(s->rtc, &ctx, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return 0;
     v3 n = mk(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), a = s->grey;
-    if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) { /* placement instID - 1 (the mesh is geometry 0) */
-        const nn_tris_place *pl = &s->t->places[rh.hit.instID[0] - 1];
+    if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) { /* the placement's number (add_places) */
+        const nn_tris_place *pl = &s->t->places[rh.hit.instID[0]];
         n = world_normal(pl, n);
         if (s->albedo) a = s->albedo[pl->mat];
     } else if (s->albedo && s->t->mat)
@@ -493,38 +495,165 @@ static int add_mesh(RTCDevice dev, RTCScene sc, const float *pos, size_t nverts,
     return 0;
 }
 
-/* The mesh as geometry 0 of the scene, and each placement as an Embree
- * instance (geometry 1 + its index) of its shape's own scene: the shapes'
- * BVHs are built once, whatever the number of solids. The shapes' scenes
- * live as long as the instances refer to them. */
-static RTCScene build_scene(RTCDevice dev, const nn_tris *t)
+/* ---- placements ---------------------------------------------------------- */
+
+/* Embree 3 instances cost some 420 bytes each (a geometry object apiece): a
+ * ship of 3 million solids would spend more on them than on its triangles.
+ * So the placements are the primitives of one user geometry, a BVH over 56
+ * bytes of nn_tris_place each, and a ray that reaches one is taken into the
+ * shape's space and traced through the shape's own scene, which marks the hit
+ * with the placement's number as its instance id: Embree's instancing, by
+ * hand, one BVH per shape. */
+
+/* The map's inverse applied to a point (less the translation) or a vector:
+ * A^-1 = adj(A) / det, adj(A)'s rows the crosses of A's columns. */
+static v3 unmap(const float *xf, v3 q)
 {
+    v3 c0 = column(xf, 0), c1 = column(xf, 1), c2 = column(xf, 2);
+    v3 r0 = cross(c1, c2), r1 = cross(c2, c0), r2 = cross(c0, c1);
+    float inv = 1.0f / dot(c0, r0);
+    return scale(mk(dot(r0, q), dot(r1, q), dot(r2, q)), inv);
+}
+
+static void push_inst(struct RTCIntersectContext *c, unsigned id)
+{
+#if RTC_MAX_INSTANCE_LEVEL_COUNT > 1
+    c->instID[c->instStackSize++] = id;
+#else
+    c->instID[0] = id;
+#endif
+}
+
+static void pop_inst(struct RTCIntersectContext *c)
+{
+#if RTC_MAX_INSTANCE_LEVEL_COUNT > 1
+    c->instID[--c->instStackSize] = RTC_INVALID_GEOMETRY_ID;
+#else
+    c->instID[0] = RTC_INVALID_GEOMETRY_ID;
+#endif
+}
+
+static void place_bounds(const struct RTCBoundsFunctionArguments *args)
+{
+    const scene *s = args->geometryUserPtr;
+    const nn_tris_place *pl = &s->t->places[args->primID];
+    const float *b = s->bounds[pl->shape];
+    v3 lo = mk(INFINITY, INFINITY, INFINITY), hi = mk(-INFINITY, -INFINITY, -INFINITY);
+    for (int k = 0; k < 8; k++) {
+        float q[3] = {b[(k & 1) ? 3 : 0], b[(k & 2) ? 4 : 1], b[(k & 4) ? 5 : 2]};
+        v3 w = place_point(pl->xf, q);
+        lo = mk(fminf(lo.x, w.x), fminf(lo.y, w.y), fminf(lo.z, w.z));
+        hi = mk(fmaxf(hi.x, w.x), fmaxf(hi.y, w.y), fmaxf(hi.z, w.z));
+    }
+    /* Room for the rounding of the ray's trip into the shape's space. */
+    v3 d = sub(hi, lo);
+    float pad = 1e-5f * (fmaxf(d.x, fmaxf(d.y, d.z)) + fmaxf(fabsf(lo.x), fmaxf(fabsf(lo.y), fabsf(lo.z))) +
+                         fmaxf(fabsf(hi.x), fmaxf(fabsf(hi.y), fabsf(hi.z))));
+    struct RTCBounds *o = args->bounds_o;
+    o->lower_x = lo.x - pad, o->lower_y = lo.y - pad, o->lower_z = lo.z - pad;
+    o->upper_x = hi.x + pad, o->upper_y = hi.y + pad, o->upper_z = hi.z + pad;
+}
+
+/* The ray in the placement's shape space; the old origin and direction. */
+static void into_shape(const nn_tris_place *pl, struct RTCRay *r, float keep[6])
+{
+    keep[0] = r->org_x, keep[1] = r->org_y, keep[2] = r->org_z;
+    keep[3] = r->dir_x, keep[4] = r->dir_y, keep[5] = r->dir_z;
+    v3 o = unmap(pl->xf, sub(mk(r->org_x, r->org_y, r->org_z), column(pl->xf, 3)));
+    v3 d = unmap(pl->xf, mk(r->dir_x, r->dir_y, r->dir_z)); /* unnormalised: t is the same in both spaces */
+    r->org_x = o.x, r->org_y = o.y, r->org_z = o.z;
+    r->dir_x = d.x, r->dir_y = d.y, r->dir_z = d.z;
+}
+
+static void out_of_shape(struct RTCRay *r, const float keep[6])
+{
+    r->org_x = keep[0], r->org_y = keep[1], r->org_z = keep[2];
+    r->dir_x = keep[3], r->dir_y = keep[4], r->dir_z = keep[5];
+}
+
+/* The renderer traces single rays only (rtcIntersect1, rtcOccluded1): N is 1
+ * and the ray is an RTCRayHit, an RTCRay. */
+static void place_intersect(const struct RTCIntersectFunctionNArguments *args)
+{
+    if (args->N != 1 || !args->valid[0]) return;
+    const scene *s = args->geometryUserPtr;
+    const nn_tris_place *pl = &s->t->places[args->primID];
+    struct RTCRayHit *rh = (struct RTCRayHit *)args->rayhit;
+    float keep[6];
+    into_shape(pl, &rh->ray, keep);
+    push_inst(args->context, args->primID);
+    rtcIntersect1(s->shapes[pl->shape], args->context, rh);
+    pop_inst(args->context);
+    out_of_shape(&rh->ray, keep);
+}
+
+static void place_occluded(const struct RTCOccludedFunctionNArguments *args)
+{
+    if (args->N != 1 || !args->valid[0]) return;
+    const scene *s = args->geometryUserPtr;
+    const nn_tris_place *pl = &s->t->places[args->primID];
+    struct RTCRay *r = (struct RTCRay *)args->ray;
+    float keep[6];
+    into_shape(pl, r, keep);
+    push_inst(args->context, args->primID);
+    rtcOccluded1(s->shapes[pl->shape], args->context, r); /* sets tfar to -inf when blocked */
+    pop_inst(args->context);
+    out_of_shape(r, keep);
+}
+
+static void free_shapes(scene *s)
+{
+    for (int i = 0; s->shapes && i < s->t->nshapes; i++)
+        if (s->shapes[i]) rtcReleaseScene(s->shapes[i]);
+    free(s->shapes);
+    free(s->bounds);
+    s->shapes = NULL, s->bounds = NULL;
+}
+
+/* The shapes' scenes and boxes, and the placements as geometry 1 of sc. */
+static int add_places(RTCDevice dev, RTCScene sc, scene *s)
+{
+    const nn_tris *t = s->t;
+    s->shapes = calloc((size_t)t->nshapes, sizeof *s->shapes);
+    s->bounds = malloc(sizeof *s->bounds * (size_t)t->nshapes);
+    if (!s->shapes || !s->bounds) return -1;
+    for (int i = 0; i < t->nshapes; i++) {
+        const nn_tris_shape *sh = &t->shapes[i];
+        float *b = s->bounds[i];
+        b[0] = b[1] = b[2] = INFINITY, b[3] = b[4] = b[5] = -INFINITY;
+        for (uint32_t k = 0; k < sh->nverts; k++)
+            for (int c = 0; c < 3; c++)
+                b[c] = fminf(b[c], sh->pos[3 * k + c]), b[3 + c] = fmaxf(b[3 + c], sh->pos[3 * k + c]);
+        if (!(s->shapes[i] = rtcNewScene(dev)) || add_mesh(dev, s->shapes[i], sh->pos, sh->nverts, sh->tri, sh->ntris, 0))
+            return -1;
+        rtcCommitScene(s->shapes[i]);
+    }
+    RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_USER);
+    if (!g) return -1;
+    rtcSetGeometryUserPrimitiveCount(g, (unsigned)t->nplaces);
+    rtcSetGeometryUserData(g, s);
+    rtcSetGeometryBoundsFunction(g, place_bounds, NULL);
+    rtcSetGeometryIntersectFunction(g, place_intersect);
+    rtcSetGeometryOccludedFunction(g, place_occluded);
+    rtcCommitGeometry(g);
+    rtcAttachGeometryByID(sc, g, 1);
+    rtcReleaseGeometry(g);
+    return 0;
+}
+
+/* The mesh as geometry 0 of the scene, the placements as geometry 1. */
+static RTCScene build_scene(RTCDevice dev, scene *s)
+{
+    const nn_tris *t = s->t;
     RTCScene sc = rtcNewScene(dev);
     if (!sc) return NULL;
+    rtcSetSceneFlags(sc, RTC_SCENE_FLAG_COMPACT); /* 40% less BVH, no slower here */
     int ok = !t->ntris || add_mesh(dev, sc, t->pos, t->nverts, t->tri, t->ntris, 0) == 0;
-    RTCScene *shapes = t->nshapes ? calloc((size_t)t->nshapes, sizeof *shapes) : NULL;
-    if (t->nshapes && !shapes) ok = 0;
-    for (int i = 0; ok && i < t->nshapes; i++) {
-        const nn_tris_shape *sh = &t->shapes[i];
-        ok = (shapes[i] = rtcNewScene(dev)) && add_mesh(dev, shapes[i], sh->pos, sh->nverts, sh->tri, sh->ntris, 0) == 0;
-        if (ok) rtcCommitScene(shapes[i]);
-    }
-    for (size_t i = 0; ok && i < t->nplaces; i++) {
-        RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_INSTANCE);
-        if (!(ok = g != NULL)) break;
-        rtcSetGeometryInstancedScene(g, shapes[t->places[i].shape]);
-        rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, t->places[i].xf);
-        rtcCommitGeometry(g);
-        rtcAttachGeometryByID(sc, g, (unsigned)(i + 1));
-        rtcReleaseGeometry(g);
-    }
+    if (ok && t->nplaces) ok = add_places(dev, sc, s) == 0;
     if (ok) rtcCommitScene(sc);
-    /* The instances hold their scenes: the shapes' handles can go. */
-    for (int i = 0; shapes && i < t->nshapes; i++)
-        if (shapes[i]) rtcReleaseScene(shapes[i]);
-    free(shapes);
-    if (!ok) {
+    else {
         rtcReleaseScene(sc);
+        free_shapes(s);
         return NULL;
     }
     return sc;
@@ -556,13 +685,14 @@ static int render_into(scene *s, const params *p, unsigned char *img, const char
         return nn_error_set(err, "%s: embree: no device", png);
     }
     int rc = -1;
-    s->rtc = build_scene(dev, s->t);
+    s->rtc = build_scene(dev, s);
     if (!s->rtc) nn_error_set(err, "%s: embree: out of memory building the scene", png);
     else if (!rtc_failed(dev, png, "building the scene", err)) {
         rc = render_rows(s, p, img, p->quiet);
         if (rc) nn_error_set(err, "%s: cannot start the render threads", png);
     }
     if (s->rtc) rtcReleaseScene(s->rtc);
+    free_shapes(s);
     rtcReleaseDevice(dev);
     free(s->albedo);
     s->albedo = NULL;

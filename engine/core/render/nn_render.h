@@ -7,7 +7,9 @@
  * view but the closeup fits the mesh to the image: it spans the width or the
  * height, less a small margin. Rendering is deterministic (each pixel's
  * samples are seeded from its index) and keeps no global state; it uses
- * Embree 3 for the rays, one device per call.
+ * Embree 3 for the rays, one device per call. Placed shapes (nn_tris.h) are
+ * traced as instances, each shape's BVH built once: a ship of millions of
+ * solids costs BVH memory for its placements, not for their triangles.
  *
  * Errors read "<file>: <what>", naming the OBJ for reading problems and the
  * PNG for everything else. */
