@@ -622,6 +622,73 @@ START_TEST(instances_match_plain)
 }
 END_TEST
 
+/* A placed read's shapes and placements, expanded here, give the plain file's
+ * triangles: one placement per solid, no solid's triangle among the plain ones. */
+static void expand_places(nn_tris *t)
+{
+    size_t nv = t->nverts, nt = t->ntris;
+    for (size_t i = 0; i < t->nplaces; i++)
+        nv += t->shapes[t->places[i].shape].nverts, nt += t->shapes[t->places[i].shape].ntris;
+    t->pos = realloc(t->pos, 12 * nv + 12);
+    t->tri = realloc(t->tri, 12 * nt + 12);
+    t->mat = realloc(t->mat, 2 * nt + 2);
+    ck_assert(t->pos && t->tri && t->mat);
+    for (size_t i = 0; i < t->nplaces; i++) {
+        const nn_tris_place *pl = &t->places[i];
+        const nn_tris_shape *sh = &t->shapes[pl->shape];
+        for (uint32_t v = 0; v < sh->nverts; v++) {
+            const float *q = sh->pos + 3 * v;
+            for (int r = 0; r < 3; r++)
+                t->pos[3 * (t->nverts + v) + r] =
+                    pl->xf[r] * q[0] + pl->xf[3 + r] * q[1] + pl->xf[6 + r] * q[2] + pl->xf[9 + r];
+        }
+        /* A mirroring placement turns the winding: re-wound, as nn_glb_read expands it. */
+        const float *x = pl->xf;
+        double det = x[0] * (x[4] * x[8] - x[5] * x[7]) - x[3] * (x[1] * x[8] - x[2] * x[7]) +
+                     x[6] * (x[1] * x[5] - x[2] * x[4]);
+        for (uint32_t k = 0; k < sh->ntris; k++) {
+            for (int c = 0; c < 3; c++)
+                t->tri[3 * (t->ntris + k) + c] = (uint32_t)t->nverts + sh->tri[3 * k + (det < 0 && c ? 3 - c : c)];
+            t->mat[t->ntris + k] = pl->mat;
+        }
+        t->nverts += sh->nverts, t->ntris += sh->ntris;
+    }
+}
+
+START_TEST(placed_read_is_the_plain_file)
+{
+    nn_mesh *ms[6] = {sample_a(), sample_b()};
+    for (int k = 2; k < 6; k++) ms[k] = sample_random((uint64_t)_i, k);
+    write_glb(in_tmp("p.glb"), ms, 6);
+    write_glb_instanced(in_tmp("i.glb"), ms, 6);
+    nn_tris p, q;
+    nn_error err = {{0}};
+    ck_assert_msg(nn_glb_read(in_tmp("p.glb"), &p, &err) == 0, "%s", err.msg);
+    ck_assert_msg(nn_glb_read_placed(in_tmp("i.glb"), &q, &err) == 0, "%s", err.msg);
+    size_t solids = 0;
+    for (int k = 0; k < 6; k++) solids += ms[k]->nsolids;
+    ck_assert_uint_eq(q.nplaces, solids);
+    ck_assert_int_gt(q.nshapes, 0);
+    ck_assert_uint_lt(q.ntris, p.ntris);
+    expand_places(&q);
+    check_same_triangles(&q, &p, 1e-4);
+    nn_tris_free(&p);
+    nn_tris_free(&q);
+    /* Cut anywhere, the placed reader refuses the file, naming it. */
+    size_t len = 0;
+    char *full = slurp(in_tmp("i.glb"), &len);
+    for (size_t cut = 0; cut < len; cut += 1 + cut / 3) {
+        FILE *f = fopen(in_tmp("cut.glb"), "wb");
+        ck_assert_uint_eq(fwrite(full, 1, cut, f), cut);
+        fclose(f);
+        if (nn_glb_read_placed(in_tmp("cut.glb"), &q, &err) != -1) ck_abort_msg("a glb cut at %zu read", cut);
+        if (!strstr(err.msg, "cut.glb")) ck_abort_msg("cut at %zu: '%s'", cut, err.msg);
+    }
+    free(full);
+    for (int k = 0; k < 6; k++) nn_mesh_free(ms[k]);
+}
+END_TEST
+
 START_TEST(instanced_same_bytes)
 {
     nn_mesh *ms[3] = {sample_a(), sample_b(), sample_random(5, 3)};
@@ -774,6 +841,7 @@ static Suite *glb_suite(void)
     tcase_add_test(tc, reads_back_triangles);
     tcase_add_test(tc, reader_refuses_broken_files);
     tcase_add_loop_test(tc, instances_match_plain, 0, 12);
+    tcase_add_loop_test(tc, placed_read_is_the_plain_file, 0, 4);
     tcase_add_test(tc, instanced_same_bytes);
     tcase_add_test(tc, skewed_and_plain_chunks_stay_faces);
     tcase_add_test(tc, all_solids_chunk);
