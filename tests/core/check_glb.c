@@ -808,7 +808,8 @@ static void put_instanced(const char *name, uint32_t ntris, uint32_t ninst, floa
 }
 
 /* A small file that would expand to gigabytes is refused before the memory
- * is spent; a placement beyond float range is named; a modest one reads. */
+ * is spent (and read as placements, it is small); a placement beyond float
+ * range is named; a modest one reads. */
 START_TEST(reader_bounds_instances)
 {
     nn_tris t;
@@ -821,8 +822,15 @@ START_TEST(reader_bounds_instances)
     put_instanced("amp.glb", 30000, 6000, 0); /* 0.6 MB: 180 million triangles */
     ck_assert_int_eq(nn_glb_read(in_tmp("amp.glb"), &t, &err), -1);
     ck_assert_msg(strstr(err.msg, "amp.glb: its instances expand to more than") != NULL, "%s", err.msg);
+    /* Kept as placements, the same file is one shape placed 6000 times. */
+    ck_assert_msg(nn_glb_read_placed(in_tmp("amp.glb"), &t, &err) == 0, "%s", err.msg);
+    ck_assert_int_eq(t.nshapes, 1);
+    ck_assert_uint_eq(t.nplaces, 6000);
+    nn_tris_free(&t);
     put_instanced("far.glb", 1, 2, INFINITY);
     ck_assert_int_eq(nn_glb_read(in_tmp("far.glb"), &t, &err), -1);
+    ck_assert_msg(strstr(err.msg, "far.glb:") != NULL, "%s", err.msg);
+    ck_assert_int_eq(nn_glb_read_placed(in_tmp("far.glb"), &t, &err), -1);
     ck_assert_msg(strstr(err.msg, "far.glb:") != NULL, "%s", err.msg);
 }
 END_TEST
