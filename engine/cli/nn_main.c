@@ -551,9 +551,10 @@ static int generate_into(const options *o, const nn_run_config *cfg, const nn_fr
 }
 
 /* --preview: the written mesh, rendered as `nurnie render` would render the
- * file: from the triangles kept as it was written (kept: the same triangles
- * in the same order as the file gives back, so the same image), else from the
- * file read back. Rendered after the commit, so the output is in place first. */
+ * file: from what was kept as it was written (kept: the solids as placements
+ * of their shapes, the other faces as the file gives them back, so the same
+ * image but for float rounding), else from the file read back. Rendered after
+ * the commit, so the output is in place first, on --threads threads. */
 static int preview(const options *o, const char *output, const nn_tris *kept)
 {
     nn_render_opts ro = {.width = 1200, .height = 800, .samples = 16, .view = "iso", .threads = (int)o->threads,
