@@ -101,7 +101,7 @@ bench: build
 	BENCH_OUT=$(BENCH_OUT) sh bench/lod.sh ./$(BUILD)/nurnie $(BENCH_MAX)
 	sh bench/hostile.sh ./$(BUILD)/nurnie .
 	sh bench/fleet.sh ./$(BUILD)/nurnie
-	sh bench/preview.sh ./$(BUILD)/nurnie
+	BENCH_OUT=$(BENCH_OUT) BENCH_MAX=$(BENCH_MAX) sh bench/preview.sh ./$(BUILD)/nurnie
 	sh bench/studio.sh ./$(BUILD)/nurnie .
 
 # The gallery's picture of the studio (docs/gallery/studio.png), taken in

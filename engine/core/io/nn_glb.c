@@ -847,6 +847,7 @@ const nn_format nn_format_glb = {
     .abort = row_abort,
     .read = nn_glb_read,
     .read_level = nn_glb_read_level,
+    .read_placed = nn_glb_read_placed,
     .keep = nn_glb_keep,
     .instances = 1,
     .levels = 1,

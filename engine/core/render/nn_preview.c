@@ -13,8 +13,10 @@ int nn_preview_file(const char *path, const char *png, const nn_render_opts *o, 
         return nn_error_set(err, "%s: %s files hold one level of detail (--lod-files writes one per level)", path,
                             f->name);
     nn_tris t;
-    if (o->level ? f->read_level(path, o->level, &t, err) : f->read(path, &t, err)) return -1;
-    int rc = nn_render_mesh(t.pos, t.nverts, t.tri, t.mat, t.ntris, (const float(*)[3])t.rgb, t.nmaterials, png, o, err);
+    if (o->level ? f->read_level(path, o->level, &t, err)
+                 : (f->read_placed ? f->read_placed : f->read)(path, &t, err))
+        return -1;
+    int rc = nn_render_tris(&t, png, o, err);
     nn_tris_free(&t);
     return rc;
 }

@@ -7,7 +7,9 @@
  * view but the closeup fits the mesh to the image: it spans the width or the
  * height, less a small margin. Rendering is deterministic (each pixel's
  * samples are seeded from its index) and keeps no global state; it uses
- * Embree 3 for the rays, one device per call.
+ * Embree 3 for the rays, one device per call. Placed shapes (nn_tris.h) are
+ * traced as instances, each shape's BVH built once: a ship of millions of
+ * solids costs BVH memory for its placements, not for their triangles.
  *
  * Errors read "<file>: <what>", naming the OBJ for reading problems and the
  * PNG for everything else. */
@@ -18,6 +20,7 @@
 #include <stdint.h>
 
 #include "nn_error.h"
+#include "nn_tris.h"
 
 /* Zero fields (and a NULL opts) mean the defaults: 1200x800, 16 samples, "iso". */
 typedef struct nn_render_opts {
@@ -54,6 +57,12 @@ int nn_render_mesh(const float *pos, size_t nverts, const uint32_t *tri, const u
 int nn_render_rgb(const float *pos, size_t nverts, const uint32_t *tri, const uint16_t *tri_material, size_t ntris,
                   const float (*material_rgb)[3], int nmaterials, unsigned char *rgb, const nn_render_opts *o,
                   nn_error *err);
+
+/* The same for triangles and placed shapes (nn_tris.h): each placement is an
+ * instance of its shape, never expanded, and the image is the one of the
+ * expanded mesh. */
+int nn_render_tris(const nn_tris *t, const char *png_path, const nn_render_opts *o, nn_error *err);
+int nn_render_tris_rgb(const nn_tris *t, unsigned char *rgb, const nn_render_opts *o, nn_error *err);
 
 /* Writes an RGB image as a PNG, atomically. 0, or -1 with err set. */
 int nn_png_write(const char *path, const unsigned char *rgb, int w, int h, nn_error *err);
