@@ -45,12 +45,13 @@ printf 'newmtl red\nKd 1 0 0\n' > "$WORK/t.mtl"
 expect_image "$WORK/forms.png" 320x200 "forms" && pass "other tools' forms read: $(cat "$WORK/image")"
 
 # nurnie's own OBJ, past one range of the reader (8 MiB): --preview (the
-# triangles kept as written) and render (read back) give the same picture.
+# solids kept as placements of their shapes, the rest as written) and render
+# (every triangle read back) give the same picture, but for float rounding.
 printf '{"nurnie_frame": 1, "name": "n", "nodes": [{"name": "plate", "origin": [0, 0, 0], "u": [1, 0, 0], "v": [0, 0, -1], "size": [60, 60]}]}\n' > "$WORK/n.json"
 "$NURNIE" run imperial "$WORK/n.json" -o "$WORK/n.obj" --seed 1 -q --preview "$WORK/n-preview.png" || fail "run"
 bytes=$(stat -c %s "$WORK/n.obj")
 [ "$bytes" -gt 9000000 ] || fail "n.obj is $bytes bytes: not past one range"
 "$NURNIE" render "$WORK/n.obj" -o "$WORK/n-render.png" -q || fail "render of n.obj"
-cmp -s "$WORK/n-preview.png" "$WORK/n-render.png" && pass "a $bytes-byte OBJ reads back as --preview kept it" ||
+like_image "$WORK/n-preview.png" "$WORK/n-render.png" && pass "a $bytes-byte OBJ reads back as --preview kept it" ||
   fail "render of a $bytes-byte OBJ differs from its --preview"
 finish
