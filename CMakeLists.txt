@@ -9,6 +9,7 @@ pkg_check_modules(TINYOBJ REQUIRED IMPORTED_TARGET tinyobjloader)
 pkg_check_modules(CLIPPER REQUIRED IMPORTED_TARGET polyclipping)
 pkg_check_modules(CHECK IMPORTED_TARGET check)
 find_package(embree 3 REQUIRED) # Debian's libembree-dev ships a CMake package, no .pc
+find_package(meshoptimizer REQUIRED) # so does libmeshoptimizer-dev
 find_package(Threads REQUIRED)
 
 set(CMAKE_C_STANDARD 11)
@@ -47,7 +48,7 @@ endfunction()
 nn_room(base Threads::Threads m)
 nn_room(model nn_base PkgConfig::CJSON PkgConfig::CLIPPER)
 nn_room(geom nn_model nn_base PkgConfig::CJSON PkgConfig::TINYOBJ)
-nn_room(io nn_geom nn_base PkgConfig::CJSON)
+nn_room(io nn_geom nn_base PkgConfig::CJSON meshoptimizer::meshoptimizer)
 nn_room(render nn_io nn_base embree)
 nn_room(mesh_in nn_model nn_base PkgConfig::CJSON)
 # The whole engine core, for the Lua bindings and the tools.

@@ -88,6 +88,10 @@ static const char USAGE[] =
     "  --instances            @INSTANCES@ only: keep every solid (box, wedge, cylinder, part) as an\n"
     "                         instance of its shape (EXT_mesh_gpu_instancing), for ships\n"
     "                         too big as plain meshes; scripts/blender imports them\n"
+    "  --compress             @COMPRESS@ only: quantized positions and normals\n"
+    "                         (KHR_mesh_quantization), welded vertices in cache order,\n"
+    "                         meshopt-compressed buffers (EXT_meshopt_compression): a\n"
+    "                         fraction of the size, for game engines; with --instances too\n"
     "  --layout OUT.svg       also draw every node's cells, sub-panels and pipes\n"
     "  --dump-layout OUT.json also write the same as data (node-local coordinates)\n"
     "  --pack DIR             look for rule packs in DIR too (repeatable), before\n"
@@ -147,6 +151,8 @@ static void print_usage(FILE *out)
         } else if (is_mark(mark, n, "FORMATFLAG")) {
             snprintf(flag, sizeof flag, "--format %s", nn_format_list(list, sizeof list, NN_LIST_BAR, 0));
             fprintf(out, "%-22s", flag);
+        } else if (is_mark(mark, n, "COMPRESS")) {
+            fputs(nn_format_list_compress(list, sizeof list, NN_LIST_OR), out);
         } else if (is_mark(mark, n, "INSTANCES")) {
             fputs(nn_format_list(list, sizeof list, NN_LIST_OR, 1), out);
         } else {
@@ -163,7 +169,7 @@ typedef struct options {
     const char *kitbash[MAX_KITBASH];
     const char *packs[MAX_PACK_DIRS];
     const char *format; /* --format, or NULL: by the output's extension */
-    int nsets, nkitbash, npacks, precision, quiet, stats, watch, instances;
+    int nsets, nkitbash, npacks, precision, quiet, stats, watch, instances, compress;
     unsigned long long seed, max_steps, max_memory_mb, max_faces, threads, tile;
     unsigned long long max_cells, max_panels, max_triangles, max_seconds;
     nn_hull_opts hull; /* for a hull mesh given as the frame */
@@ -238,6 +244,7 @@ static int parse_flag(int argc, char **argv, int *i, options *o)
     if (!strcmp(arg, "-q") || !strcmp(arg, "--quiet")) o->quiet = 1;
     else if (!strcmp(arg, "--stats")) o->stats = 1;
     else if (!strcmp(arg, "--instances")) o->instances = 1;
+    else if (!strcmp(arg, "--compress")) o->compress = 1;
     else if (!strcmp(arg, "--watch")) o->watch = 1;
     else if ((v = flag_value(argc, argv, i, arg, "--pack"))) {
         if (!*v) return usage_error("%s needs a folder", arg);
@@ -578,7 +585,7 @@ static int generate(const options *o, const nn_run_config *cfg, const char *outp
         fprintf(stderr, "nurnie: %s\n", err.msg);
         return EXIT_BAD_INPUT;
     }
-    nn_format_opts fo = {.precision = o->precision, .instances = o->instances};
+    nn_format_opts fo = {.precision = o->precision, .instances = o->instances, .compress = o->compress};
     nn_out_writer *w = nn_out_open(output, nn_format_by_path(output), &fo, &err);
     nn_tris_acc kept = {0};
     int keeping = w && o->preview && nn_out_keep_tris(w, &kept) == 0;
@@ -702,6 +709,15 @@ static int fleet(const options *o, const nn_run_config *cfg)
     long n = nn_seeds_parse(o->seeds, 0, &seeds, &err);
     if (n < 0) return fprintf(stderr, "nurnie: %s (see nurnie --help)\n", err.msg), EXIT_BAD_INPUT;
     const nn_format *fmt = o->format ? nn_format_by_name(o->format) : nn_format_by_name("glb");
+    if ((o->compress && !fmt->compress) || (o->instances && !fmt->instances)) {
+        char list[64];
+        fprintf(stderr, "nurnie: --format %s: only %s output is %s (see nurnie --help)\n", fmt->name,
+                o->compress && !fmt->compress ? nn_format_list_compress(list, sizeof list, NN_LIST_OR)
+                                              : nn_format_list(list, sizeof list, NN_LIST_OR, 1),
+                o->compress && !fmt->compress ? "compressed" : "instanced");
+        free(seeds);
+        return EXIT_BAD_INPUT;
+    }
     char name[256];
     const char *base = strrchr(o->frame, '/');
     snprintf(name, sizeof name, "%s", base ? base + 1 : o->frame);

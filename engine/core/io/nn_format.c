@@ -34,12 +34,13 @@ const nn_format *nn_format_by_path(const char *path)
     return NULL;
 }
 
-const char *nn_format_list(char *buf, size_t n, enum nn_format_list how, int instances_only)
+/* The rows kept: all (0), those that keep instances (1), those that compress (2). */
+static const char *list_of(char *buf, size_t n, enum nn_format_list how, int only)
 {
     const nn_format *rows[NFORMATS];
     int k = 0;
     for (int i = 0; i < NFORMATS; i++)
-        if (!instances_only || FORMATS[i]->instances) rows[k++] = FORMATS[i];
+        if (!only || (only == 1 ? FORMATS[i]->instances : FORMATS[i]->compress)) rows[k++] = FORMATS[i];
     size_t len = 0;
     if (n) buf[0] = 0;
     for (int i = 0; i < k && len < n; i++) {
@@ -50,3 +51,10 @@ const char *nn_format_list(char *buf, size_t n, enum nn_format_list how, int ins
     }
     return buf;
 }
+
+const char *nn_format_list(char *buf, size_t n, enum nn_format_list how, int instances_only)
+{
+    return list_of(buf, n, how, instances_only ? 1 : 0);
+}
+
+const char *nn_format_list_compress(char *buf, size_t n, enum nn_format_list how) { return list_of(buf, n, how, 2); }

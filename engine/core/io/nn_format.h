@@ -24,6 +24,7 @@
 typedef struct nn_format_opts {
     int precision; /* decimals of a text format's coordinates, 0..9 */
     int instances; /* keep solids as instances of their shapes (nn_proto.h) */
+    int compress;  /* quantized, compressed buffers (nn_glb_pack.h) */
 } nn_format_opts;
 
 /* A format whose jobs format their own chunks on many threads, through an
@@ -59,6 +60,7 @@ typedef struct nn_format {
     int (*keep)(nn_tris_acc *a, const nn_mesh *m, int precision);
     const nn_format_chunks *chunks; /* NULL: written on one thread */
     int instances;                  /* 1: honours nn_format_opts.instances */
+    int compress;                   /* 1: honours nn_format_opts.compress */
 } nn_format;
 
 /* The rows, in the order every list shows them. */
@@ -77,6 +79,9 @@ const nn_format *nn_format_by_path(const char *path);
  * `instances_only` keeps the rows that keep instances. */
 enum nn_format_list { NN_LIST_BAR, NN_LIST_OR, NN_LIST_EXTS };
 const char *nn_format_list(char *buf, size_t n, enum nn_format_list how, int instances_only);
+
+/* The same, of the rows that compress. */
+const char *nn_format_list_compress(char *buf, size_t n, enum nn_format_list how);
 
 extern const nn_format nn_format_obj, nn_format_glb, nn_format_ply;
 

@@ -10,6 +10,7 @@
 #include "nn_file.h"
 #include "nn_format.h"
 #include "nn_glb_defs.h"
+#include "nn_glb_pack.h"
 #include "nn_matlist.h"
 #include "nn_proto.h"
 #include "nn_spool.h"
@@ -26,12 +27,14 @@ typedef struct prim {
     uint64_t nindex;   /* 3 per triangle */
     uint64_t voff, ioff;
     float lo[3], hi[3];
+    nn_glb_packed pk; /* --compress: its layout and lengths (the streams freed once spooled) */
 } prim;
 
 typedef struct mesh_rec {
     char *name;
     size_t first, nprims; /* into prims */
     int material;         /* >= 0: a prototype's, one primitive of prims[first]'s geometry in it */
+    long proto;           /* then its proto, else -1 */
 } mesh_rec;
 
 /* A chunk's node, followed in the nodes by its nchildren instanced nodes. */
@@ -40,6 +43,8 @@ typedef struct node_rec {
     long mesh;        /* -1: none */
     long inst;        /* into insts, or -1 */
     size_t nchildren;
+    int quant;        /* --compress, with a mesh: dequantised by its translation and scale */
+    nn_glb_quant q;
 } node_rec;
 
 /* One instanced node's placements: count translations, then rotations, then
@@ -47,12 +52,14 @@ typedef struct node_rec {
 typedef struct inst_rec {
     uint64_t off;
     uint32_t count;
+    uint64_t eoff[3], elen[3]; /* --compress: each stream's encoded bytes */
 } inst_rec;
 
 /* A unit shape whose geometry is in the BIN, and the meshes made of it. */
 typedef struct proto_rec {
     nn_solid key;
     size_t prim;
+    nn_glb_quant q; /* --compress: its positions', folded into each placement */
 } proto_rec;
 
 typedef struct shape_rec {
@@ -81,6 +88,7 @@ struct nn_glb_writer {
     size_t nnodes, cap_nodes;
     nn_matlist mats;       /* first-seen order, with their colours */
     int instancing;        /* solids as instances of their shapes */
+    int compress;          /* quantized, meshopt-encoded buffers (nn_glb_pack.h) */
     inst_rec *insts;
     size_t ninsts, cap_insts;
     proto_rec *protos;
@@ -155,9 +163,79 @@ static void face_normal(const nn_mesh *m, const nn_face *f, float out[3])
     for (int k = 0; k < 3; k++) out[k] = (float)(n[k] / len);
 }
 
-/* The corners of the faces in `order` (one material's), then their triangles. */
-static void put_prim(nn_glb_writer *w, const nn_mesh *m, const uint32_t *order, size_t n, prim *p)
+/* One corner of face f as put_prim writes it: position, normal, (u, 1 - v). */
+static void put_corner(const nn_mesh *m, const nn_face *f, int k, const float nrm[3], float *c)
 {
+    uint32_t vi = m->index[f->first + k];
+    memcpy(c, m->pos + 3 * (size_t)vi, 3 * sizeof *c);
+    memcpy(c + 3, nrm, 3 * sizeof *c);
+    nn_uv_of(m, vi, f->uv, c + 6);
+    c[7] = 1.0f - c[7];
+}
+
+/* A mirrored chunk's quads are stored backwards (nn_mesh_face): split along
+ * the other diagonal, they are split as the mirror image of the original, and
+ * as an instance of their shape would be. Face f's triangles from corner base
+ * into t; their index count. */
+static int face_tris(const nn_mesh *m, const nn_face *f, uint32_t base, uint32_t *t)
+{
+    uint32_t d = f->count == 4 && m->xf.flip;
+    const uint32_t c[6] = {base, base + 1, base + 2 + d, base + d, base + 2, base + 3};
+    int n = f->count == 4 ? 6 : 3;
+    memcpy(t, c, (size_t)n * sizeof *t);
+    return n;
+}
+
+/* put_prim under --compress: the corners and triangles gathered, packed
+ * (nn_glb_pack.h) and spooled, each stream padded to 4 bytes. */
+static void spool_padded(nn_spool *s, const unsigned char *p, size_t n)
+{
+    static const unsigned char zero[4] = {0};
+    nn_spool_put(s, p, n);
+    if (n % 4) nn_spool_put(s, zero, 4 - n % 4);
+}
+
+static int put_packed(nn_glb_writer *w, const nn_mesh *m, const uint32_t *order, size_t n, const nn_glb_quant *q,
+                      prim *p)
+{
+    size_t nc = 0, ni = 0;
+    for (size_t i = 0; i < n; i++) nc += m->faces[order[i]].count, ni += m->faces[order[i]].count == 4 ? 6 : 3;
+    float *c = malloc((nc ? nc : 1) * CORNER_BYTES);
+    uint32_t *t = malloc((ni ? ni : 1) * sizeof *t);
+    int rc = -1;
+    if (c && t) {
+        uint32_t base = 0;
+        size_t at = 0;
+        for (size_t i = 0; i < n; i++) {
+            const nn_face *f = &m->faces[order[i]];
+            float nrm[3];
+            face_normal(m, f, nrm);
+            for (int k = 0; k < f->count; k++) put_corner(m, f, k, nrm, c + CORNER_FLOATS * (base + (uint32_t)k));
+            at += (size_t)face_tris(m, f, base, t + at);
+            base += f->count;
+        }
+        rc = nn_glb_pack_prim(c, nc, t, ni, q, &p->pk);
+    }
+    free(c);
+    free(t);
+    if (rc) return -1;
+    p->voff = nn_spool_size(w->bin);
+    spool_padded(w->bin, p->pk.vdata, p->pk.vbytes);
+    p->ioff = nn_spool_size(w->bin);
+    spool_padded(w->bin, p->pk.idata, p->pk.ibytes);
+    free(p->pk.vdata), free(p->pk.idata);
+    p->pk.vdata = p->pk.idata = NULL;
+    p->ncorners = p->pk.nverts;
+    p->nindex = p->pk.nindex;
+    return 0;
+}
+
+/* The corners of the faces in `order` (one material's), then their triangles;
+ * under --compress packed, positions quantized by q. 0, or -1 out of memory. */
+static int put_prim(nn_glb_writer *w, const nn_mesh *m, const uint32_t *order, size_t n, const nn_glb_quant *q,
+                    prim *p)
+{
+    if (w->compress) return put_packed(w, m, order, n, q, p);
     float v[4 * CORNER_FLOATS];
     for (int k = 0; k < 3; k++) p->lo[k] = INFINITY, p->hi[k] = -INFINITY;
     p->voff = nn_spool_size(w->bin);
@@ -166,30 +244,23 @@ static void put_prim(nn_glb_writer *w, const nn_mesh *m, const uint32_t *order, 
         float nrm[3];
         face_normal(m, f, nrm);
         for (int k = 0; k < f->count; k++) {
-            uint32_t vi = m->index[f->first + k];
             float *c = v + CORNER_FLOATS * k;
-            memcpy(c, m->pos + 3 * (size_t)vi, 3 * sizeof *c);
-            memcpy(c + 3, nrm, sizeof nrm);
-            nn_uv_of(m, vi, f->uv, c + 6);
-            c[7] = 1.0f - c[7];
+            put_corner(m, f, k, nrm, c);
             for (int a = 0; a < 3; a++) p->lo[a] = fminf(p->lo[a], c[a]), p->hi[a] = fmaxf(p->hi[a], c[a]);
         }
         nn_spool_f32s(w->bin, v, (size_t)CORNER_FLOATS * f->count);
     }
     p->ioff = nn_spool_size(w->bin);
     uint32_t base = 0;
-    /* A mirrored chunk's quads are stored backwards (nn_mesh_face): split
-     * along the other diagonal, they are split as the mirror image of the
-     * original, and as an instance of their shape would be. */
     for (size_t i = 0; i < n; i++) {
         const nn_face *f = &m->faces[order[i]];
-        uint32_t d = f->count == 4 && m->xf.flip;
-        uint32_t t[6] = {base, base + 1, base + 2 + d, base + d, base + 2, base + 3};
-        nn_spool_u32s(w->bin, t, f->count == 4 ? 6 : 3);
+        uint32_t t[6];
+        nn_spool_u32s(w->bin, t, (size_t)face_tris(m, f, base, t));
         base += f->count;
     }
     p->ncorners = base;
     p->nindex = (nn_spool_size(w->bin) - p->ioff) / 4;
+    return 0;
 }
 
 /* Face numbers grouped by material, in face order within each, leaving out
@@ -216,7 +287,7 @@ static int group_faces(const nn_mesh *m, const uint8_t *skip, uint32_t **order, 
 #define GLB_MAX_BIN (UINT32_MAX - ((uint64_t)64 << 20))
 
 static int add_prims(nn_glb_writer *w, const nn_mesh *m, const uint32_t *order, const size_t *start,
-                     nn_error *err)
+                     const nn_glb_quant *q, nn_error *err)
 {
     for (int k = 0; k < m->nmaterials; k++) {
         size_t n = start[k + 1] - start[k];
@@ -226,8 +297,9 @@ static int add_prims(nn_glb_writer *w, const nn_mesh *m, const uint32_t *order, 
         if (nn_glb_grow(&w->prims, &w->cap_prims, w->nprims + 1, sizeof *w->prims))
             return nn_error_set(err, "%s: out of memory", w->path);
         prim *p = &w->prims[w->nprims];
-        if ((p->material = note_material(w, m, k)) < 0) return nn_error_set(err, "%s: out of memory", w->path);
-        put_prim(w, m, order + start[k], n, p);
+        memset(p, 0, sizeof *p);
+        if ((p->material = note_material(w, m, k)) < 0 || put_prim(w, m, order + start[k], n, q, p))
+            return nn_error_set(err, "%s: out of memory", w->path);
         w->nprims++;
         if (nn_spool_size(w->bin) > GLB_MAX_BIN)
             return nn_error_set(err, "%s: a glb file cannot pass 4 GiB; write .obj or .ply instead", w->path);
@@ -236,6 +308,8 @@ static int add_prims(nn_glb_writer *w, const nn_mesh *m, const uint32_t *order, 
 }
 
 void nn_glb_set_instancing(nn_glb_writer *w, int on) { w->instancing = on != 0; }
+
+void nn_glb_set_compress(nn_glb_writer *w, int on) { w->compress = on != 0; }
 
 static char *dup_printf(const char *a, const char *sep, const char *b)
 {
@@ -251,13 +325,14 @@ static long add_node(nn_glb_writer *w, const char *name, long mesh, long inst)
     if (nn_glb_grow(&w->nodes, &w->cap_nodes, w->nnodes + 1, sizeof *w->nodes)) return -1;
     node_rec *n = &w->nodes[w->nnodes];
     if (!(n->name = strdup(name))) return -1;
-    n->mesh = mesh, n->inst = inst, n->nchildren = 0;
+    n->mesh = mesh, n->inst = inst, n->nchildren = 0, n->quant = 0;
     return (long)w->nnodes++;
 }
 
 /* A mesh of the chunk's faces but those marked in skip; *mesh is -1 when no
  * face is left. */
-static int add_faces_mesh(nn_glb_writer *w, const nn_mesh *m, const uint8_t *skip, long *mesh, nn_error *err)
+static int add_faces_mesh(nn_glb_writer *w, const nn_mesh *m, const uint8_t *skip, const nn_glb_quant *q, long *mesh,
+                          nn_error *err)
 {
     *mesh = -1;
     uint32_t *order = NULL;
@@ -269,10 +344,10 @@ static int add_faces_mesh(nn_glb_writer *w, const nn_mesh *m, const uint8_t *ski
         if (!r || !(r->name = strdup(m->name))) rc = nn_error_set(err, "%s: out of memory", w->path);
         else {
             r->first = w->nprims;
-            r->material = -1;
+            r->material = -1, r->proto = -1;
             /* On failure the writer is failed from here (the spool holds part of
              * a chunk); what it keeps must still be whole for nn_glb_abort. */
-            if ((rc = add_prims(w, m, order, start, err)) != 0) free(r->name), w->nprims = r->first;
+            if ((rc = add_prims(w, m, order, start, q, err)) != 0) free(r->name), w->nprims = r->first;
             else r->nprims = w->nprims - r->first, *mesh = (long)w->nmeshes++;
         }
     }
@@ -358,9 +433,15 @@ static long proto_of(nn_glb_writer *w, const nn_solid *s, nn_error *err)
         if (group_faces(u, NULL, &order, &start)) rc = nn_error_set(err, "%s: out of memory", w->path);
         else {
             prim *p = &w->prims[w->nprims];
-            put_prim(w, u, order, u->nfaces, p);
-            p->material = -1;
             proto_rec *r = &w->protos[w->nprotos];
+            memset(p, 0, sizeof *p);
+            nn_glb_quant_of(u->pos, u->nverts, &r->q);
+            if (put_prim(w, u, order, u->nfaces, &r->q, p)) rc = nn_error_set(err, "%s: out of memory", w->path);
+        }
+        if (rc == 0) {
+            prim *p = &w->prims[w->nprims];
+            proto_rec *r = &w->protos[w->nprotos];
+            p->material = -1;
             r->key = *s;
             r->prim = w->nprims++;
             table_set(&w->proto_at, sl, h, w->nprotos++);
@@ -389,7 +470,7 @@ static long shape_mesh(nn_glb_writer *w, const nn_mesh *m, const nn_solid *s, nn
         return nn_error_set(err, "%s: out of memory", w->path);
     mesh_rec *r = &w->meshes[w->nmeshes];
     if (!(r->name = dup_printf(name, ":", w->mats.names[mat]))) return nn_error_set(err, "%s: out of memory", w->path);
-    r->first = w->protos[pr].prim, r->nprims = 1, r->material = mat;
+    r->first = w->protos[pr].prim, r->nprims = 1, r->material = mat, r->proto = pr;
     shape_rec *sr = &w->shapes[w->nshapes];
     sr->proto = (size_t)pr, sr->material = mat, sr->mesh = w->nmeshes++;
     table_set(&w->shape_at, sl, h, w->nshapes++);
@@ -429,8 +510,61 @@ static long place_solids(nn_glb_writer *w, const nn_mesh *m, placed *pl, uint8_t
     return n;
 }
 
-/* One instanced node for the n placements from pl, all of one mesh. */
-static int add_instances(nn_glb_writer *w, const nn_mesh *m, const placed *pl, size_t n, nn_error *err)
+/* v rotated by the unit quaternion r (x, y, z, w). */
+static void rotate(const float r[4], const double v[3], double out[3])
+{
+    double q[3] = {r[0], r[1], r[2]}, w = r[3];
+    double c[3] = {q[1] * v[2] - q[2] * v[1], q[2] * v[0] - q[0] * v[2], q[0] * v[1] - q[1] * v[0]};
+    double cc[3] = {q[1] * c[2] - q[2] * c[1], q[2] * c[0] - q[0] * c[2], q[0] * c[1] - q[1] * c[0]};
+    for (int k = 0; k < 3; k++) out[k] = v[k] + 2 * (w * c[k] + cc[k]);
+}
+
+/* Under --compress a placement takes in its shape's dequantisation (first,
+ * as it must act before the placement: lo + step * q, the step uniform so
+ * that it commutes with the rotation) and undoes its parent node's (whose
+ * translation and scale would act after it): the same world positions. */
+static void fold_quant(const nn_glb_quant *shape, const nn_glb_quant *parent, float trs[10])
+{
+    double s[3], lo[3] = {shape->lo[0], shape->lo[1], shape->lo[2]}, t[3];
+    for (int k = 0; k < 3; k++) s[k] = (double)trs[7 + k] * lo[k];
+    rotate(trs + 3, s, t);
+    for (int k = 0; k < 3; k++) {
+        double tk = trs[k] + t[k], sk = (double)trs[7 + k] * shape->step;
+        if (parent) tk = (tk - parent->lo[k]) / parent->step, sk /= parent->step;
+        trs[k] = (float)tk, trs[7 + k] = (float)sk;
+    }
+}
+
+/* --compress: the n placements' three streams encoded, each after the last. */
+static int put_packed_insts(nn_glb_writer *w, const placed *pl, size_t n, const nn_glb_quant *shape,
+                            const nn_glb_quant *parent, inst_rec *r)
+{
+    static const int from[3] = {0, 3, 7}, width[3] = {3, 4, 3};
+    float *v = malloc((n ? n : 1) * 10 * sizeof *v);
+    if (!v) return -1;
+    for (size_t i = 0; i < n; i++) {
+        float trs[10];
+        memcpy(trs, pl[i].trs, sizeof trs);
+        fold_quant(shape, parent, trs);
+        for (int a = 0, at = 0; a < 3; at += width[a] * (int)n, a++) memcpy(v + at + width[a] * i, trs + from[a], 4 * (size_t)width[a]);
+    }
+    int rc = 0;
+    for (int a = 0, at = 0; a < 3 && rc == 0; at += width[a] * (int)n, a++) {
+        unsigned char *e;
+        size_t len;
+        if ((rc = nn_glb_pack_attrs(v + at, n, 4 * (size_t)width[a], &e, &len)) != 0) break;
+        r->eoff[a] = nn_spool_size(w->bin);
+        r->elen[a] = len;
+        spool_padded(w->bin, e, len);
+        free(e);
+    }
+    free(v);
+    return rc;
+}
+
+/* One instanced node for the n placements from pl, all of one mesh, under
+ * the chunk's node `parent`. */
+static int add_instances(nn_glb_writer *w, const nn_mesh *m, const placed *pl, size_t n, long parent, nn_error *err)
 {
     if (nn_glb_grow(&w->insts, &w->cap_insts, w->ninsts + 1, sizeof *w->insts))
         return nn_error_set(err, "%s: out of memory", w->path);
@@ -438,8 +572,15 @@ static int add_instances(nn_glb_writer *w, const nn_mesh *m, const placed *pl, s
     r->off = nn_spool_size(w->bin);
     r->count = (uint32_t)n;
     static const int from[3] = {0, 3, 7}, width[3] = {3, 4, 3};
-    for (int a = 0; a < 3; a++)
-        for (size_t i = 0; i < n; i++) nn_spool_f32s(w->bin, pl[i].trs + from[a], (size_t)width[a]);
+    if (w->compress) {
+        const node_rec *up = &w->nodes[parent];
+        const nn_glb_quant *shape = &w->protos[w->meshes[pl[0].mesh].proto].q;
+        if (put_packed_insts(w, pl, n, shape, up->quant ? &up->q : NULL, r))
+            return nn_error_set(err, "%s: out of memory", w->path);
+    } else {
+        for (int a = 0; a < 3; a++)
+            for (size_t i = 0; i < n; i++) nn_spool_f32s(w->bin, pl[i].trs + from[a], (size_t)width[a]);
+    }
     char *name = dup_printf(m->name, "/", w->meshes[pl[0].mesh].name);
     long node = name ? add_node(w, name, pl[0].mesh, (long)w->ninsts) : -1;
     free(name);
@@ -448,18 +589,19 @@ static int add_instances(nn_glb_writer *w, const nn_mesh *m, const placed *pl, s
     return 0;
 }
 
-static int write_instanced(nn_glb_writer *w, const nn_mesh *m, nn_error *err)
+static int write_instanced(nn_glb_writer *w, const nn_mesh *m, const nn_glb_quant *q, nn_error *err)
 {
     uint8_t *skip = calloc(m->nfaces, 1);
     placed *pl = malloc((m->nsolids ? m->nsolids : 1) * sizeof *pl);
     long n = !skip || !pl ? nn_error_set(err, "%s: out of memory", w->path) : place_solids(w, m, pl, skip, err);
     long mesh = -1, node = -1;
-    int rc = n < 0 ? -1 : add_faces_mesh(w, m, skip, &mesh, err);
+    int rc = n < 0 ? -1 : add_faces_mesh(w, m, skip, q, &mesh, err);
     if (rc == 0 && (mesh >= 0 || n > 0) && (node = add_node(w, m->name, mesh, -1)) < 0)
         rc = nn_error_set(err, "%s: out of memory", w->path);
+    if (rc == 0 && node >= 0 && w->compress && mesh >= 0) w->nodes[node].quant = 1, w->nodes[node].q = *q;
     for (long a = 0, b; rc == 0 && a < n; a = b) {
         for (b = a + 1; b < n && pl[b].mesh == pl[a].mesh && b - a < (long)UINT32_MAX; b++) continue;
-        if ((rc = add_instances(w, m, pl + a, (size_t)(b - a), err)) == 0) w->nodes[node].nchildren++;
+        if ((rc = add_instances(w, m, pl + a, (size_t)(b - a), node, err)) == 0) w->nodes[node].nchildren++;
     }
     free(skip);
     free(pl);
@@ -472,10 +614,13 @@ int nn_glb_write_mesh(nn_glb_writer *w, const nn_mesh *m, nn_error *err)
 {
     if (nn_spool_check(w->bin, err)) return -1;
     if (m->nfaces == 0) return 0;
-    if (w->instancing) return write_instanced(w, m, err);
-    long mesh;
-    if (add_faces_mesh(w, m, NULL, &mesh, err)) return -1;
-    if (add_node(w, m->name, mesh, -1) < 0) return nn_error_set(err, "%s: out of memory", w->path);
+    nn_glb_quant q;
+    nn_glb_quant_of(m->pos, m->nverts, &q);
+    if (w->instancing) return write_instanced(w, m, &q, err);
+    long mesh, node;
+    if (add_faces_mesh(w, m, NULL, &q, &mesh, err)) return -1;
+    if ((node = add_node(w, m->name, mesh, -1)) < 0) return nn_error_set(err, "%s: out of memory", w->path);
+    if (w->compress && mesh >= 0) w->nodes[node].quant = 1, w->nodes[node].q = q;
     return 0;
 }
 
@@ -548,10 +693,20 @@ static void jfloats(jbuf *j, const float *v, int n)
 static void json_scene(jbuf *j, const nn_glb_writer *w)
 {
     jputs(j, "{\"asset\":{\"generator\":\"nurnie\",\"version\":\"2.0\"},");
-    /* Required, not just used: a viewer without it would show each shape
-     * once at the origin, which is wrong rather than plain. */
-    if (w->ninsts)
-        jputs(j, "\"extensionsUsed\":[\"" EXT_INSTANCING "\"],\"extensionsRequired\":[\"" EXT_INSTANCING "\"],");
+    /* Required, not just used: without instancing a viewer would show each
+     * shape once at the origin, which is wrong rather than plain; without
+     * quantization the positions are not of a type glTF allows; without the
+     * codec there are no bytes to read (the fallback buffer holds none). */
+    const char *ext[3];
+    int n = 0;
+    if (w->ninsts) ext[n++] = EXT_INSTANCING;
+    if (w->compress && w->nprims) ext[n++] = EXT_QUANTIZATION;
+    if (w->compress && (w->nprims || w->ninsts)) ext[n++] = EXT_MESHOPT;
+    for (int pass = 0; pass < 2 && n; pass++) {
+        jputs(j, pass ? "\"extensionsRequired\":[" : "\"extensionsUsed\":[");
+        for (int k = 0; k < n; k++) jprintf(j, "%s\"%s\"", k ? "," : "", ext[k]);
+        jputs(j, "],");
+    }
     jputs(j, "\"scene\":0,\"scenes\":[{");
     if (w->nnodes) {
         jputs(j, "\"nodes\":[");
@@ -567,6 +722,13 @@ static void json_node(jbuf *j, const nn_glb_writer *w, size_t i)
     jputs(j, i ? ",{\"name\":" : "{\"name\":");
     jstr(j, n->name);
     if (n->mesh >= 0) jprintf(j, ",\"mesh\":%ld", n->mesh);
+    if (n->quant) {
+        jputs(j, ",\"translation\":");
+        jfloats(j, n->q.lo, 3);
+        const float sc[3] = {n->q.step, n->q.step, n->q.step};
+        jputs(j, ",\"scale\":");
+        jfloats(j, sc, 3);
+    }
     if (n->nchildren) {
         jputs(j, ",\"children\":[");
         for (size_t k = 0; k < n->nchildren; k++) jprintf(j, "%s%zu", k ? "," : "", i + 1 + k);
@@ -620,6 +782,22 @@ static void json_materials(jbuf *j, const nn_glb_writer *w)
     jputs(j, "]");
 }
 
+/* Under --compress every view is in the fallback buffer (1), which has no
+ * bytes, and says where its encoded bytes are in the BIN (buffer 0): the
+ * decoded views lie back to back in the fallback, from *fall. */
+static void json_packed_view(jbuf *j, const char *sep, uint64_t *fall, uint64_t len, int stride, int target,
+                             uint64_t eoff, uint64_t elen, uint64_t count, const char *mode)
+{
+    jprintf(j, "%s{\"buffer\":1,\"byteOffset\":%llu,\"byteLength\":%llu", sep, (unsigned long long)*fall,
+            (unsigned long long)len);
+    if (target == GL_ARRAY_BUFFER) jprintf(j, ",\"byteStride\":%d", stride);
+    if (target) jprintf(j, ",\"target\":%d", target);
+    jprintf(j, ",\"extensions\":{\"" EXT_MESHOPT "\":{\"buffer\":0,\"byteOffset\":%llu,\"byteLength\":%llu,",
+            (unsigned long long)eoff, (unsigned long long)elen);
+    jprintf(j, "\"byteStride\":%d,\"count\":%llu,\"mode\":\"%s\"}}}", stride, (unsigned long long)count, mode);
+    *fall += len;
+}
+
 /* Three accessors and views per instanced node, after the primitives': a
  * view each for the translations, rotations and scales. */
 static void json_inst_accessors(jbuf *j, const nn_glb_writer *w)
@@ -632,17 +810,46 @@ static void json_inst_accessors(jbuf *j, const nn_glb_writer *w)
                     type[a]);
 }
 
-static void json_inst_views(jbuf *j, const nn_glb_writer *w)
+static void json_inst_views(jbuf *j, const nn_glb_writer *w, uint64_t *fall)
 {
     for (size_t i = 0; i < w->ninsts; i++) {
         uint64_t off = w->insts[i].off, n = w->insts[i].count;
         const uint64_t len[3] = {12 * n, 16 * n, 12 * n};
         for (int a = 0; a < 3; a++) {
+            const char *sep = i || a || w->nprims ? "," : "";
+            if (w->compress) {
+                json_packed_view(j, sep, fall, len[a], (int)(len[a] / n), 0, w->insts[i].eoff[a], w->insts[i].elen[a], n,
+                                 "ATTRIBUTES");
+                continue;
+            }
             jprintf(j, "%s{\"buffer\":0,\"byteOffset\":%llu,\"byteLength\":%llu}", i || a || w->nprims ? "," : "",
                     (unsigned long long)off, (unsigned long long)len[a]);
             off += len[a];
         }
     }
+}
+
+/* A packed primitive's four accessors (nn_glb_pack.h's layout). */
+static void json_packed_accessors(jbuf *j, const prim *p, size_t i)
+{
+    const nn_glb_packed *k = &p->pk;
+    size_t v = 2 * i;
+    jprintf(j, "%s{\"bufferView\":%zu,\"componentType\":%d,\"count\":%u,\"type\":\"VEC3\",", i ? "," : "", v,
+            GL_UNSIGNED_SHORT, p->ncorners);
+    jprintf(j, "\"min\":[%u,%u,%u],\"max\":[%u,%u,%u]}", k->qlo[0], k->qlo[1], k->qlo[2], k->qhi[0], k->qhi[1],
+            k->qhi[2]);
+    jprintf(j, ",{\"bufferView\":%zu,\"byteOffset\":8,\"componentType\":%d,\"normalized\":true,\"count\":%u,"
+               "\"type\":\"VEC3\"}",
+            v, GL_BYTE, p->ncorners);
+    if (k->uv_float)
+        jprintf(j, ",{\"bufferView\":%zu,\"byteOffset\":12,\"componentType\":%d,\"count\":%u,\"type\":\"VEC2\"}",
+                v, GL_FLOAT, p->ncorners);
+    else
+        jprintf(j, ",{\"bufferView\":%zu,\"byteOffset\":12,\"componentType\":%d,\"normalized\":true,\"count\":%u,"
+                   "\"type\":\"VEC2\"}",
+                v, GL_UNSIGNED_SHORT, p->ncorners);
+    jprintf(j, ",{\"bufferView\":%zu,\"componentType\":%d,\"count\":%llu,\"type\":\"SCALAR\"}", v + 1,
+            GL_UNSIGNED_INT, (unsigned long long)p->nindex);
 }
 
 /* Four accessors and two views per primitive: 4p.. and 2p.. */
@@ -652,6 +859,10 @@ static void json_accessors(jbuf *j, const nn_glb_writer *w)
     for (size_t i = 0; i < w->nprims; i++) {
         const prim *p = &w->prims[i];
         size_t v = 2 * i;
+        if (w->compress) {
+            json_packed_accessors(j, p, i);
+            continue;
+        }
         jprintf(j, "%s{\"bufferView\":%zu,\"componentType\":%d,\"count\":%u,\"type\":\"VEC3\",\"min\":", i ? "," : "",
                 v, GL_FLOAT, p->ncorners);
         jfloats(j, p->lo, 3);
@@ -666,16 +877,29 @@ static void json_accessors(jbuf *j, const nn_glb_writer *w)
     }
     json_inst_accessors(j, w);
     jputs(j, "],\"bufferViews\":[");
+    uint64_t fall = 0;
     for (size_t i = 0; i < w->nprims; i++) {
         const prim *p = &w->prims[i];
+        if (w->compress) {
+            const nn_glb_packed *k = &p->pk;
+            json_packed_view(j, i ? "," : "", &fall, (uint64_t)p->ncorners * (uint64_t)k->stride, k->stride,
+                             GL_ARRAY_BUFFER, p->voff, k->vbytes, p->ncorners, "ATTRIBUTES");
+            json_packed_view(j, ",", &fall, p->nindex * 4, 4, GL_ELEMENT_ARRAY_BUFFER, p->ioff, k->ibytes, p->nindex,
+                             "TRIANGLES");
+            continue;
+        }
         jprintf(j, "%s{\"buffer\":0,\"byteOffset\":%llu,\"byteLength\":%llu,\"byteStride\":%d,\"target\":%d}",
                 i ? "," : "", (unsigned long long)p->voff, (unsigned long long)p->ncorners * CORNER_BYTES,
                 CORNER_BYTES, GL_ARRAY_BUFFER);
         jprintf(j, ",{\"buffer\":0,\"byteOffset\":%llu,\"byteLength\":%llu,\"target\":%d}",
                 (unsigned long long)p->ioff, (unsigned long long)p->nindex * 4, GL_ELEMENT_ARRAY_BUFFER);
     }
-    json_inst_views(j, w);
-    jprintf(j, "],\"buffers\":[{\"byteLength\":%llu}]", (unsigned long long)nn_spool_size(w->bin));
+    json_inst_views(j, w, &fall);
+    jprintf(j, "],\"buffers\":[{\"byteLength\":%llu}", (unsigned long long)nn_spool_size(w->bin));
+    if (w->compress)
+        jprintf(j, ",{\"byteLength\":%llu,\"extensions\":{\"" EXT_MESHOPT "\":{\"fallback\":true}}}",
+                (unsigned long long)fall);
+    jputs(j, "]");
 }
 
 /* The JSON, padded with spaces to a multiple of 4 as the chunk wants. */
@@ -747,7 +971,7 @@ void nn_glb_abort(nn_glb_writer *w)
 static void *row_open(const char *path, const nn_format_opts *o, nn_error *err)
 {
     nn_glb_writer *w = nn_glb_open(path, err);
-    if (w) nn_glb_set_instancing(w, o->instances);
+    if (w) nn_glb_set_instancing(w, o->instances), nn_glb_set_compress(w, o->compress);
     return w;
 }
 static int row_write(void *w, const nn_mesh *m, nn_error *err) { return nn_glb_write_mesh(w, m, err); }
@@ -765,4 +989,5 @@ const nn_format nn_format_glb = {
     .read = nn_glb_read,
     .keep = nn_glb_keep,
     .instances = 1,
+    .compress = 1,
 };

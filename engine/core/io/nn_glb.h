@@ -43,6 +43,10 @@ nn_glb_writer *nn_glb_open(const char *path, nn_error *err);
 /* Solids as instances (on) or as their faces (off, the default). */
 void nn_glb_set_instancing(nn_glb_writer *w, int on);
 
+/* Quantized, meshopt-compressed buffers (on) or plain floats (off, the
+ * default); set before the first chunk. */
+void nn_glb_set_compress(nn_glb_writer *w, int on);
+
 /* Appends a chunk (one without faces is skipped). 0, or -1 with err set. */
 int nn_glb_write_mesh(nn_glb_writer *w, const nn_mesh *m, nn_error *err);
 

@@ -11,12 +11,18 @@
 #define GLB_MAGIC 0x46546C67u /* "glTF" */
 #define GLB_JSON 0x4E4F534Au  /* "JSON" */
 #define GLB_BIN 0x004E4942u   /* "BIN\0" */
+#define GL_BYTE 5120
+#define GL_UNSIGNED_BYTE 5121
+#define GL_SHORT 5122
+#define GL_UNSIGNED_SHORT 5123
 #define GL_FLOAT 5126
 #define GL_UNSIGNED_INT 5125
 #define GL_ARRAY_BUFFER 34962
 #define GL_ELEMENT_ARRAY_BUFFER 34963
 #define GL_TRIANGLES 4
 #define EXT_INSTANCING "EXT_mesh_gpu_instancing"
+#define EXT_QUANTIZATION "KHR_mesh_quantization"
+#define EXT_MESHOPT "EXT_meshopt_compression"
 
 /* Room for need items of size elem in *p; -1 when out of memory. */
 static inline int nn_glb_grow(void *p, size_t *cap, size_t need, size_t elem)

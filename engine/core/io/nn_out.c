@@ -5,7 +5,7 @@
 struct nn_out_writer {
     const nn_format *f;
     void *inner;
-    int precision, instances;
+    int precision, instances, compress;
     nn_tris_acc *keep; /* NULL: no triangles kept */
 };
 
@@ -23,10 +23,16 @@ nn_out_writer *nn_out_open(const char *path, const nn_format *f, const nn_format
                             nn_format_list(list, sizeof list, NN_LIST_OR, 1), f->name),
                NULL;
     }
+    if (o->compress && !f->compress) {
+        char list[64];
+        return nn_error_set(err, "%s: only %s output is compressed (%s has no compressed form)", name,
+                            nn_format_list_compress(list, sizeof list, NN_LIST_OR), f->name),
+               NULL;
+    }
     nn_out_writer *w = calloc(1, sizeof *w);
     if (!w) return nn_error_set(err, "%s: out of memory", name), NULL;
     w->f = f;
-    w->precision = o->precision, w->instances = o->instances;
+    w->precision = o->precision, w->instances = o->instances, w->compress = o->compress;
     if (!(w->inner = f->open(path, o, err))) {
         free(w);
         return NULL;
@@ -42,7 +48,9 @@ const nn_format_chunks *nn_out_chunks(nn_out_writer *w, void **writer)
 
 int nn_out_keep_tris(nn_out_writer *w, nn_tris_acc *a)
 {
-    if (!w->f->keep || w->instances) return -1;
+    /* Instances and quantized positions are not the chunk's triangles as
+     * they are: the preview reads the file back. */
+    if (!w->f->keep || w->instances || w->compress) return -1;
     w->keep = a;
     return 0;
 }
