@@ -94,7 +94,7 @@ target_link_libraries(nn_objcheck PRIVATE PkgConfig::TINYOBJ)
 # nn_readback: counts what a glb or ply holds and the colours of a PNG, read
 # from the file with cJSON and stb_image rather than the engine's own readers.
 add_executable(nn_readback ${CMAKE_CURRENT_SOURCE_DIR}/tools/readback.c)
-target_link_libraries(nn_readback PRIVATE PkgConfig::CJSON m)
+target_link_libraries(nn_readback PRIVATE PkgConfig::CJSON meshoptimizer::meshoptimizer m)
 
 # nn_outlinecheck: checks an OBJ against its frame's outlines (nothing outside
 # them) and a mirror-symmetric frame's output against its mirror image.

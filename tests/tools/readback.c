@@ -6,7 +6,8 @@
  *       Walks the scene's nodes; a node's mesh counts once, or once per
  *       instance under EXT_mesh_gpu_instancing (the count of its TRANSLATION
  *       accessor), so an instanced file expands to the plain file's counts.
- *       Every index is read from the binary chunk and must name a vertex of
+ *       Every index is read from the binary chunk (decoded with meshoptimizer
+ *       when its view is EXT_meshopt_compression's) and must name a vertex of
  *       its primitive.
  *   nn_readback ply FILE   faces F triangles T vertices V
  *       nurnie's binary PLY: x y z u v per vertex, a list of int corners and
@@ -17,6 +18,7 @@
  *
  * Exit 0 with the line on stdout, or 1 with the reason on stderr. */
 #include <cjson/cJSON.h>
+#include <meshoptimizer.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -94,6 +96,22 @@ static long accessor_count(int a)
     return n;
 }
 
+/* A view compressed by EXT_meshopt_compression, decoded (TRIANGLES mode,
+ * 4-byte indices): a new buffer of its byteLength. */
+static unsigned char *decode_indices(const cJSON *bv, const cJSON *ext)
+{
+    const cJSON *mode = cJSON_GetObjectItemCaseSensitive(ext, "mode");
+    size_t off = (size_t)num(ext, "byteOffset", 0), len = (size_t)num(ext, "byteLength", 0);
+    size_t n = (size_t)num(ext, "count", 0), vlen = (size_t)num(bv, "byteLength", 0);
+    if (!cJSON_IsString(mode) || strcmp(mode->valuestring, "TRIANGLES") || num(ext, "byteStride", 0) != 4 ||
+        num(ext, "buffer", -1) != 0 || n * 4 != vlen || off + len > binlen)
+        die("a compressed index view that is not 4-byte TRIANGLES in the binary chunk");
+    unsigned char *d = malloc(vlen ? vlen : 1);
+    if (!d) die("out of memory");
+    if (meshopt_decodeIndexBuffer(d, n, 4, bin + off, len) != 0) die("a compressed index view does not decode");
+    return d;
+}
+
 /* The uint32 indices of accessor a, each checked against nverts. */
 static long check_indices(int a, long nverts)
 {
@@ -101,12 +119,17 @@ static long check_indices(int a, long nverts)
     if (num(acc, "componentType", 0) != 5125) die("indices that are not uint32");
     long count = accessor_count(a);
     const cJSON *bv = item("bufferViews", (int)num(acc, "bufferView", -1));
-    size_t off = (size_t)num(bv, "byteOffset", 0) + (size_t)num(acc, "byteOffset", 0);
+    const cJSON *ext = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(bv, "extensions"),
+                                                        "EXT_meshopt_compression");
+    unsigned char *dec = ext ? decode_indices(bv, ext) : NULL;
+    size_t off = (ext ? 0 : (size_t)num(bv, "byteOffset", 0)) + (size_t)num(acc, "byteOffset", 0);
     size_t vlen = (size_t)num(bv, "byteLength", 0);
-    if ((size_t)num(acc, "byteOffset", 0) + (size_t)count * 4 > vlen || off + (size_t)count * 4 > binlen)
+    if ((size_t)num(acc, "byteOffset", 0) + (size_t)count * 4 > vlen || (!ext && off + (size_t)count * 4 > binlen))
         die("indices past their buffer view or the binary chunk");
+    const unsigned char *base = ext ? dec : bin;
     for (long i = 0; i < count; i++)
-        if (le32(bin + off + 4 * (size_t)i) >= (uint32_t)nverts) die("an index past its primitive's vertices");
+        if (le32(base + off + 4 * (size_t)i) >= (uint32_t)nverts) die("an index past its primitive's vertices");
+    free(dec);
     return count;
 }
 

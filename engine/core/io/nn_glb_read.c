@@ -1,5 +1,7 @@
 /* The reader half of nn_glb (nn_glb.h): a glb as nurnie writes it, instanced
- * nodes expanded, into triangles for a preview. */
+ * nodes expanded, into triangles for a preview. Also what --compress writes:
+ * views decoded through EXT_meshopt_compression (once each, when first
+ * used), quantized positions, and the nodes' transforms down the scene. */
 #include "nn_glb.h"
 
 #include <math.h>
@@ -11,6 +13,7 @@
 #include <cjson/cJSON.h>
 
 #include "nn_glb_defs.h"
+#include "nn_glb_pack.h"
 
 /* The most a file may expand to when its instances are placed: about 6 GB of
  * triangles, a plain ship of some 10^5 sub-panels. */
@@ -24,6 +27,8 @@ typedef struct glb_in {
     const unsigned char *bin;
     size_t nbin;
     cJSON *doc;
+    unsigned char **dec; /* per buffer view: its decoded bytes, or NULL */
+    size_t ndec;
 } glb_in;
 
 static uint32_t get_u32(const unsigned char *p)
@@ -53,25 +58,78 @@ static const cJSON *item(const cJSON *doc, const char *array, long long i)
     return cJSON_GetArrayItem(a, (int)i);
 }
 
+/* View vi's EXT_meshopt_compression data decoded into g->dec[vi] (vlen
+ * bytes); 0, or -1 with err set. */
+static int decode_view(glb_in *g, long long vi, const cJSON *ext, long long vlen, nn_error *err)
+{
+    if ((size_t)vi < g->ndec && g->dec[vi]) return 0;
+    const cJSON *views = cJSON_GetObjectItemCaseSensitive(g->doc, "bufferViews");
+    if (!g->dec) {
+        g->ndec = (size_t)cJSON_GetArraySize(views);
+        if (!(g->dec = calloc(g->ndec ? g->ndec : 1, sizeof *g->dec))) return bad(g, "out of memory", err);
+    }
+    long long off = int_of(ext, "byteOffset", 0), len = int_of(ext, "byteLength", -1);
+    long long st = int_of(ext, "byteStride", -1), n = int_of(ext, "count", -1);
+    const cJSON *mode = cJSON_GetObjectItemCaseSensitive(ext, "mode");
+    const cJSON *filter = cJSON_GetObjectItemCaseSensitive(ext, "filter");
+    int tris = cJSON_IsString(mode) && !strcmp(mode->valuestring, "TRIANGLES");
+    int attrs = cJSON_IsString(mode) && !strcmp(mode->valuestring, "ATTRIBUTES");
+    if (int_of(ext, "buffer", -1) != 0 || off < 0 || len < 0 || st <= 0 || st > 256 || n < 0 || st * n != vlen ||
+        off + len > (long long)g->nbin || !(tris ? st == 4 : attrs && st % 4 == 0) ||
+        (filter && (!cJSON_IsString(filter) || strcmp(filter->valuestring, "NONE"))))
+        return bad(g, "a compressed buffer view is malformed or of a kind nurnie does not write", err);
+    unsigned char *d = malloc(vlen ? (size_t)vlen : 1);
+    if (!d) return bad(g, "out of memory", err);
+    int rc = tris ? nn_glb_unpack_tris((uint32_t *)(void *)d, (size_t)n, g->bin + off, (size_t)len)
+                  : nn_glb_unpack_attrs(d, (size_t)n, (size_t)st, g->bin + off, (size_t)len);
+    if (rc) {
+        free(d);
+        return bad(g, "a compressed buffer view does not decode", err);
+    }
+    g->dec[vi] = d;
+    return 0;
+}
+
+/* Bytes a component of componentType ctype takes; 0 for none. */
+static size_t component_size(long long ctype)
+{
+    switch (ctype) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
+    case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
+    case GL_FLOAT: case GL_UNSIGNED_INT: return 4;
+    default: return 0;
+    }
+}
+
 /* The bytes of accessor `idx`: start, count and stride, checked against the
- * BIN chunk for elements of `size` bytes of `type`/`ctype`. */
-static int accessor_data(const glb_in *g, long long idx, const char *type, int ctype, size_t size,
+ * BIN chunk (or its view's decoded bytes) for elements of `type`. ctype is
+ * the componentType wanted, or -1 for a position's (float, or integers as
+ * KHR_mesh_quantization allows), then set to the one found, with *normalized. */
+static int accessor_data(glb_in *g, long long idx, const char *type, int *ctype, int *normalized,
                          const unsigned char **start, size_t *count, size_t *stride, nn_error *err)
 {
     const cJSON *a = item(g->doc, "accessors", idx);
     const cJSON *t = a ? cJSON_GetObjectItemCaseSensitive(a, "type") : NULL;
-    if (!a || !cJSON_IsString(t) || strcmp(t->valuestring, type) || int_of(a, "componentType", -1) != ctype)
+    long long ct = a ? int_of(a, "componentType", -1) : -1;
+    if (!a || !cJSON_IsString(t) || strcmp(t->valuestring, type) || (*ctype >= 0 ? ct != *ctype : !component_size(ct) || ct == GL_UNSIGNED_INT))
         return bad(g, "an accessor is missing or not of a kind nurnie writes", err);
-    const cJSON *v = item(g->doc, "bufferViews", int_of(a, "bufferView", -1));
+    *ctype = (int)ct;
+    if (normalized) *normalized = cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(a, "normalized"));
+    size_t size = component_size(ct) * (size_t)(type[0] == 'S' ? 1 : type[3] - '0');
+    long long vi = int_of(a, "bufferView", -1);
+    const cJSON *v = item(g->doc, "bufferViews", vi);
+    const cJSON *ext = v ? cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(v, "extensions"), EXT_MESHOPT)
+                         : NULL;
     long long n = int_of(a, "count", -1), aoff = int_of(a, "byteOffset", 0);
     long long voff = v ? int_of(v, "byteOffset", 0) : -1, vlen = v ? int_of(v, "byteLength", -1) : -1;
     long long st = v ? int_of(v, "byteStride", (long long)size) : -1;
-    if (n < 0 || aoff < 0 || voff < 0 || vlen < 0 || st < (long long)size || (v && int_of(v, "buffer", 0) != 0))
+    if (n < 0 || aoff < 0 || voff < 0 || vlen < 0 || st < (long long)size || (v && !ext && int_of(v, "buffer", 0) != 0))
         return bad(g, "an accessor or buffer view is malformed", err);
     /* Bounds in 64 bits: every term is below 1e15. */
-    if (voff + vlen > (long long)g->nbin || (n > 0 && aoff + st * (n - 1) + (long long)size > vlen))
+    if ((!ext && voff + vlen > (long long)g->nbin) || (n > 0 && aoff + st * (n - 1) + (long long)size > vlen))
         return bad(g, "an accessor reaches past its data", err);
-    *start = g->bin + voff + aoff;
+    if (ext && decode_view(g, vi, ext, vlen, err)) return -1;
+    *start = ext ? g->dec[vi] + aoff : g->bin + voff + aoff;
     *count = (size_t)n;
     *stride = (size_t)st;
     return 0;
@@ -92,6 +150,57 @@ typedef struct placement {
 
 static const placement IDENTITY = {{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}}};
 
+/* out = a * b (b first). */
+static void compose(const placement *a, const placement *b, placement *out)
+{
+    placement r;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 4; j++) {
+            double s = j == 3 ? a->m[i][3] : 0;
+            for (int k = 0; k < 3; k++) s += a->m[i][k] * b->m[k][j];
+            r.m[i][j] = s;
+        }
+    *out = r;
+}
+
+/* A number member's n numbers into v; 0 when it is absent (v untouched), -1
+ * when it is not n numbers. */
+static int numbers(const cJSON *o, const char *key, double *v, int n)
+{
+    const cJSON *a = cJSON_GetObjectItemCaseSensitive(o, key);
+    if (!a) return 0;
+    if (!cJSON_IsArray(a) || cJSON_GetArraySize(a) != n) return -1;
+    for (int k = 0; k < n; k++) {
+        const cJSON *x = cJSON_GetArrayItem(a, k);
+        if (!cJSON_IsNumber(x) || !isfinite(x->valuedouble)) return -1;
+        v[k] = x->valuedouble;
+    }
+    return 0;
+}
+
+/* A node's own transform (its matrix, or translation * rotation * scale);
+ * -1 when malformed. */
+static int node_transform(const cJSON *node, placement *x)
+{
+    double mat[16], t[3] = {0, 0, 0}, q[4] = {0, 0, 0, 1}, s[3] = {1, 1, 1};
+    if (cJSON_GetObjectItemCaseSensitive(node, "matrix")) {
+        if (numbers(node, "matrix", mat, 16)) return -1;
+        for (int r = 0; r < 3; r++)
+            for (int c = 0; c < 4; c++) x->m[r][c] = mat[4 * c + r]; /* column-major */
+        return 0;
+    }
+    if (numbers(node, "translation", t, 3) || numbers(node, "rotation", q, 4) || numbers(node, "scale", s, 3)) return -1;
+    double qx = q[0], qy = q[1], qz = q[2], qw = q[3];
+    double r[3][3] = {{1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw), 2 * (qx * qz + qy * qw)},
+                      {2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw)},
+                      {2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy)}};
+    for (int row = 0; row < 3; row++) {
+        for (int c = 0; c < 3; c++) x->m[row][c] = r[row][c] * s[c];
+        x->m[row][3] = t[row];
+    }
+    return 0;
+}
+
 static void place_point(const placement *x, const float *p, float *out)
 {
     for (int r = 0; r < 3; r++)
@@ -108,7 +217,25 @@ static int mirrors(const placement *x)
 
 /* One primitive's triangles appended to t once per placement, each copy's
  * vertices after the last; a mirroring placement re-winds them. */
-static int read_prim(const glb_in *g, const cJSON *p, const placement *at, size_t nat, nn_tris *t, size_t *cap_v,
+/* Component k of a position of componentType ctype at p, as a float. */
+static float get_component(const unsigned char *p, int ctype, int normalized, int k)
+{
+    switch (ctype) {
+    case GL_FLOAT: return get_f32(p + 4 * k);
+    case GL_UNSIGNED_SHORT: {
+        unsigned x = (unsigned)p[2 * k] | (unsigned)p[2 * k + 1] << 8;
+        return normalized ? (float)x / 65535.0f : (float)x;
+    }
+    case GL_SHORT: {
+        int x = (int16_t)(uint16_t)((unsigned)p[2 * k] | (unsigned)p[2 * k + 1] << 8);
+        return normalized ? fmaxf((float)x / 32767.0f, -1.0f) : (float)x;
+    }
+    case GL_UNSIGNED_BYTE: return normalized ? p[k] / 255.0f : (float)p[k];
+    default: return normalized ? fmaxf((signed char)p[k] / 127.0f, -1.0f) : (float)(signed char)p[k];
+    }
+}
+
+static int read_prim(glb_in *g, const cJSON *p, const placement *at, size_t nat, nn_tris *t, size_t *cap_v,
                      size_t *cap_t, nn_error *err)
 {
     const cJSON *attrs = cJSON_GetObjectItemCaseSensitive(p, "attributes");
@@ -117,8 +244,9 @@ static int read_prim(const glb_in *g, const cJSON *p, const placement *at, size_
         return bad(g, "a primitive is not a list of triangles with a material", err);
     const unsigned char *pos, *idx;
     size_t nv, ni, sv, si;
-    if (accessor_data(g, int_of(attrs, "POSITION", -1), "VEC3", GL_FLOAT, 12, &pos, &nv, &sv, err) ||
-        accessor_data(g, int_of(p, "indices", -1), "SCALAR", GL_UNSIGNED_INT, 4, &idx, &ni, &si, err))
+    int pct = -1, pnorm, ict = GL_UNSIGNED_INT;
+    if (accessor_data(g, int_of(attrs, "POSITION", -1), "VEC3", &pct, &pnorm, &pos, &nv, &sv, err) ||
+        accessor_data(g, int_of(p, "indices", -1), "SCALAR", &ict, NULL, &idx, &ni, &si, err))
         return -1;
     if (ni % 3) return bad(g, "a primitive's index count is not triangles", err);
     if (nat && (nv > (UINT32_MAX - t->nverts) / nat || ni > SIZE_MAX / 8 / nat))
@@ -132,7 +260,7 @@ static int read_prim(const glb_in *g, const cJSON *p, const placement *at, size_
     for (size_t c = 0; c < nat; c++) {
         for (size_t i = 0; i < nv; i++) {
             float x[3];
-            for (int k = 0; k < 3; k++) x[k] = get_f32(pos + i * sv + 4 * (size_t)k);
+            for (int k = 0; k < 3; k++) x[k] = get_component(pos + i * sv, pct, pnorm, k);
             if (!isfinite(x[0]) || !isfinite(x[1]) || !isfinite(x[2])) return bad(g, "a position is not finite", err);
             float *out = t->pos + 3 * (t->nverts + i);
             place_point(&at[c], x, out);
@@ -154,14 +282,15 @@ static int read_prim(const glb_in *g, const cJSON *p, const placement *at, size_
 
 /* An instanced node's placements (EXT_mesh_gpu_instancing's T * R * S), in a
  * new array of *n; NULL with err set. */
-static placement *read_placements(const glb_in *g, const cJSON *ext, size_t *n, nn_error *err)
+static placement *read_placements(glb_in *g, const cJSON *ext, const placement *node, size_t *n, nn_error *err)
 {
     const cJSON *attrs = cJSON_GetObjectItemCaseSensitive(ext, "attributes");
     const unsigned char *d[3];
     size_t cnt[3], st[3];
-    if (accessor_data(g, int_of(attrs, "TRANSLATION", -1), "VEC3", GL_FLOAT, 12, &d[0], &cnt[0], &st[0], err) ||
-        accessor_data(g, int_of(attrs, "ROTATION", -1), "VEC4", GL_FLOAT, 16, &d[1], &cnt[1], &st[1], err) ||
-        accessor_data(g, int_of(attrs, "SCALE", -1), "VEC3", GL_FLOAT, 12, &d[2], &cnt[2], &st[2], err))
+    int ct[3] = {GL_FLOAT, GL_FLOAT, GL_FLOAT};
+    if (accessor_data(g, int_of(attrs, "TRANSLATION", -1), "VEC3", &ct[0], NULL, &d[0], &cnt[0], &st[0], err) ||
+        accessor_data(g, int_of(attrs, "ROTATION", -1), "VEC4", &ct[1], NULL, &d[1], &cnt[1], &st[1], err) ||
+        accessor_data(g, int_of(attrs, "SCALE", -1), "VEC3", &ct[2], NULL, &d[2], &cnt[2], &st[2], err))
         return NULL;
     if (cnt[1] != cnt[0] || cnt[2] != cnt[0])
         return bad(g, "an instanced node's attributes differ in count", err), NULL;
@@ -175,10 +304,12 @@ static placement *read_placements(const glb_in *g, const cJSON *ext, size_t *n, 
         double r[3][3] = {{1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw), 2 * (qx * qz + qy * qw)},
                           {2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw)},
                           {2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy)}};
+        placement local;
         for (int row = 0; row < 3; row++) {
-            for (int c = 0; c < 3; c++) x[i].m[row][c] = r[row][c] * v[7 + c];
-            x[i].m[row][3] = v[row];
+            for (int c = 0; c < 3; c++) local.m[row][c] = r[row][c] * v[7 + c];
+            local.m[row][3] = v[row];
         }
+        compose(node, &local, &x[i]);
     }
     *n = cnt[0];
     return x;
@@ -186,7 +317,7 @@ static placement *read_placements(const glb_in *g, const cJSON *ext, size_t *n, 
 
 /* The count an accessor claims, 0 when it has none (its data is checked when
  * it is read). */
-static double claimed_count(const glb_in *g, long long accessor)
+static double claimed_count(glb_in *g, long long accessor)
 {
     const cJSON *a = item(g->doc, "accessors", accessor);
     long long n = a ? int_of(a, "count", -1) : -1;
@@ -194,7 +325,7 @@ static double claimed_count(const glb_in *g, long long accessor)
 }
 
 /* What a mesh claims to hold, summed over its primitives. */
-static void mesh_counts(const glb_in *g, const cJSON *mesh, double *verts, double *tris)
+static void mesh_counts(glb_in *g, const cJSON *mesh, double *verts, double *tris)
 {
     const cJSON *p;
     *verts = *tris = 0;
@@ -208,7 +339,8 @@ static void mesh_counts(const glb_in *g, const cJSON *mesh, double *verts, doubl
 /* A node's mesh, once or at each of its instances, within the budget: a small
  * file may place one mesh a million times in each of a thousand nodes, and
  * must be refused before the memory (or the time) is spent. */
-static int read_node(const glb_in *g, const cJSON *node, nn_tris *t, size_t *cap_v, size_t *cap_t, nn_error *err)
+static int read_node(glb_in *g, const cJSON *node, const placement *xf, nn_tris *t, size_t *cap_v, size_t *cap_t,
+                     nn_error *err)
 {
     long long mi = int_of(node, "mesh", -1);
     if (mi < 0) return 0;
@@ -225,7 +357,7 @@ static int read_node(const glb_in *g, const cJSON *node, nn_tris *t, size_t *cap
         return nn_error_set(err, "%s: its instances expand to more than %.0f triangles or %.0f vertices, "
                             "more than a preview takes", g->path, (double)READ_MAX_TRIS, (double)READ_MAX_VERTS);
     size_t n = 1;
-    placement *at = ext ? read_placements(g, ext, &n, err) : (placement *)&IDENTITY;
+    placement *at = ext ? read_placements(g, ext, xf, &n, err) : (placement *)xf;
     if (!at) return -1;
     int rc = 0;
     cJSON_ArrayForEach(p, cJSON_GetObjectItemCaseSensitive(mesh, "primitives"))
@@ -256,15 +388,36 @@ static int read_materials(const glb_in *g, nn_tris *t, nn_error *err)
     return 0;
 }
 
-static int read_meshes(const glb_in *g, nn_tris *t, nn_error *err)
+/* Node i and its children, under the transform `up`. */
+static int read_tree(glb_in *g, long long i, const placement *up, int depth, nn_tris *t, size_t *cap_v, size_t *cap_t,
+                     nn_error *err)
+{
+    const cJSON *node = item(g->doc, "nodes", i), *c;
+    placement own, xf;
+    if (!node || depth > 64 || node_transform(node, &own)) return bad(g, "a node is missing, malformed or nested too deep", err);
+    compose(up, &own, &xf);
+    if (read_node(g, node, &xf, t, cap_v, cap_t, err)) return -1;
+    cJSON_ArrayForEach(c, cJSON_GetObjectItemCaseSensitive(node, "children"))
+    {
+        if (!cJSON_IsNumber(c) || read_tree(g, (long long)c->valuedouble, &xf, depth + 1, t, cap_v, cap_t, err))
+            return cJSON_IsNumber(c) ? -1 : bad(g, "a node's child is not an index", err);
+    }
+    return 0;
+}
+
+static int read_meshes(glb_in *g, nn_tris *t, nn_error *err)
 {
     if (read_materials(g, t, err)) return -1;
     size_t cap_v = 0, cap_t = 0;
-    /* Every node, the scene's and their children alike: nurnie writes no node
-     * transforms, and a prototype's mesh is drawn only where it is placed. */
-    const cJSON *node;
-    cJSON_ArrayForEach(node, cJSON_GetObjectItemCaseSensitive(g->doc, "nodes"))
-    if (read_node(g, node, t, &cap_v, &cap_t, err)) return -1;
+    /* The scene's nodes down their children, each under its parents'
+     * transforms (a compressed file's dequantisation is its nodes'). */
+    const cJSON *scene = item(g->doc, "scenes", int_of(g->doc, "scene", 0)), *root;
+    const cJSON *roots = scene ? cJSON_GetObjectItemCaseSensitive(scene, "nodes") : NULL;
+    cJSON_ArrayForEach(root, roots)
+    {
+        if (!cJSON_IsNumber(root)) return bad(g, "a scene's node is not an index", err);
+        if (read_tree(g, (long long)root->valuedouble, &IDENTITY, 0, t, &cap_v, &cap_t, err)) return -1;
+    }
     if (t->ntris == 0) return bad(g, "no triangles to render", err);
     return 0;
 }
@@ -292,9 +445,11 @@ int nn_glb_read(const char *path, nn_tris *t, nn_error *err)
     size_t len;
     const unsigned char *p = nn_tris_map(path, &len, err);
     if (!p) return -1;
-    glb_in g = {path, NULL, 0, NULL};
+    glb_in g = {path, NULL, 0, NULL, NULL, 0};
     int rc = split_chunks(&g, p, len, err);
     if (rc == 0) rc = read_meshes(&g, t, err);
+    for (size_t i = 0; i < g.ndec; i++) free(g.dec[i]);
+    free(g.dec);
     cJSON_Delete(g.doc);
     nn_tris_unmap(p, len);
     if (rc) nn_tris_free(t);
