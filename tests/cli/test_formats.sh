@@ -139,6 +139,48 @@ glb_json "$WORK/inst.glb" | grep -q '"extensionsRequired":\["EXT_mesh_gpu_instan
 expect_image "$WORK/inst.png" 240x160 "render of an instanced glb" && pass "--instances: nurnie render reads it ($(cat "$WORK/image"))"
 expect_image "$WORK/pair-i.png" 1200x800 "--instances --preview" && pass "--instances: --preview renders ($(cat "$WORK/image"))"
 
+# --compress: quantized positions and normals (KHR_mesh_quantization, the
+# dequantisation in each chunk node's translation and scale), welded vertices,
+# meshopt-compressed views (EXT_meshopt_compression), both required. A third of
+# the plain file at most; read back (nn_readback and nurnie render) with the
+# triangles --stats counts; validator-clean, with --instances too; the same
+# bytes whatever --threads.
+"$NURNIE" run imperial "$FRAMES/destroyer.json" --seed 4 -o "$WORK/comp.glb" --compress --stats 2>"$WORK/comp.err" ||
+  fail "--compress run: $(cat "$WORK/comp.err")"
+"$NURNIE" run imperial "$FRAMES/destroyer.json" --seed 4 -o "$WORK/compi.glb" --compress --instances -q ||
+  fail "--compress --instances run"
+csz=$(stat -c %s "$WORK/comp.glb"); bsz=$(stat -c %s "$WORK/compi.glb")
+[ $((csz * 3)) -le "$fsz" ] && pass "--compress: $csz bytes against the plain $fsz" || fail "--compress: $csz bytes against the plain $fsz"
+[ "$bsz" -lt "$isz" ] && pass "--compress --instances: $bsz bytes against --instances' $isz" ||
+  fail "--compress --instances: $bsz bytes against --instances' $isz"
+st=$(sed -n 's/^nurnie: [0-9]* vertices, \([0-9]*\) triangles.*/\1/p' "$WORK/comp.err")
+ct=$(count glb "$WORK/comp.glb" triangles); bt=$(count glb "$WORK/compi.glb" triangles)
+[ -n "$st" ] && [ "$ct" = "$st" ] && [ "$bt" = "$st" ] && [ "$st" = "$ft" ] &&
+  pass "--compress: read back, $ct triangles (--instances too), as --stats says" ||
+  fail "--compress: read back $ct / with --instances $bt triangles, --stats $st, the plain file $ft"
+for f in comp compi; do
+  glb_json "$WORK/$f.glb" | grep -q '"extensionsRequired":\[[^]]*"KHR_mesh_quantization","EXT_meshopt_compression"\]' &&
+    pass "$f.glb: KHR_mesh_quantization and EXT_meshopt_compression required" || fail "$f.glb: the extensions are not required"
+done
+"$NURNIE" render "$WORK/comp.glb" -o "$WORK/comp.png" --size 240x160 --samples 1 -q || fail "render of a compressed glb"
+expect_image "$WORK/comp.png" 240x160 "render of a compressed glb" && pass "--compress: nurnie render reads it ($(cat "$WORK/image"))"
+"$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/pair-c.glb" --compress -q --preview "$WORK/pair-c.png" ||
+  fail "--compress --preview: the run"
+expect_image "$WORK/pair-c.png" 1200x800 "--compress --preview" && pass "--compress: --preview renders ($(cat "$WORK/image"))"
+[ "$(count glb "$WORK/pair-c.glb" triangles)" = "$(obj_tris "$WORK/pair.obj")" ] &&
+  pass "--compress: a mirror pair keeps the OBJ's triangles" || fail "--compress: mirror pair triangles differ from the OBJ's"
+"$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/pair-ci1.glb" --compress --instances --threads 1 -q &&
+  "$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/pair-ci4.glb" --compress --instances --threads 4 -q &&
+  cmp -s "$WORK/pair-ci1.glb" "$WORK/pair-ci4.glb" && pass "--compress --instances: same bytes on 1 and 4 threads" ||
+  fail "--compress --instances: bytes differ between --threads 1 and 4"
+if command -v node >/dev/null 2>&1 && { validate "$WORK/pair.glb"; [ $? -ne 3 ]; }; then
+  for f in "$WORK/comp.glb" "$WORK/compi.glb" "$WORK/pair-c.glb" "$WORK/pair-ci1.glb"; do
+    if validate "$f" && grep -q '^errors=0 warnings=0 ' "$WORK/valid"; then
+      pass "gltf-validator $(basename "$f"): $(head -1 "$WORK/valid")"
+    else fail "gltf-validator $f: $(head -5 "$WORK/valid")"; fi
+  done
+fi
+
 expect_exit 0 "--help" -- "$NURNIE" --help && grep -qF -- "--format obj|glb|ply" "$WORK/out" &&
   pass "--help names --format" || fail "--help does not name --format obj|glb|ply"
 
@@ -162,6 +204,13 @@ for ext in obj ply; do
     stderr_has "x.$ext: only glb output keeps instances" "--instances .$ext" && one_line "--instances .$ext" &&
     pass "--instances with .$ext: exit 2, one line"
 done
+for ext in obj ply; do
+  expect_exit 2 "--compress .$ext" -- "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/empty/x.$ext" --compress &&
+    stderr_has "x.$ext: only glb output is compressed" "--compress .$ext" && one_line "--compress .$ext" &&
+    pass "--compress with .$ext: exit 2, one line"
+done
+expect_exit 2 "--compress fleet of ply" -- "$NURNIE" run imperial "$FRAMES/plate.json" --out-dir "$WORK/empty" \
+  --seeds 1-2 --format ply --compress && one_line "--compress fleet of ply" && pass "--compress with a ply fleet: exit 2, one line"
 [ -z "$(ls -A "$WORK/empty")" ] && pass "refused runs wrote nothing" || fail "refused runs left: $(ls -A "$WORK/empty")"
 
 # A glb or ply output may not overwrite an input either.
