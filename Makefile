@@ -93,6 +93,7 @@ bench: build
 	sh bench/hostile.sh ./$(BUILD)/nurnie .
 	sh bench/fleet.sh ./$(BUILD)/nurnie
 	sh bench/preview.sh ./$(BUILD)/nurnie
+	sh bench/glb.sh ./$(BUILD)/nurnie $(BENCH_MAX)
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

@@ -12,6 +12,12 @@
 # (3.x) or makes one object per instance (4.x), which is useless at millions;
 # here every prototype mesh gets one point cloud-like mesh object for the whole
 # ship and a Geometry Nodes modifier that instances the prototype on its points.
+#
+# `nurnie run --compress` files (KHR_mesh_quantization, EXT_meshopt_compression)
+# are read here too, decoded by the meshoptimizer library (libmeshoptimizer2d on
+# Debian; NURNIE_MESHOPT may name the library file) through ctypes. Enabled as
+# an add-on, this module also teaches Blender's own glTF importer
+# EXT_meshopt_compression (glTF2ImportUserExtension, below), which it lacks.
 
 bl_info = {
     "name": "nurnie ship importer",
@@ -45,7 +51,12 @@ GL_UNSIGNED_INT = 5125
 GL_TRIANGLES = 4
 INSTANCING = "EXT_mesh_gpu_instancing"
 COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
-DTYPES = {GL_FLOAT: "<f4", GL_UNSIGNED_INT: "<u4"}
+GL_BYTE = 5120
+GL_UNSIGNED_SHORT = 5123
+DTYPES = {GL_FLOAT: "<f4", GL_UNSIGNED_INT: "<u4", GL_UNSIGNED_SHORT: "<u2", GL_BYTE: "i1"}
+SIZES = {GL_FLOAT: 4, GL_UNSIGNED_INT: 4, GL_UNSIGNED_SHORT: 2, GL_BYTE: 1}
+QUANTIZATION = "KHR_mesh_quantization"
+MESHOPT = "EXT_meshopt_compression"
 
 ROTATION_ATTR = "nurnie_rotation"
 SCALE_ATTR = "nurnie_scale"
@@ -60,6 +71,86 @@ class NurnieImportError(Exception):
 
 def _is_index(v):
     return isinstance(v, int) and not isinstance(v, bool) and v >= 0
+
+
+# ---- EXT_meshopt_compression, through the meshoptimizer library ----------------
+
+_MESHOPT_LIB = None
+
+
+def _meshopt():
+    """The meshoptimizer library's two decoders, or None when it is not found."""
+    global _MESHOPT_LIB
+    if _MESHOPT_LIB is None:
+        import ctypes
+        import ctypes.util
+        _MESHOPT_LIB = False
+        for name in (os.environ.get("NURNIE_MESHOPT"), ctypes.util.find_library("meshoptimizer"),
+                     "libmeshoptimizer.so.2d", "libmeshoptimizer.so", "libmeshoptimizer.dylib", "meshoptimizer.dll"):
+            if not name:
+                continue
+            try:
+                lib = ctypes.CDLL(name)
+            except OSError:
+                continue
+            for f in (lib.meshopt_decodeVertexBuffer, lib.meshopt_decodeIndexBuffer):
+                f.restype = ctypes.c_int
+                f.argtypes = [ctypes.c_void_p, ctypes.c_size_t, ctypes.c_size_t, ctypes.c_char_p, ctypes.c_size_t]
+            _MESHOPT_LIB = lib
+            break
+    return _MESHOPT_LIB or None
+
+
+def meshopt_decode(src, ext, length, fail):
+    """The bytes of a buffer view from its EXT_meshopt_compression object ext
+    (src: the compressed buffer), length bytes; fail(msg) raises."""
+    import ctypes
+    lib = _meshopt()
+    if lib is None:
+        fail(f"it is compressed ({MESHOPT}) and the meshoptimizer library is not found "
+             "(install libmeshoptimizer2d, or set NURNIE_MESHOPT to the library file)")
+    off, n, stride, count = ext.get("byteOffset", 0), ext.get("byteLength"), ext.get("byteStride"), ext.get("count")
+    mode, filt = ext.get("mode"), ext.get("filter", "NONE")
+    if not all(_is_index(x) for x in (off, n, stride, count)) or off + n > len(src) or stride * count != length \
+            or filt != "NONE" or mode not in ("ATTRIBUTES", "TRIANGLES"):
+        fail(f"a {MESHOPT} buffer view is malformed or of a kind nurnie does not write")
+    out = bytearray(length or 1)
+    dst = (ctypes.c_char * len(out)).from_buffer(out)
+    decode = lib.meshopt_decodeVertexBuffer if mode == "ATTRIBUTES" else lib.meshopt_decodeIndexBuffer
+    if decode(ctypes.addressof(dst), count, stride, bytes(src[off:off + n]), n) != 0:
+        fail(f"a {MESHOPT} buffer view does not decode")
+    del dst
+    return memoryview(out)[:length]
+
+
+class glTF2ImportUserExtension:
+    """Blender's own glTF importer, with this add-on enabled, takes
+    EXT_meshopt_compression: the compressed views are decoded into their
+    fallback buffers before it reads any (it knows KHR_mesh_quantization)."""
+
+    def __init__(self):
+        from io_scene_gltf2.io.com.gltf2_io_extensions import Extension
+        self.extensions = [Extension(name=MESHOPT, extension={}, required=True)]
+
+    def gather_import_gltf_before_hook(self, gltf):
+        filled = {}
+        for view in gltf.data.buffer_views or []:
+            ext = (view.extensions or {}).get(MESHOPT)
+            if ext is None:
+                continue
+            src_i = ext.get("buffer")
+            if src_i not in gltf.buffers:
+                gltf.load_buffer(src_i)
+            if view.buffer not in filled:
+                filled[view.buffer] = bytearray(gltf.data.buffers[view.buffer].byte_length)
+            start = view.byte_offset or 0
+
+            def fail(msg):
+                raise ImportError(f"{gltf.filename}: {msg}")
+            filled[view.buffer][start:start + view.byte_length] = meshopt_decode(
+                gltf.buffers[src_i], ext, view.byte_length, fail)
+        for i, data in filled.items():
+            gltf.buffers[i] = memoryview(data)
 
 
 # ---- reading the glb ---------------------------------------------------------
@@ -78,6 +169,7 @@ class Glb:
         self._split()
         self._check_top()
         self._views = {}
+        self._decoded = {}
 
     def fail(self, what):
         raise NurnieImportError(f"{self.path}: {what}")
@@ -121,9 +213,14 @@ class Glb:
         if doc["asset"].get("version") != "2.0":
             self.fail(f"glTF version {doc['asset'].get('version')!r}, not 2.0")
         for ext in doc.get("extensionsRequired", []):
-            if ext != INSTANCING:
+            if ext not in (INSTANCING, QUANTIZATION, MESHOPT):
                 self.fail(f"it requires the extension {ext}, which nurnie does not write")
         buffers = doc.get("buffers", [])
+        # --compress: a second buffer, the fallback of EXT_meshopt_compression,
+        # without bytes: its views are decoded from the first.
+        if isinstance(buffers, list) and len(buffers) == 2 and isinstance(buffers[1], dict) and \
+                buffers[1].get("extensions", {}).get(MESHOPT, {}).get("fallback") is True:
+            buffers = buffers[:1]
         if not isinstance(buffers, list) or len(buffers) > 1:
             self.fail("nurnie writes one buffer at most")
         if buffers:
@@ -141,35 +238,57 @@ class Glb:
             self.fail(f"{what} refers to {array}[{i}], which does not exist")
         return a[i]
 
-    def accessor(self, i, type_, ctype, what):
-        """Accessor i as an (count, components) array viewing the BIN chunk, checked."""
+    def view_bytes(self, vi, v, name):
+        """A buffer view's bytes and where they start: the BIN chunk, or its
+        EXT_meshopt_compression data decoded (once)."""
+        ext = v.get("extensions", {}).get(MESHOPT) if isinstance(v.get("extensions"), dict) else None
+        if ext is None:
+            if v.get("buffer") != 0:
+                self.fail(f"the buffer view of {name} is malformed")
+            return self.bin, v.get("byteOffset", 0)
+        if vi not in self._decoded:
+            self._decoded[vi] = meshopt_decode(self.bin, ext, v.get("byteLength"), self.fail)
+        return self._decoded[vi], 0
+
+    def accessor(self, i, type_, ctype, what, ctypes_ok=()):
+        """Accessor i as an (count, components) array viewing the BIN chunk, checked.
+        ctypes_ok: other componentTypes taken (KHR_mesh_quantization's), as floats
+        (normalized ones mapped to [0, 1] or [-1, 1])."""
         key = (i, type_, ctype)
         if key in self._views:
             return self._views[key]
         a = self.item("accessors", i, what)
         name = f"accessor {i} ({what})"
-        if a.get("type") != type_ or a.get("componentType") != ctype:
+        got = a.get("componentType")
+        if a.get("type") != type_ or (got != ctype and got not in ctypes_ok):
             self.fail(f"{name} is {a.get('type')}/{a.get('componentType')}, wanted {type_}/{ctype}")
-        if a.get("normalized") or "sparse" in a:
+        if (a.get("normalized") and got == ctype) or "sparse" in a:
             self.fail(f"{name} is normalized or sparse, which nurnie does not write")
         count, aoff = a.get("count"), a.get("byteOffset", 0)
-        if not _is_index(count) or not _is_index(aoff) or aoff % 4:
+        if not _is_index(count) or not _is_index(aoff) or aoff % SIZES[got]:
             self.fail(f"{name} has a bad count or byteOffset")
-        v = self.item("bufferViews", a.get("bufferView"), name)
+        vi = a.get("bufferView")
+        v = self.item("bufferViews", vi, name)
         voff, vlen, stride = v.get("byteOffset", 0), v.get("byteLength"), v.get("byteStride")
         ncomp = COMPONENTS[type_]
-        size = 4 * ncomp
-        if v.get("buffer") != 0 or not _is_index(voff) or not _is_index(vlen) or voff % 4:
+        size = SIZES[got] * ncomp
+        if not _is_index(voff) or not _is_index(vlen) or voff % 4:
             self.fail(f"the buffer view of {name} is malformed")
         if stride is None:
             stride = size
         elif not _is_index(stride) or stride % 4 or not size <= stride <= 252:
             self.fail(f"the buffer view of {name} has a bad byteStride")
-        if voff + vlen > len(self.bin):
+        data, start = self.view_bytes(vi, v, name)
+        if start + vlen > len(data):
             self.fail(f"the buffer view of {name} reaches past the BIN chunk")
         if count and aoff + stride * (count - 1) + size > vlen:
             self.fail(f"{name} reaches past its buffer view")
-        arr = np.ndarray((count, ncomp), DTYPES[ctype], self.bin, voff + aoff if count else 0, (stride, 4))
+        arr = np.ndarray((count, ncomp), DTYPES[got], data, start + aoff if count else 0, (stride, SIZES[got]))
+        if got != ctype:
+            arr = arr.astype(np.float32)
+            if a.get("normalized"):
+                arr = arr / np.float32(65535 if got == GL_UNSIGNED_SHORT else 127)
+                np.maximum(arr, -1, out=arr)
         self._views[key] = arr
         return arr
 
@@ -382,12 +501,12 @@ class _Importer:
 
     def read_primitive(self, where, pos_i, uv_i, idx_i):
         g = self.glb
-        pos = np.array(g.accessor(pos_i, "VEC3", GL_FLOAT, f"POSITION of {where}"), np.float32)
+        pos = np.array(g.accessor(pos_i, "VEC3", GL_FLOAT, f"POSITION of {where}", (GL_UNSIGNED_SHORT,)), np.float32)
         if not np.isfinite(pos).all():
             g.fail(f"{where} has a position that is not finite")
         uv = None
         if uv_i is not None:
-            uv = np.array(g.accessor(uv_i, "VEC2", GL_FLOAT, f"TEXCOORD_0 of {where}"), np.float32)
+            uv = np.array(g.accessor(uv_i, "VEC2", GL_FLOAT, f"TEXCOORD_0 of {where}", (GL_UNSIGNED_SHORT,)), np.float32)
             if len(uv) != len(pos):
                 g.fail(f"{where}: TEXCOORD_0 and POSITION counts differ")
             if not np.isfinite(uv).all():
@@ -402,9 +521,10 @@ class _Importer:
             g.fail(f"{where}: an index is past its {len(pos)} vertices")
         return pos, uv, idx
 
-    def mesh_data(self, mesh_index, what, convert):
+    def mesh_data(self, mesh_index, what, convert, xf=None):
         """All primitives of a glTF mesh as one welded triangle mesh: vertices,
-        triangles, per-loop UVs, slot per face, and the materials of the slots."""
+        triangles, per-loop UVs, slot per face, and the materials of the slots.
+        xf: the node's (translation, scale) to place the positions by first."""
         name, prims = self.primitives(mesh_index, what)
         slots, pos_l, uv_l, tri_l, slot_l, base = [], [], [], [], [], 0
         any_uv = any(p[2] is not None for p in prims)
@@ -420,6 +540,8 @@ class _Importer:
             base += len(pos)
         pos = np.concatenate(pos_l)
         corners = np.concatenate(tri_l)
+        if xf is not None:
+            pos = (xf[0] + xf[1] * pos.astype(np.float64)).astype(np.float32)
         if convert:
             pos = _to_z_up(pos)
         verts, inverse = _weld(pos)
@@ -441,13 +563,14 @@ class _Importer:
         for mat in slots:
             mesh.materials.append(self.material(mat))
 
-    def loose_mesh(self, mesh_index, what):
-        if mesh_index not in self.loose_meshes:
-            name, verts, tris, uvs, slot_of_face, slots, _ = self.mesh_data(mesh_index, what, convert=True)
+    def loose_mesh(self, mesh_index, what, xf=None):
+        key = (mesh_index, None if xf is None else (tuple(xf[0]), tuple(xf[1])))
+        if key not in self.loose_meshes:
+            name, verts, tris, uvs, slot_of_face, slots, _ = self.mesh_data(mesh_index, what, convert=True, xf=xf)
             mesh = _build_mesh(name or what, verts, tris, uvs, slot_of_face)
             self.add_materials(mesh, slots)
-            self.loose_meshes[mesh_index] = (mesh, len(tris))
-        return self.loose_meshes[mesh_index]
+            self.loose_meshes[key] = (mesh, len(tris))
+        return self.loose_meshes[key]
 
     def prototype(self, mesh_index, what, mirrored):
         """The hidden object instanced for glTF mesh mesh_index, raw in its unit
@@ -492,7 +615,7 @@ class _Importer:
 
     # -- nodes
 
-    def instanced_node(self, i, node, ext):
+    def instanced_node(self, i, node, ext, xf=None):
         g = self.glb
         where = f"node {i} ({node.get('name', '')})"
         if not isinstance(ext, dict) or not isinstance(ext.get("attributes"), dict):
@@ -507,6 +630,8 @@ class _Importer:
         r = attrs.get("ROTATION")
         s = attrs.get("SCALE")
         t = None if t is None else g.accessor(t, "VEC3", GL_FLOAT, f"TRANSLATION of {where}")
+        if xf is not None and not (xf[1][0] == xf[1][1] == xf[1][2]):
+            g.fail(f"{where}: an instanced node under a scale that is not uniform")
         r = None if r is None else g.accessor(r, "VEC4", GL_FLOAT, f"ROTATION of {where}")
         s = None if s is None else g.accessor(s, "VEC3", GL_FLOAT, f"SCALE of {where}")
         counts = {len(a) for a in (t, r, s) if a is not None}
@@ -523,6 +648,11 @@ class _Importer:
         if n and np.abs(length - 1).max() > 1e-3:
             g.fail(f"{where}: a ROTATION is not a unit quaternion")
         r = r / length[:, None].astype(np.float32)
+        if xf is not None:
+            # Under a node's translation tn and uniform scale sn (--compress's
+            # dequantisation): tn + sn (T R S p) = (tn + sn T) R (sn S) p.
+            t = (xf[0] + xf[1][0] * t.astype(np.float64)).astype(np.float32)
+            s = (xf[1][0] * s.astype(np.float64)).astype(np.float32)
         # An instance that mirrors (negative determinant: the port side of a
         # symmetric ship) places the mirrored prototype with its z scale turned
         # positive: T R S p = T R S' (Z p), S' = S Z, Z the flip of z. Blender
@@ -539,33 +669,43 @@ class _Importer:
             self.prototype(node["mesh"], where, mirrored)
             self.instances[(node["mesh"], mirrored)].append((t[sel], r[sel], sc))
 
-    def walk(self, i, seen):
+    def walk(self, i, seen, up=None):
         g = self.glb
         node = g.item("nodes", i, "the scene")
         if i in seen:
             g.fail(f"node {i} appears twice in the scene graph")
         seen.add(i)
         where = f"node {i} ({node.get('name', '')})"
-        for k in ("matrix", "translation", "rotation", "scale", "skin", "camera", "weights"):
+        for k in ("matrix", "rotation", "skin", "camera", "weights"):
             if k in node:
                 g.fail(f"{where} has a {k}, which nurnie does not write")
+        # A translation and a scale: --compress's dequantisation, (t, s) with
+        # the world position t + s p, composed down the tree.
+        xf = up
+        if "translation" in node or "scale" in node:
+            t, s = node.get("translation", [0, 0, 0]), node.get("scale", [1, 1, 1])
+            for v, what in ((t, "translation"), (s, "scale")):
+                if not isinstance(v, list) or len(v) != 3 or not all(isinstance(x, (int, float)) for x in v):
+                    g.fail(f"{where} has a malformed {what}")
+            t, s = np.float64(t), np.float64(s)
+            xf = (t, s) if up is None else (up[0] + up[1] * t, up[1] * s)
         exts = node.get("extensions", {})
         if not isinstance(exts, dict) or any(k != INSTANCING for k in exts):
             g.fail(f"{where} has an extension nurnie does not write")
         if INSTANCING in exts:
             if "mesh" not in node:
                 g.fail(f"{where} is instanced but has no mesh")
-            self.instanced_node(i, node, exts[INSTANCING])
+            self.instanced_node(i, node, exts[INSTANCING], xf)
         elif "mesh" in node:
             name = str(node.get("name") or f"node {i}")
-            mesh, faces = self.loose_mesh(node["mesh"], where)
+            mesh, faces = self.loose_mesh(node["mesh"], where, xf)
             self.objects.append(bpy.data.objects.new(name, mesh))
             self.loose_faces += faces
         children = node.get("children", [])
         if not isinstance(children, list):
             g.fail(f"{where} has a malformed children list")
         for c in children:
-            self.walk(c, seen)
+            self.walk(c, seen, xf)
 
     # -- instancing
 

@@ -31,6 +31,12 @@ import numpy as np
 IDENTITY = mathutils.Matrix.Identity(4)
 REL_TOL = 1e-3  # of the ship's size: the most a triangle may be off its twin
 STEP = 2e-5  # of the ship's size: the grid on which triangles are compared
+# A --compress file's positions are on a grid of a 65535th of each chunk's
+# size (a ship's chunks are smaller than it): compared on a coarser grid.
+STEP_QUANTIZED = 5e-5
+# and a sliver may turn over when its corners snap to that grid: at most
+# this share of the triangles may face the other way.
+TURNED_QUANTIZED = 1e-4
 PROTOTYPES = "nurnie prototypes"
 
 
@@ -201,7 +207,7 @@ def keys(t, step, offset):
     return h ^ (h >> np.uint64(32)), parity, distinct
 
 
-def match(a, a_flip, b, size):
+def match(a, a_flip, b, size, rel_step=STEP):
     """Pair the triangles of a (the scene) with those of b (the plain file).
 
     Triangles are bucketed by their quantized vertex sets, at a step far below
@@ -214,7 +220,7 @@ def match(a, a_flip, b, size):
     side. Returns (unmatched in a, unmatched in b, facing mismatches, step,
     how many were paired one by one and the largest deviation among them)."""
     tol = REL_TOL * size
-    step = STEP * size
+    step = rel_step * size
     lo = np.minimum(a.min((0, 1)), b.min((0, 1))) - step
     ra, rb = np.arange(len(a)), np.arange(len(b))
     bad_facing = 0
@@ -285,6 +291,14 @@ def same_rows(x, y):
     return bool((x == y).all())
 
 
+def quantized(path):
+    """Whether the glb at path requires KHR_mesh_quantization (nurnie --compress)."""
+    with open(path, "rb") as f:
+        head = f.read(20)
+        doc = json.loads(f.read(struct.unpack_from("<I", head, 12)[0]))
+    return "KHR_mesh_quantization" in doc.get("extensionsRequired", [])
+
+
 def main(argv):
     args = argv[argv.index("--") + 1:] if "--" in argv else []
     blend = None
@@ -342,24 +356,33 @@ def main(argv):
         names = list(MATERIALS)
         fail("triangles per material differ: " + ", ".join(
             f"{names[k]!r} scene {gm[k]} plain {wm[k]}" for k in np.flatnonzero(gm != wm)))
-    ra, rb, bad_facing, step, alone, dev = match(got, flips, want, size)
+    rel_step = STEP_QUANTIZED if quantized(inst_path) else STEP
+    ra, rb, bad_facing, step, alone, dev = match(got, flips, want, size, rel_step)
     t3 = time.perf_counter()
     if len(ra) or len(rb):
         ex_a = got[ra[:3]].round(4).tolist()
         ex_b = want[rb[:3]].round(4).tolist()
         fail(f"{len(ra)} scene triangles and {len(rb)} plain ones have no match within "
              f"{REL_TOL} of the ship's size {size:.4g}; e.g. scene {ex_a}, plain {ex_b}")
+    turned = ""
+    if bad_facing and quantized(inst_path) and bad_facing <= TURNED_QUANTIZED * len(want):
+        turned = f", {bad_facing} slivers turned over by the quantization"
+        bad_facing = 0
     if bad_facing:
         fail(f"{bad_facing} triangles face the other way than the plain file's (mirrored instances inward?)")
     uvs = ""
-    if not seen["instances"]:
+    if quantized(inst_path):
+        # --compress: positions on a grid of a 65535th of each chunk, UVs of
+        # a 65535th; matched above within the tolerance, not bit for bit.
+        uvs = f", quantized (KHR_mesh_quantization{turned})"
+    elif not seen["instances"]:
         # All loose: every corner's position and UV, bit for bit (the add-on only
         # swaps, negates and computes 1 - v in float32, as done here).
         if not same_rows(np.concatenate(seen["corners"]), want_corners):
             fail("the corners' positions and UVs differ from the plain file's")
         uvs = ", UVs bit for bit"
     alone = f", {alone} paired one by one within {dev / size:.2g}" if alone else ""
-    say(f"same {len(got)} triangles as the plain file, per material and facing, within {STEP:g} of the "
+    say(f"same {len(got)} triangles as the plain file, per material and facing, within {rel_step:g} of the "
         f"ship's size{alone}{uvs}; {seen['instances']} instances ({seen['mirrored']} mirrored), prototypes hidden; "
         f"{t1 - t0:.1f} + {t2 - t1:.1f} + {t3 - t2:.1f} s")
     return 0

@@ -1,5 +1,5 @@
-# Blender import: scripts/blender/nurnie_import.py reads nurnie's glb, plain and
-# --instances, and what Blender's scene shows after an instanced import is the
+# Blender import: scripts/blender/nurnie_import.py reads nurnie's glb, plain,
+# --instances and --compress, and what Blender's scene shows after an instanced import is the
 # plain file of the same run (tests/blender/check_import.py, run inside Blender);
 # its "nurnie on selection" writes the selection as a hull, runs nurnie and
 # imports the ship (tests/blender/check_on_selection.py).
@@ -31,6 +31,30 @@ for frame in destroyer cube; do
   "$NURNIE" run imperial "$FRAMES/$frame.json" -o "$WORK/$frame-p.glb" --seed 3 -q || fail "$frame: run"
   check "$frame instanced" "$WORK/$frame-i.glb" "$WORK/$frame-p.glb"
 done
+
+# --compress (KHR_mesh_quantization, EXT_meshopt_compression, node transforms),
+# loose and instanced, against the plain file: the same triangles within the
+# quantization's grid.
+for frame in destroyer cube; do
+  "$NURNIE" run imperial "$FRAMES/$frame.json" -o "$WORK/$frame-c.glb" --compress --seed 3 -q || fail "$frame: run --compress"
+  "$NURNIE" run imperial "$FRAMES/$frame.json" -o "$WORK/$frame-ci.glb" --compress --instances --seed 3 -q ||
+    fail "$frame: run --compress --instances"
+done
+check "cube compressed" "$WORK/cube-c.glb" "$WORK/cube-p.glb"
+check "destroyer compressed and instanced" "$WORK/destroyer-ci.glb" "$WORK/destroyer-p.glb"
+
+# Blender's own importer takes a --compress file once the add-on is enabled
+# (which decodes EXT_meshopt_compression for it): the plain file's triangles.
+mkdir -p "$WORK/userscripts/addons"
+cp "$ADDON" "$WORK/userscripts/addons/"
+"$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/plate-c.glb" --compress --seed 3 -q || fail "plate: run --compress"
+"$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/plate-p.glb" --seed 3 -q || fail "plate: run"
+if BLENDER_USER_SCRIPTS="$WORK/userscripts" bl --python "$NN_TESTS/blender/check_builtin.py" -- \
+  "$WORK/plate-c.glb" "$WORK/plate-p.glb" >"$WORK/builtin" 2>&1; then
+  pass "plate compressed: $(grep '^check_builtin:' "$WORK/builtin" | cut -c16-)"
+else
+  fail "plate compressed, Blender's importer: $(grep -E 'FAIL|Error|rror:' "$WORK/builtin" | head -5)"
+fi
 
 # A plain file imports as itself (the loose path alone).
 "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/plate.glb" --seed 3 -q || fail "plate: run"

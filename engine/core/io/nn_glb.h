@@ -27,7 +27,14 @@
  * placed. The chunk's node keeps a mesh of its other faces (plates, pipes,
  * faces of a style's own). The extension is then required: a viewer that
  * lacks it refuses the file instead of drawing each shape once at the origin.
- * The shapes' UVs are their unit cube's, so a texture spans each solid once. */
+ * The shapes' UVs are their unit cube's, so a texture spans each solid once.
+ *
+ * With compression on, each primitive's corners and triangles go through
+ * nn_glb_pack.h (quantized, welded, reordered, meshopt-encoded) and the BIN
+ * holds the encoded streams; the views lie in a fallback buffer without bytes
+ * (EXT_meshopt_compression). A chunk's node carries its dequantisation as its
+ * translation and uniform scale; a placement takes in its shape's and undoes
+ * its parent's, so world positions are as without compression. */
 #ifndef NN_GLB_H
 #define NN_GLB_H
 
@@ -57,8 +64,9 @@ int nn_glb_commit(nn_glb_writer *w, nn_error *err);
 /* Drops everything written and frees w. */
 void nn_glb_abort(nn_glb_writer *w);
 
-/* Reads a glb as nurnie writes it (triangles, float VEC3 POSITION, uint32
- * indices, baseColorFactor) into t, for a preview. 0, or -1 with err set. */
+/* Reads a glb as nurnie writes it (triangles, float or quantized VEC3
+ * POSITION, uint32 indices, meshopt-compressed views or not, node
+ * transforms, baseColorFactor) into t, for a preview. 0, or -1 with err set. */
 int nn_glb_read(const char *path, nn_tris *t, nn_error *err);
 
 /* Chunk m's triangles as nn_glb_read will read them back from a glb written
