@@ -22,6 +22,9 @@ void nn_stats_free(nn_stats *s)
     free(s->nodes);
     for (int i = 0; i < s->nphases; i++) free(s->phases[i].name);
     free(s->phases);
+    free(s->sockets);
+    for (int i = 0; i < s->nsocket_kinds; i++) free(s->socket_kinds[i].name);
+    free(s->socket_kinds);
     memset(s, 0, sizeof *s);
 }
 
@@ -70,6 +73,31 @@ static size_t triangles_of(const nn_mesh *m)
     return t;
 }
 
+/* The mesh's sockets, numbered among those of their kind in file order. */
+static int add_sockets(nn_stats *s, int node, const nn_mesh *m)
+{
+    for (size_t i = 0; i < m->nsockets; i++) {
+        int k = 0;
+        while (k < s->nsocket_kinds && strcmp(s->socket_kinds[k].name, m->sockets[i].kind)) k++;
+        if (k == s->nsocket_kinds) {
+            nn_stats_kind *q = realloc(s->socket_kinds, (size_t)(k + 1) * sizeof *q);
+            if (!q) return -1;
+            s->socket_kinds = q;
+            if (!(q[k].name = strdup(m->sockets[i].kind))) return -1;
+            q[k].count = 0;
+            s->nsocket_kinds++;
+        }
+        if (s->nsockets == s->cap_sockets) {
+            size_t c = s->cap_sockets ? 2 * s->cap_sockets : 16;
+            nn_stats_socket *q = realloc(s->sockets, c * sizeof *q);
+            if (!q) return -1;
+            s->sockets = q, s->cap_sockets = c;
+        }
+        s->sockets[s->nsockets++] = (nn_stats_socket){.s = m->sockets[i], .node = node, .no = s->socket_kinds[k].count++};
+    }
+    return 0;
+}
+
 int nn_stats_add(nn_stats *s, int node, const nn_mesh *m, const nn_layout *l)
 {
     nn_stats_node *n = &s->nodes[node];
@@ -78,6 +106,7 @@ int nn_stats_add(nn_stats *s, int node, const nn_mesh *m, const nn_layout *l)
         s->panels += l->npanels;
     }
     if (!m) return 0;
+    if (add_sockets(s, node, m)) return -1;
     size_t tri = triangles_of(m);
     n->triangles += tri;
     n->vertices += m->nverts;
@@ -143,6 +172,20 @@ int nn_stats_write_json(const nn_stats *s, const nn_frame *f, const char *path, 
         put_count(out, "panels", s->nodes[i].panels, ", ");
         put_count(out, "triangles", s->nodes[i].triangles, "}");
     }
-    nn_file_puts(out, "\n]}\n");
+    /* Positions as the glb writes them: every digit of the float. */
+    nn_file_puts(out, "\n],\n \"sockets\": [");
+    for (size_t i = 0; i < s->nsockets; i++) {
+        const nn_stats_socket *k = &s->sockets[i];
+        char buf[256];
+        snprintf(buf, sizeof buf, "%s\n  {\"name\": \"socket_%s_%zu\", \"kind\": \"%s\", \"node\": \"", i ? "," : "",
+                 k->s.kind, k->no, k->s.kind);
+        nn_file_puts(out, buf);
+        nn_file_puts(out, f->nodes[k->node].name);
+        snprintf(buf, sizeof buf, "\", \"position\": [%.17g, %.17g, %.17g], \"direction\": [%.17g, %.17g, %.17g], \"size\": %.9g}",
+                 (double)k->s.pos[0], (double)k->s.pos[1], (double)k->s.pos[2], (double)k->s.dir[0],
+                 (double)k->s.dir[1], (double)k->s.dir[2], (double)k->s.size);
+        nn_file_puts(out, buf);
+    }
+    nn_file_puts(out, s->nsockets ? "\n]}\n" : "]}\n");
     return nn_file_commit(out, err);
 }

@@ -25,6 +25,14 @@ typedef struct nn_stats_phase {
     double seconds;
 } nn_stats_phase;
 
+/* A socket of a chunk (nn_socket), the node it came from, and its number
+ * among those of its kind (as the glb names it: socket_KIND_N). */
+typedef struct nn_stats_socket {
+    nn_socket s;
+    int node;
+    size_t no;
+} nn_stats_socket;
+
 typedef struct nn_stats {
     size_t vertices, triangles, faces, panels, objects;
     nn_stats_kind *kinds;   /* shapes by kind (material) */
@@ -38,6 +46,10 @@ typedef struct nn_stats {
     nn_stats_phase *phases; /* seconds per phase, summed over jobs, in first-run order; */
     int nphases;            /* printed by --stats only: times never go into the JSON */
     double write_seconds;
+    nn_stats_socket *sockets; /* in file order */
+    size_t nsockets, cap_sockets;
+    nn_stats_kind *socket_kinds; /* sockets by kind, in first-seen order */
+    int nsocket_kinds;
 } nn_stats;
 
 int nn_stats_init(nn_stats *s, int nnodes);

@@ -278,6 +278,36 @@ static int mesh_color(lua_State *L)
     return 0;
 }
 
+/* mesh:socket(kind, s, t, h [, {size = 1, dir = {0, 0, 1}}]): a point a game
+ * attaches something to (nn_socket), in the node's coordinates. */
+static int mesh_socket(lua_State *L)
+{
+    nn_mesh *m = check_mesh(L, 1);
+    const char *kind = luaL_checkstring(L, 2);
+    double at[3] = {luaL_checknumber(L, 3), luaL_checknumber(L, 4), luaL_checknumber(L, 5)}, dir[3] = {0, 0, 1};
+    if (!lua_isnoneornil(L, 6)) luaL_checktype(L, 6, LUA_TTABLE);
+    double size = nn_opt_number(L, 6, "size", 1);
+    if (!lua_isnoneornil(L, 6)) {
+        lua_getfield(L, 6, "dir");
+        if (!lua_isnil(L, -1)) {
+            luaL_argcheck(L, lua_istable(L, -1), 6, "dir is {ds, dt, dh}: three finite numbers, not all 0");
+            for (int k = 0; k < 3; k++) {
+                lua_rawgeti(L, -1, k + 1);
+                int ok;
+                dir[k] = lua_tonumberx(L, -1, &ok);
+                lua_pop(L, 1);
+                luaL_argcheck(L, ok && isfinite(dir[k]), 6, "dir is {ds, dt, dh}: three finite numbers, not all 0");
+            }
+        }
+        lua_pop(L, 1);
+    }
+    int rc = nn_mesh_socket(m, kind, at, dir, size);
+    if (rc == -2) return luaL_error(L, "not enough memory");
+    if (rc) return luaL_error(L, "mesh:socket: a kind is 1 to 31 of A-Z a-z 0-9 _, the point finite, size > 0, "
+                                 "dir not zero (got kind '%s', size %f)", kind, size);
+    return 0;
+}
+
 /* mesh:counts() -> vertices, faces */
 static int mesh_counts(lua_State *L)
 {
@@ -314,7 +344,7 @@ static const luaL_Reg mesh_methods[] = {
     {"plate", mesh_plate},   {"poly_plate", mesh_poly_plate}, {"cuboid", mesh_cuboid}, {"wedge", mesh_wedge},
     {"cylinder", mesh_cylinder}, {"cone", mesh_cone}, {"pyramid", mesh_pyramid},
     {"vertex", mesh_vertex}, {"face", mesh_face},     {"counts", mesh_counts},
-    {"name", mesh_name},     {"color", mesh_color}, {NULL, NULL},
+    {"name", mesh_name},     {"color", mesh_color}, {"socket", mesh_socket}, {NULL, NULL},
 };
 
 static const luaL_Reg mesh_meta[] = {

@@ -66,9 +66,17 @@ local function wedge(mesh, s, base, height)
   mesh:wedge(s.rect, height, s.high, { base = base, material = s.material })
 end
 
--- A part, once per copy of the row it was placed in.
+-- A part, once per copy of the row it was placed in; with n.socket (tags.engines
+-- sets "engine") a socket of that kind on top of each copy, facing out of the
+-- node, as wide as the copy: where a game attaches the exhaust.
 local function kitbash(mesh, n, base, height)
-  for _, r in ipairs(n.copies) do mesh:part(n.part, r, height, { base = base, material = n.material }) end
+  for _, r in ipairs(n.copies) do
+    mesh:part(n.part, r, height, { base = base, material = n.material })
+    if n.socket then
+      mesh:socket(n.socket, (r[1] + r[3]) / 2, (r[2] + r[4]) / 2, base + height,
+        { size = math.min(r[3] - r[1], r[4] - r[2]) })
+    end
+  end
 end
 
 -- Rows of windows across a panel, running along its level axis (n.axis: 1
@@ -97,6 +105,9 @@ local function windows(mesh, n, base, height, ctx)
       box(x, x + mull, ca, cb, base + 0.06, height, n.material)
     end
   end
+  -- A "window" socket at the panel's middle, facing out: a light for the bridge.
+  mesh:socket("window", (r[1] + r[3]) / 2, (r[2] + r[4]) / 2, base + height,
+    { size = math.min(r[3] - r[1], r[4] - r[2]) })
 end
 
 -- A wedge leans on a cuboid: its height is the cuboid's top above the hull,

@@ -427,6 +427,16 @@ function nurnies.emit(ctx)
   end
   connectors.emit(ctx)
   pipes.emit(ctx)
+  -- A `hardpoint` node (nurnie.tags) gets a socket at its middle, on its
+  -- plates, facing out, a quarter of its shorter side wide (a tile of a cut
+  -- node has its own).
+  for _, side in ipairs(ctx.sides) do
+    local node = side.node
+    if node:has_tag("hardpoint") then
+      side.mesh:socket("hardpoint", node.width / 2, node.height / 2, plate,
+        { size = math.min(node.width, node.height) / 4 })
+    end
+  end
 end
 
 return nurnies

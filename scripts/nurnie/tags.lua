@@ -6,6 +6,12 @@
 --           cell of the node, in rows: an engine block
 --   bridge  the cells of its upright faces are rows of windows, which give a
 --           ship its sense of scale
+--   hardpoint  a socket at the node's middle, on its plates, facing out: where
+--           a game mounts a turret (nurnies.emit declares it)
+--
+-- Engines and window rows carry sockets too (a socket per engine, facing out
+-- of the node; one per window panel): a glb writes each as an empty node with
+-- its kind, size and direction (docs/formats.md), --stats-json lists them.
 --
 -- A job's sides are the node and its mirror partner; each side follows its own
 -- node's tags (a frame tags both halves of a pair alike), and what the two
@@ -116,7 +122,7 @@ function tags.engines(ctx)
       local unit = math.sqrt((copies[1][3] - copies[1][1]) * (copies[1][4] - copies[1][2]))
       return { rect = r, cell = cell, blocked = false,
                nurnie = { kind = "kitbash", rect = rect, height = part.aspect * unit, part = part, copies = copies,
-                          material = p.engine_material } }
+                          material = p.engine_material, socket = "engine" } }
     end)
   end
 end

@@ -114,6 +114,7 @@ void nn_mesh_free(nn_mesh *m)
     free(m->materials);
     free(m->shapes);
     free(m->solids);
+    free(m->sockets);
     free(m->colors);
     free(m->faces);
     free(m->index);
@@ -227,6 +228,35 @@ long nn_mesh_vertex(nn_mesh *m, double s, double t, double h)
     if (reserve_verts(m, m->nverts + 1)) return -1;
     memcpy(m->pos + 3 * m->nverts, f, sizeof f);
     return (long)m->nverts++;
+}
+
+int nn_mesh_socket(nn_mesh *m, const char *kind, const double at[3], const double dir[3], double size)
+{
+    size_t n = kind ? strlen(kind) : 0;
+    if (n == 0 || n >= NN_SOCKET_KIND || strspn(kind, "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_") != n)
+        return -1;
+    if (!(size > 0) || !isfinite(size) || size > 1e30) return -1;
+    const nn_xform *x = &m->xf;
+    nn_vec3 p = nn_v3_add(x->o, nn_v3_add(nn_v3_add(nn_v3_scale(x->u, at[0]), nn_v3_scale(x->v, at[1])),
+                                          nn_v3_scale(x->n, at[2])));
+    nn_vec3 d = nn_v3_add(nn_v3_add(nn_v3_scale(x->u, dir[0]), nn_v3_scale(x->v, dir[1])), nn_v3_scale(x->n, dir[2]));
+    double len = sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    nn_socket k = {.size = (float)size};
+    memcpy(k.kind, kind, n + 1);
+    const double pv[3] = {p.x, p.y, p.z}, dv[3] = {d.x, d.y, d.z};
+    for (int i = 0; i < 3; i++) {
+        k.pos[i] = (float)pv[i];
+        k.dir[i] = len > 0 ? (float)(dv[i] / len) : 0;
+        if (!isfinite(k.pos[i]) || !(len > 1e-300) || !isfinite(len)) return -1;
+    }
+    if (m->nsockets == m->cap_sockets) {
+        size_t c = m->cap_sockets ? 2 * m->cap_sockets : 8;
+        nn_socket *q = realloc(m->sockets, c * sizeof *q);
+        if (!q) return -2;
+        m->sockets = q, m->cap_sockets = c;
+    }
+    m->sockets[m->nsockets++] = k;
+    return 0;
 }
 
 /* Box projection: the local axis the outward normal (Newell's, from the

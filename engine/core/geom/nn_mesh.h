@@ -76,6 +76,16 @@ typedef struct nn_solid {
     uint8_t kind;   /* enum nn_solid_kind */
 } nn_solid;
 
+/* A socket: a named point where a game attaches a thruster, a light or a
+ * turret, with the way it faces and its size; world space, as the vertices.
+ * A style says where (mesh:socket); the glb writer makes it an empty node. */
+#define NN_SOCKET_KIND 32
+typedef struct nn_socket {
+    char kind[NN_SOCKET_KIND]; /* a word: engine, window, hardpoint, ... */
+    float pos[3], dir[3];      /* dir a unit vector */
+    float size;
+} nn_socket;
+
 typedef struct nn_mesh {
     char *name;        /* the OBJ object name */
     nn_xform xf;
@@ -92,6 +102,8 @@ typedef struct nn_mesh {
     int ncolors;        /* entries in colors (they trail nmaterials until a colour is set) */
     nn_solid *solids;   /* in the order they were placed */
     size_t nsolids, cap_solids;
+    nn_socket *sockets; /* in the order they were declared */
+    size_t nsockets, cap_sockets;
 } nn_mesh;
 
 /* NULL when out of memory. The transform starts as the identity. */
@@ -116,6 +128,11 @@ void nn_mesh_note_solid(nn_mesh *m, const nn_solid *s);
 /* A vertex at a node-local point; returns its index or -1 (non-finite, or out
  * of memory). */
 long nn_mesh_vertex(nn_mesh *m, double s, double t, double h);
+
+/* A socket of `kind` (1 to 31 of A-Z a-z 0-9 _) at the node-local point
+ * (s, t, h), facing (ds, dt, dh) (not zero), of `size` (> 0): 0, -1 for bad
+ * arguments (or a point past float range), -2 out of memory. */
+int nn_mesh_socket(nn_mesh *m, const char *kind, const double at[3], const double dir[3], double size);
 
 /* A face of 3 or 4 existing vertex indices, wound counter-clockwise seen from
  * the outside in local coordinates; re-wound when the transform mirrors.

@@ -96,6 +96,11 @@ struct nn_glb_writer {
     shape_rec *shapes;
     size_t nshapes, cap_shapes;
     table proto_at, shape_at;
+    nn_socket *sockets;    /* the chunks', in file order */
+    uint32_t *socket_no;   /* each one's number among those of its kind */
+    size_t nsockets, cap_sockets, cap_socket_no;
+    nn_socket *kinds;      /* one per kind seen (kind only), and its count in size */
+    size_t nkinds, cap_kinds;
 };
 
 /* ---- small helpers ------------------------------------------------------- */
@@ -113,6 +118,9 @@ static void writer_free(nn_glb_writer *w)
     free(w->insts);
     free(w->protos);
     free(w->shapes);
+    free(w->sockets);
+    free(w->socket_no);
+    free(w->kinds);
     free(w->proto_at.slot);
     free(w->shape_at.slot);
     free(w->prims);
@@ -610,9 +618,34 @@ static int write_instanced(nn_glb_writer *w, const nn_mesh *m, const nn_glb_quan
     return rc ? -1 : nn_spool_check(w->bin, err);
 }
 
+/* The chunk's sockets, each numbered among those of its kind so far. */
+static int add_sockets(nn_glb_writer *w, const nn_mesh *m)
+{
+    size_t need = w->nsockets + m->nsockets;
+    if (nn_glb_grow(&w->sockets, &w->cap_sockets, need, sizeof *w->sockets) ||
+        nn_glb_grow(&w->socket_no, &w->cap_socket_no, need, sizeof *w->socket_no))
+        return -1;
+    for (size_t i = 0; i < m->nsockets; i++) {
+        const nn_socket *s = &m->sockets[i];
+        size_t k = 0;
+        while (k < w->nkinds && strcmp(w->kinds[k].kind, s->kind)) k++;
+        if (k == w->nkinds) {
+            if (nn_glb_grow(&w->kinds, &w->cap_kinds, k + 1, sizeof *w->kinds)) return -1;
+            w->kinds[k] = *s;
+            w->kinds[k].size = 0;
+            w->nkinds++;
+        }
+        w->socket_no[w->nsockets] = (uint32_t)w->kinds[k].size;
+        w->kinds[k].size += 1; /* a float counts exactly to 2^24 sockets of a kind */
+        w->sockets[w->nsockets++] = *s;
+    }
+    return 0;
+}
+
 int nn_glb_write_mesh(nn_glb_writer *w, const nn_mesh *m, nn_error *err)
 {
     if (nn_spool_check(w->bin, err)) return -1;
+    if (add_sockets(w, m)) return nn_error_set(err, "%s: out of memory", w->path);
     if (m->nfaces == 0) return 0;
     nn_glb_quant q;
     nn_glb_quant_of(m->pos, m->nverts, &q);
@@ -708,9 +741,11 @@ static void json_scene(jbuf *j, const nn_glb_writer *w)
         jputs(j, "],");
     }
     jputs(j, "\"scene\":0,\"scenes\":[{");
-    if (w->nnodes) {
+    if (w->nnodes || w->nsockets) {
         jputs(j, "\"nodes\":[");
-        for (size_t i = 0, k = 0; i < w->nnodes; i += 1 + w->nodes[i].nchildren) jprintf(j, "%s%zu", k++ ? "," : "", i);
+        size_t k = 0;
+        for (size_t i = 0; i < w->nnodes; i += 1 + w->nodes[i].nchildren) jprintf(j, "%s%zu", k++ ? "," : "", i);
+        for (size_t i = 0; i < w->nsockets; i++) jprintf(j, "%s%zu", k++ ? "," : "", w->nnodes + i);
         jputs(j, "]");
     }
     jputs(j, "}]");
@@ -742,10 +777,24 @@ static void json_node(jbuf *j, const nn_glb_writer *w, size_t i)
     jputs(j, "}");
 }
 
+/* A socket: an empty node at its place, named socket_KIND_N (N counting the
+ * sockets of its kind in file order), its kind, size and direction in extras,
+ * after the chunks' nodes. */
+static void json_socket(jbuf *j, const nn_glb_writer *w, size_t i)
+{
+    const nn_socket *s = &w->sockets[i];
+    jprintf(j, "%s{\"name\":\"socket_%s_%u\",\"translation\":", i || w->nnodes ? "," : "", s->kind, w->socket_no[i]);
+    jfloats(j, s->pos, 3);
+    jprintf(j, ",\"extras\":{\"kind\":\"%s\",\"size\":%.9g,\"direction\":", s->kind, (double)s->size);
+    jfloats(j, s->dir, 3);
+    jputs(j, "}}");
+}
+
 static void json_nodes(jbuf *j, const nn_glb_writer *w)
 {
     jputs(j, ",\"nodes\":[");
     for (size_t i = 0; i < w->nnodes; i++) json_node(j, w, i);
+    for (size_t i = 0; i < w->nsockets; i++) json_socket(j, w, i);
     jputs(j, "]");
 }
 
@@ -906,8 +955,8 @@ static void json_accessors(jbuf *j, const nn_glb_writer *w)
 static int build_json(const nn_glb_writer *w, jbuf *j, nn_error *err)
 {
     json_scene(j, w);
+    if (w->nnodes || w->nsockets) json_nodes(j, w);
     if (w->nnodes) {
-        json_nodes(j, w);
         json_meshes(j, w);
         json_materials(j, w);
         json_accessors(j, w);
