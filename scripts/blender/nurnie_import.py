@@ -430,6 +430,7 @@ class _Importer:
         self.collections = []
         self.labels = set()      # prototype names given so far
         self.loose_faces = 0
+        self.sockets = 0
 
     def discard(self):
         """Remove what a failed import made, so no half a ship is left behind."""
@@ -701,11 +702,36 @@ class _Importer:
             mesh, faces = self.loose_mesh(node["mesh"], where, xf)
             self.objects.append(bpy.data.objects.new(name, mesh))
             self.loose_faces += faces
+        elif isinstance(node.get("extras"), dict) and "kind" in node["extras"]:
+            self.socket(node, xf)
         children = node.get("children", [])
         if not isinstance(children, list):
             g.fail(f"{where} has a malformed children list")
         for c in children:
             self.walk(c, seen, xf)
+
+    def socket(self, node, xf):
+        """A socket (docs/formats.md): an empty arrow at its place, along its
+        direction, its kind and size as custom properties."""
+        from mathutils import Vector
+        e = node["extras"]
+        d = e.get("direction", [0, 0, 1])
+        if not isinstance(d, list) or len(d) != 3 or not all(isinstance(x, (int, float)) for x in d):
+            self.glb.fail(f"socket {node.get('name')} has a malformed direction")
+        at = _to_z_up(np.array([xf[0] if xf is not None else [0, 0, 0]], np.float64))[0]
+        dz = _to_z_up(np.array([d], np.float64))[0]
+        ob = bpy.data.objects.new(str(node.get("name") or "socket"), None)
+        ob.empty_display_type = "SINGLE_ARROW"
+        size = e.get("size", 1)
+        ob.empty_display_size = float(size) if isinstance(size, (int, float)) and size > 0 else 1.0
+        ob.location = Vector(at.tolist())
+        if np.linalg.norm(dz) > 0:
+            ob.rotation_euler = Vector((0, 0, 1)).rotation_difference(Vector(dz.tolist())).to_euler()
+        ob["nurnie_kind"] = str(e["kind"])
+        ob["nurnie_size"] = ob.empty_display_size
+        ob["nurnie_direction"] = [float(x) for x in d]
+        self.objects.append(ob)
+        self.sockets += 1
 
     # -- instancing
 
@@ -780,6 +806,7 @@ class _Importer:
             "prototypes": len(self.prototypes),
             "instancers": len(self.instancers),
             "loose_faces": self.loose_faces,
+            "sockets": self.sockets,
             "instances": ninst,
             "materials": len(self.materials),
             "seconds": time.perf_counter() - self.t0,
@@ -867,7 +894,7 @@ def import_glb(path, context=None):
 def summary_line(s):
     return (f"nurnie_import: {os.path.basename(s['file'])}: {s['objects']} objects "
             f"({s['loose_objects']} loose, {s['prototypes']} prototypes, {s['instancers']} instancers), "
-            f"{s['loose_faces']} loose faces, {s['instances']} instances, {s['seconds']:.2f} s")
+            f"{s['loose_faces']} loose faces, {s['instances']} instances, {s['sockets']} sockets, {s['seconds']:.2f} s")
 
 
 # ---- the add-on --------------------------------------------------------------

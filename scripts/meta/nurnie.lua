@@ -241,6 +241,15 @@ function Mesh:face(material, a, b, c, d) end
 ---@param rgb number[] {r, g, b}
 function Mesh:color(material, rgb) end
 
+---A socket: a named point where a game attaches a thruster, a light or a turret
+---(a glb's empty node socket_KIND_N with extras {kind, size, direction}).
+---@param kind string 1 to 31 of A-Z a-z 0-9 _
+---@param s number
+---@param t number
+---@param h number
+---@param opts? {size?: number, dir?: number[]} size > 0 (default 1); dir {ds, dt, dh} (default {0, 0, 1})
+function Mesh:socket(kind, s, t, h, opts) end
+
 ---@return integer vertices
 ---@return integer faces
 function Mesh:counts() end

@@ -93,6 +93,8 @@ def plain_triangles(path):
     while stack:
         node = doc["nodes"][stack.pop()]
         stack += node.get("children", [])
+        if "mesh" not in node and not node.get("children"):
+            continue  # a socket (an empty node at a point): no triangles
         if "extensions" in node or any(k in node for k in ("matrix", "translation", "rotation", "scale")):
             fail(f"{path}: the plain file has a transformed or extended node {node.get('name')}")
         if "mesh" not in node:

@@ -1,6 +1,8 @@
 /* nn_glb: the binary glTF 2.0 writer (and a reader of its own output).
  *
- * Owns: one glTF node and mesh per chunk, named after it; a primitive per
+ * Owns: one glTF node and mesh per chunk, named after it; an empty node per
+ * socket (nn_socket) after them, socket_KIND_N, its extras kind, size and
+ * direction; a primitive per
  * material the chunk uses; a glTF material per material name, in first-seen
  * order (baseColorFactor the chunk's colour for it, nn_mesh_color, turned from
  * display values into glTF's linear ones; metallic 0, roughness 0.8). Per
