@@ -68,6 +68,11 @@ typedef struct shape_rec {
     size_t mesh;
 } shape_rec;
 
+typedef struct socket_kind {
+    char kind[NN_SOCKET_KIND];
+    uint32_t count;
+} socket_kind;
+
 /* Open addressing, grown to stay half empty. A slot holds an entry's hash
  * (high 32 bits) and its index + 1 (low; 0: empty), so that growing needs
  * no entry and a probe compares hashes before keys. */
@@ -99,7 +104,7 @@ struct nn_glb_writer {
     nn_socket *sockets;    /* the chunks', in file order */
     uint32_t *socket_no;   /* each one's number among those of its kind */
     size_t nsockets, cap_sockets, cap_socket_no;
-    nn_socket *kinds;      /* one per kind seen (kind only), and its count in size */
+    socket_kind *kinds;    /* the kinds seen, each with its count so far */
     size_t nkinds, cap_kinds;
 };
 
@@ -631,12 +636,11 @@ static int add_sockets(nn_glb_writer *w, const nn_mesh *m)
         while (k < w->nkinds && strcmp(w->kinds[k].kind, s->kind)) k++;
         if (k == w->nkinds) {
             if (nn_glb_grow(&w->kinds, &w->cap_kinds, k + 1, sizeof *w->kinds)) return -1;
-            w->kinds[k] = *s;
-            w->kinds[k].size = 0;
+            memcpy(w->kinds[k].kind, s->kind, sizeof s->kind);
+            w->kinds[k].count = 0;
             w->nkinds++;
         }
-        w->socket_no[w->nsockets] = (uint32_t)w->kinds[k].size;
-        w->kinds[k].size += 1; /* a float counts exactly to 2^24 sockets of a kind */
+        w->socket_no[w->nsockets] = w->kinds[k].count++;
         w->sockets[w->nsockets++] = *s;
     }
     return 0;
