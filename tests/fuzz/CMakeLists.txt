@@ -19,6 +19,7 @@ pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(TINYOBJ REQUIRED IMPORTED_TARGET tinyobjloader)
 pkg_check_modules(CLIPPER REQUIRED IMPORTED_TARGET polyclipping)
 find_package(embree 3 REQUIRED)
+find_package(meshoptimizer REQUIRED)
 find_package(Threads REQUIRED)
 
 set(CMAKE_C_STANDARD 11)
@@ -38,7 +39,8 @@ file(GLOB NN_CORE_SOURCES CONFIGURE_DEPENDS ${NN_ROOT}/engine/core/*/*.c ${NN_RO
 file(GLOB NN_CORE_ROOMS LIST_DIRECTORIES true ${NN_ROOT}/engine/core/*)
 add_library(nn_core STATIC ${NN_CORE_SOURCES})
 target_include_directories(nn_core PUBLIC ${NN_CORE_ROOMS})
-target_link_libraries(nn_core PUBLIC PkgConfig::CJSON PkgConfig::TINYOBJ PkgConfig::CLIPPER embree Threads::Threads m)
+target_link_libraries(nn_core PUBLIC PkgConfig::CJSON PkgConfig::TINYOBJ PkgConfig::CLIPPER embree
+  meshoptimizer::meshoptimizer Threads::Threads m)
 
 file(GLOB NN_LUA_SOURCES CONFIGURE_DEPENDS ${NN_ROOT}/engine/lua/*.c)
 add_library(nn_lua STATIC ${NN_LUA_SOURCES})
