@@ -34,24 +34,22 @@ done
 
 # --compress (KHR_mesh_quantization, EXT_meshopt_compression, node transforms),
 # loose and instanced, against the plain file: the same triangles within the
-# quantization's grid.
-for frame in destroyer cube; do
-  "$NURNIE" run imperial "$FRAMES/$frame.json" -o "$WORK/$frame-c.glb" --compress --seed 3 -q || fail "$frame: run --compress"
-  "$NURNIE" run imperial "$FRAMES/$frame.json" -o "$WORK/$frame-ci.glb" --compress --instances --seed 3 -q ||
-    fail "$frame: run --compress --instances"
-done
-check "cube compressed" "$WORK/cube-c.glb" "$WORK/cube-p.glb"
+# quantization's grid. (The loose form on the plate: the cube's 2.3 million
+# loose triangles take Blender minutes to compare.)
+"$NURNIE" run imperial "$FRAMES/destroyer.json" -o "$WORK/destroyer-ci.glb" --compress --instances --seed 3 -q ||
+  fail "destroyer: run --compress --instances"
+"$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/plate-c.glb" --compress --seed 3 -q || fail "plate: run --compress"
+"$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/plate-p.glb" --seed 3 -q || fail "plate: run"
 check "destroyer compressed and instanced" "$WORK/destroyer-ci.glb" "$WORK/destroyer-p.glb"
+check "plate compressed" "$WORK/plate-c.glb" "$WORK/plate-p.glb"
 
 # Blender's own importer takes a --compress file once the add-on is enabled
 # (which decodes EXT_meshopt_compression for it): the plain file's triangles.
 mkdir -p "$WORK/userscripts/addons"
 cp "$ADDON" "$WORK/userscripts/addons/"
-"$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/plate-c.glb" --compress --seed 3 -q || fail "plate: run --compress"
-"$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/plate-p.glb" --seed 3 -q || fail "plate: run"
 if BLENDER_USER_SCRIPTS="$WORK/userscripts" bl --python "$NN_TESTS/blender/check_builtin.py" -- \
   "$WORK/plate-c.glb" "$WORK/plate-p.glb" >"$WORK/builtin" 2>&1; then
-  pass "plate compressed: $(grep '^check_builtin:' "$WORK/builtin" | cut -c16-)"
+  pass "plate compressed, Blender's importer: $(grep '^check_builtin:' "$WORK/builtin" | cut -c16-)"
 else
   fail "plate compressed, Blender's importer: $(grep -E 'FAIL|Error|rror:' "$WORK/builtin" | head -5)"
 fi
