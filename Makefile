@@ -6,7 +6,7 @@ SAN_BUILD ?= build-san
 PREFIX    ?= /usr/local
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 DEPS      := cmake make gcc g++ pkg-config liblua5.4-dev libcjson-dev libtinyobjloader-dev libpolyclipping-dev check \
-             libembree-dev libstb-dev time python3 parallel libmicrohttpd-dev libjs-three
+             libembree-dev libstb-dev libmeshoptimizer-dev time python3 parallel libmicrohttpd-dev libjs-three
 # The tests' one npm package (Debian has none of it): the Khronos glTF
 # validator, at the version tests/tools/package-lock.json pins, installed into
 # tests/tools/node_modules. Node.js and npm are Debian's nodejs and npm unless a
@@ -102,6 +102,7 @@ bench: build
 	sh bench/hostile.sh ./$(BUILD)/nurnie .
 	sh bench/fleet.sh ./$(BUILD)/nurnie
 	BENCH_OUT=$(BENCH_OUT) BENCH_MAX=$(BENCH_MAX) sh bench/preview.sh ./$(BUILD)/nurnie
+	sh bench/glb.sh ./$(BUILD)/nurnie $(BENCH_MAX)
 	sh bench/studio.sh ./$(BUILD)/nurnie .
 
 # The gallery's picture of the studio (docs/gallery/studio.png), taken in

@@ -100,6 +100,10 @@ static const char USAGE[] =
     "                         (any format)\n"
     "  --budget N             one level only: the finest of --lod's (3 unless given) with at\n"
     "                         most N triangles\n"
+    "  --compress             @COMPRESS@ only: quantized positions and normals\n"
+    "                         (KHR_mesh_quantization), welded vertices in cache order,\n"
+    "                         meshopt-compressed buffers (EXT_meshopt_compression): a\n"
+    "                         fraction of the size, for game engines; with --instances too\n"
     "  --layout OUT.svg       also draw every node's cells, sub-panels and pipes\n"
     "  --dump-layout OUT.json also write the same as data (node-local coordinates)\n"
     "  --pack DIR             look for rule packs in DIR too (repeatable), before\n"
@@ -159,6 +163,8 @@ static void print_usage(FILE *out)
         } else if (is_mark(mark, n, "FORMATFLAG")) {
             snprintf(flag, sizeof flag, "--format %s", nn_format_list(list, sizeof list, NN_LIST_BAR, 0));
             fprintf(out, "%-22s", flag);
+        } else if (is_mark(mark, n, "COMPRESS")) {
+            fputs(nn_format_list_compress(list, sizeof list, NN_LIST_OR), out);
         } else if (is_mark(mark, n, "INSTANCES")) {
             fputs(nn_format_list(list, sizeof list, NN_LIST_OR, 1), out);
         } else {
@@ -175,9 +181,9 @@ typedef struct options {
     const char *kitbash[MAX_KITBASH];
     const char *packs[MAX_PACK_DIRS];
     const char *format; /* --format, or NULL: by the output's extension */
-    int nsets, nkitbash, npacks, precision, quiet, stats, watch, instances;
     int lod, lod_files;          /* --lod N, --lod-files */
     unsigned long long budget;   /* --budget N; 0: none */
+    int nsets, nkitbash, npacks, precision, quiet, stats, watch, instances, compress;
     unsigned long long seed, max_steps, max_memory_mb, max_faces, threads, tile;
     unsigned long long max_cells, max_panels, max_triangles, max_seconds;
     nn_hull_opts hull; /* for a hull mesh given as the frame */
@@ -259,6 +265,7 @@ static int parse_flag(int argc, char **argv, int *i, options *o)
         if (parse_count("--lod", v, 1, NN_LOD_MAX, &n)) return EXIT_BAD_INPUT;
         o->lod = (int)n;
     }
+    else if (!strcmp(arg, "--compress")) o->compress = 1;
     else if (!strcmp(arg, "--watch")) o->watch = 1;
     else if ((v = flag_value(argc, argv, i, arg, "--pack"))) {
         if (!*v) return usage_error("%s needs a folder", arg);
@@ -664,7 +671,7 @@ static int generate(const options *o, const nn_run_config *cfg, const char *outp
     }
     nn_run_config lcfg = *cfg;
     lcfg.lod_levels = o->lod ? o->lod : o->budget ? BUDGET_LEVELS : 0;
-    nn_format_opts fo = {.precision = o->precision, .instances = o->instances};
+    nn_format_opts fo = {.precision = o->precision, .instances = o->instances, .compress = o->compress};
     nn_out_writer *w;
     char paths[NN_LOD_MAX + 1][PATH_MAX + 16], shown[PATH_MAX + 16];
     snprintf(shown, sizeof shown, "%s", output);
@@ -802,6 +809,15 @@ static int fleet(const options *o, const nn_run_config *cfg)
     long n = nn_seeds_parse(o->seeds, 0, &seeds, &err);
     if (n < 0) return fprintf(stderr, "nurnie: %s (see nurnie --help)\n", err.msg), EXIT_BAD_INPUT;
     const nn_format *fmt = o->format ? nn_format_by_name(o->format) : nn_format_by_name("glb");
+    if ((o->compress && !fmt->compress) || (o->instances && !fmt->instances)) {
+        char list[64];
+        fprintf(stderr, "nurnie: --format %s: only %s output is %s (see nurnie --help)\n", fmt->name,
+                o->compress && !fmt->compress ? nn_format_list_compress(list, sizeof list, NN_LIST_OR)
+                                              : nn_format_list(list, sizeof list, NN_LIST_OR, 1),
+                o->compress && !fmt->compress ? "compressed" : "instanced");
+        free(seeds);
+        return EXIT_BAD_INPUT;
+    }
     char name[256];
     const char *base = strrchr(o->frame, '/');
     snprintf(name, sizeof name, "%s", base ? base + 1 : o->frame);

@@ -1,5 +1,5 @@
-# Blender import: scripts/blender/nurnie_import.py reads nurnie's glb, plain and
-# --instances, and what Blender's scene shows after an instanced import is the
+# Blender import: scripts/blender/nurnie_import.py reads nurnie's glb, plain,
+# --instances and --compress, and what Blender's scene shows after an instanced import is the
 # plain file of the same run (tests/blender/check_import.py, run inside Blender);
 # every level of a --lod file imports, with the add-on and with Blender's own
 # importer (tests/blender/check_lod.py);
@@ -43,6 +43,28 @@ if bl --python "$NN_TESTS/blender/check_lod.py" -- "$ADDON" "$WORK/lod.glb" "$WO
   pass "levels of detail: $(grep '^check_lod: same' "$WORK/lod" | cut -c11-); $(grep -c '^check_lod: ' "$WORK/lod") checks"
 else
   fail "levels of detail: $(grep -E 'FAIL|Error|rror:' "$WORK/lod" | head -5)"
+fi
+
+# --compress (KHR_mesh_quantization, EXT_meshopt_compression, node transforms),
+# loose and instanced, against the plain file: the same triangles within the
+# quantization's grid. (The loose form on the plate: the cube's 2.3 million
+# loose triangles take Blender minutes to compare.)
+"$NURNIE" run imperial "$FRAMES/destroyer.json" -o "$WORK/destroyer-ci.glb" --compress --instances --seed 3 -q ||
+  fail "destroyer: run --compress --instances"
+"$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/plate-c.glb" --compress --seed 3 -q || fail "plate: run --compress"
+"$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/plate-p.glb" --seed 3 -q || fail "plate: run"
+check "destroyer compressed and instanced" "$WORK/destroyer-ci.glb" "$WORK/destroyer-p.glb"
+check "plate compressed" "$WORK/plate-c.glb" "$WORK/plate-p.glb"
+
+# Blender's own importer takes a --compress file once the add-on is enabled
+# (which decodes EXT_meshopt_compression for it): the plain file's triangles.
+mkdir -p "$WORK/userscripts/addons"
+cp "$ADDON" "$WORK/userscripts/addons/"
+if BLENDER_USER_SCRIPTS="$WORK/userscripts" bl --python "$NN_TESTS/blender/check_builtin.py" -- \
+  "$WORK/plate-c.glb" "$WORK/plate-p.glb" >"$WORK/builtin" 2>&1; then
+  pass "plate compressed, Blender's importer: $(grep '^check_builtin:' "$WORK/builtin" | cut -c16-)"
+else
+  fail "plate compressed, Blender's importer: $(grep -E 'FAIL|Error|rror:' "$WORK/builtin" | head -5)"
 fi
 
 # A plain file imports as itself (the loose path alone).

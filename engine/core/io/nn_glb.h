@@ -1,6 +1,8 @@
 /* nn_glb: the binary glTF 2.0 writer (and a reader of its own output).
  *
- * Owns: one glTF node and mesh per chunk, named after it; a primitive per
+ * Owns: one glTF node and mesh per chunk, named after it; an empty node per
+ * socket (nn_socket) after them, socket_KIND_N, its extras kind, size and
+ * direction; a primitive per
  * material the chunk uses; a glTF material per material name, in first-seen
  * order (baseColorFactor the chunk's colour for it, nn_mesh_color, turned from
  * display values into glTF's linear ones; metallic 0, roughness 0.8). Per
@@ -27,7 +29,14 @@
  * placed. The chunk's node keeps a mesh of its other faces (plates, pipes,
  * faces of a style's own). The extension is then required: a viewer that
  * lacks it refuses the file instead of drawing each shape once at the origin.
- * The shapes' UVs are their unit cube's, so a texture spans each solid once. */
+ * The shapes' UVs are their unit cube's, so a texture spans each solid once.
+ *
+ * With compression on, each primitive's corners and triangles go through
+ * nn_glb_pack.h (quantized, welded, reordered, meshopt-encoded) and the BIN
+ * holds the encoded streams; the views lie in a fallback buffer without bytes
+ * (EXT_meshopt_compression). A chunk's node carries its dequantisation as its
+ * translation and uniform scale; a placement takes in its shape's and undoes
+ * its parent's, so world positions are as without compression. */
 #ifndef NN_GLB_H
 #define NN_GLB_H
 
@@ -51,6 +60,10 @@ void nn_glb_set_instancing(nn_glb_writer *w, int on);
 void nn_glb_set_levels(nn_glb_writer *w, int levels);
 void nn_glb_keep_levels(nn_glb_writer *w, int kept);
 
+/* Quantized, meshopt-compressed buffers (on) or plain floats (off, the
+ * default); set before the first chunk. */
+void nn_glb_set_compress(nn_glb_writer *w, int on);
+
 /* Appends a chunk (one without faces is skipped). 0, or -1 with err set. */
 int nn_glb_write_mesh(nn_glb_writer *w, const nn_mesh *m, nn_error *err);
 
@@ -61,8 +74,9 @@ int nn_glb_commit(nn_glb_writer *w, nn_error *err);
 /* Drops everything written and frees w. */
 void nn_glb_abort(nn_glb_writer *w);
 
-/* Reads a glb as nurnie writes it (triangles, float VEC3 POSITION, uint32
- * indices, baseColorFactor) into t, for a preview. 0, or -1 with err set. */
+/* Reads a glb as nurnie writes it (triangles, float or quantized VEC3
+ * POSITION, uint32 indices, meshopt-compressed views or not, node
+ * transforms, baseColorFactor) into t, for a preview. 0, or -1 with err set. */
 int nn_glb_read(const char *path, nn_tris *t, nn_error *err);
 
 /* The same for level of detail `level` of a file written with levels (the
