@@ -2,7 +2,8 @@
 # --instances and --compress, and what Blender's scene shows after an instanced import is the
 # plain file of the same run (tests/blender/check_import.py, run inside Blender);
 # every level of a --lod file imports, with the add-on and with Blender's own
-# importer (tests/blender/check_lod.py);
+# importer (tests/blender/check_lod.py); sockets become empty arrows
+# (tests/blender/check_sockets.py);
 # its "nurnie on selection" writes the selection as a hull, runs nurnie and
 # imports the ship (tests/blender/check_on_selection.py).
 # Skipped (77) without a blender on PATH, or one whose Python lacks numpy.
@@ -49,12 +50,22 @@ fi
 # loose and instanced, against the plain file: the same triangles within the
 # quantization's grid. (The loose form on the plate: the cube's 2.3 million
 # loose triangles take Blender minutes to compare.)
-"$NURNIE" run imperial "$FRAMES/destroyer.json" -o "$WORK/destroyer-ci.glb" --compress --instances --seed 3 -q ||
+"$NURNIE" run imperial "$FRAMES/destroyer.json" -o "$WORK/destroyer-ci.glb" --compress --instances --seed 3 -q \
+  --stats-json "$WORK/destroyer-ci.json" ||
   fail "destroyer: run --compress --instances"
 "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/plate-c.glb" --compress --seed 3 -q || fail "plate: run --compress"
 "$NURNIE" run imperial "$FRAMES/plate.json" -o "$WORK/plate-p.glb" --seed 3 -q || fail "plate: run"
 check "destroyer compressed and instanced" "$WORK/destroyer-ci.glb" "$WORK/destroyer-p.glb"
 check "plate compressed" "$WORK/plate-c.glb" "$WORK/plate-p.glb"
+
+# Sockets (the destroyer's engines and windows) become empty arrows, each
+# where --stats-json says, of its kind, size and direction.
+if bl --python "$NN_TESTS/blender/check_sockets.py" -- "$ADDON" "$WORK/destroyer-ci.glb" "$WORK/destroyer-ci.json" \
+  >"$WORK/sockets" 2>&1; then
+  pass "sockets: $(grep '^check_sockets: same' "$WORK/sockets" | cut -c16-)"
+else
+  fail "sockets: $(grep -E 'FAIL|Error|rror:' "$WORK/sockets" | head -5)"
+fi
 
 # Blender's own importer takes a --compress file once the add-on is enabled
 # (which decodes EXT_meshopt_compression for it): the plain file's triangles.
