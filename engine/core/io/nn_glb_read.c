@@ -241,20 +241,39 @@ static float get_component(const unsigned char *p, int ctype, int normalized, in
     }
 }
 
+/* A primitive's positions and indices, as read_prim and place_prim take them. */
+typedef struct prim_in {
+    long long mat;
+    const unsigned char *pos, *idx;
+    size_t nv, ni, sv, si;
+    int pct, pnorm;
+} prim_in;
+
+static int prim_data(glb_in *g, const cJSON *p, const nn_tris *t, prim_in *d, nn_error *err)
+{
+    const cJSON *attrs = cJSON_GetObjectItemCaseSensitive(p, "attributes");
+    d->mat = int_of(p, "material", 0);
+    if (!cJSON_IsObject(attrs) || int_of(p, "mode", GL_TRIANGLES) != GL_TRIANGLES || d->mat < 0 ||
+        d->mat >= t->nmaterials)
+        return bad(g, "a primitive is not a list of triangles with a material", err);
+    int ict = GL_UNSIGNED_INT;
+    d->pct = -1;
+    if (accessor_data(g, int_of(attrs, "POSITION", -1), "VEC3", &d->pct, &d->pnorm, &d->pos, &d->nv, &d->sv, err) ||
+        accessor_data(g, int_of(p, "indices", -1), "SCALAR", &ict, NULL, &d->idx, &d->ni, &d->si, err))
+        return -1;
+    if (d->ni % 3) return bad(g, "a primitive's index count is not triangles", err);
+    return 0;
+}
+
 static int read_prim(glb_in *g, const cJSON *p, const placement *at, size_t nat, nn_tris *t, size_t *cap_v,
                      size_t *cap_t, nn_error *err)
 {
-    const cJSON *attrs = cJSON_GetObjectItemCaseSensitive(p, "attributes");
-    long long mat = int_of(p, "material", 0);
-    if (!cJSON_IsObject(attrs) || int_of(p, "mode", GL_TRIANGLES) != GL_TRIANGLES || mat < 0 || mat >= t->nmaterials)
-        return bad(g, "a primitive is not a list of triangles with a material", err);
-    const unsigned char *pos, *idx;
-    size_t nv, ni, sv, si;
-    int pct = -1, pnorm, ict = GL_UNSIGNED_INT;
-    if (accessor_data(g, int_of(attrs, "POSITION", -1), "VEC3", &pct, &pnorm, &pos, &nv, &sv, err) ||
-        accessor_data(g, int_of(p, "indices", -1), "SCALAR", &ict, NULL, &idx, &ni, &si, err))
-        return -1;
-    if (ni % 3) return bad(g, "a primitive's index count is not triangles", err);
+    prim_in d;
+    if (prim_data(g, p, t, &d, err)) return -1;
+    const long long mat = d.mat;
+    const unsigned char *pos = d.pos, *idx = d.idx;
+    const size_t nv = d.nv, ni = d.ni, sv = d.sv, si = d.si;
+    const int pct = d.pct, pnorm = d.pnorm;
     if (nat && (nv > (UINT32_MAX - t->nverts) / nat || ni > SIZE_MAX / 8 / nat))
         return bad(g, "too many instances to render", err);
     uint16_t *mat_of = NULL;
@@ -289,17 +308,12 @@ static int read_prim(glb_in *g, const cJSON *p, const placement *at, size_t nat,
 /* One instanced primitive as a new shape of t, placed at each of `at`. */
 static int place_prim(glb_in *g, const cJSON *p, const placement *at, size_t nat, nn_tris *t, nn_error *err)
 {
-    const cJSON *attrs = cJSON_GetObjectItemCaseSensitive(p, "attributes");
-    long long mat = int_of(p, "material", 0);
-    if (!cJSON_IsObject(attrs) || int_of(p, "mode", GL_TRIANGLES) != GL_TRIANGLES || mat < 0 || mat >= t->nmaterials)
-        return bad(g, "a primitive is not a list of triangles with a material", err);
-    const unsigned char *pos, *idx;
-    size_t nv, ni, sv, si;
-    int pct = -1, pnorm, ict = GL_UNSIGNED_INT;
-    if (accessor_data(g, int_of(attrs, "POSITION", -1), "VEC3", &pct, &pnorm, &pos, &nv, &sv, err) ||
-        accessor_data(g, int_of(p, "indices", -1), "SCALAR", &ict, NULL, &idx, &ni, &si, err))
-        return -1;
-    if (ni % 3) return bad(g, "a primitive's index count is not triangles", err);
+    prim_in d;
+    if (prim_data(g, p, t, &d, err)) return -1;
+    const long long mat = d.mat;
+    const unsigned char *pos = d.pos, *idx = d.idx;
+    const size_t nv = d.nv, ni = d.ni, sv = d.sv, si = d.si;
+    const int pct = d.pct, pnorm = d.pnorm;
     if (ni == 0 || nat == 0) return 0;
     if (nv > UINT32_MAX || ni / 3 > UINT32_MAX || t->nshapes >= INT32_MAX / 2)
         return bad(g, "a shape is too large to render", err);
