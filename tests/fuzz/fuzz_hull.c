@@ -8,7 +8,10 @@
  *
  * An .obj is also read as `nurnie render` reads it (nn_obj_read): on one
  * thread in one range and on two in ranges of 64 bytes, the same triangles or
- * the same one-line message naming the file. */
+ * the same one-line message naming the file. A .glb is also read as `nurnie
+ * render` reads one (nn_glb_read: quantized and meshopt-compressed views, node
+ * transforms, instances expanded or kept as placements, levels of detail):
+ * sound triangles and placements, or one line naming the file. */
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -18,6 +21,7 @@
 
 #include "fuzz_check.h"
 #include "nn_frame.h"
+#include "nn_glb.h"
 #include "nn_hull.h"
 #include "nn_obj.h"
 
@@ -62,6 +66,36 @@ static void read_back(const char *path)
     nn_tris_free(&b);
 }
 
+/* What a glb reader gave: sound indices, or a clean message. */
+static void check_tris(const char *path, const char *how, int rc, nn_tris *t, const nn_error *err)
+{
+    if (rc) {
+        fuzz_check_message(err->msg, path, 1);
+        return;
+    }
+    for (size_t i = 0; i < 3 * t->ntris; i++) FUZZ_REQUIRE(t->tri[i] < t->nverts, "%s: a corner past the vertices", how);
+    for (size_t i = 0; i < t->ntris; i++) FUZZ_REQUIRE(t->mat[i] < t->nmaterials, "%s: a material past the list", how);
+    for (int k = 0; k < t->nshapes; k++)
+        for (size_t i = 0; i < 3 * (size_t)t->shapes[k].ntris; i++)
+            FUZZ_REQUIRE(t->shapes[k].tri[i] < t->shapes[k].nverts, "%s: a shape's corner past its vertices", how);
+    for (size_t i = 0; i < t->nplaces; i++)
+        FUZZ_REQUIRE((int)t->places[i].shape < t->nshapes && t->places[i].mat < t->nmaterials,
+                     "%s: a placement past the shapes or materials", how);
+    nn_tris_free(t);
+}
+
+static void read_glb_back(const char *path)
+{
+    nn_tris t;
+    nn_error err = {{0}};
+    int rc = nn_glb_read(path, &t, &err);
+    check_tris(path, "glb read", rc, &t, &err);
+    rc = nn_glb_read_placed(path, &t, &err);
+    check_tris(path, "glb read with placements", rc, &t, &err);
+    rc = nn_glb_read_level(path, 1, &t, &err);
+    check_tris(path, "glb read at level 1", rc, &t, &err);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     const char *path = path_for(data, size);
@@ -83,6 +117,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         free(json);
     }
     if (path == paths[0]) read_back(path);
+    if (path == paths[1]) read_glb_back(path);
     unlink(path);
     return 0;
 }
