@@ -9,50 +9,23 @@
                                 drawn) within 15 degrees of hue H with saturation >= S;
                                 exit 1 naming the first that is not
 
-The renderer writes plain 8-bit RGB PNGs (colour type 2, no interlace), so zlib
-and the five filters are all it takes: there is no PIL on the test machines."""
+The renderer writes plain 8-bit RGB PNGs, which png_pair.py's reader (zlib and
+the five filters) reads: there is no PIL on the test machines."""
 import colorsys
-import struct
+import os
 import sys
-import zlib
+
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import png_pair  # noqa: E402
 
 BG = (250, 250, 250)
 
 
 def read_png(path):
-    data = open(path, "rb").read()
-    if data[:8] != b"\x89PNG\r\n\x1a\n":
-        sys.exit(f"{path}: not a PNG")
-    at, idat, w = 8, b"", 0
-    while at < len(data):
-        n, kind = struct.unpack(">I4s", data[at:at + 8])
-        body = data[at + 8:at + 8 + n]
-        if kind == b"IHDR":
-            w, h, depth, ctype, _, _, lace = struct.unpack(">IIBBBBB", body)
-            if (depth, ctype, lace) != (8, 2, 0):
-                sys.exit(f"{path}: not 8-bit RGB without interlace")
-        elif kind == b"IDAT":
-            idat += body
-        at += 12 + n
-    raw, stride, rows, prev = zlib.decompress(idat), 3 * w, [], bytearray(3 * w)
-    for y in range(h):
-        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - 3] if i >= 3 else 0
-            b, c = prev[i], prev[i - 3] if i >= 3 else 0
-            if f == 1:
-                line[i] = (line[i] + a) & 255
-            elif f == 2:
-                line[i] = (line[i] + b) & 255
-            elif f == 3:
-                line[i] = (line[i] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append([tuple(line[3 * x:3 * x + 3]) for x in range(w)])
-        prev = line
-    return w, h, rows
+    """Width, height and rows of (r, g, b) pixels, by png_pair's reader."""
+    w, h, rows = png_pair.read_png(path)
+    return w, h, [[tuple(r[3 * x:3 * x + 3]) for x in range(w)] for r in rows]
 
 
 def diff(a, b):
