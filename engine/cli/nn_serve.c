@@ -19,6 +19,7 @@
 #include "nn_serve_http.h"
 #include "nn_serve_studio.h"
 #include "nn_signal.h"
+#include "nn_stamps.h"
 
 enum { EXIT_BAD_INPUT = 2, EXIT_INTERNAL = 1 };
 
@@ -54,7 +55,7 @@ static const char *const PASS_FLAGS[] = {
 /* ---- watching the style, its packs and the frame ---- */
 
 typedef struct stamps {
-    struct stat *v;
+    nn_stamp *v;
     int n;
 } stamps;
 
@@ -62,24 +63,10 @@ static void stamp_all(const nn_strs *files, stamps *st)
 {
     free(st->v);
     st->n = files->n;
-    st->v = calloc((size_t)files->n + 1, sizeof *st->v);
-    for (int i = 0; st->v && i < files->n; i++)
-        if (stat(files->v[i], &st->v[i]) != 0) memset(&st->v[i], 0, sizeof st->v[i]);
+    if ((st->v = calloc((size_t)files->n + 1, sizeof *st->v))) nn_stamps_take(files, st->v);
 }
 
-static int stamps_differ(const nn_strs *files, const stamps *st)
-{
-    if (!st->v) return 0;
-    for (int i = 0; i < files->n; i++) {
-        struct stat now;
-        if (stat(files->v[i], &now) != 0) memset(&now, 0, sizeof now);
-        const struct stat *was = &st->v[i];
-        if (now.st_ino != was->st_ino || now.st_dev != was->st_dev || now.st_size != was->st_size ||
-            now.st_mtim.tv_sec != was->st_mtim.tv_sec || now.st_mtim.tv_nsec != was->st_mtim.tv_nsec)
-            return 1;
-    }
-    return 0;
-}
+static int stamps_differ(const nn_strs *files, stamps *st) { return st->v && nn_stamps_changed(files, st->v) >= 0; }
 
 /* ---- the command ---- */
 

@@ -3,10 +3,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <time.h>
 
 #include "nn_signal.h"
+#include "nn_stamps.h"
 
 #define POLL_MS 200
 #define SETTLE_MS 150
@@ -23,53 +23,6 @@ static void sleep_ms(int ms)
     nanosleep(&t, NULL); /* a signal cuts it short, which is what we want */
 }
 
-typedef struct stamp {
-    int exists;
-    dev_t dev;
-    ino_t ino;
-    off_t size;
-    struct timespec mtime;
-} stamp;
-
-static stamp stamp_of(const char *path)
-{
-    stamp s;
-    struct stat st;
-    memset(&s, 0, sizeof s);
-    if (stat(path, &st) != 0) return s;
-    s.exists = 1;
-    s.dev = st.st_dev;
-    s.ino = st.st_ino;
-    s.size = st.st_size;
-    s.mtime = st.st_mtim;
-    return s;
-}
-
-static int same(const stamp *a, const stamp *b)
-{
-    return a->exists == b->exists && a->dev == b->dev && a->ino == b->ino && a->size == b->size &&
-           a->mtime.tv_sec == b->mtime.tv_sec && a->mtime.tv_nsec == b->mtime.tv_nsec;
-}
-
-static void snapshot(const nn_strs *files, stamp *out)
-{
-    for (int i = 0; i < files->n; i++) out[i] = stamp_of(files->v[i]);
-}
-
-/* The first file whose stamp differs from `was`, or -1; `was` is updated. */
-static int changed(const nn_strs *files, stamp *was)
-{
-    int first = -1;
-    for (int i = 0; i < files->n; i++) {
-        stamp now = stamp_of(files->v[i]);
-        if (!same(&now, &was[i])) {
-            if (first < 0) first = i;
-            was[i] = now;
-        }
-    }
-    return first;
-}
-
 static int before(struct timespec a, struct timespec b)
 {
     return a.tv_sec < b.tv_sec || (a.tv_sec == b.tv_sec && a.tv_nsec < b.tv_nsec);
@@ -77,7 +30,7 @@ static int before(struct timespec a, struct timespec b)
 
 /* A file saved while the run was reading it: modified at or after t0 (but not
  * in the future, which a skewed clock could make of every file). -1 if none. */
-static int touched_since(const nn_strs *files, const stamp *stamps, struct timespec t0)
+static int touched_since(const nn_strs *files, const nn_stamp *stamps, struct timespec t0)
 {
     struct timespec now;
     clock_gettime(CLOCK_REALTIME, &now);
@@ -88,16 +41,16 @@ static int touched_since(const nn_strs *files, const stamp *stamps, struct times
 }
 
 /* Waits for a change; the index of the file that changed, or -1 on a signal. */
-static int wait_for_change(const nn_strs *files, stamp *stamps)
+static int wait_for_change(const nn_strs *files, nn_stamp *stamps)
 {
     while (!stopping()) {
         sleep_ms(POLL_MS);
-        int which = changed(files, stamps);
+        int which = nn_stamps_changed(files, stamps);
         if (which < 0) continue;
         /* an editor may write in several steps: wait until nothing moves */
         for (int k = 0; k < SETTLE_TRIES && !stopping(); k++) {
             sleep_ms(SETTLE_MS);
-            if (changed(files, stamps) < 0) break;
+            if (nn_stamps_changed(files, stamps) < 0) break;
         }
         return stopping() ? -1 : which;
     }
@@ -113,13 +66,13 @@ int nn_watch(nn_watch_fn fn, void *arg, int quiet)
         nn_signal_soft(0);
         int rc = fn(arg, &files);
         nn_signal_soft(1);
-        stamp *stamps = calloc((size_t)files.n + 1, sizeof *stamps);
+        nn_stamp *stamps = calloc((size_t)files.n + 1, sizeof *stamps);
         if (!stamps) {
             nn_strs_free(&files);
             fprintf(stderr, "nurnie: out of memory\n");
             return 1;
         }
-        snapshot(&files, stamps);
+        nn_stamps_take(&files, stamps);
         if (!quiet && round == 1)
             fprintf(stderr, "nurnie: watching %d files for changes (Ctrl-C to stop)\n", files.n);
         else if (!quiet && rc != 0) fprintf(stderr, "nurnie: still watching\n");
