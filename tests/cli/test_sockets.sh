@@ -30,6 +30,17 @@ cat > "$WORK/pair.json" <<'JSON'
   { "name": "left",  "origin": [-20, 0, 0], "u": [0, 0, 1], "v": [1, 0, 0], "size": [16, 12], "tags": ["hardpoint"] },
   { "name": "right", "origin": [8, 0, 0],   "u": [0, 0, 1], "v": [1, 0, 0], "size": [16, 12], "tags": ["hardpoint"] } ] }
 JSON
+
+# Levels of detail keep every socket: in one file (--lod) and in each file of
+# --lod-files, whose LOD0 is then the plain file's bytes.
+"$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/pl.glb" --stats-json "$WORK/pl.json" -q ||
+  fail "pair: plain run"
+"$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/pl-lod.glb" --lod 2 -q || fail "pair: --lod 2"
+"$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/lf.glb" --lod 2 --lod-files -q || fail "pair: --lod-files"
+check "--lod 2" "$WORK/pl-lod.glb" "$WORK/pl.json"
+for k in 0 1 2; do check "--lod-files, level $k" "$WORK/lf_LOD$k.glb" "$WORK/pl.json"; done
+cmp -s "$WORK/pl.glb" "$WORK/lf_LOD0.glb" && pass "--lod-files: LOD0 is the plain file, sockets included" ||
+  fail "--lod-files: LOD0 differs from the plain file"
 "$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/p1.glb" --stats-json "$WORK/p1.json" --threads 1 -q ||
   fail "pair: run"
 "$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/p4.glb" --stats-json "$WORK/p4.json" --threads 4 -q ||

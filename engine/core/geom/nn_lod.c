@@ -184,6 +184,16 @@ static int copy_solids(nn_mesh *v, const nn_mesh *m, const size_t *at)
     return 0;
 }
 
+/* Sockets are where a game attaches things, whatever the level it draws. */
+static int copy_sockets(nn_mesh *v, const nn_mesh *m)
+{
+    if (!m->nsockets) return 0;
+    if (!(v->sockets = malloc(m->nsockets * sizeof *v->sockets))) return -1;
+    memcpy(v->sockets, m->sockets, m->nsockets * sizeof *v->sockets);
+    v->nsockets = v->cap_sockets = m->nsockets;
+    return 0;
+}
+
 nn_mesh *nn_lod_view(const nn_mesh *m, int k, const char *name)
 {
     nn_mesh *v = nn_mesh_new(name ? name : m->name);
@@ -195,6 +205,7 @@ nn_mesh *nn_lod_view(const nn_mesh *m, int k, const char *name)
     }
     if (!rc) rc = copy_faces(v, m, k, at);
     if (!rc) rc = copy_solids(v, m, at);
+    if (!rc) rc = copy_sockets(v, m);
     free(at);
     if (rc) return nn_mesh_free(v), NULL;
     return v;
