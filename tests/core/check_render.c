@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "nn_preview.h"
+#include "nn_quads.h"
 #include "nn_render.h"
 
 #define STB_IMAGE_IMPLEMENTATION
@@ -470,6 +471,100 @@ START_TEST(instances_draw_as_expanded)
 }
 END_TEST
 
+/* Mean and worst-pixel difference of two images of n pixels. */
+static void image_diff(const unsigned char *a, const unsigned char *b, int n, double *mean, int *off)
+{
+    double sum = 0;
+    *off = 0;
+    for (int i = 0; i < n; i++) {
+        int worst = 0;
+        for (int c = 0; c < 3; c++) {
+            int d = abs(a[3 * i + c] - b[3 * i + c]);
+            sum += d;
+            worst = d > worst ? d : worst;
+        }
+        *off += worst > 32;
+    }
+    *mean = sum / (3.0 * n);
+}
+
+/* The renderer hands consecutive triangle pairs to Embree as quads: the floor
+ * and the box, every face its own colour, drawn with the pairs kept and with
+ * the triangles reordered so that none pair, look the same. */
+START_TEST(quads_draw_as_triangles)
+{
+    enum { IW = 200, IH = 150 };
+    uint16_t mat[NTRIS], mat2[NTRIS];
+    uint32_t tri2[3 * NTRIS];
+    float rgb[6][3] = {{0.8f, 0.8f, 0.8f}, {0.9f, 0.2f, 0.1f}, {0.1f, 0.3f, 0.9f},
+                       {0.2f, 0.8f, 0.2f}, {0.9f, 0.8f, 0.1f}, {0.6f, 0.1f, 0.7f}};
+    for (size_t i = 0; i < NTRIS; i++) mat[i] = (uint16_t)(i / 2 % 6);
+    /* The first of each pair, then the second of each. */
+    for (size_t i = 0; i < NTRIS; i++) {
+        size_t from = i < NTRIS / 2 ? 2 * i : 2 * (i - NTRIS / 2) + 1;
+        memcpy(tri2 + 3 * i, TRI + 3 * from, 12);
+        mat2[i] = mat[from];
+    }
+    ck_assert_uint_eq(nn_quads_count(TRI, mat, NTRIS).nquads, NTRIS / 2);
+    ck_assert_uint_eq(nn_quads_count(tri2, mat2, NTRIS).nquads, 0);
+    static unsigned char a[IW * IH * 3], b[IW * IH * 3];
+    nn_render_opts o = {.width = IW, .height = IH, .samples = 8, .quiet = 1};
+    nn_error err = {{0}};
+    ck_assert_msg(nn_render_rgb(POS, NVERTS, TRI, mat, NTRIS, (const float(*)[3])rgb, 6, a, &o, &err) == 0, "%s",
+                  err.msg);
+    ck_assert_msg(nn_render_rgb(POS, NVERTS, tri2, mat2, NTRIS, (const float(*)[3])rgb, 6, b, &o, &err) == 0, "%s",
+                  err.msg);
+    double mean;
+    int off;
+    image_diff(a, b, IW * IH, &mean, &off);
+    ck_assert_msg(mean < 0.5 && off <= IW * IH / 500, "as quads vs as triangles: mean difference %.3f, %d pixels off",
+                  mean, off);
+}
+END_TEST
+
+/* Shapes equal byte for byte share one scene; a shape that differs in one
+ * vertex keeps its own: three placements of an equal copy, the box and a
+ * taller box draw as the same boxes expanded. */
+START_TEST(equal_shapes_share_a_scene)
+{
+    enum { IW = 200, IH = 150 };
+    float upos[24], tall[24], rgb[2][3] = {{0.8f, 0.8f, 0.8f}, {0.9f, 0.2f, 0.1f}};
+    uint32_t utri[36];
+    box_mesh(1, 1, 1, upos, utri);
+    memcpy(tall, upos, sizeof tall);
+    tall[3 * 7 + 1] = 3; /* one corner raised: a wedge of a different shape */
+    nn_tris_shape shapes[3] = {{upos, utri, 8, 12}, {upos, utri, 8, 12}, {tall, utri, 8, 12}};
+    float copy[24];
+    memcpy(copy, upos, sizeof copy);
+    shapes[1].pos = copy; /* equal, in another array */
+    nn_tris_place places[3];
+    float pos[3 * 24];
+    uint32_t tri[3 * 36];
+    uint16_t mat[36];
+    for (int i = 0; i < 3; i++) {
+        float xf[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, -2.5f + 2.0f * (float)i, 0, 0};
+        memcpy(places[i].xf, xf, sizeof xf);
+        places[i].shape = (uint32_t)i, places[i].mat = 1;
+        for (int v = 0; v < 8; v++)
+            for (int r = 0; r < 3; r++) pos[3 * (8 * i + v) + r] = shapes[i].pos[3 * v + r] + xf[9 + r];
+        for (int t = 0; t < 36; t++) tri[36 * i + t] = 8 * (uint32_t)i + utri[t];
+        for (int t = 0; t < 12; t++) mat[12 * i + t] = 1;
+    }
+    nn_tris inst = {.rgb = rgb, .nmaterials = 2, .shapes = shapes, .nshapes = 3, .places = places, .nplaces = 3};
+    nn_tris flat = {.pos = pos, .nverts = 24, .tri = tri, .mat = mat, .ntris = 36, .rgb = rgb, .nmaterials = 2};
+    static unsigned char a[IW * IH * 3], b[IW * IH * 3];
+    nn_render_opts o = {.width = IW, .height = IH, .samples = 8, .quiet = 1};
+    nn_error err = {{0}};
+    ck_assert_msg(nn_render_tris_rgb(&flat, a, &o, &err) == 0, "%s", err.msg);
+    ck_assert_msg(nn_render_tris_rgb(&inst, b, &o, &err) == 0, "%s", err.msg);
+    double mean;
+    int off;
+    image_diff(a, b, IW * IH, &mean, &off);
+    ck_assert_msg(mean < 0.5 && off <= IW * IH / 500, "shared shapes vs expanded: mean difference %.3f, %d pixels off",
+                  mean, off);
+}
+END_TEST
+
 static Suite *render_suite(void)
 {
     Suite *s = suite_create("render");
@@ -483,6 +578,8 @@ static Suite *render_suite(void)
     tcase_add_test(tc, views_fill_the_image);
     tcase_add_test(tc, material_colours_read_true);
     tcase_add_test(tc, instances_draw_as_expanded);
+    tcase_add_test(tc, quads_draw_as_triangles);
+    tcase_add_test(tc, equal_shapes_share_a_scene);
     tcase_set_timeout(tc, 120);
     suite_add_tcase(s, tc);
     return s;

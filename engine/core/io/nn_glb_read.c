@@ -35,7 +35,14 @@ typedef struct glb_in {
     size_t cap_places;
     unsigned char **dec; /* per buffer view: its decoded bytes, or NULL */
     size_t ndec;
+    /* The top-level arrays' items by index: cJSON's arrays are linked lists,
+     * and looking up each of 27,000 nodes by walking the list was 31% of
+     * reading back an instanced destroyer. */
+    const cJSON **items[5];
+    int nitems[5];
 } glb_in;
+
+static const char *const ARRAYS[5] = {"accessors", "bufferViews", "meshes", "nodes", "scenes"};
 
 static uint32_t get_u32(const unsigned char *p)
 {
@@ -57,11 +64,25 @@ static long long int_of(const cJSON *o, const char *key, long long def)
     return (long long)v->valuedouble;
 }
 
-static const cJSON *item(const cJSON *doc, const char *array, long long i)
+/* Item i of top-level array `array` (one of ARRAYS), or NULL. */
+static const cJSON *item(const glb_in *g, const char *array, long long i)
 {
-    const cJSON *a = cJSON_GetObjectItemCaseSensitive(doc, array);
-    if (!cJSON_IsArray(a) || i < 0 || i >= cJSON_GetArraySize(a)) return NULL;
-    return cJSON_GetArrayItem(a, (int)i);
+    for (int k = 0; k < 5; k++)
+        if (!strcmp(array, ARRAYS[k])) return i >= 0 && i < g->nitems[k] ? g->items[k][i] : NULL;
+    return NULL;
+}
+
+static int index_items(glb_in *g)
+{
+    for (int k = 0; k < 5; k++) {
+        const cJSON *a = cJSON_GetObjectItemCaseSensitive(g->doc, ARRAYS[k]), *x;
+        if (!cJSON_IsArray(a)) continue;
+        int n = cJSON_GetArraySize(a), i = 0;
+        if (!(g->items[k] = malloc(sizeof *g->items[k] * (size_t)(n ? n : 1)))) return -1;
+        cJSON_ArrayForEach(x, a) g->items[k][i++] = x;
+        g->nitems[k] = n;
+    }
+    return 0;
 }
 
 /* View vi's EXT_meshopt_compression data decoded into g->dec[vi] (vlen
@@ -114,7 +135,7 @@ static size_t component_size(long long ctype)
 static int accessor_data(glb_in *g, long long idx, const char *type, int *ctype, int *normalized,
                          const unsigned char **start, size_t *count, size_t *stride, nn_error *err)
 {
-    const cJSON *a = item(g->doc, "accessors", idx);
+    const cJSON *a = item(g, "accessors", idx);
     const cJSON *t = a ? cJSON_GetObjectItemCaseSensitive(a, "type") : NULL;
     long long ct = a ? int_of(a, "componentType", -1) : -1;
     if (!a || !cJSON_IsString(t) || strcmp(t->valuestring, type) || (*ctype >= 0 ? ct != *ctype : !component_size(ct) || ct == GL_UNSIGNED_INT))
@@ -123,7 +144,7 @@ static int accessor_data(glb_in *g, long long idx, const char *type, int *ctype,
     if (normalized) *normalized = cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(a, "normalized"));
     size_t size = component_size(ct) * (size_t)(type[0] == 'S' ? 1 : type[3] - '0');
     long long vi = int_of(a, "bufferView", -1);
-    const cJSON *v = item(g->doc, "bufferViews", vi);
+    const cJSON *v = item(g, "bufferViews", vi);
     const cJSON *ext = v ? cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(v, "extensions"), EXT_MESHOPT)
                          : NULL;
     long long n = int_of(a, "count", -1), aoff = int_of(a, "byteOffset", 0);
@@ -389,7 +410,7 @@ static placement *read_placements(glb_in *g, const cJSON *ext, const placement *
  * it is read). */
 static double claimed_count(glb_in *g, long long accessor)
 {
-    const cJSON *a = item(g->doc, "accessors", accessor);
+    const cJSON *a = item(g, "accessors", accessor);
     long long n = a ? int_of(a, "count", -1) : -1;
     return n > 0 ? (double)n : 0;
 }
@@ -414,7 +435,7 @@ static int read_node(glb_in *g, const cJSON *node, const placement *xf, nn_tris 
 {
     long long mi = int_of(node, "mesh", -1);
     if (mi < 0) return 0;
-    const cJSON *mesh = item(g->doc, "meshes", mi), *p;
+    const cJSON *mesh = item(g, "meshes", mi), *p;
     if (!mesh) return bad(g, "a node's mesh is missing", err);
     const cJSON *ext = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(node, "extensions"),
                                                        EXT_INSTANCING);
@@ -469,7 +490,7 @@ static int read_materials(const glb_in *g, nn_tris *t, nn_error *err)
 static int read_tree(glb_in *g, long long i, const placement *up, int depth, nn_tris *t, size_t *cap_v, size_t *cap_t,
                      nn_error *err)
 {
-    const cJSON *node = item(g->doc, "nodes", i), *c;
+    const cJSON *node = item(g, "nodes", i), *c;
     placement own, xf;
     if (!node || depth > 64 || node_transform(node, &own)) return bad(g, "a node is missing, malformed or nested too deep", err);
     compose(up, &own, &xf);
@@ -488,7 +509,7 @@ static int read_tree(glb_in *g, long long i, const placement *up, int depth, nn_
 static long long at_level(const glb_in *g, long long i)
 {
     const cJSON *lod = cJSON_GetObjectItemCaseSensitive(
-        cJSON_GetObjectItemCaseSensitive(item(g->doc, "nodes", i), "extensions"), "MSFT_lod");
+        cJSON_GetObjectItemCaseSensitive(item(g, "nodes", i), "extensions"), "MSFT_lod");
     if (!g->level || !lod) return i;
     const cJSON *id = cJSON_GetArrayItem(cJSON_GetObjectItemCaseSensitive(lod, "ids"), g->level - 1);
     return cJSON_IsNumber(id) ? (long long)id->valuedouble : -1;
@@ -520,7 +541,7 @@ static int read_meshes(glb_in *g, nn_tris *t, nn_error *err)
     /* The scene's nodes (or their stand-ins at the level read) down their
      * children, each under its parents' transforms (a compressed file's
      * dequantisation is its nodes'). */
-    const cJSON *scene = item(g->doc, "scenes", int_of(g->doc, "scene", 0)), *root;
+    const cJSON *scene = item(g, "scenes", int_of(g->doc, "scene", 0)), *root;
     const cJSON *roots = scene ? cJSON_GetObjectItemCaseSensitive(scene, "nodes") : NULL;
     cJSON_ArrayForEach(root, roots)
     {
@@ -539,6 +560,7 @@ static int split_chunks(glb_in *g, const unsigned char *p, size_t len, nn_error 
     uint64_t total = get_u32(p + 8), jlen = get_u32(p + 12);
     if (total > len || get_u32(p + 16) != GLB_JSON || 20 + jlen > total) return bad(g, "the glb is truncated", err);
     if (!(g->doc = cJSON_ParseWithLength((const char *)p + 20, (size_t)jlen))) return bad(g, "its JSON does not parse", err);
+    if (index_items(g)) return bad(g, "out of memory", err);
     uint64_t at = 20 + jlen;
     if (at + 8 <= total && get_u32(p + at + 4) == GLB_BIN) {
         uint64_t blen = get_u32(p + at);
@@ -560,6 +582,7 @@ static int read_glb(const char *path, nn_tris *t, int level, int placed, nn_erro
     if (rc == 0) rc = read_meshes(&g, t, err);
     for (size_t i = 0; i < g.ndec; i++) free(g.dec[i]);
     free(g.dec);
+    for (int k = 0; k < 5; k++) free(g.items[k]);
     cJSON_Delete(g.doc);
     nn_tris_unmap(p, len);
     if (rc) nn_tris_free(t);

@@ -18,6 +18,7 @@
 #include "nn_file.h"
 #include "nn_pool.h"
 #include "nn_progress.h"
+#include "nn_quads.h"
 
 /* stb is not written for -Wextra; its functions stay private to this file so
  * that another user of stb_image_write in the program cannot clash. */
@@ -277,15 +278,21 @@ static float radical_inverse(uint32_t i, uint32_t base)
 
 static float wrap(float x) { return x - floorf(x); }
 
-/* Sample i of n in 4 dimensions (pixel jitter x, y; hemisphere u1, u2), each
- * dimension shifted by the pixel's own offset (Cranley-Patterson rotation). */
-static void sample4(uint32_t pixel, int i, int n, float s[4])
+/* Sample i of n in 4 dimensions (pixel jitter x, y; hemisphere u1, u2), the
+ * same for every pixel; each pixel shifts them by its own offsets
+ * (Cranley-Patterson rotation). */
+static void base_sample(int i, int n, float s[4])
+{
+    s[0] = radical_inverse((uint32_t)i, 3);
+    s[1] = radical_inverse((uint32_t)i, 5);
+    s[2] = ((float)i + 0.5f) / (float)n;
+    s[3] = radical_inverse((uint32_t)i, 2);
+}
+
+static void pixel_shift(uint32_t pixel, float shift[4])
 {
     uint32_t seed = hash32(pixel * 0x9e3779b9u + 0x632be5abu);
-    s[0] = wrap(radical_inverse((uint32_t)i, 3) + unit(hash32(seed + 1)));
-    s[1] = wrap(radical_inverse((uint32_t)i, 5) + unit(hash32(seed + 2)));
-    s[2] = wrap(((float)i + 0.5f) / (float)n + unit(hash32(seed + 3)));
-    s[3] = wrap(radical_inverse((uint32_t)i, 2) + unit(hash32(seed + 4)));
+    for (int d = 0; d < 4; d++) shift[d] = unit(hash32(seed + 1 + (uint32_t)d));
 }
 
 /* Cosine-weighted direction around unit normal n (Malley's method). */
@@ -300,14 +307,24 @@ static v3 cosine_dir(v3 n, float u1, float u2)
 
 /* ---- rays ---------------------------------------------------------------- */
 
+/* A mesh's geometries in a scene: its single triangles and its quads (see
+ * nn_quads.h), with their materials when the mesh has them. */
+enum { GEOM_TRIS = 0, GEOM_PLACES = 1, GEOM_QUADS = 2 };
+
+typedef struct mesh_mats {
+    uint16_t *tri, *quad; /* per primitive of GEOM_TRIS and GEOM_QUADS */
+} mesh_mats;
+
 typedef struct scene {
     RTCScene rtc;
     RTCScene *shapes;  /* per shape of t, its own scene (the placements' BVH refers to them) */
     float (*bounds)[6]; /* per shape: lower and upper corner of its box */
     const nn_tris *t;
+    mesh_mats mats; /* the mesh's primitives' materials, when it has them */
     v3 *albedo; /* per material, linear; NULL for an untinted model */
     v3 grey;    /* BASE_GREY, linear */
     camera cam;
+    float (*base)[4]; /* base_sample of each sample index */
 } scene;
 
 static struct RTCRay make_ray(v3 org, v3 dir, float tnear, float tfar)
@@ -320,15 +337,6 @@ static struct RTCRay make_ray(v3 org, v3 dir, float tnear, float tfar)
     r.tfar = tfar;
     r.mask = 0xffffffffu;
     return r;
-}
-
-static int occluded(const scene *s, v3 org, v3 dir)
-{
-    struct RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    struct RTCRay r = make_ray(org, dir, 0.0f, s->cam.reach);
-    rtcOccluded1(s->rtc, &ctx, &r);
-    return r.tfar < 0; /* Embree marks a blocked ray with tfar = -inf */
 }
 
 /* ---- colour -------------------------------------------------------------- */
@@ -358,57 +366,117 @@ static v3 world_normal(const nn_tris_place *pl, v3 ng)
     return add(add(scale(cross(c1, c2), ng.x), scale(cross(c2, c0), ng.y)), scale(cross(c0, c1), ng.z));
 }
 
-/* One sample's colour, linear: the albedo lit by (occlusion + key), or 0 on a
- * miss. Faces are two-sided: the normal turns to the viewer. */
-static int shade_sample(const scene *s, v3 dir, const float u[4], v3 *col)
+/* A pixel's samples go to Embree 16 at a time, as packets: the primary rays
+ * of one pixel are as coherent as rays get, and their occlusion rays start
+ * close together. Single rays spent 2.1 CPU s on the primary rays of a
+ * 912 MB OBJ. The packet's lanes are the samples in order, so the image is
+ * the same whatever the threads. */
+#define PACKET 16
+
+/* The surface a lane's primary ray hit: its albedo and its normal turned to
+ * the viewer (faces are two-sided), and the occlusion ray's origin. */
+typedef struct surface {
+    v3 albedo, n, p;
+    int hit;
+} surface;
+
+static surface hit_surface(const scene *s, const struct RTCRayHit16 *rh, int k, v3 dir)
 {
     const camera *c = &s->cam;
-    struct RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    struct RTCRayHit rh;
-    rh.ray = make_ray(c->eye, dir, 0.0f, INFINITY);
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(s->rtc, &ctx, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return 0;
-    v3 n = mk(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), a = s->grey;
-    if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) { /* the placement's number (add_places) */
-        const nn_tris_place *pl = &s->t->places[rh.hit.instID[0]];
+    surface f = {.hit = rh->hit.geomID[k] != RTC_INVALID_GEOMETRY_ID};
+    if (!f.hit) return f;
+    v3 n = mk(rh->hit.Ng_x[k], rh->hit.Ng_y[k], rh->hit.Ng_z[k]), a = s->grey;
+    unsigned inst = rh->hit.instID[0][k];
+    if (inst != RTC_INVALID_GEOMETRY_ID) { /* the placement's number (add_places) */
+        const nn_tris_place *pl = &s->t->places[inst];
         n = world_normal(pl, n);
         if (s->albedo) a = s->albedo[pl->mat];
     } else if (s->albedo && s->t->mat)
-        a = s->albedo[s->t->mat[rh.hit.primID]];
+        a = s->albedo[(rh->hit.geomID[k] == GEOM_QUADS ? s->mats.quad : s->mats.tri)[rh->hit.primID[k]]];
     n = norm(n);
     if (dot(n, dir) > 0) n = scale(n, -1);
-    v3 p = add(add(c->eye, scale(dir, rh.ray.tfar)), scale(n, c->eps));
-    float ao = occluded(s, p, cosine_dir(n, u[2], u[3])) ? 0.0f : 1.0f;
-    float light = AMBIENT * ao + KEY * fmaxf(0.0f, dot(n, c->key));
-    *col = scale(a, light);
-    return 1;
+    f.albedo = a, f.n = n;
+    f.p = add(add(c->eye, scale(dir, rh->ray.tfar[k])), scale(n, c->eps));
+    return f;
+}
+
+static void set_lane(float *org_x, float *dir_x, size_t stride, int k, v3 org, v3 dir)
+{
+    org_x[k] = org.x, org_x[k + stride] = org.y, org_x[k + 2 * stride] = org.z;
+    dir_x[k] = dir.x, dir_x[k + stride] = dir.y, dir_x[k + 2 * stride] = dir.z;
+}
+
+/* Samples [i0, i0 + n) of the pixel, added to *sum (linear, the background
+ * on a miss: silhouettes blend into it); the count of hits. */
+static int shade_packet(const scene *s, const params *p, int x, int y, const float shift[4], int i0, int n, v3 bg,
+                        v3 *sum)
+{
+    const camera *c = &s->cam;
+    int valid[PACKET];
+    float u[PACKET][4];
+    v3 dir[PACKET];
+    RTC_ALIGN(64) struct RTCRayHit16 rh;
+    for (int k = 0; k < PACKET; k++) {
+        valid[k] = k < n ? -1 : 0;
+        set_lane(rh.ray.org_x, rh.ray.dir_x, 16, k, mk(0, 0, 0), mk(0, 0, 1));
+        rh.ray.tnear[k] = rh.ray.time[k] = 0;
+        rh.ray.id[k] = rh.ray.flags[k] = 0;
+        rh.ray.mask[k] = 0xffffffffu;
+        rh.ray.tfar[k] = INFINITY;
+        rh.hit.geomID[k] = rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        if (k >= n) continue;
+        for (int d = 0; d < 4; d++) u[k][d] = wrap(s->base[i0 + k][d] + shift[d]);
+        float sx = 2.0f * ((float)x + u[k][0]) / (float)p->w - 1.0f;
+        float sy = 1.0f - 2.0f * ((float)y + u[k][1]) / (float)p->h;
+        dir[k] = norm(add(add(c->fwd, c->shift), add(scale(c->right, sx), scale(c->up, sy))));
+        set_lane(rh.ray.org_x, rh.ray.dir_x, 16, k, c->eye, dir[k]);
+    }
+    struct RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcIntersect16(valid, s->rtc, &ctx, &rh);
+
+    surface f[PACKET];
+    int shadow_valid[PACKET], hits = 0;
+    RTC_ALIGN(64) struct RTCRay16 sh;
+    for (int k = 0; k < PACKET; k++) {
+        f[k] = k < n ? hit_surface(s, &rh, k, dir[k]) : (surface){0};
+        shadow_valid[k] = f[k].hit ? -1 : 0;
+        set_lane(sh.org_x, sh.dir_x, 16, k, mk(0, 0, 0), mk(0, 0, 1));
+        sh.tnear[k] = sh.time[k] = 0;
+        sh.id[k] = sh.flags[k] = 0;
+        sh.mask[k] = 0xffffffffu;
+        sh.tfar[k] = c->reach;
+        if (f[k].hit) set_lane(sh.org_x, sh.dir_x, 16, k, f[k].p, cosine_dir(f[k].n, u[k][2], u[k][3])), hits++;
+    }
+    if (hits) {
+        rtcInitIntersectContext(&ctx);
+        rtcOccluded16(shadow_valid, s->rtc, &ctx, &sh);
+    }
+    for (int k = 0; k < n; k++) {
+        v3 col = bg;
+        if (f[k].hit) {
+            float ao = sh.tfar[k] < 0 ? 0.0f : 1.0f; /* Embree marks a blocked ray with tfar = -inf */
+            col = scale(f[k].albedo, AMBIENT * ao + KEY * fmaxf(0.0f, dot(f[k].n, c->key)));
+        }
+        *sum = add(*sum, col);
+    }
+    return hits;
 }
 
 static unsigned char to_byte(float linear) { return (unsigned char)(linear_to_srgb(linear) * 255.0f + 0.5f); }
 
-/* Misses count as background, so silhouettes blend into it; a pixel that all
- * samples missed is exactly the background, free of rounding. */
+/* A pixel that all samples missed is exactly the background, free of rounding. */
 static void shade_pixel(const scene *s, const params *p, int x, int y, unsigned char *out)
 {
-    const camera *c = &s->cam;
-    uint32_t index = (uint32_t)y * (uint32_t)p->w + (uint32_t)x;
     float bg_linear = srgb_to_linear(NN_RENDER_BG / 255.0f);
     const v3 bg = mk(bg_linear, bg_linear, bg_linear);
     v3 sum = mk(0, 0, 0);
+    float shift[4];
+    pixel_shift((uint32_t)y * (uint32_t)p->w + (uint32_t)x, shift);
     int hits = 0;
-    for (int i = 0; i < p->samples; i++) {
-        float u[4];
-        sample4(index, i, p->samples, u);
-        float sx = 2.0f * ((float)x + u[0]) / (float)p->w - 1.0f;
-        float sy = 1.0f - 2.0f * ((float)y + u[1]) / (float)p->h;
-        v3 dir = norm(add(add(c->fwd, c->shift), add(scale(c->right, sx), scale(c->up, sy))));
-        v3 col = bg;
-        hits += shade_sample(s, dir, u, &col);
-        sum = add(sum, col);
-    }
+    for (int i0 = 0; i0 < p->samples; i0 += PACKET)
+        hits += shade_packet(s, p, x, y, shift, i0, p->samples - i0 < PACKET ? p->samples - i0 : PACKET, bg, &sum);
     if (!hits) {
         memset(out, NN_RENDER_BG, 3);
         return;
@@ -472,27 +540,54 @@ static int rtc_failed(RTCDevice dev, const char *png, const char *what, nn_error
     return nn_error_set(err, "%s: embree: %s failed (error %d)", png, what, (int)e);
 }
 
-/* Copies the triangles into Embree's own buffers (shared buffers would need
- * 16 bytes of padding past the caller's last vertex), as geometry `id` of sc. */
-static int add_mesh(RTCDevice dev, RTCScene sc, const float *pos, size_t nverts, const uint32_t *tri, size_t ntris,
-                    unsigned id)
+/* A geometry of `type` over the vertex buffer vb of nverts vertices. */
+static RTCGeometry new_geometry(RTCDevice dev, enum RTCGeometryType type, RTCBuffer vb, size_t nverts)
 {
-    RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
-    float *v = g ? rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nverts)
-                 : NULL;
-    uint32_t *ix = v ? rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t),
-                                               ntris)
-                     : NULL;
-    if (!ix) {
-        if (g) rtcReleaseGeometry(g);
+    RTCGeometry g = rtcNewGeometry(dev, type);
+    if (g) rtcSetGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, vb, 0, 3 * sizeof(float), nverts);
+    return g;
+}
+
+/* Copies the mesh into Embree's own buffers (the caller's vertices would need
+ * 16 bytes of padding past the last one): its pairs as quads, the rest as
+ * triangles, geometries GEOM_QUADS and GEOM_TRIS of sc over one vertex
+ * buffer. With mat, the materials of both go to *mm. Half the primitives on
+ * a mesh of boxes: the BVH of a 912 MB OBJ took 4.2 CPU s to build with every
+ * face two triangles, 2.6 as quads. */
+static int add_mesh(RTCDevice dev, RTCScene sc, const float *pos, size_t nverts, const uint32_t *tri,
+                    const uint16_t *mat, size_t ntris, mesh_mats *mm)
+{
+    nn_quads n = nn_quads_count(tri, mat, ntris);
+    RTCBuffer vb = rtcNewBuffer(dev, 3 * sizeof(float) * nverts + 16); /* Embree reads the last one 16 bytes wide */
+    float *v = vb ? rtcGetBufferData(vb) : NULL;
+    if (!v) {
+        if (vb) rtcReleaseBuffer(vb);
         return -1;
     }
     memcpy(v, pos, 3 * nverts * sizeof(float));
-    memcpy(ix, tri, 3 * ntris * sizeof(uint32_t));
-    rtcCommitGeometry(g);
-    rtcAttachGeometryByID(sc, g, id);
-    rtcReleaseGeometry(g);
-    return 0;
+    RTCGeometry gq = NULL, gt = NULL;
+    uint32_t *qx = NULL, *tx = NULL;
+    int ok = 1;
+    if (n.nquads && (ok = (gq = new_geometry(dev, RTC_GEOMETRY_TYPE_QUAD, vb, nverts)) != NULL))
+        ok = (qx = rtcSetNewGeometryBuffer(gq, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, 4 * sizeof(uint32_t),
+                                           n.nquads)) != NULL;
+    if (ok && n.ntris && (ok = (gt = new_geometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE, vb, nverts)) != NULL))
+        ok = (tx = rtcSetNewGeometryBuffer(gt, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t),
+                                           n.ntris)) != NULL;
+    if (ok && mat) {
+        mm->quad = malloc(sizeof *mm->quad * (n.nquads + 1));
+        mm->tri = malloc(sizeof *mm->tri * (n.ntris + 1));
+        ok = mm->quad && mm->tri;
+    }
+    if (ok) {
+        nn_quads_fill(tri, mat, ntris, qx, mat ? mm->quad : NULL, tx, mat ? mm->tri : NULL);
+        if (gq) rtcCommitGeometry(gq), rtcAttachGeometryByID(sc, gq, GEOM_QUADS);
+        if (gt) rtcCommitGeometry(gt), rtcAttachGeometryByID(sc, gt, GEOM_TRIS);
+    }
+    if (gq) rtcReleaseGeometry(gq);
+    if (gt) rtcReleaseGeometry(gt);
+    rtcReleaseBuffer(vb);
+    return ok ? 0 : -1;
 }
 
 /* ---- placements ---------------------------------------------------------- */
@@ -505,15 +600,22 @@ static int add_mesh(RTCDevice dev, RTCScene sc, const float *pos, size_t nverts,
  * with the placement's number as its instance id: Embree's instancing, by
  * hand, one BVH per shape. */
 
-/* The map's inverse applied to a point (less the translation) or a vector:
- * A^-1 = adj(A) / det, adj(A)'s rows the crosses of A's columns. */
-static v3 unmap(const float *xf, v3 q)
+/* The map's inverse, less the translation: A^-1 = adj(A) / det, adj(A)'s rows
+ * the crosses of A's columns. */
+typedef struct inverse {
+    v3 r0, r1, r2;
+    float inv_det;
+} inverse;
+
+static inverse invert(const float *xf)
 {
     v3 c0 = column(xf, 0), c1 = column(xf, 1), c2 = column(xf, 2);
-    v3 r0 = cross(c1, c2), r1 = cross(c2, c0), r2 = cross(c0, c1);
-    float inv = 1.0f / dot(c0, r0);
-    return scale(mk(dot(r0, q), dot(r1, q), dot(r2, q)), inv);
+    inverse m = {cross(c1, c2), cross(c2, c0), cross(c0, c1), 0};
+    m.inv_det = 1.0f / dot(c0, m.r0);
+    return m;
 }
+
+static v3 unmap(const inverse *m, v3 q) { return scale(mk(dot(m->r0, q), dot(m->r1, q), dot(m->r2, q)), m->inv_det); }
 
 static void push_inst(struct RTCIntersectContext *c, unsigned id)
 {
@@ -559,8 +661,9 @@ static void into_shape(const nn_tris_place *pl, struct RTCRay *r, float keep[6])
 {
     keep[0] = r->org_x, keep[1] = r->org_y, keep[2] = r->org_z;
     keep[3] = r->dir_x, keep[4] = r->dir_y, keep[5] = r->dir_z;
-    v3 o = unmap(pl->xf, sub(mk(r->org_x, r->org_y, r->org_z), column(pl->xf, 3)));
-    v3 d = unmap(pl->xf, mk(r->dir_x, r->dir_y, r->dir_z)); /* unnormalised: t is the same in both spaces */
+    inverse m = invert(pl->xf);
+    v3 o = unmap(&m, sub(mk(r->org_x, r->org_y, r->org_z), column(pl->xf, 3)));
+    v3 d = unmap(&m, mk(r->dir_x, r->dir_y, r->dir_z)); /* unnormalised: t is the same in both spaces */
     r->org_x = o.x, r->org_y = o.y, r->org_z = o.z;
     r->dir_x = d.x, r->dir_y = d.y, r->dir_z = d.z;
 }
@@ -571,14 +674,29 @@ static void out_of_shape(struct RTCRay *r, const float keep[6])
     r->dir_x = keep[3], r->dir_y = keep[4], r->dir_z = keep[5];
 }
 
-/* The renderer traces single rays only (rtcIntersect1, rtcOccluded1): N is 1
- * and the ray is an RTCRayHit, an RTCRay. */
-static void place_intersect(const struct RTCIntersectFunctionNArguments *args)
+/* Lane i of a packet of N rays (Embree's RTCRayN layout: each field an
+ * array of N), as one ray, and back. The hit's fields follow the ray's. */
+static float *lane_f(void *packet, unsigned N, int field, unsigned i) { return (float *)packet + (size_t)field * N + i; }
+static unsigned *lane_u(void *packet, unsigned N, int field, unsigned i)
 {
-    if (args->N != 1 || !args->valid[0]) return;
+    return (unsigned *)packet + (size_t)field * N + i;
+}
+
+static struct RTCRay lane_ray(void *r, unsigned N, unsigned i)
+{
+    struct RTCRay o = make_ray(mk(*lane_f(r, N, 0, i), *lane_f(r, N, 1, i), *lane_f(r, N, 2, i)),
+                               mk(*lane_f(r, N, 4, i), *lane_f(r, N, 5, i), *lane_f(r, N, 6, i)), *lane_f(r, N, 3, i),
+                               *lane_f(r, N, 8, i));
+    o.time = *lane_f(r, N, 7, i), o.mask = *lane_u(r, N, 9, i), o.id = *lane_u(r, N, 10, i);
+    o.flags = *lane_u(r, N, 11, i);
+    return o;
+}
+
+/* Ray r (of the placement primID) traced through its shape's scene. */
+static void trace_placed(const struct RTCIntersectFunctionNArguments *args, struct RTCRayHit *rh)
+{
     const scene *s = args->geometryUserPtr;
     const nn_tris_place *pl = &s->t->places[args->primID];
-    struct RTCRayHit *rh = (struct RTCRayHit *)args->rayhit;
     float keep[6];
     into_shape(pl, &rh->ray, keep);
     push_inst(args->context, args->primID);
@@ -587,18 +705,52 @@ static void place_intersect(const struct RTCIntersectFunctionNArguments *args)
     out_of_shape(&rh->ray, keep);
 }
 
-static void place_occluded(const struct RTCOccludedFunctionNArguments *args)
+static void place_intersect(const struct RTCIntersectFunctionNArguments *args)
 {
-    if (args->N != 1 || !args->valid[0]) return;
+    if (args->N == 1) {
+        if (args->valid[0]) trace_placed(args, (struct RTCRayHit *)args->rayhit);
+        return;
+    }
+    unsigned N = args->N;
+    void *ray = args->rayhit, *hit = (float *)args->rayhit + 12 * (size_t)N;
+    for (unsigned i = 0; i < N; i++) {
+        if (!args->valid[i]) continue;
+        struct RTCRayHit rh = {.ray = lane_ray(ray, N, i)};
+        rh.hit.geomID = rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        trace_placed(args, &rh);
+        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue; /* nothing nearer than the lane's hit so far */
+        *lane_f(ray, N, 8, i) = rh.ray.tfar;
+        *lane_f(hit, N, 0, i) = rh.hit.Ng_x, *lane_f(hit, N, 1, i) = rh.hit.Ng_y, *lane_f(hit, N, 2, i) = rh.hit.Ng_z;
+        *lane_f(hit, N, 3, i) = rh.hit.u, *lane_f(hit, N, 4, i) = rh.hit.v;
+        *lane_u(hit, N, 5, i) = rh.hit.primID, *lane_u(hit, N, 6, i) = rh.hit.geomID;
+        *lane_u(hit, N, 7, i) = rh.hit.instID[0];
+    }
+}
+
+static int occluded_placed(const struct RTCOccludedFunctionNArguments *args, struct RTCRay *r)
+{
     const scene *s = args->geometryUserPtr;
     const nn_tris_place *pl = &s->t->places[args->primID];
-    struct RTCRay *r = (struct RTCRay *)args->ray;
     float keep[6];
     into_shape(pl, r, keep);
     push_inst(args->context, args->primID);
     rtcOccluded1(s->shapes[pl->shape], args->context, r); /* sets tfar to -inf when blocked */
     pop_inst(args->context);
     out_of_shape(r, keep);
+    return r->tfar < 0;
+}
+
+static void place_occluded(const struct RTCOccludedFunctionNArguments *args)
+{
+    if (args->N == 1) {
+        if (args->valid[0]) occluded_placed(args, (struct RTCRay *)args->ray);
+        return;
+    }
+    for (unsigned i = 0; i < args->N; i++) {
+        if (!args->valid[i]) continue;
+        struct RTCRay r = lane_ray(args->ray, args->N, i);
+        if (occluded_placed(args, &r)) *lane_f(args->ray, args->N, 8, i) = -INFINITY;
+    }
 }
 
 static void free_shapes(scene *s)
@@ -610,24 +762,76 @@ static void free_shapes(scene *s)
     s->shapes = NULL, s->bounds = NULL;
 }
 
-/* The shapes' scenes and boxes, and the placements as geometry 1 of sc. */
+/* ---- shapes --------------------------------------------------------------- */
+
+/* A file may hold one shape many times over (an instanced glb keeps each
+ * chunk's own copy of a box): a shape equal to an earlier one, vertex for
+ * vertex and index for index, shares its scene. The instanced destroyer's
+ * 2,768 shapes are 65, and their scenes took 0.5 s to build. */
+static uint64_t shape_hash(const nn_tris_shape *sh)
+{
+    uint64_t h = 1469598103934665603ull; /* FNV-1a over the shape's bytes */
+    const unsigned char *p[2] = {(const void *)sh->pos, (const void *)sh->tri};
+    size_t n[2] = {12 * (size_t)sh->nverts, 12 * (size_t)sh->ntris};
+    for (int a = 0; a < 2; a++)
+        for (size_t i = 0; i < n[a]; i++) h = (h ^ p[a][i]) * 1099511628211ull;
+    return h ^ sh->nverts ^ (uint64_t)sh->ntris << 32;
+}
+
+static int same_shape(const nn_tris_shape *a, const nn_tris_shape *b)
+{
+    return a->nverts == b->nverts && a->ntris == b->ntris && !memcmp(a->pos, b->pos, 12 * (size_t)a->nverts) &&
+           !memcmp(a->tri, b->tri, 12 * (size_t)a->ntris);
+}
+
+/* first[i]: the first shape equal to shape i (i itself if none is). */
+static int *first_equal_shapes(const nn_tris *t)
+{
+    size_t cap = 2;
+    while (cap < 2 * (size_t)t->nshapes) cap *= 2;
+    int *first = malloc(sizeof *first * (size_t)t->nshapes), *slot = malloc(sizeof *slot * cap);
+    if (!first || !slot) {
+        free(first), free(slot);
+        return NULL;
+    }
+    for (size_t k = 0; k < cap; k++) slot[k] = -1;
+    for (int i = 0; i < t->nshapes; i++) {
+        size_t k = (size_t)shape_hash(&t->shapes[i]) & (cap - 1);
+        while (slot[k] >= 0 && !same_shape(&t->shapes[slot[k]], &t->shapes[i])) k = (k + 1) & (cap - 1);
+        if (slot[k] < 0) slot[k] = i;
+        first[i] = slot[k];
+    }
+    free(slot);
+    return first;
+}
+
+/* The shapes' scenes (shared by equal shapes) and boxes, and the placements
+ * as geometry GEOM_PLACES of sc. */
 static int add_places(RTCDevice dev, RTCScene sc, scene *s)
 {
     const nn_tris *t = s->t;
     s->shapes = calloc((size_t)t->nshapes, sizeof *s->shapes);
     s->bounds = malloc(sizeof *s->bounds * (size_t)t->nshapes);
-    if (!s->shapes || !s->bounds) return -1;
-    for (int i = 0; i < t->nshapes; i++) {
+    int *first = first_equal_shapes(t);
+    int ok = s->shapes && s->bounds && first;
+    for (int i = 0; ok && i < t->nshapes; i++) {
         const nn_tris_shape *sh = &t->shapes[i];
         float *b = s->bounds[i];
+        if (first[i] != i) {
+            memcpy(b, s->bounds[first[i]], sizeof s->bounds[i]);
+            rtcRetainScene(s->shapes[i] = s->shapes[first[i]]);
+            continue;
+        }
         b[0] = b[1] = b[2] = INFINITY, b[3] = b[4] = b[5] = -INFINITY;
         for (uint32_t k = 0; k < sh->nverts; k++)
             for (int c = 0; c < 3; c++)
                 b[c] = fminf(b[c], sh->pos[3 * k + c]), b[3 + c] = fmaxf(b[3 + c], sh->pos[3 * k + c]);
-        if (!(s->shapes[i] = rtcNewScene(dev)) || add_mesh(dev, s->shapes[i], sh->pos, sh->nverts, sh->tri, sh->ntris, 0))
-            return -1;
-        rtcCommitScene(s->shapes[i]);
+        ok = (s->shapes[i] = rtcNewScene(dev)) &&
+             !add_mesh(dev, s->shapes[i], sh->pos, sh->nverts, sh->tri, NULL, sh->ntris, NULL);
+        if (ok) rtcCommitScene(s->shapes[i]);
     }
+    free(first);
+    if (!ok) return -1;
     RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_USER);
     if (!g) return -1;
     rtcSetGeometryUserPrimitiveCount(g, (unsigned)t->nplaces);
@@ -636,19 +840,19 @@ static int add_places(RTCDevice dev, RTCScene sc, scene *s)
     rtcSetGeometryIntersectFunction(g, place_intersect);
     rtcSetGeometryOccludedFunction(g, place_occluded);
     rtcCommitGeometry(g);
-    rtcAttachGeometryByID(sc, g, 1);
+    rtcAttachGeometryByID(sc, g, GEOM_PLACES);
     rtcReleaseGeometry(g);
     return 0;
 }
 
-/* The mesh as geometry 0 of the scene, the placements as geometry 1. */
+/* The mesh's triangles and quads, and the placements, as the scene's geometries. */
 static RTCScene build_scene(RTCDevice dev, scene *s)
 {
     const nn_tris *t = s->t;
     RTCScene sc = rtcNewScene(dev);
     if (!sc) return NULL;
     rtcSetSceneFlags(sc, RTC_SCENE_FLAG_COMPACT); /* 40% less BVH, no slower here */
-    int ok = !t->ntris || add_mesh(dev, sc, t->pos, t->nverts, t->tri, t->ntris, 0) == 0;
+    int ok = !t->ntris || add_mesh(dev, sc, t->pos, t->nverts, t->tri, t->mat, t->ntris, &s->mats) == 0;
     if (ok && t->nplaces) ok = add_places(dev, sc, s) == 0;
     if (ok) rtcCommitScene(sc);
     else {
@@ -676,12 +880,19 @@ int nn_png_write(const char *path, const unsigned char *rgb, int w, int h, nn_er
 
 /* ---- entry points -------------------------------------------------------- */
 
+/* What prepare allocated. */
+static void release_inputs(scene *s)
+{
+    free(s->albedo), free(s->base);
+    s->albedo = NULL, s->base = NULL;
+}
+
 /* Shades the image into img (w x h x 3). */
 static int render_into(scene *s, const params *p, unsigned char *img, const char *png, nn_error *err)
 {
     RTCDevice dev = rtcNewDevice(NULL);
     if (!dev) {
-        free(s->albedo);
+        release_inputs(s);
         return nn_error_set(err, "%s: embree: no device", png);
     }
     int rc = -1;
@@ -693,23 +904,28 @@ static int render_into(scene *s, const params *p, unsigned char *img, const char
     }
     if (s->rtc) rtcReleaseScene(s->rtc);
     free_shapes(s);
+    free(s->mats.tri), free(s->mats.quad);
+    s->mats = (mesh_mats){0};
     rtcReleaseDevice(dev);
-    free(s->albedo);
-    s->albedo = NULL;
+    release_inputs(s);
     return rc;
 }
 
-/* Checks the input and sets up the camera and the linear albedos (freed by
- * render_into). */
+/* Checks the input and sets up the camera, the samples and the linear
+ * albedos (freed by render_into, or on failure here). */
 static int prepare(const nn_tris *t, const char *name, const nn_render_opts *o, params *p, scene *s, nn_error *err)
 {
     if (get_params(o, name, p, err)) return -1;
     if (check_tris(t, name, err)) return -1;
     float grey = srgb_to_linear(BASE_GREY);
     *s = (scene){.t = t, .grey = mk(grey, grey, grey), .cam = make_camera(t, p)};
+    if (!(s->base = malloc(sizeof *s->base * (size_t)p->samples))) return nn_error_set(err, "%s: out of memory", name);
+    for (int i = 0; i < p->samples; i++) base_sample(i, p->samples, s->base[i]);
     if (t->mat || t->nplaces) {
-        if (!(s->albedo = malloc(sizeof *s->albedo * (size_t)t->nmaterials)))
+        if (!(s->albedo = malloc(sizeof *s->albedo * (size_t)t->nmaterials))) {
+            release_inputs(s);
             return nn_error_set(err, "%s: out of memory", name);
+        }
         for (int i = 0; i < t->nmaterials; i++) {
             const float *kd = t->rgb[i];
             s->albedo[i] = mk(srgb_to_linear(kd[0]), srgb_to_linear(kd[1]), srgb_to_linear(kd[2]));
@@ -734,7 +950,7 @@ int nn_render_tris(const nn_tris *t, const char *png_path, const nn_render_opts 
     if (prepare(t, png_path, o, &p, &s, err)) return -1;
     unsigned char *img = malloc((size_t)p.w * (size_t)p.h * 3);
     if (!img) {
-        free(s.albedo);
+        release_inputs(&s);
         return nn_error_set(err, "%s: out of memory", png_path);
     }
     int rc = render_into(&s, &p, img, png_path, err);
