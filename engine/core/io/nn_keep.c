@@ -54,6 +54,37 @@ static int build_shape(const nn_solid *s, nn_tris_shape *sh)
     return 0;
 }
 
+int nn_keep_fans(nn_tris_acc *a, const nn_mesh *m, int precision, nn_keep_round_fn pos, nn_keep_round_fn rgb)
+{
+    size_t ntris = 0;
+    for (size_t i = 0; i < m->nfaces; i++) ntris += m->faces[i].count - 2u;
+    int *ids = malloc(sizeof *ids * (size_t)(m->nmaterials ? m->nmaterials : 1)); /* the chunk's in a's list */
+    uint32_t base;
+    float *p = ids ? nn_tris_acc_verts(a, m->nverts, &base) : NULL;
+    uint16_t *mat;
+    uint32_t *tri = p ? nn_tris_acc_tris(a, ntris, &mat) : NULL;
+    int rc = tri ? 0 : -1;
+    if (!rc && !pos) memcpy(p, m->pos, 12 * m->nverts);
+    for (size_t i = 0; !rc && pos && i < 3 * m->nverts; i++) p[i] = pos(m->pos[i], precision);
+    for (int k = 0; !rc && k < m->nmaterials; k++) ids[k] = -1;
+    for (size_t i = 0; !rc && i < m->nfaces; i++) {
+        const nn_face *f = &m->faces[i];
+        if (ids[f->material] < 0) {
+            float c[3];
+            nn_mesh_color(m, f->material, c);
+            for (int k = 0; rgb && k < 3; k++) c[k] = rgb(c[k], precision);
+            if ((ids[f->material] = nn_tris_acc_material(a, m->materials[f->material], c)) < 0) rc = -1;
+        }
+        const uint32_t *ix = m->index + f->first;
+        for (int k = 2; !rc && k < f->count; k++, tri += 3) {
+            tri[0] = base + ix[0], tri[1] = base + ix[k - 1], tri[2] = base + ix[k];
+            *mat++ = (uint16_t)ids[f->material];
+        }
+    }
+    free(ids);
+    return rc;
+}
+
 static int shape_of(nn_tris_acc *a, const nn_solid *s)
 {
     nn_tris_key key = {s->part, (uint64_t)s->kind << 16 | s->param};

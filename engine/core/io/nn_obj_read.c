@@ -21,6 +21,7 @@
 
 #include "nn_file.h"
 #include "nn_fmt.h"
+#include "nn_keep.h"
 #include "nn_numscan.h"
 #include "nn_obj.h"
 #include "nn_pool.h"
@@ -627,38 +628,19 @@ static float as_written(float x, int prec)
     return strtof(buf, NULL);
 }
 
+/* A colour's channel as the MTL's Kd has it (4 decimals) and the reader
+ * clamps it. */
+static float kd_as_written(float c, int precision)
+{
+    (void)precision;
+    return fminf(fmaxf(as_written(c, 4), 0.0f), 1.0f);
+}
+
 /* What nn_obj_read gives back for chunk m written at `precision`: material
  * 0 the unnamed default, then the usemtl names in first-seen order with the
- * MTL's Kd (4 decimals), every vertex as its v line reads, faces as fans in
- * file order. */
+ * MTL's Kd, every vertex as its v line reads, faces as fans in file order. */
 int nn_obj_keep(nn_tris_acc *a, const nn_mesh *m, int precision)
 {
     if (a->t.nmaterials == 0 && grey_material(a, "") < 0) return -1;
-    int *ids = malloc(sizeof *ids * (size_t)(m->nmaterials + 1));
-    if (!ids) return -1;
-    for (int i = 0; i < m->nmaterials; i++) ids[i] = -1; /* noted on first use, as the writer does */
-    size_t ntris = 0;
-    for (size_t i = 0; i < m->nfaces; i++) ntris += m->faces[i].count - 2u;
-    uint32_t base;
-    float *pos = nn_tris_acc_verts(a, m->nverts, &base);
-    uint16_t *mat;
-    uint32_t *tri = pos ? nn_tris_acc_tris(a, ntris, &mat) : NULL;
-    int rc = tri ? 0 : -1;
-    for (size_t i = 0; !rc && i < 3 * m->nverts; i++) pos[i] = as_written(m->pos[i], precision);
-    for (size_t i = 0; !rc && i < m->nfaces; i++) {
-        const nn_face *f = &m->faces[i];
-        if (ids[f->material] < 0) {
-            float rgb[3];
-            nn_mesh_color(m, f->material, rgb);
-            for (int k = 0; k < 3; k++) rgb[k] = fminf(fmaxf(as_written(rgb[k], 4), 0.0f), 1.0f);
-            if ((ids[f->material] = nn_tris_acc_material(a, m->materials[f->material], rgb)) < 0) rc = -1;
-        }
-        const uint32_t *ix = m->index + f->first;
-        for (int k = 2; !rc && k < f->count; k++, tri += 3) {
-            tri[0] = base + ix[0], tri[1] = base + ix[k - 1], tri[2] = base + ix[k];
-            *mat++ = (uint16_t)ids[f->material];
-        }
-    }
-    free(ids);
-    return rc;
+    return nn_keep_fans(a, m, precision, as_written, kd_as_written);
 }
