@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "nn_matlist.h"
+#include "nn_keep.h"
 #include "nn_mesh.h"
 #include "nn_pool.h"
 #include "nn_progress.h"
@@ -46,63 +46,21 @@ int nn_sheet_parse_seeds(const char *text, uint64_t *seeds, nn_error *err)
     return nn_error_set(err, "--seeds: '%s' is not a list of seeds such as 1-16 or 3,7,9", text);
 }
 
-/* ---- one seed's triangles ------------------------------------------------ */
+/* ---- one seed's triangles and placements --------------------------------- */
 
-typedef struct gather {
-    float *pos;
-    size_t nverts, cap_verts;
-    uint32_t *tri;
-    uint16_t *mat;
-    size_t ntris, cap_tris;
-    nn_matlist mats;   /* with the styles' own colours, as the MTL has them */
-} gather;
-
-static void gather_free(gather *g)
+/* Chunk m into the seed's list, its solids as placements of their unit shapes
+ * (nn_keep.h) so that a seed costs memory and BVH for its distinct shapes and
+ * its solids, not for their triangles; the other faces as they are. Each of
+ * the chunk's materials is noted first, used or not, as the MTL's list notes
+ * them: a name takes the colour of the first chunk that has it. */
+static int keep_chunk(nn_tris_acc *a, const nn_mesh *m)
 {
-    nn_matlist_free(&g->mats);
-    free(g->pos), free(g->tri), free(g->mat);
-    memset(g, 0, sizeof *g);
-}
-
-static int grow(void **p, size_t *cap, size_t need, size_t elem)
-{
-    if (need <= *cap) return 0;
-    size_t c = *cap ? *cap : 1024;
-    while (c < need) c *= 2;
-    void *q = realloc(*p, c * elem);
-    if (!q) return -1;
-    *p = q;
-    *cap = c;
-    return 0;
-}
-
-static int gather_mesh(gather *g, const nn_mesh *m)
-{
-    size_t tris = 0, base = g->nverts;
-    for (size_t i = 0; i < m->nfaces; i++) tris += m->faces[i].count - 2u;
-    size_t cap_t = g->cap_tris;
-    if (grow((void **)&g->pos, &g->cap_verts, base + m->nverts, 3 * sizeof(float)) ||
-        grow((void **)&g->tri, &g->cap_tris, g->ntris + tris, 3 * sizeof(uint32_t)) ||
-        grow((void **)&g->mat, &cap_t, g->ntris + tris, sizeof(uint16_t)))
-        return -1;
-    int *ids = malloc(sizeof *ids * (size_t)(m->nmaterials + 1)); /* the chunk's materials in the sheet's list */
-    if (!ids) return -1;
-    for (int i = 0; i < m->nmaterials; i++)
-        if ((ids[i] = nn_matlist_note(&g->mats, m, i)) < 0) return free(ids), -1;
-    memcpy(g->pos + 3 * base, m->pos, 3 * m->nverts * sizeof(float));
-    g->nverts += m->nverts;
-    for (size_t i = 0; i < m->nfaces; i++) {
-        const nn_face *f = &m->faces[i];
-        int mat = ids[f->material];
-        const uint32_t *ix = m->index + f->first;
-        for (int k = 2; k < f->count; k++) {
-            uint32_t *t = g->tri + 3 * g->ntris;
-            t[0] = (uint32_t)base + ix[0], t[1] = (uint32_t)base + ix[k - 1], t[2] = (uint32_t)base + ix[k];
-            g->mat[g->ntris++] = (uint16_t)mat;
-        }
+    for (int i = 0; i < m->nmaterials; i++) {
+        float rgb[3];
+        nn_mesh_color(m, i, rgb);
+        if (nn_tris_acc_material(a, m->materials[i], rgb) < 0) return -1;
     }
-    free(ids);
-    return 0;
+    return nn_keep_chunk(a, m, nn_keep_faces, 0, 1);
 }
 
 /* ---- the seeds, in parallel ---------------------------------------------- */
@@ -124,14 +82,14 @@ typedef struct seed_out {
     char *trace;
 } seed_out;
 
-static int run_nodes(const nn_frame *f, const nn_run_config *cfg, gather *g, seed_out *out)
+static int run_nodes(const nn_frame *f, const nn_run_config *cfg, nn_tris_acc *a, seed_out *out)
 {
     for (int i = 0; i < f->nnodes; i++) {
         if (!f->nodes[i].primary) continue;
         nn_job_result r;
         out->rc = nn_job_run(cfg, f, i, &r, &out->err, &out->trace);
         for (int k = 0; out->rc == 0 && k < 2; k++)
-            if (r.mesh[k] && gather_mesh(g, r.mesh[k]) != 0) out->rc = 1, nn_error_set(&out->err, "out of memory");
+            if (r.mesh[k] && keep_chunk(a, r.mesh[k]) != 0) out->rc = 1, nn_error_set(&out->err, "out of memory");
         nn_job_result_free(&r);
         if (out->rc) return -1;
     }
@@ -146,19 +104,18 @@ static int work_seed(void *ctx, int job, void *result)
     nn_run_tally tally = {0}; /* each seed is a run of its own */
     cfg.seed = s->seeds[job];
     cfg.tally = &tally;
-    gather g = {0};
+    nn_tris_acc a = {0};
     nn_frame *own = s->o->frame_for ? s->o->frame_for(s->o->frame_ctx, cfg.seed, &out->err) : NULL;
     if (s->o->frame_for && !own) out->rc = 2;
-    else if (run_nodes(own ? own : s->f, &cfg, &g, out) == 0) {
+    else if (run_nodes(own ? own : s->f, &cfg, &a, out) == 0) {
         nn_render_opts ro = {.width = s->o->thumb_w, .height = s->o->thumb_h, .samples = s->o->samples, .view = "iso",
                              .threads = 1, .quiet = 1};
         out->thumb = malloc((size_t)s->o->thumb_w * (size_t)s->o->thumb_h * 3);
         if (!out->thumb) out->rc = 1, nn_error_set(&out->err, "out of memory");
-        else if (nn_render_rgb(g.pos, g.nverts, g.tri, g.mat, g.ntris, (const float(*)[3])g.mats.rgb, g.mats.n,
-                               out->thumb, &ro, &out->err) != 0)
+        else if (nn_render_tris_rgb(&a.t, out->thumb, &ro, &out->err) != 0)
             out->rc = 2;
     }
-    gather_free(&g);
+    nn_tris_acc_free(&a);
     nn_frame_free(own);
     return 0;
 }

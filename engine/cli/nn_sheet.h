@@ -2,8 +2,11 @@
  *
  * Owns: generating the ship once per seed (seeds in parallel, each seed's
  * jobs in frame order), a thumbnail of each rendered from the meshes in
- * memory, and the labelled grid they are laid out in, written as one PNG.
- * No mesh file is written. The sheet is the same bytes for any thread count. */
+ * memory (the solids kept as placements of their unit shapes, as --preview
+ * keeps them, nn_keep.h: a seed costs memory and BVH for its shapes and
+ * solids, not for their triangles), and the labelled grid they are laid out
+ * in, written as one PNG. No mesh file is written. The sheet is the same
+ * bytes for any thread count. */
 #ifndef NN_SHEET_H
 #define NN_SHEET_H
 

@@ -131,13 +131,14 @@ expect_image() {
   return 0
 }
 
-# like_image A B: 0 when picture B is picture A but for float rounding, as an
-# instanced render is beside the same shapes expanded into triangles: a mean
-# channel difference under 0.5 and at most 0.2% of the pixels off by more than
-# 32 (a dropped or misplaced solid, a wrong normal, shows far more). Prints
-# the two figures. Needs python3.
+# like_image A B [X Y]: 0 when picture B is picture A (with X Y: the window of
+# A at (X, Y) of B's size) but for float rounding, as an instanced render is
+# beside the same shapes expanded into triangles: a mean channel difference
+# under 0.5 and at most 0.2% of the pixels off by more than 32 (a dropped or
+# misplaced solid, a wrong normal, shows far more). Prints the two figures.
+# Needs python3.
 like_image() {
-  _nn_d=$(python3 "$NN_TESTS/tools/png_look.py" diff "$1" "$2") || return 1
+  _nn_d=$(python3 "$NN_TESTS/tools/png_look.py" diff "$@") || return 1
   echo "$_nn_d"
   echo "$_nn_d" | awk '{ exit !($1 < 0.5 && $2 <= 0.002) }'
 }

@@ -1,5 +1,7 @@
 # --seeds/--sheet: one labelled thumbnail per seed in a grid, the same bytes
-# on any thread count, and the usual care with bad arguments and failures.
+# on any thread count, and the usual care with bad arguments and failures. A
+# thumbnail keeps the solids as placements of their shapes, as --preview does:
+# it is the picture of the ship expanded into triangles, at --preview's cost.
 . "$(dirname "$0")/lib.sh"
 
 "$NURNIE" run plates "$FRAMES/plate.json" --seeds 1-4 --sheet "$WORK/a.png" --threads 1 -q || fail "sheet of 4 seeds"
@@ -12,6 +14,39 @@ cmp -s "$WORK/a.png" "$WORK/c.png" && fail "seeds 5-8 gave the sheet of 1-4" || 
 "$NURNIE" run plates "$FRAMES/plate.json" --seeds 9 --sheet "$WORK/one.png" -q || fail "sheet of one seed"
 expect_image "$WORK/one.png" 336x280 "sheet of one seed" && pass "1 seed: one thumbnail ($(cat "$WORK/image"))"
 ls "$WORK"/*.obj 2>/dev/null && fail "--sheet wrote a mesh"
+
+# A thumbnail is nurnie render of the same ship written out (a ply: float
+# positions, every solid its faces) at the thumbnail's size and samples, but
+# for the rounding of the placements: a solid dropped, misplaced or in
+# another material's colour shows. cube.json (coarse cells, for speed) has a
+# mirror pair and solids of several materials.
+"$NURNIE" run imperial "$FRAMES/cube.json" --set cell=24 --seeds 3-4 --sheet "$WORK/cube.png" --threads 1 -q ||
+  fail "sheet of cube"
+"$NURNIE" run imperial "$FRAMES/cube.json" --set cell=24 --seeds 3-4 --sheet "$WORK/cube2.png" --threads 2 -q ||
+  fail "sheet of cube, 2 threads"
+cmp -s "$WORK/cube.png" "$WORK/cube2.png" && pass "placements: the same sheet on 1 and 2 threads" ||
+  fail "sheets with placements differ across threads"
+"$NURNIE" run imperial "$FRAMES/cube.json" --set cell=24 --seed 3 -o "$WORK/cube.ply" -q || fail "cube.ply"
+"$NURNIE" render "$WORK/cube.ply" -o "$WORK/cube-render.png" --size 320x240 --samples 8 -q || fail "render of cube.ply"
+if command -v python3 >/dev/null 2>&1; then
+  like_image "$WORK/cube.png" "$WORK/cube-render.png" 8 8 > "$WORK/like" &&
+    pass "the thumbnail is nurnie render of the expanded ship ($(cat "$WORK/like"))" ||
+    fail "the thumbnail differs from nurnie render of the expanded ship ($(cat "$WORK/like"))"
+fi
+# Its memory is --preview's of the same ship (both keep placements), not the
+# whole ship's triangles: one seed of the destroyer peaked at 212 MB when the
+# sheet expanded its solids, against 43 MB for --preview. Peak RSS means
+# nothing under the sanitizers.
+if [ "${NN_SANITIZED:-OFF}" != "ON" ] && [ -x /usr/bin/time ]; then
+  /usr/bin/time -f %M -o "$WORK/rss-sheet" "$NURNIE" run imperial "$FRAMES/destroyer.json" --seeds 1 --threads 1 \
+    --sheet "$WORK/d.png" -q || fail "sheet of the destroyer"
+  /usr/bin/time -f %M -o "$WORK/rss-preview" "$NURNIE" run imperial "$FRAMES/destroyer.json" --seed 1 --threads 1 \
+    -o "$WORK/d.glb" --instances --preview "$WORK/dp.png" -q || fail "--preview of the destroyer"
+  sheet_kb=$(tail -n 1 "$WORK/rss-sheet") preview_kb=$(tail -n 1 "$WORK/rss-preview")
+  [ "$sheet_kb" -le $((2 * preview_kb)) ] &&
+    pass "a seed's sheet peaks at $sheet_kb KB, --preview at $preview_kb KB" ||
+    fail "a seed's sheet peaks at $sheet_kb KB, over twice --preview's $preview_kb KB: are its solids expanded?"
+fi
 
 expect_exit 2 "bad --seeds" -- "$NURNIE" run plates "$FRAMES/plate.json" --seeds 4-1 --sheet "$WORK/x.png" &&
   stderr_has "--seeds: '4-1' is not a list of seeds" "bad --seeds" && pass "a backwards range is refused"

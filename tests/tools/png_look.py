@@ -2,9 +2,11 @@
 
   png_look.py span PNG          the share of the width and of the height that the
                                 pixels other than the background (250, 250, 250) span
-  png_look.py diff A B          how far two pictures of one size are apart: the mean
+  png_look.py diff A B [X Y]    how far two pictures of one size are apart: the mean
                                 difference of a channel (0..255) and the share of
-                                the pixels off by more than 32 in some channel
+                                the pixels off by more than 32 in some channel; with
+                                X Y, B against the window of A at (X, Y) of B's size
+                                (a thumbnail of a contact sheet)
   png_look.py hue PNG H S       every pixel inside the drawing (its 3x3 neighbourhood
                                 drawn) within 15 degrees of hue H with saturation >= S;
                                 exit 1 naming the first that is not
@@ -28,13 +30,15 @@ def read_png(path):
     return w, h, [[tuple(r[3 * x:3 * x + 3]) for x in range(w)] for r in rows]
 
 
-def diff(a, b):
-    (w, h, ra), (w2, h2, rb) = read_png(a), read_png(b)
-    if (w, h) != (w2, h2):
-        sys.exit(f"{b}: {w2}x{h2}, not {w}x{h} as {a}")
+def diff(a, b, x0=0, y0=0):
+    (wa, ha, ra), (w, h, rb) = read_png(a), read_png(b)
+    if (x0, y0) == (0, 0) and (w, h) != (wa, ha):
+        sys.exit(f"{b}: {w}x{h}, not {wa}x{ha} as {a}")
+    if x0 + w > wa or y0 + h > ha:
+        sys.exit(f"{b}: {w}x{h} at ({x0}, {y0}) is not inside {a}'s {wa}x{ha}")
     total, off = 0, 0
     for y in range(h):
-        for pa, pb in zip(ra[y], rb[y]):
+        for pa, pb in zip(ra[y0 + y][x0:x0 + w], rb[y]):
             d = [abs(pa[k] - pb[k]) for k in range(3)]
             total += sum(d)
             off += max(d) > 32
@@ -44,7 +48,7 @@ def diff(a, b):
 def main():
     what, path = sys.argv[1], sys.argv[2]
     if what == "diff":
-        diff(path, sys.argv[3])
+        diff(path, sys.argv[3], *(int(v) for v in sys.argv[4:6]))
         return
     w, h, rows = read_png(path)
     drawn = [(x, y) for y in range(h) for x in range(w) if rows[y][x] != BG]

@@ -85,6 +85,11 @@ int nn_keep_fans(nn_tris_acc *a, const nn_mesh *m, int precision, nn_keep_round_
     return rc;
 }
 
+int nn_keep_faces(nn_tris_acc *a, const nn_mesh *m, int precision)
+{
+    return nn_keep_fans(a, m, precision, NULL, NULL);
+}
+
 static int shape_of(nn_tris_acc *a, const nn_solid *s)
 {
     nn_tris_key key = {s->part, (uint64_t)s->kind << 16 | s->param};
