@@ -1,17 +1,17 @@
 #!/bin/sh
 # The OBJ read-back benchmark of `make bench`: one large OBJ (a square
-# imperial node, SIDE units a side; 460 makes about 0.9 GB), read by the
+# imperial node, SIDE units a side; 482 makes about 1.0 GB), read by the
 # engine's reader (what `nurnie render` reads a .obj with) beside
 # tinyobjloader's LoadObj on the same file, page cache warm (bench/
 # nn_objread_bench.cpp); then `nurnie render` of it end to end (read, BVH,
 # 1200x800 at 16 samples) on one thread and on every core. Beside them, the
 # bare read: the file's bytes copied to /dev/null. Asserts nothing.
 #
-# usage: bench/objread.sh NURNIE OBJREAD_BENCH [SIDE (default 460)]
+# usage: bench/objread.sh NURNIE OBJREAD_BENCH [SIDE (default 482)]
 set -eu
 NURNIE=${1:?usage: bench/objread.sh NURNIE OBJREAD_BENCH [SIDE]}
 READER=${2:?usage: bench/objread.sh NURNIE OBJREAD_BENCH [SIDE]}
-SIDE=${3:-460}
+SIDE=${3:-482}
 CORES=$(nproc)
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/nurnie-objread.XXXXXX")
 trap 'rm -rf "$WORK"' EXIT

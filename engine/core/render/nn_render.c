@@ -79,6 +79,58 @@ static v3 norm(v3 a)
     return l > 0 ? scale(a, 1.0f / l) : mk(0, 1, 0);
 }
 
+/* ---- folds over big arrays, on every core ---------------------------------- */
+
+/* Items [0, n) in jobs of `per`: each job folds its items into its own copy
+ * of `start`, and the copies are merged into `total` in job order. The folds
+ * here are minima and maxima (and a first index), so the result is the same
+ * whatever the threads; a 912 MB OBJ's checks and camera took 0.3 s on one. */
+typedef void (*range_fn)(const void *ctx, size_t lo, size_t hi, void *acc);
+typedef void (*merge_fn)(void *total, const void *part);
+
+typedef struct ranges {
+    size_t n, per;
+    range_fn fold;
+    merge_fn merge;
+    const void *ctx;
+    const void *start;
+    size_t size; /* of an accumulator, at most RANGE_ACC */
+    void *total;
+} ranges;
+
+#define RANGE_ACC 128
+
+static int range_work(void *ctx, int job, void *acc)
+{
+    const ranges *r = ctx;
+    size_t lo = (size_t)job * r->per, hi = lo + r->per < r->n ? lo + r->per : r->n;
+    memcpy(acc, r->start, r->size);
+    r->fold(r->ctx, lo, hi, acc);
+    return 0;
+}
+
+static int range_deliver(void *ctx, int job, void *acc)
+{
+    const ranges *r = ctx;
+    (void)job;
+    r->merge(r->total, acc);
+    return 0;
+}
+
+static void run_ranges(ranges *r, int threads)
+{
+    _Alignas(16) unsigned char start[RANGE_ACC];
+    memcpy(start, r->total, r->size); /* the workers read it while total grows */
+    r->start = start;
+    size_t jobs = (r->n + r->per - 1) / r->per;
+    nn_pool_spec spec = {.njobs = (int)jobs, .threads = threads, .result_size = RANGE_ACC, .work = range_work,
+                         .deliver = range_deliver, .ctx = r};
+    if (jobs == 0 || (jobs < INT32_MAX && nn_pool_run(&spec) == 0)) return;
+    memcpy(r->total, start, r->size); /* no threads to be had: the same, on this one */
+    _Alignas(16) unsigned char acc[RANGE_ACC];
+    for (size_t j = 0; j < jobs; j++) range_work(r, (int)j, acc), range_deliver(r, (int)j, acc);
+}
+
 /* ---- options and input checks -------------------------------------------- */
 
 typedef struct params {
@@ -103,25 +155,65 @@ static int get_params(const nn_render_opts *o, const char *png, params *p, nn_er
     return 0;
 }
 
+/* The first non-finite float of ctx's in [lo, hi), or of vertex indices of
+ * ctx's out of range, kept as the least index. */
+typedef struct mesh_view {
+    const float *pos;
+    const uint32_t *tri;
+    size_t nverts;
+} mesh_view;
+
+static void first_not_finite(const void *ctx, size_t lo, size_t hi, void *acc)
+{
+    const mesh_view *m = ctx;
+    for (size_t i = lo; i < hi; i++)
+        if (!isfinite(m->pos[i])) {
+            *(size_t *)acc = i;
+            return;
+        }
+}
+
+static void first_out_of_range(const void *ctx, size_t lo, size_t hi, void *acc)
+{
+    const mesh_view *m = ctx;
+    for (size_t i = lo; i < hi; i++)
+        if (m->tri[i] >= m->nverts) {
+            *(size_t *)acc = i;
+            return;
+        }
+}
+
+static void least_index(void *total, const void *part)
+{
+    size_t *t = total;
+    const size_t *q = part;
+    if (*q < *t) *t = *q;
+}
+
 static int check_mesh(const float *pos, size_t nverts, const uint32_t *tri, size_t ntris, const char *what,
-                      const char *png, nn_error *err)
+                      int threads, const char *png, nn_error *err)
 {
     if (nverts > UINT32_MAX || ntris > UINT32_MAX) return nn_error_set(err, "%s: %s too large", png, what);
     if (ntris && (!pos || !tri)) return nn_error_set(err, "%s: %s without its arrays", png, what);
-    for (size_t i = 0; i < 3 * nverts; i++)
-        if (!isfinite(pos[i])) return nn_error_set(err, "%s: %s: vertex %zu is not finite", png, what, i / 3);
-    for (size_t i = 0; i < 3 * ntris; i++)
-        if (tri[i] >= nverts)
-            return nn_error_set(err, "%s: %s: triangle %zu: vertex index out of range", png, what, i / 3);
+    mesh_view m = {pos, tri, nverts};
+    size_t bad = SIZE_MAX;
+    ranges r = {.n = 3 * nverts, .per = 1 << 20, .fold = first_not_finite, .merge = least_index, .ctx = &m,
+                .size = sizeof bad, .total = &bad};
+    run_ranges(&r, threads);
+    if (bad != SIZE_MAX) return nn_error_set(err, "%s: %s: vertex %zu is not finite", png, what, bad / 3);
+    r.n = 3 * ntris, r.fold = first_out_of_range;
+    run_ranges(&r, threads);
+    if (bad != SIZE_MAX)
+        return nn_error_set(err, "%s: %s: triangle %zu: vertex index out of range", png, what, bad / 3);
     return 0;
 }
 
 static v3 column(const float *xf, int c) { return mk(xf[3 * c], xf[3 * c + 1], xf[3 * c + 2]); }
 
-static int check_tris(const nn_tris *t, const char *png, nn_error *err)
+static int check_tris(const nn_tris *t, int threads, const char *png, nn_error *err)
 {
     if (t->ntris == 0 && t->nplaces == 0) return nn_error_set(err, "%s: nothing to render (no triangles)", png);
-    if (check_mesh(t->pos, t->nverts, t->tri, t->ntris, "mesh", png, err)) return -1;
+    if (check_mesh(t->pos, t->nverts, t->tri, t->ntris, "mesh", threads, png, err)) return -1;
     if ((t->mat || t->nplaces) && (!t->rgb || t->nmaterials <= 0))
         return nn_error_set(err, "%s: materials without colours", png);
     for (size_t i = 0; t->mat && i < t->ntris; i++)
@@ -131,7 +223,7 @@ static int check_tris(const nn_tris *t, const char *png, nn_error *err)
     for (int i = 0; i < t->nshapes; i++) {
         const nn_tris_shape *sh = &t->shapes[i];
         if (sh->ntris == 0) return nn_error_set(err, "%s: shape %d has no triangles", png, i);
-        if (check_mesh(sh->pos, sh->nverts, sh->tri, sh->ntris, "shape", png, err)) return -1;
+        if (check_mesh(sh->pos, sh->nverts, sh->tri, sh->ntris, "shape", 1, png, err)) return -1;
     }
     for (size_t i = 0; i < t->nplaces; i++) {
         const nn_tris_place *p = &t->places[i];
@@ -181,14 +273,38 @@ static v3 place_point(const float *xf, const float *q)
               xf[2] * q[0] + xf[5] * q[1] + xf[8] * q[2] + xf[11]);
 }
 
-static void each_point(const nn_tris *t, point_fn fn, void *ctx)
+/* fn over the mesh's vertices, then over the placements' copies of their
+ * shapes' vertices, folded into acc (size bytes) with merge, on every core. */
+typedef struct points {
+    const nn_tris *t;
+    point_fn fn;
+} points;
+
+static void fold_verts(const void *ctx, size_t lo, size_t hi, void *acc)
 {
-    for (size_t i = 0; i < t->nverts; i++) fn(ctx, mk(t->pos[3 * i], t->pos[3 * i + 1], t->pos[3 * i + 2]));
-    for (size_t i = 0; i < t->nplaces; i++) {
-        const nn_tris_place *pl = &t->places[i];
-        const nn_tris_shape *sh = &t->shapes[pl->shape];
-        for (uint32_t k = 0; k < sh->nverts; k++) fn(ctx, place_point(pl->xf, sh->pos + 3 * (size_t)k));
+    const points *q = ctx;
+    const float *pos = q->t->pos;
+    for (size_t i = lo; i < hi; i++) q->fn(acc, mk(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]));
+}
+
+static void fold_places(const void *ctx, size_t lo, size_t hi, void *acc)
+{
+    const points *q = ctx;
+    for (size_t i = lo; i < hi; i++) {
+        const nn_tris_place *pl = &q->t->places[i];
+        const nn_tris_shape *sh = &q->t->shapes[pl->shape];
+        for (uint32_t k = 0; k < sh->nverts; k++) q->fn(acc, place_point(pl->xf, sh->pos + 3 * (size_t)k));
     }
+}
+
+static void each_point(const nn_tris *t, int threads, point_fn fn, merge_fn merge, void *acc, size_t size)
+{
+    points q = {t, fn};
+    ranges r = {.n = t->nverts, .per = 1 << 18, .fold = fold_verts, .merge = merge, .ctx = &q, .size = size,
+                .total = acc};
+    run_ranges(&r, threads);
+    r.n = t->nplaces, r.per = 1 << 12, r.fold = fold_places;
+    run_ranges(&r, threads);
 }
 
 typedef struct box {
@@ -200,6 +316,12 @@ static void grow_box(void *ctx, v3 q)
     box *b = ctx;
     b->lo = mk(fminf(b->lo.x, q.x), fminf(b->lo.y, q.y), fminf(b->lo.z, q.z));
     b->hi = mk(fmaxf(b->hi.x, q.x), fmaxf(b->hi.y, q.y), fmaxf(b->hi.z, q.z));
+}
+
+static void merge_box(void *total, const void *part)
+{
+    const box *p = part;
+    grow_box(total, p->lo), grow_box(total, p->hi);
 }
 
 typedef struct fit_ctx {
@@ -216,10 +338,18 @@ static void grow_fit(void *ctx, v3 q)
     f->x0 = fminf(f->x0, x), f->x1 = fmaxf(f->x1, x), f->y0 = fminf(f->y0, y), f->y1 = fmaxf(f->y1, y);
 }
 
+static void merge_fit(void *total, const void *part)
+{
+    fit_ctx *f = total;
+    const fit_ctx *p = part;
+    f->x0 = fminf(f->x0, p->x0), f->x1 = fmaxf(f->x1, p->x1), f->y0 = fminf(f->y0, p->y0), f->y1 = fmaxf(f->y1, p->y1);
+}
+
 static camera make_camera(const nn_tris *t, const params *p)
 {
     box b = {mk(INFINITY, INFINITY, INFINITY), mk(-INFINITY, -INFINITY, -INFINITY)};
-    each_point(t, grow_box, &b);
+    int threads = p->threads > 0 ? p->threads : nn_pool_cores();
+    each_point(t, threads, grow_box, merge_box, &b, sizeof b);
     v3 lo = b.lo, hi = b.hi;
     v3 centre = scale(add(lo, hi), 0.5f);
     float diag = sqrtf(dot(sub(hi, lo), sub(hi, lo)));
@@ -238,7 +368,7 @@ static camera make_camera(const nn_tris *t, const params *p)
     float cx = 0, cy = 0, hy = ty;
     if (p->view != VIEW_CLOSEUP) {
         fit_ctx f = {c.eye, c.fwd, r, u, INFINITY, -INFINITY, INFINITY, -INFINITY};
-        each_point(t, grow_fit, &f);
+        each_point(t, threads, grow_fit, merge_fit, &f, sizeof f);
         float x0 = f.x0, x1 = f.x1, y0 = f.y0, y1 = f.y1;
         float fit = fmaxf(0.5f * (y1 - y0), 0.5f * (x1 - x0) / aspect) / (1.0f - 2.0f * FIT_MARGIN);
         if (fit > 1e-6f * ty) { /* else a point or a segment seen end on: the plain lens */
@@ -276,7 +406,9 @@ static float radical_inverse(uint32_t i, uint32_t base)
     return r;
 }
 
-static float wrap(float x) { return x - floorf(x); }
+/* x mod 1 for x in [0, 2): a base sample plus a shift, both in [0, 1) (floorf
+ * is a call without SSE4.1, and was a tenth of the shading's time). */
+static float wrap(float x) { return x >= 1.0f ? x - 1.0f : x; }
 
 /* Sample i of n in 4 dimensions (pixel jitter x, y; hemisphere u1, u2), the
  * same for every pixel; each pixel shifts them by its own offsets
@@ -309,7 +441,7 @@ static v3 cosine_dir(v3 n, float u1, float u2)
 
 /* A mesh's geometries in a scene: its single triangles and its quads (see
  * nn_quads.h), with their materials when the mesh has them. */
-enum { GEOM_TRIS = 0, GEOM_PLACES = 1, GEOM_QUADS = 2 };
+enum { GEOM_TRIS = 0, GEOM_PLACES = 1, GEOM_QUADS = 2, GEOM_FIRST_INSTANCE = 3 };
 
 typedef struct mesh_mats {
     uint16_t *tri, *quad; /* per primitive of GEOM_TRIS and GEOM_QUADS */
@@ -325,6 +457,7 @@ typedef struct scene {
     v3 grey;    /* BASE_GREY, linear */
     camera cam;
     float (*base)[4]; /* base_sample of each sample index */
+    int instances;    /* 1: placement i is Embree instance GEOM_FIRST_INSTANCE + i, else primitive i of GEOM_PLACES */
 } scene;
 
 static struct RTCRay make_ray(v3 org, v3 dir, float tnear, float tfar)
@@ -388,6 +521,7 @@ static surface hit_surface(const scene *s, const struct RTCRayHit16 *rh, int k, 
     v3 n = mk(rh->hit.Ng_x[k], rh->hit.Ng_y[k], rh->hit.Ng_z[k]), a = s->grey;
     unsigned inst = rh->hit.instID[0][k];
     if (inst != RTC_INVALID_GEOMETRY_ID) { /* the placement's number (add_places) */
+        if (s->instances) inst -= GEOM_FIRST_INSTANCE;
         const nn_tris_place *pl = &s->t->places[inst];
         n = world_normal(pl, n);
         if (s->albedo) a = s->albedo[pl->mat];
@@ -428,7 +562,9 @@ static int shade_packet(const scene *s, const params *p, int x, int y, const flo
         for (int d = 0; d < 4; d++) u[k][d] = wrap(s->base[i0 + k][d] + shift[d]);
         float sx = 2.0f * ((float)x + u[k][0]) / (float)p->w - 1.0f;
         float sy = 1.0f - 2.0f * ((float)y + u[k][1]) / (float)p->h;
-        dir[k] = norm(add(add(c->fwd, c->shift), add(scale(c->right, sx), scale(c->up, sy))));
+        /* Unnormalised: Embree's t is then in units of it, and nothing else
+         * needs its length. */
+        dir[k] = add(add(c->fwd, c->shift), add(scale(c->right, sx), scale(c->up, sy)));
         set_lane(rh.ray.org_x, rh.ray.dir_x, 16, k, c->eye, dir[k]);
     }
     struct RTCIntersectContext ctx;
@@ -805,8 +941,29 @@ static int *first_equal_shapes(const nn_tris *t)
     return first;
 }
 
+/* Embree's own instances trace a ship's placements some 20% faster than the
+ * user geometry (the destroyer's 27k: 1.6 CPU s of rays against 2.0), but
+ * cost some 420 bytes each: up to this many placements, they are instances. */
+#define MAX_INSTANCES 262144
+
+static int add_instances(RTCDevice dev, RTCScene sc, scene *s)
+{
+    for (size_t i = 0; i < s->t->nplaces; i++) {
+        const nn_tris_place *pl = &s->t->places[i];
+        RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_INSTANCE);
+        if (!g) return -1;
+        rtcSetGeometryInstancedScene(g, s->shapes[pl->shape]);
+        rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, pl->xf); /* nn_tris_place's layout */
+        rtcCommitGeometry(g);
+        rtcAttachGeometryByID(sc, g, GEOM_FIRST_INSTANCE + (unsigned)i);
+        rtcReleaseGeometry(g);
+    }
+    s->instances = 1;
+    return 0;
+}
+
 /* The shapes' scenes (shared by equal shapes) and boxes, and the placements
- * as geometry GEOM_PLACES of sc. */
+ * as instances or as geometry GEOM_PLACES of sc. */
 static int add_places(RTCDevice dev, RTCScene sc, scene *s)
 {
     const nn_tris *t = s->t;
@@ -832,6 +989,7 @@ static int add_places(RTCDevice dev, RTCScene sc, scene *s)
     }
     free(first);
     if (!ok) return -1;
+    if (t->nplaces <= MAX_INSTANCES) return add_instances(dev, sc, s);
     RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_USER);
     if (!g) return -1;
     rtcSetGeometryUserPrimitiveCount(g, (unsigned)t->nplaces);
@@ -916,7 +1074,7 @@ static int render_into(scene *s, const params *p, unsigned char *img, const char
 static int prepare(const nn_tris *t, const char *name, const nn_render_opts *o, params *p, scene *s, nn_error *err)
 {
     if (get_params(o, name, p, err)) return -1;
-    if (check_tris(t, name, err)) return -1;
+    if (check_tris(t, p->threads > 0 ? p->threads : nn_pool_cores(), name, err)) return -1;
     float grey = srgb_to_linear(BASE_GREY);
     *s = (scene){.t = t, .grey = mk(grey, grey, grey), .cam = make_camera(t, p)};
     if (!(s->base = malloc(sizeof *s->base * (size_t)p->samples))) return nn_error_set(err, "%s: out of memory", name);
