@@ -345,6 +345,8 @@ static void merge_fit(void *total, const void *part)
     f->x0 = fminf(f->x0, p->x0), f->x1 = fmaxf(f->x1, p->x1), f->y0 = fminf(f->y0, p->y0), f->y1 = fmaxf(f->y1, p->y1);
 }
 
+_Static_assert(sizeof(fit_ctx) <= RANGE_ACC && sizeof(box) <= RANGE_ACC, "run_ranges' accumulators hold these");
+
 static camera make_camera(const nn_tris *t, const params *p)
 {
     box b = {mk(INFINITY, INFINITY, INFINITY), mk(-INFINITY, -INFINITY, -INFINITY)};
