@@ -13,14 +13,15 @@
 # buffer, writeback hints, rename) with nothing to generate or format
 # (bench/nn_write_bench.c, beside NURNIE), measured in the same run, right
 # after; and the end to end again on every core, with its speed-up over one
-# thread. Asserts nothing.
+# thread; and both again into tmpfs, where no disk caps the write. Asserts
+# nothing.
 #
 # usage: bench/node.sh NURNIE [SIDES (default "300 600 1000")]
 set -eu
 NURNIE=${1:?usage: bench/node.sh NURNIE [SIDES]}
 SIDES=${2:-300 600 1000}
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/nurnie-node.XXXXXX")
-trap 'rm -rf "$WORK"' EXIT
+trap 'rm -rf "$WORK" /dev/shm/nurnie-node.obj /dev/shm/nurnie-node.mtl' EXIT
 OUT=${BENCH_OUT:-$WORK}
 WRITER=$(dirname "$NURNIE")/nn_write_bench
 CORES=$(nproc)
@@ -108,3 +109,27 @@ awk -v cores="$CORES" '
     }
     printf "\n"
   }' "$WORK/limits"
+
+# The same end to end into memory (tmpfs), where no disk caps the write: what
+# the formatting and the relay give on one thread and on every core. On a
+# disk that one thread nearly fills, more threads cannot go faster.
+SHM=/dev/shm
+if [ "$CORES" -gt 1 ] && [ -d "$SHM" ] && [ -w "$SHM" ]; then
+  echo
+  echo "OBJ end to end into $SHM (tmpfs: no disk), MB/s"
+  printf '%-6s %9s %9s %9s %8s\n' side MB "1 thread" "$CORES thr" speed-up
+  for side in $SIDES; do
+    printf '{"nurnie_frame": 1, "name": "node%s", "nodes": [{"name": "plate", "origin": [0, 0, 0], "u": [1, 0, 0], "v": [0, 0, -1], "size": [%s, %s]}]}\n' \
+      "$side" "$side" "$side" > "$WORK/frame.json"
+    line=$side
+    for threads in 1 "$CORES"; do
+      t0=$(date +%s.%N)
+      "$NURNIE" run imperial "$WORK/frame.json" -o "$SHM/nurnie-node.obj" --seed 1 --threads "$threads" -q
+      t1=$(date +%s.%N)
+      bytes=$(stat -c %s "$SHM/nurnie-node.obj")
+      rm -f "$SHM/nurnie-node.obj" "$SHM/nurnie-node.mtl"
+      line="$line $(echo "$t0 $t1" | awk '{ print $2 - $1 }')"
+    done
+    echo "$line $bytes" | awk '{ mb = $4 / 1e6; printf "%-6s %9.1f %9.0f %9.0f %7.2fx\n", $1, mb, mb / $2, mb / $3, $2 / $3 }'
+  done
+fi
