@@ -400,6 +400,40 @@ END_TEST
  * sheared: the normal must go by the inverse transpose, not by the map) in
  * two colours. The instanced picture is the expanded one but for rounding;
  * dropping a placement or shading with the shape's own normal is far off. */
+/* Mean and worst-pixel difference of two images of n pixels. */
+static void image_diff(const unsigned char *a, const unsigned char *b, int n, double *mean, int *off)
+{
+    double sum = 0;
+    *off = 0;
+    for (int i = 0; i < n; i++) {
+        int worst = 0;
+        for (int c = 0; c < 3; c++) {
+            int d = abs(a[3 * i + c] - b[3 * i + c]);
+            sum += d;
+            worst = d > worst ? d : worst;
+        }
+        *off += worst > 32;
+    }
+    *mean = sum / (3.0 * n);
+}
+
+/* a and b render alike at 200x150 and 8 samples: a mean difference under
+ * half a level and at most 0.2% of the pixels off by more than 32. */
+static void expect_alike(const nn_tris *a, const nn_tris *b, const char *what)
+{
+    enum { IW = 200, IH = 150 };
+    static unsigned char ia[IW * IH * 3], ib[IW * IH * 3];
+    nn_render_opts o = {.width = IW, .height = IH, .samples = 8, .quiet = 1};
+    nn_error err = {{0}};
+    ck_assert_msg(nn_render_tris_rgb(a, ia, &o, &err) == 0, "%s", err.msg);
+    ck_assert_msg(nn_render_tris_rgb(b, ib, &o, &err) == 0, "%s", err.msg);
+    double mean;
+    int off;
+    image_diff(ia, ib, IW * IH, &mean, &off);
+    ck_assert_msg(mean < 0.5 && off <= IW * IH / 500, "%s: mean difference %.3f, %d pixels off by > 32", what, mean,
+                  off);
+}
+
 START_TEST(instances_draw_as_expanded)
 {
     enum { IW = 200, IH = 150 };
@@ -440,24 +474,10 @@ START_TEST(instances_draw_as_expanded)
         for (int t = 0; t < 12; t++) mat[2 + 12 * i + t] = (uint16_t)(1 + i % 2);
     }
     nn_tris flat = {.pos = pos, .nverts = 4 + 24, .tri = tri, .mat = mat, .ntris = 2 + 36, .rgb = rgb, .nmaterials = 3};
-    static unsigned char a[IW * IH * 3], b[IW * IH * 3];
+    expect_alike(&flat, &inst, "instanced vs expanded");
+    static unsigned char b[IW * IH * 3];
     nn_render_opts o = {.width = IW, .height = IH, .samples = 8, .quiet = 1};
     nn_error err = {{0}};
-    ck_assert_msg(nn_render_tris_rgb(&flat, a, &o, &err) == 0, "%s", err.msg);
-    ck_assert_msg(nn_render_tris_rgb(&inst, b, &o, &err) == 0, "%s", err.msg);
-    double sum = 0;
-    int off = 0;
-    for (int i = 0; i < IW * IH; i++) {
-        int worst = 0;
-        for (int c = 0; c < 3; c++) {
-            int d = abs(a[3 * i + c] - b[3 * i + c]);
-            sum += d;
-            worst = d > worst ? d : worst;
-        }
-        off += worst > 32;
-    }
-    ck_assert_msg(sum / (3.0 * IW * IH) < 0.5 && off <= IW * IH / 500,
-                  "instanced vs expanded: mean difference %.3f, %d pixels off by > 32", sum / (3.0 * IW * IH), off);
     /* A placement that flattens its shape, or names no shape, is refused. */
     nn_tris_place bad = places[0];
     bad.xf[4] = 0, bad.xf[1] = 0, bad.xf[7] = 0; /* no height at all */
@@ -471,29 +491,11 @@ START_TEST(instances_draw_as_expanded)
 }
 END_TEST
 
-/* Mean and worst-pixel difference of two images of n pixels. */
-static void image_diff(const unsigned char *a, const unsigned char *b, int n, double *mean, int *off)
-{
-    double sum = 0;
-    *off = 0;
-    for (int i = 0; i < n; i++) {
-        int worst = 0;
-        for (int c = 0; c < 3; c++) {
-            int d = abs(a[3 * i + c] - b[3 * i + c]);
-            sum += d;
-            worst = d > worst ? d : worst;
-        }
-        *off += worst > 32;
-    }
-    *mean = sum / (3.0 * n);
-}
-
 /* The renderer hands consecutive triangle pairs to Embree as quads: the floor
  * and the box, every face its own colour, drawn with the pairs kept and with
  * the triangles reordered so that none pair, look the same. */
 START_TEST(quads_draw_as_triangles)
 {
-    enum { IW = 200, IH = 150 };
     uint16_t mat[NTRIS], mat2[NTRIS];
     uint32_t tri2[3 * NTRIS];
     float rgb[6][3] = {{0.8f, 0.8f, 0.8f}, {0.9f, 0.2f, 0.1f}, {0.1f, 0.3f, 0.9f},
@@ -507,18 +509,11 @@ START_TEST(quads_draw_as_triangles)
     }
     ck_assert_uint_eq(nn_quads_count(TRI, mat, NTRIS).nquads, NTRIS / 2);
     ck_assert_uint_eq(nn_quads_count(tri2, mat2, NTRIS).nquads, 0);
-    static unsigned char a[IW * IH * 3], b[IW * IH * 3];
-    nn_render_opts o = {.width = IW, .height = IH, .samples = 8, .quiet = 1};
-    nn_error err = {{0}};
-    ck_assert_msg(nn_render_rgb(POS, NVERTS, TRI, mat, NTRIS, (const float(*)[3])rgb, 6, a, &o, &err) == 0, "%s",
-                  err.msg);
-    ck_assert_msg(nn_render_rgb(POS, NVERTS, tri2, mat2, NTRIS, (const float(*)[3])rgb, 6, b, &o, &err) == 0, "%s",
-                  err.msg);
-    double mean;
-    int off;
-    image_diff(a, b, IW * IH, &mean, &off);
-    ck_assert_msg(mean < 0.5 && off <= IW * IH / 500, "as quads vs as triangles: mean difference %.3f, %d pixels off",
-                  mean, off);
+    nn_tris paired = {.pos = (float *)POS, .nverts = NVERTS, .tri = (uint32_t *)TRI, .mat = mat, .ntris = NTRIS,
+                      .rgb = rgb, .nmaterials = 6};
+    nn_tris single = paired;
+    single.tri = tri2, single.mat = mat2;
+    expect_alike(&paired, &single, "as quads vs as triangles");
 }
 END_TEST
 
@@ -527,7 +522,6 @@ END_TEST
  * taller box draw as the same boxes expanded. */
 START_TEST(equal_shapes_share_a_scene)
 {
-    enum { IW = 200, IH = 150 };
     float upos[24], tall[24], rgb[2][3] = {{0.8f, 0.8f, 0.8f}, {0.9f, 0.2f, 0.1f}};
     uint32_t utri[36];
     box_mesh(1, 1, 1, upos, utri);
@@ -552,16 +546,7 @@ START_TEST(equal_shapes_share_a_scene)
     }
     nn_tris inst = {.rgb = rgb, .nmaterials = 2, .shapes = shapes, .nshapes = 3, .places = places, .nplaces = 3};
     nn_tris flat = {.pos = pos, .nverts = 24, .tri = tri, .mat = mat, .ntris = 36, .rgb = rgb, .nmaterials = 2};
-    static unsigned char a[IW * IH * 3], b[IW * IH * 3];
-    nn_render_opts o = {.width = IW, .height = IH, .samples = 8, .quiet = 1};
-    nn_error err = {{0}};
-    ck_assert_msg(nn_render_tris_rgb(&flat, a, &o, &err) == 0, "%s", err.msg);
-    ck_assert_msg(nn_render_tris_rgb(&inst, b, &o, &err) == 0, "%s", err.msg);
-    double mean;
-    int off;
-    image_diff(a, b, IW * IH, &mean, &off);
-    ck_assert_msg(mean < 0.5 && off <= IW * IH / 500, "shared shapes vs expanded: mean difference %.3f, %d pixels off",
-                  mean, off);
+    expect_alike(&flat, &inst, "shared shapes vs expanded");
 }
 END_TEST
 
