@@ -247,6 +247,7 @@ typedef struct camera {
     v3 shift;               /* the image's centre on that plane, off the axis */
     v3 key;                 /* unit direction towards the key light */
     float reach, eps;       /* occlusion ray length; offset off the surface */
+    float to_sx, to_sy;     /* 2 / width, 2 / height: pixels to the image plane's -1..1 */
 } camera;
 
 /* The share of the image's width or height left free on each side, so that
@@ -381,6 +382,7 @@ static camera make_camera(const nn_tris *t, const params *p)
     c.right = scale(r, hy * aspect);
     c.up = scale(u, hy);
     c.key = norm(add(add(scale(r, -0.45f), scale(u, 0.8f)), scale(back, 0.55f)));
+    c.to_sx = 2.0f / (float)p->w, c.to_sy = 2.0f / (float)p->h;
     c.reach = AO_REACH * diag;
     c.eps = 1e-5f * (diag + dist);
     return c;
@@ -410,7 +412,7 @@ static float radical_inverse(uint32_t i, uint32_t base)
 
 /* x mod 1 for x in [0, 2): a base sample plus a shift, both in [0, 1) (floorf
  * is a call without SSE4.1, and was a tenth of the shading's time). */
-static float wrap(float x) { return x >= 1.0f ? x - 1.0f : x; }
+static float wrap(float x) { return x - (float)(x >= 1.0f); } /* no branch: x is random */
 
 /* Sample i of n in 4 dimensions (pixel jitter x, y; hemisphere u1, u2), the
  * same for every pixel; each pixel shifts them by its own offsets
@@ -544,8 +546,7 @@ static void set_lane(float *org_x, float *dir_x, size_t stride, int k, v3 org, v
 
 /* Samples [i0, i0 + n) of the pixel, added to *sum (linear, the background
  * on a miss: silhouettes blend into it); the count of hits. */
-static int shade_packet(const scene *s, const params *p, int x, int y, const float shift[4], int i0, int n, v3 bg,
-                        v3 *sum)
+static int shade_packet(const scene *s, int x, int y, const float shift[4], int i0, int n, v3 bg, v3 *sum)
 {
     const camera *c = &s->cam;
     int valid[PACKET];
@@ -562,8 +563,8 @@ static int shade_packet(const scene *s, const params *p, int x, int y, const flo
         rh.hit.geomID[k] = rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
         if (k >= n) continue;
         for (int d = 0; d < 4; d++) u[k][d] = wrap(s->base[i0 + k][d] + shift[d]);
-        float sx = 2.0f * ((float)x + u[k][0]) / (float)p->w - 1.0f;
-        float sy = 1.0f - 2.0f * ((float)y + u[k][1]) / (float)p->h;
+        float sx = ((float)x + u[k][0]) * c->to_sx - 1.0f;
+        float sy = 1.0f - ((float)y + u[k][1]) * c->to_sy;
         /* Unnormalised: Embree's t is then in units of it, and nothing else
          * needs its length. */
         dir[k] = add(add(c->fwd, c->shift), add(scale(c->right, sx), scale(c->up, sy)));
@@ -614,7 +615,7 @@ static void shade_pixel(const scene *s, const params *p, int x, int y, unsigned 
     pixel_shift((uint32_t)y * (uint32_t)p->w + (uint32_t)x, shift);
     int hits = 0;
     for (int i0 = 0; i0 < p->samples; i0 += PACKET)
-        hits += shade_packet(s, p, x, y, shift, i0, p->samples - i0 < PACKET ? p->samples - i0 : PACKET, bg, &sum);
+        hits += shade_packet(s, x, y, shift, i0, p->samples - i0 < PACKET ? p->samples - i0 : PACKET, bg, &sum);
     if (!hits) {
         memset(out, NN_RENDER_BG, 3);
         return;
