@@ -27,6 +27,10 @@ add_compile_definitions(_XOPEN_SOURCE=700)
 if(NN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # The sanitizer build is Debug, which alone is -O0: ASan's own advice is -O1
+  # for reasonable speed. -O1 keeps every check of both sanitizers, and -g
+  # with frame pointers keeps their stack traces readable.
+  add_compile_options($<$<CONFIG:Debug>:-O1> $<$<CONFIG:Debug>:-g>)
 endif()
 
 # engine/core: one module per concept, no Lua, in rooms by concern. Each room
