@@ -28,7 +28,11 @@ count() {
 obj_corners() { awk '/^f / { s += NF - 1 } END { print s + 0 }' "$1"; }
 obj_tris() { awk '/^f / { s += NF - 3 } END { print s + 0 }' "$1"; }
 
-for seed in 1 5 9; do
+# Under the sanitizers one seed: the writers' paths are the same at each, and
+# the plain build holds the three formats against each other on all three.
+SEEDS="1 5 9" VALIDATE="$WORK/s1/x.glb $WORK/s9/x.glb"
+[ "${NN_SANITIZED:-OFF}" = ON ] && SEEDS=5 VALIDATE="$WORK/s5/x.glb"
+for seed in $SEEDS; do
   d="$WORK/s$seed"
   mkdir -p "$d"
   for ext in obj glb ply; do
@@ -89,7 +93,7 @@ validate() {
 }
 "$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/pair-inst.glb" --instances -q || fail "pair --instances"
 if command -v node >/dev/null 2>&1 && { validate "$WORK/pair.glb"; [ $? -ne 3 ]; }; then
-  for f in "$WORK/pair.glb" "$WORK/s1/x.glb" "$WORK/s9/x.glb" "$WORK/pair-inst.glb"; do
+  for f in "$WORK/pair.glb" $VALIDATE "$WORK/pair-inst.glb"; do
     if validate "$f"; then pass "gltf-validator $(basename "$(dirname "$f")")/$(basename "$f"): $(head -1 "$WORK/valid")"
     else fail "gltf-validator $f: $(head -5 "$WORK/valid")"; fi
   done
@@ -118,9 +122,14 @@ done
 # samples it took most of this test's time under the sanitizers.
 "$NURNIE" run imperial "$FRAMES/destroyer.json" --seed 4 -o "$WORK/inst.glb" --instances \
   2>"$WORK/inst.err" || fail "--instances run: $(cat "$WORK/inst.err")"
-"$NURNIE" render "$WORK/inst.glb" -o "$WORK/inst.png" --size 240x160 --samples 1 -q || fail "render of the instanced glb"
 "$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/pair-i.glb" --instances -q --preview "$WORK/pair-i.png" ||
   fail "--instances --preview: the run"
+# nurnie render of the destroyer's instanced and compressed files is most of
+# this test's time under the sanitizers, for the reader's paths that the mirror
+# pair's small files take too: there it renders those.
+RI="$WORK/inst.glb" RC="$WORK/comp.glb"
+[ "${NN_SANITIZED:-OFF}" = ON ] && RI="$WORK/pair-i.glb" RC="$WORK/pair-c.glb"
+"$NURNIE" render "$RI" -o "$WORK/inst.png" --size 240x160 --samples 1 -q || fail "render of the instanced glb"
 "$NURNIE" run imperial "$FRAMES/destroyer.json" --seed 4 -o "$WORK/flat.glb" 2>"$WORK/flat.err" || fail "plain glb run"
 isz=$(stat -c %s "$WORK/inst.glb"); fsz=$(stat -c %s "$WORK/flat.glb")
 [ $((isz * 8)) -lt "$fsz" ] && pass "--instances: $isz bytes against $fsz" || fail "--instances: $isz bytes against $fsz"
@@ -162,10 +171,10 @@ for f in comp compi; do
   glb_json "$WORK/$f.glb" | grep -q '"extensionsRequired":\[[^]]*"KHR_mesh_quantization","EXT_meshopt_compression"\]' &&
     pass "$f.glb: KHR_mesh_quantization and EXT_meshopt_compression required" || fail "$f.glb: the extensions are not required"
 done
-"$NURNIE" render "$WORK/comp.glb" -o "$WORK/comp.png" --size 240x160 --samples 1 -q || fail "render of a compressed glb"
-expect_image "$WORK/comp.png" 240x160 "render of a compressed glb" && pass "--compress: nurnie render reads it ($(cat "$WORK/image"))"
 "$NURNIE" run imperial "$WORK/pair.json" --seed 2 -o "$WORK/pair-c.glb" --compress -q --preview "$WORK/pair-c.png" ||
   fail "--compress --preview: the run"
+"$NURNIE" render "$RC" -o "$WORK/comp.png" --size 240x160 --samples 1 -q || fail "render of a compressed glb"
+expect_image "$WORK/comp.png" 240x160 "render of a compressed glb" && pass "--compress: nurnie render reads it ($(cat "$WORK/image"))"
 expect_image "$WORK/pair-c.png" 1200x800 "--compress --preview" && pass "--compress: --preview renders ($(cat "$WORK/image"))"
 [ "$(count glb "$WORK/pair-c.glb" triangles)" = "$(obj_tris "$WORK/pair.obj")" ] &&
   pass "--compress: a mirror pair keeps the OBJ's triangles" || fail "--compress: mirror pair triangles differ from the OBJ's"

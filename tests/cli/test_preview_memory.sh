@@ -7,8 +7,15 @@ command -v python3 >/dev/null 2>&1 || skip "no python3"
 command -v strace >/dev/null 2>&1 || skip "no strace"
 strace -f -o /dev/null true 2>/dev/null || skip "strace cannot trace here"
 
+# Under the sanitizers, whose job here is memory errors, not which file is
+# opened or how alike two pictures are, only the instanced glb case and the
+# expanded OBJ beside it run (the instanced preview and render, and the OBJ's
+# writer and reader): each run and render of 1200x800 takes seconds there,
+# and the plain build runs every case.
+FIRST="obj glb" CASES='"obj --precision 1" "ply" "glb --instances"'
+[ "${NN_SANITIZED:-OFF}" = ON ] && FIRST="" CASES='"glb --instances"'
 # cube.json (coarse cells, for speed) has a mirror pair: a mirrored chunk's quads are split the other way in a glb.
-for fmt in obj glb; do
+for fmt in $FIRST; do
   # LeakSanitizer cannot run under ptrace: no leak check for the traced runs.
   ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" strace -f -e trace=open,openat -o "$WORK/trace-$fmt" \
     "$NURNIE" run imperial "$FRAMES/cube.json" -o "$WORK/s.$fmt" --seed 3 --set cell=24 -q --preview "$WORK/s-$fmt.png" ||
@@ -24,7 +31,8 @@ for fmt in obj glb; do
 done
 # A coarser OBJ (--precision 1 moves the vertices), a ply and an instanced
 # glb give render's picture too, and none of them is read back.
-for case in "obj --precision 1" "ply" "glb --instances"; do
+eval "set -- $CASES"
+for case in "$@"; do
   set -- $case
   fmt=$1
   shift
