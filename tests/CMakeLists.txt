@@ -141,3 +141,20 @@ foreach(h frame part style hull)
   add_test(NAME fuzz/fuzz_${h} COMMAND replay_${h} --min ${NN_FUZZ_MIN_${h}} ${NN_FUZZ_INPUTS_${h}})
   set_tests_properties(fuzz/fuzz_${h} PROPERTIES LABELS fuzz TIMEOUT ${NN_SCRIPT_TIMEOUT})
 endforeach()
+
+# The longest tests start first (ctest runs higher COST first; a clean checkout
+# has no timings of its own to go by), so that the suite does not end with one
+# core busy on a long test and the other idle. Their seconds in a full run of
+# this build, roughly.
+set(NN_LONG_TESTS cli/test_formats 80 cli/test_lod 60 cli/test_mirror 60 cli/test_layout 60 cli/test_pattern 50
+  cli/test_golden 50 cli/test_preview_memory 50 cli/test_hulls 40 cli/test_styles 40 cli/test_frame_scripts 40
+  cli/test_serve 35 cli/test_watch 35 cli/test_threads 30 cli/test_outlines 30)
+if(NOT NN_SANITIZE)
+  list(APPEND NN_LONG_TESTS cli/test_blender 90)
+endif()
+while(NN_LONG_TESTS)
+  list(POP_FRONT NN_LONG_TESTS test cost)
+  if(TEST ${test})
+    set_tests_properties(${test} PROPERTIES COST ${cost})
+  endif()
+endwhile()

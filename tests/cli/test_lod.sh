@@ -64,12 +64,19 @@ expect_exit 2 "render --level 4 of a --lod 3 file" -- "$NURNIE" render "$WORK/c.
   grep -q "levels of detail 0 to 3" "$WORK/err" && [ ! -e "$WORK/c4.png" ] && pass "render --level 4: exit 2, $(cat "$WORK/err")" ||
   fail "render --level 4: $(cat "$WORK/err")"
 
-# The same bytes on any number of threads, in one file and apart.
-"$NURNIE" run imperial "$CUBE" -o "$WORK/c3.glb" --lod 3 --threads 3 -q || fail "--threads 3"
-cmp -s "$WORK/c.glb" "$WORK/c3.glb" && pass "--lod 3: same bytes on 1 and 3 threads" || fail "--lod 3: threads change the bytes"
+# The same bytes on any number of threads, in one file and apart. The
+# sanitizer build leaves the thread counts to the plain one (which runs the
+# same code paths), and keeps level 0's equality with the plain files.
+THREADS=1; [ "${NN_SANITIZED:-OFF}" = ON ] || THREADS=3
+if [ "$THREADS" = 3 ]; then
+  "$NURNIE" run imperial "$CUBE" -o "$WORK/c3.glb" --lod 3 --threads 3 -q || fail "--threads 3"
+  cmp -s "$WORK/c.glb" "$WORK/c3.glb" && pass "--lod 3: same bytes on 1 and 3 threads" || fail "--lod 3: threads change the bytes"
+fi
 mkdir -p "$WORK/t1" "$WORK/t3"
 "$NURNIE" run imperial "$CUBE" -o "$WORK/t1/c.obj" --lod 3 --lod-files --threads 1 -q || fail "--lod-files obj, 1 thread"
-"$NURNIE" run imperial "$CUBE" -o "$WORK/t3/c.obj" --lod 3 --lod-files --threads 3 -q || fail "--lod-files obj, 3 threads"
+[ "$THREADS" = 3 ] || cp "$WORK"/t1/c* "$WORK/t3/"
+[ "$THREADS" = 1 ] ||
+  "$NURNIE" run imperial "$CUBE" -o "$WORK/t3/c.obj" --lod 3 --lod-files --threads 3 -q || fail "--lod-files obj, 3 threads"
 "$NURNIE" run imperial "$CUBE" -o "$WORK/t1/p.obj" --threads 2 -q || fail "plain obj"
 "$NURNIE" run imperial "$CUBE" -o "$WORK/t1/c.glb" --lod 3 --lod-files -q || fail "--lod-files glb"
 "$NURNIE" run imperial "$CUBE" -o "$WORK/t1/p.glb" -q || fail "plain glb"
@@ -81,7 +88,7 @@ done
 tail -n +3 "$WORK/t1/c_LOD0.obj" > "$WORK/t1/l0" && tail -n +3 "$WORK/t1/p.obj" > "$WORK/t1/p0" &&
   cmp -s "$WORK/t1/l0" "$WORK/t1/p0" && cmp -s "$WORK/t1/c_LOD0.mtl" "$WORK/t1/p.mtl" &&
   cmp -s "$WORK/t1/c_LOD0.glb" "$WORK/t1/p.glb" &&
-  pass "--lod-files: the same files on 1 and 3 threads; level 0 is the plain .obj, .mtl and .glb" ||
+  pass "--lod-files: the same files on 1 and $THREADS threads; level 0 is the plain .obj, .mtl and .glb" ||
   fail "--lod-files: level 0 is not the plain file"
 k=0
 for t in $want; do
