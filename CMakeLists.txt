@@ -12,6 +12,7 @@ pkg_check_modules(MHD REQUIRED IMPORTED_TARGET libmicrohttpd) # nurnie serve
 find_package(embree 3 REQUIRED) # Debian's libembree-dev ships a CMake package, no .pc
 find_package(meshoptimizer REQUIRED) # so does libmeshoptimizer-dev
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED) # zlib1g-dev: the PNGs
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -54,7 +55,7 @@ nn_room(base Threads::Threads m)
 nn_room(model nn_base PkgConfig::CJSON PkgConfig::CLIPPER)
 nn_room(geom nn_model nn_base PkgConfig::CJSON PkgConfig::TINYOBJ)
 nn_room(io nn_geom nn_base PkgConfig::CJSON meshoptimizer::meshoptimizer)
-nn_room(render nn_io nn_base embree)
+nn_room(render nn_io nn_base embree ZLIB::ZLIB)
 nn_room(mesh_in nn_model nn_base PkgConfig::CJSON)
 # The whole engine core, for the Lua bindings and the tools.
 add_library(nn_core INTERFACE)

@@ -6,7 +6,7 @@ SAN_BUILD ?= build-san
 PREFIX    ?= /usr/local
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 DEPS      := cmake make gcc g++ pkg-config liblua5.4-dev libcjson-dev libtinyobjloader-dev libpolyclipping-dev check \
-             libembree-dev libstb-dev libmeshoptimizer-dev time python3 parallel libmicrohttpd-dev libjs-three
+             libembree-dev libstb-dev zlib1g-dev libmeshoptimizer-dev time python3 parallel libmicrohttpd-dev libjs-three
 # The tests' one npm package (Debian has none of it): the Khronos glTF
 # validator, at the version tests/tools/package-lock.json pins, installed into
 # tests/tools/node_modules. Node.js and npm are Debian's nodejs and npm unless a
