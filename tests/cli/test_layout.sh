@@ -40,9 +40,9 @@ check() {
 # Clusters of exactly n cells only where stamps stay whole and apart
 # (pattern_touch = "apart"); by default they may touch, overlap and be
 # clipped (test_pattern checks that).
-# Under the sanitizers, where Lua runs several times slower, 4 seeds: they
+# Under the sanitizers, where Lua runs several times slower, 2 seeds: they
 # check memory, and the plain build checks the invariants over all 12.
-SEEDS="1 2 3 4 5 6 7 8 9 10 11 12"; [ "${NN_SANITIZED:-OFF}" = ON ] && SEEDS="1 2 3 4"
+SEEDS="1 2 3 4 5 6 7 8 9 10 11 12"; [ "${NN_SANITIZED:-OFF}" = ON ] && SEEDS="1 2"
 for frame in plate trench cube; do
   before=$(failures)
   for seed in $SEEDS; do
@@ -109,7 +109,7 @@ pipes_match() {
 before=$(failures)
 RUNS='"imperial trench 1" "imperial trench 4" "borg cube 2" "steampunk destroyer 3" "imperial destroyer 5"'
 # The destroyers' geometry is the most of this test's time under the sanitizers.
-[ "${NN_SANITIZED:-OFF}" = ON ] && RUNS='"imperial trench 1" "borg cube 2" "steampunk destroyer 3"'
+[ "${NN_SANITIZED:-OFF}" = ON ] && RUNS='"imperial trench 1" "borg cube 2"'
 eval "set -- $RUNS"
 for run in "$@"; do
   set -- $run

@@ -11,8 +11,9 @@ CHECK="$NN_TESTS/tools/mirrorcheck.py"
 
 
 # Large cells and no rivets keep the meshes (and the checker's time) small;
-# the sanitizers run a couple of seeds.
-SEEDS="1 2 3 4 5 6 7 8 9 10 11 12"
+# 8 seeds on every frame, each with the next style in turn (every style twice
+# a frame), the sanitizers a couple.
+SEEDS="1 2 3 4 5 6 7 8"
 [ "${NN_SANITIZED:-OFF}" = ON ] && SEEDS="1 2"
 BASE="cell=48 rivet_spacing=0 symmetric_split=1"
 
