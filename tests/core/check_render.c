@@ -550,6 +550,37 @@ START_TEST(equal_shapes_share_a_scene)
 }
 END_TEST
 
+/* Pixels outside the image of the mesh's bounding box are background without
+ * a ray: the same bytes as tracing them, in every view, for the floor with
+ * its box and for a long thin slab seen at an angle. */
+START_TEST(untraced_background_is_exact)
+{
+    enum { IW = 180, IH = 120 };
+    static const char *views[] = {"iso", "top", "front", "side", "closeup"};
+    float slab[24];
+    uint32_t stri[36];
+    box_mesh(6, 0.2f, 0.5f, slab, stri);
+    static unsigned char a[IW * IH * 3], b[IW * IH * 3];
+    nn_error err = {{0}};
+    for (int m = 0; m < 2; m++)
+        for (int v = 0; v < 5; v++) {
+            nn_render_opts o = {.width = IW, .height = IH, .samples = 4, .quiet = 1, .view = views[v]};
+            const float *pos = m ? slab : POS;
+            const uint32_t *tri = m ? stri : TRI;
+            size_t nv = m ? 8 : NVERTS, nt = m ? 12 : NTRIS;
+            ck_assert_msg(nn_render_rgb(pos, nv, tri, NULL, nt, NULL, 0, a, &o, &err) == 0, "%s", err.msg);
+            o.every_pixel = 1;
+            ck_assert_msg(nn_render_rgb(pos, nv, tri, NULL, nt, NULL, 0, b, &o, &err) == 0, "%s", err.msg);
+            int bg = 0;
+            for (int i = 0; i < IW * IH; i++) bg += a[3 * i] == BG && a[3 * i + 1] == BG && a[3 * i + 2] == BG;
+            ck_assert_msg(bg > IW * IH / 20, "%s %s: too little background to test (%d pixels)", m ? "slab" : "box",
+                          views[v], bg);
+            ck_assert_msg(!memcmp(a, b, sizeof a), "%s, %s view: untraced pixels differ from traced ones",
+                          m ? "slab" : "box", views[v]);
+        }
+}
+END_TEST
+
 static Suite *render_suite(void)
 {
     Suite *s = suite_create("render");
@@ -565,6 +596,7 @@ static Suite *render_suite(void)
     tcase_add_test(tc, instances_draw_as_expanded);
     tcase_add_test(tc, quads_draw_as_triangles);
     tcase_add_test(tc, equal_shapes_share_a_scene);
+    tcase_add_test(tc, untraced_background_is_exact);
     tcase_set_timeout(tc, 120);
     suite_add_tcase(s, tc);
     return s;

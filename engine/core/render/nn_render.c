@@ -150,7 +150,7 @@ static void run_ranges(ranges *r, int threads)
 /* ---- options and input checks -------------------------------------------- */
 
 typedef struct params {
-    int w, h, samples, view, threads, quiet;
+    int w, h, samples, view, threads, quiet, every_pixel;
 } params;
 
 static int get_params(const nn_render_opts *o, const char *png, params *p, nn_error *err)
@@ -163,6 +163,7 @@ static int get_params(const nn_render_opts *o, const char *png, params *p, nn_er
     p->view = view_index(o->view);
     p->threads = o->threads;
     p->quiet = o->quiet;
+    p->every_pixel = o->every_pixel;
     if (p->w < 1 || p->h < 1 || p->w > NN_RENDER_MAX_SIZE || p->h > NN_RENDER_MAX_SIZE)
         return nn_error_set(err, "%s: image size %dx%d out of range (1 to %d)", png, p->w, p->h, NN_RENDER_MAX_SIZE);
     if (p->samples < 1 || p->samples > NN_RENDER_MAX_SAMPLES)
@@ -264,6 +265,8 @@ typedef struct camera {
     v3 key;                 /* unit direction towards the key light */
     float reach, eps;       /* occlusion ray length; offset off the surface */
     float to_sx, to_sy;     /* 2 / width, 2 / height: pixels to the image plane's -1..1 */
+    int cull;               /* 1: corner[] holds the bounding box's corners in pixels */
+    float corner[8][2];
 } camera;
 
 /* The share of the image's width or height left free on each side, so that
@@ -401,6 +404,17 @@ static camera make_camera(const nn_tris *t, const params *p)
     c.to_sx = 2.0f / (float)p->w, c.to_sy = 2.0f / (float)p->h;
     c.reach = AO_REACH * diag;
     c.eps = 1e-5f * (diag + dist);
+    /* The box's corners on the image, in pixels, when all are in front of
+     * the eye (not in a closeup): no ray outside their hull can hit. */
+    c.cull = !p->every_pixel;
+    for (int k = 0; k < 8; k++) {
+        v3 q = mk((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z), d = sub(q, c.eye);
+        float z = dot(d, c.fwd), rr = dot(c.right, c.right), uu = dot(c.up, c.up);
+        if (!(z > 1e-6f * dist)) c.cull = 0;
+        float sx = dot(d, c.right) / (z * rr) - dot(c.shift, c.right) / rr;
+        float sy = dot(d, c.up) / (z * uu) - dot(c.shift, c.up) / uu;
+        c.corner[k][0] = (sx + 1.0f) / c.to_sx, c.corner[k][1] = (1.0f - sy) / c.to_sy;
+    }
     return c;
 }
 
@@ -655,14 +669,53 @@ typedef struct rows_job {
     int bands;
 } rows_job;
 
+/* The columns [*x0, *x1] of the pixels of row y that the bounding box's
+ * image can reach, widened by a pixel each way; all of them without culling.
+ * The hull of the corners meets the row's band in the span of its edges'
+ * pieces within it, and its edges are among the segments between corners:
+ * the extremes over all 28 segments clipped to the band are the hull's. Most
+ * of a ship's preview is background (71% of the destroyer's), whose 16
+ * primary rays miss. */
+static void row_span(const camera *c, int y, int w, int *x0, int *x1)
+{
+    *x0 = 0, *x1 = w - 1;
+    if (!c->cull) return;
+    float lo = INFINITY, hi = -INFINITY, b0 = (float)y - 1.0f, b1 = (float)y + 2.0f;
+    for (int a = 0; a < 8; a++)
+        for (int b = a; b < 8; b++) {
+            const float *p = c->corner[a], *q = c->corner[b];
+            float ya = fminf(p[1], q[1]), yb = fmaxf(p[1], q[1]);
+            if (yb < b0 || ya > b1) continue;
+            if (yb - ya < 1e-6f) { /* level: both ends */
+                lo = fminf(lo, fminf(p[0], q[0])), hi = fmaxf(hi, fmaxf(p[0], q[0]));
+                continue;
+            }
+            float t0 = fmaxf(0.0f, fminf(1.0f, (b0 - p[1]) / (q[1] - p[1])));
+            float t1 = fmaxf(0.0f, fminf(1.0f, (b1 - p[1]) / (q[1] - p[1])));
+            float xa = p[0] + t0 * (q[0] - p[0]), xb = p[0] + t1 * (q[0] - p[0]);
+            lo = fminf(lo, fminf(xa, xb)), hi = fmaxf(hi, fmaxf(xa, xb));
+        }
+    if (!(lo <= hi)) {
+        *x0 = w, *x1 = -1; /* the band misses the box */
+        return;
+    }
+    *x0 = lo - 2.0f > 0 ? (int)(lo - 2.0f) : 0;
+    *x1 = hi + 2.0f < (float)(w - 1) ? (int)(hi + 2.0f) : w - 1;
+}
+
 static int shade_band(void *ctx, int band, void *unused)
 {
     rows_job *j = ctx;
     (void)unused;
     int y1 = (band + 1) * BAND_ROWS < j->p->h ? (band + 1) * BAND_ROWS : j->p->h;
-    for (int y = band * BAND_ROWS; y < y1; y++)
+    for (int y = band * BAND_ROWS; y < y1; y++) {
+        int x0, x1;
+        row_span(&j->s->cam, y, j->p->w, &x0, &x1);
+        unsigned char *row = j->img + 3 * (size_t)y * (size_t)j->p->w;
         for (int x = 0; x < j->p->w; x++)
-            shade_pixel(j->s, j->p, x, y, j->img + 3 * ((size_t)y * (size_t)j->p->w + (size_t)x));
+            if (x < x0 || x > x1) memset(row + 3 * x, NN_RENDER_BG, 3); /* what its rays would give: all missed */
+            else shade_pixel(j->s, j->p, x, y, row + 3 * (size_t)x);
+    }
     return 0;
 }
 

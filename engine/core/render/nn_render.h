@@ -29,6 +29,7 @@ typedef struct nn_render_opts {
     int threads;      /* 0: every core; the image is the same for any count */
     int quiet;        /* 1: no progress bar */
     int level;        /* nn_preview_file: the level of detail of a glb written with --lod (0: the finest) */
+    int every_pixel;  /* 1: trace the pixels the mesh's bounding box cannot reach too (the same image; for tests) */
 } nn_render_opts;
 
 #define NN_RENDER_MAX_SIZE 16384
