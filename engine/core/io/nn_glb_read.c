@@ -291,22 +291,18 @@ static int read_prim(glb_in *g, const cJSON *p, const placement *at, size_t nat,
 {
     prim_in d;
     if (prim_data(g, p, t, &d, err)) return -1;
-    const long long mat = d.mat;
-    const unsigned char *pos = d.pos, *idx = d.idx;
-    const size_t nv = d.nv, ni = d.ni, sv = d.sv, si = d.si;
-    const int pct = d.pct, pnorm = d.pnorm;
-    if (nat && (nv > (UINT32_MAX - t->nverts) / nat || ni > SIZE_MAX / 8 / nat))
+    if (nat && (d.nv > (UINT32_MAX - t->nverts) / nat || d.ni > SIZE_MAX / 8 / nat))
         return bad(g, "too many instances to render", err);
     uint16_t *mat_of = NULL;
-    if (nn_glb_grow(&t->pos, cap_v, 3 * (t->nverts + nv * nat), sizeof *t->pos) ||
-        nn_glb_grow(&t->tri, cap_t, t->ntris * 3 + ni * nat, sizeof *t->tri) ||
-        !(mat_of = realloc(t->mat, (t->ntris + ni / 3 * nat + 1) * sizeof *t->mat)))
+    if (nn_glb_grow(&t->pos, cap_v, 3 * (t->nverts + d.nv * nat), sizeof *t->pos) ||
+        nn_glb_grow(&t->tri, cap_t, t->ntris * 3 + d.ni * nat, sizeof *t->tri) ||
+        !(mat_of = realloc(t->mat, (t->ntris + d.ni / 3 * nat + 1) * sizeof *t->mat)))
         return bad(g, "out of memory", err);
     t->mat = mat_of;
     for (size_t c = 0; c < nat; c++) {
-        for (size_t i = 0; i < nv; i++) {
+        for (size_t i = 0; i < d.nv; i++) {
             float x[3];
-            for (int k = 0; k < 3; k++) x[k] = get_component(pos + i * sv, pct, pnorm, k);
+            for (int k = 0; k < 3; k++) x[k] = get_component(d.pos + i * d.sv, d.pct, d.pnorm, k);
             if (!isfinite(x[0]) || !isfinite(x[1]) || !isfinite(x[2])) return bad(g, "a position is not finite", err);
             float *out = t->pos + 3 * (t->nverts + i);
             place_point(&at[c], x, out);
@@ -314,14 +310,14 @@ static int read_prim(glb_in *g, const cJSON *p, const placement *at, size_t nat,
                 return bad(g, "an instance places a position beyond float range", err);
         }
         int flip = mirrors(&at[c]);
-        for (size_t i = 0; i < ni; i++) {
-            uint32_t v = get_u32(idx + (flip ? i - i % 3 + 2 - i % 3 : i) * si);
-            if (v >= nv) return bad(g, "an index is out of range", err);
+        for (size_t i = 0; i < d.ni; i++) {
+            uint32_t v = get_u32(d.idx + (flip ? i - i % 3 + 2 - i % 3 : i) * d.si);
+            if (v >= d.nv) return bad(g, "an index is out of range", err);
             t->tri[3 * t->ntris + i] = (uint32_t)t->nverts + v;
         }
-        for (size_t i = 0; i < ni / 3; i++) t->mat[t->ntris + i] = (uint16_t)mat;
-        t->nverts += nv;
-        t->ntris += ni / 3;
+        for (size_t i = 0; i < d.ni / 3; i++) t->mat[t->ntris + i] = (uint16_t)d.mat;
+        t->nverts += d.nv;
+        t->ntris += d.ni / 3;
     }
     return 0;
 }
@@ -331,14 +327,10 @@ static int place_prim(glb_in *g, const cJSON *p, const placement *at, size_t nat
 {
     prim_in d;
     if (prim_data(g, p, t, &d, err)) return -1;
-    const long long mat = d.mat;
-    const unsigned char *pos = d.pos, *idx = d.idx;
-    const size_t nv = d.nv, ni = d.ni, sv = d.sv, si = d.si;
-    const int pct = d.pct, pnorm = d.pnorm;
-    if (ni == 0 || nat == 0) return 0;
-    if (nv > UINT32_MAX || ni / 3 > UINT32_MAX || t->nshapes >= INT32_MAX / 2)
+    if (d.ni == 0 || nat == 0) return 0;
+    if (d.nv > UINT32_MAX || d.ni / 3 > UINT32_MAX || t->nshapes >= INT32_MAX / 2)
         return bad(g, "a shape is too large to render", err);
-    nn_tris_shape sh = {malloc(12 * (nv ? nv : 1)), malloc(4 * ni), (uint32_t)nv, (uint32_t)(ni / 3)};
+    nn_tris_shape sh = {malloc(12 * (d.nv ? d.nv : 1)), malloc(4 * d.ni), (uint32_t)d.nv, (uint32_t)(d.ni / 3)};
     nn_tris_shape *shapes = sh.pos && sh.tri ? realloc(t->shapes, sizeof *shapes * (size_t)(t->nshapes + 1)) : NULL;
     if (!shapes) {
         free(sh.pos), free(sh.tri);
@@ -346,12 +338,12 @@ static int place_prim(glb_in *g, const cJSON *p, const placement *at, size_t nat
     }
     t->shapes = shapes;
     t->shapes[t->nshapes++] = sh; /* freed with t from here on */
-    for (size_t i = 0; i < nv; i++)
+    for (size_t i = 0; i < d.nv; i++)
         for (int k = 0; k < 3; k++)
-            if (!isfinite(sh.pos[3 * i + k] = get_component(pos + i * sv, pct, pnorm, k)))
+            if (!isfinite(sh.pos[3 * i + k] = get_component(d.pos + i * d.sv, d.pct, d.pnorm, k)))
                 return bad(g, "a position is not finite", err);
-    for (size_t i = 0; i < ni; i++)
-        if ((sh.tri[i] = get_u32(idx + i * si)) >= nv) return bad(g, "an index is out of range", err);
+    for (size_t i = 0; i < d.ni; i++)
+        if ((sh.tri[i] = get_u32(d.idx + i * d.si)) >= d.nv) return bad(g, "an index is out of range", err);
     if (nn_glb_grow(&t->places, &g->cap_places, t->nplaces + nat, sizeof *t->places))
         return bad(g, "out of memory", err);
     for (size_t c = 0; c < nat; c++) {
@@ -366,7 +358,7 @@ static int place_prim(glb_in *g, const cJSON *p, const placement *at, size_t nat
                      m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
         if (det == 0) return bad(g, "an instance flattens its shape (a scale of 0)", err);
         pl->shape = (uint32_t)(t->nshapes - 1);
-        pl->mat = (uint16_t)mat;
+        pl->mat = (uint16_t)d.mat;
     }
     return 0;
 }
